@@ -1,0 +1,1 @@
+//! Footstep sound synthesis and sample banks (placeholder; see issue 3).

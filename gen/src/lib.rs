@@ -1,0 +1,1 @@
+//! `sneak-gen` library (placeholder; see issue 4).

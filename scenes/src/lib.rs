@@ -1,0 +1,1 @@
+//! `sneak-scenes` (placeholder; see issue 3).

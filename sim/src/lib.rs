@@ -1,0 +1,1 @@
+//! `sneak-sim`: image-source room acoustics (placeholder; see issue 2).

@@ -1,0 +1,1 @@
+//! `sneak-train` library (placeholder; see issue 5).
