@@ -1,1 +1,49 @@
-fn main() {}
+//! `sneak-gen`: the command line over the `sneak-gen` library.
+//!
+//! Each subcommand lives in `cmd/<name>.rs` with its own clap `Args` and a `run` function;
+//! this file only dispatches and prints the error chain.
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+mod cmd;
+
+/// Synthetic footstep datasets around a robot, in the Robot Kidnapper layout.
+#[derive(Parser, Debug)]
+#[command(name = "sneak-gen", version, about, long_about = None, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Compute one RIR set from a case file and write it as a WAV (one channel per mic).
+    Rir(cmd::rir::Args),
+    /// Write dry footstep sounds (one step per WAV) for listening and analysis.
+    Footsteps(cmd::footsteps::Args),
+    /// Draw a sampled scene from above (walls, furniture, robot and person paths, footsteps).
+    Plot(cmd::plot::Args),
+    /// List the built-in mic layouts.
+    Layouts(cmd::layouts::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Rir(a) => cmd::rir::run(a),
+        Command::Footsteps(a) => cmd::footsteps::run(a),
+        Command::Plot(a) => cmd::plot::run(a),
+        Command::Layouts(a) => cmd::layouts::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            for cause in e.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
