@@ -1,1 +1,16 @@
-//! `sneak-gen` library (placeholder; see issue 4).
+//! `sneak-gen`: renders people walking around a robot into datasets in the Robot Kidnapper layout.
+//!
+//! It composes the three physics/world crates — [`sneak_sim`] (room acoustics),
+//! [`sneak_scenes`] (rooms, robot, mic layouts) and [`sneak_footsteps`] (walks and steps) —
+//! with empty-room and self-noise ([`noise`]), and writes datasets ([`dataset`]) that the
+//! original PyTorch code and `sneak-train` read alike.
+#![deny(missing_docs)]
+
+pub mod dataset;
+pub mod error;
+pub mod io;
+pub mod noise;
+pub mod range;
+pub mod resample;
+
+pub use error::{GenError, Result};

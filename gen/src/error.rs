@@ -1,0 +1,97 @@
+//! The generator's error type: every variant names the file, field or value at fault.
+
+use std::path::{Path, PathBuf};
+
+/// Everything that can go wrong while planning or writing a dataset.
+#[derive(Debug, thiserror::Error)]
+pub enum GenError {
+    /// A file or folder could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file or folder.
+        path: PathBuf,
+        /// What the operating system said.
+        source: std::io::Error,
+    },
+    /// A config file is not valid TOML for the generator (unknown key, wrong type, …).
+    #[error("config {path}: {reason}")]
+    Config {
+        /// The config file (or `<embedded>`).
+        path: PathBuf,
+        /// The parser's message, which names the key and line.
+        reason: String,
+    },
+    /// A config value is outside its allowed range.
+    #[error("config field `{field}` = {value}: {reason}")]
+    Field {
+        /// Dotted key, e.g. `noise.pnr_db.sneaky`.
+        field: String,
+        /// The offending value, as written.
+        value: String,
+        /// What it must be instead.
+        reason: String,
+    },
+    /// A WAV file is missing, unreadable, corrupt or empty.
+    #[error("WAV file {path}: {reason}")]
+    BadWav {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A recorded noise file has the wrong number of channels for the mic layout.
+    #[error("WAV file {path} has {found} channels but the mic layout has {expected} mics")]
+    ChannelCount {
+        /// The file.
+        path: PathBuf,
+        /// Channels in the file.
+        found: usize,
+        /// Mics in the layout.
+        expected: usize,
+    },
+    /// A folder that should hold WAV files holds none.
+    #[error("folder {path} holds no .wav files")]
+    EmptyFolder {
+        /// The folder.
+        path: PathBuf,
+    },
+    /// The output folder is in a state the command refuses to touch.
+    #[error("output folder {path}: {reason}")]
+    Output {
+        /// The folder.
+        path: PathBuf,
+        /// Why.
+        reason: String,
+    },
+    /// The scene or walk could not be built (from `sneak-scenes` / `sneak-footsteps`).
+    #[error("scene: {0}")]
+    Scene(String),
+    /// The acoustic simulation rejected its input (from `sneak-sim`).
+    #[error("simulation: {0}")]
+    Sim(String),
+    /// Anything else that is the caller's fault, described in words.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+impl GenError {
+    /// An I/O error on `path`.
+    pub fn io(path: &Path, source: std::io::Error) -> Self {
+        GenError::Io {
+            path: path.to_path_buf(),
+            source,
+        }
+    }
+
+    /// A range error on a config field.
+    pub fn field(field: impl Into<String>, value: impl ToString, reason: impl Into<String>) -> Self {
+        GenError::Field {
+            field: field.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        }
+    }
+}
+
+/// The generator's result type.
+pub type Result<T> = std::result::Result<T, GenError>;

@@ -1,0 +1,160 @@
+//! Files that appear whole or not at all, and multichannel WAV reading and writing.
+//!
+//! Every file the generator writes goes to a temporary name in the same folder and is then
+//! renamed over its final name: a rename within one file system is atomic, so a reader (or a
+//! resumed run) never sees half a file, whatever moment the process was killed at.
+
+use crate::error::{GenError, Result};
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The temporary name used while `path` is being written: `.<name>.partial` beside it.
+///
+/// Leftovers with this suffix are what a killed run leaves behind; `--resume` ignores and
+/// overwrites them.
+pub fn partial_name(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!(".{name}.partial"))
+}
+
+/// Writes `bytes` to `path` atomically (temporary file, fsync-free rename).
+///
+/// Creates the parent folder if needed. Errors name the path.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    if let Some(parent) = path.parent() {
+        fs::create_dir_all(parent).map_err(|e| GenError::io(parent, e))?;
+    }
+    let tmp = partial_name(path);
+    let mut f = fs::File::create(&tmp).map_err(|e| GenError::io(&tmp, e))?;
+    f.write_all(bytes).map_err(|e| GenError::io(&tmp, e))?;
+    drop(f);
+    fs::rename(&tmp, path).map_err(|e| GenError::io(path, e))
+}
+
+/// Encodes `channels` (equal lengths, one `Vec` per channel) as a 32-bit float WAV file.
+///
+/// The bytes are what `hound` writes: a canonical 44-byte-header-plus-extension WAV with
+/// interleaved little-endian IEEE floats, which soundfile (the original code's reader) loads as float32.
+pub fn wav_bytes_f32(channels: &[Vec<f32>], fs_hz: u32) -> Result<Vec<u8>> {
+    let n_ch = channels.len();
+    let n = channels.first().map_or(0, Vec::len);
+    if n_ch == 0 || n_ch > u16::MAX as usize || channels.iter().any(|c| c.len() != n) {
+        return Err(GenError::Invalid(format!(
+            "cannot encode a WAV of {n_ch} channels with lengths {:?}",
+            channels.iter().map(Vec::len).collect::<Vec<_>>()
+        )));
+    }
+    let spec = hound::WavSpec {
+        channels: n_ch as u16,
+        sample_rate: fs_hz,
+        bits_per_sample: 32,
+        sample_format: hound::SampleFormat::Float,
+    };
+    let mut cursor = std::io::Cursor::new(Vec::with_capacity(n * n_ch * 4 + 80));
+    {
+        let mut w = hound::WavWriter::new(&mut cursor, spec)
+            .map_err(|e| GenError::Invalid(format!("WAV encoder: {e}")))?;
+        for i in 0..n {
+            for ch in channels {
+                w.write_sample(ch[i])
+                    .map_err(|e| GenError::Invalid(format!("WAV encoder: {e}")))?;
+            }
+        }
+        w.finalize()
+            .map_err(|e| GenError::Invalid(format!("WAV encoder: {e}")))?;
+    }
+    Ok(cursor.into_inner())
+}
+
+/// A multichannel recording read from disk, de-interleaved, as float samples in [-1, 1].
+#[derive(Clone, Debug)]
+pub struct Audio {
+    /// Sample rate (Hz).
+    pub fs_hz: u32,
+    /// One `Vec` per channel, all the same length.
+    pub channels: Vec<Vec<f32>>,
+}
+
+impl Audio {
+    /// Number of frames (samples per channel).
+    pub fn frames(&self) -> usize {
+        self.channels.first().map_or(0, Vec::len)
+    }
+}
+
+/// Reads any PCM (8–32 bit) or float WAV file into de-interleaved float channels.
+///
+/// Errors name the file: missing, unreadable, corrupt or empty.
+pub fn read_wav(path: &Path) -> Result<Audio> {
+    let reader = hound::WavReader::open(path).map_err(|e| GenError::BadWav {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
+    })?;
+    let spec = reader.spec();
+    let n_ch = spec.channels as usize;
+    let bad = |e: hound::Error| GenError::BadWav {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
+    };
+    let interleaved: Vec<f32> = match spec.sample_format {
+        hound::SampleFormat::Float => reader
+            .into_samples::<f32>()
+            .collect::<std::result::Result<_, _>>()
+            .map_err(bad)?,
+        hound::SampleFormat::Int => {
+            let scale = 1.0 / (1u64 << (spec.bits_per_sample.saturating_sub(1))) as f32;
+            reader
+                .into_samples::<i32>()
+                .map(|s| s.map(|v| v as f32 * scale))
+                .collect::<std::result::Result<_, _>>()
+                .map_err(bad)?
+        }
+    };
+    if n_ch == 0 || interleaved.is_empty() {
+        return Err(GenError::BadWav {
+            path: path.to_path_buf(),
+            reason: "the file holds no samples".into(),
+        });
+    }
+    let frames = interleaved.len() / n_ch;
+    let mut channels = vec![Vec::with_capacity(frames); n_ch];
+    for frame in interleaved.chunks_exact(n_ch) {
+        for (c, &v) in channels.iter_mut().zip(frame) {
+            c.push(v);
+        }
+    }
+    Ok(Audio {
+        fs_hz: spec.sample_rate,
+        channels,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wav_round_trip_is_exact_and_atomic_write_leaves_no_partial() {
+        let dir = tempfile::tempdir().unwrap();
+        let chans = vec![vec![0.25f32, -0.5, 0.125], vec![1.0, 0.0, -1.0]];
+        let path = dir.path().join("a").join("audio.wav");
+        write_atomic(&path, &wav_bytes_f32(&chans, 44_100).unwrap()).unwrap();
+        assert!(!partial_name(&path).exists());
+        let back = read_wav(&path).unwrap();
+        assert_eq!(back.fs_hz, 44_100);
+        assert_eq!(back.channels, chans);
+    }
+
+    #[test]
+    fn corrupt_wav_names_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("noise.wav");
+        fs::write(&path, b"RIFF nonsense").unwrap();
+        let err = read_wav(&path).unwrap_err().to_string();
+        assert!(err.contains("noise.wav"), "{err}");
+    }
+}

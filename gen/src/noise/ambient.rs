@@ -1,0 +1,303 @@
+//! Synthesised empty-room noise with diffuse-field inter-mic coherence.
+//!
+//! The broadband part has a power spectral density (dB) of
+//! `tilt · log2(f / 1 kHz) + bump · exp(−½ (log2(f / f_hvac) / 0.7)²)`, high-passed below 20 Hz,
+//! drawn once per room. Its cross-spectral matrix between mics i and j is that of a spherically
+//! isotropic field, `Γ_ij(f) = sinc(2π f d_ij / c)` (Cook et al., JASA 27(6), 1955), imposed
+//! per frequency band through a Cholesky factor `Γ = L Lᴴ` applied to independent complex
+//! Gaussian spectra (Habets & Gannot, "Generating sensor signals in isotropic noise fields",
+//! JASA 122(6), 2007). Mains hum (fundamental plus decaying harmonics) is added coherently.
+//! The mics' directivity is ignored for the coherence (omni model), a documented approximation.
+//! The result has unit RMS over all channels; levels are set by the mixer.
+
+use crate::range::Span;
+use rand::{Rng, RngExt};
+use rand_distr::{Distribution, StandardNormal};
+use realfft::RealFftPlanner;
+use realfft::num_complex::Complex;
+use serde::{Deserialize, Serialize};
+
+/// Ranges of the empty-room noise, drawn once per room.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AmbientConfig {
+    /// Spectral tilt of the broadband floor (dB per octave; −3 is pink).
+    pub tilt_db_per_octave: Span,
+    /// Height of the HVAC rumble bump above the floor (dB).
+    pub hvac_bump_db: Span,
+    /// Centre of the HVAC bump (Hz).
+    pub hvac_centre_hz: Span,
+    /// Mains frequencies to choose from (Hz).
+    pub hum_hz: Vec<f64>,
+    /// Hum level relative to the broadband RMS (dB).
+    pub hum_db: Span,
+}
+
+impl Default for AmbientConfig {
+    fn default() -> Self {
+        AmbientConfig {
+            tilt_db_per_octave: Span::new(-5.0, -2.0),
+            hvac_bump_db: Span::new(0.0, 15.0),
+            hvac_centre_hz: Span::new(60.0, 250.0),
+            hum_hz: vec![50.0, 60.0],
+            hum_db: Span::new(-40.0, -20.0),
+        }
+    }
+}
+
+impl AmbientConfig {
+    /// Checks every range; errors name the field under `prefix`.
+    pub fn validate(&self, prefix: &str) -> crate::Result<()> {
+        self.tilt_db_per_octave
+            .validate_within(&format!("{prefix}.tilt_db_per_octave"), -12.0, 12.0)?;
+        self.hvac_bump_db
+            .validate_within(&format!("{prefix}.hvac_bump_db"), -40.0, 40.0)?;
+        self.hvac_centre_hz
+            .validate_within(&format!("{prefix}.hvac_centre_hz"), 20.0, 2000.0)?;
+        self.hum_db
+            .validate_within(&format!("{prefix}.hum_db"), -120.0, 20.0)?;
+        if self.hum_hz.is_empty() || self.hum_hz.iter().any(|f| !(20.0..=1000.0).contains(f)) {
+            return Err(crate::GenError::field(
+                format!("{prefix}.hum_hz"),
+                format!("{:?}", self.hum_hz),
+                "must list at least one mains frequency in [20, 1000] Hz",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One room's drawn noise character; [`AmbientNoise::render`] makes any length of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AmbientNoise {
+    /// Spectral tilt (dB/octave).
+    pub tilt_db_per_octave: f64,
+    /// HVAC bump height (dB).
+    pub hvac_bump_db: f64,
+    /// HVAC bump centre (Hz).
+    pub hvac_centre_hz: f64,
+    /// Mains fundamental (Hz).
+    pub hum_hz: f64,
+    /// Hum level re broadband RMS (dB).
+    pub hum_db: f64,
+}
+
+/// Width of the bands over which one coherence factor is shared (Hz); coherence changes on
+/// the scale of c / d ≈ 1 kHz for 0.3 m spacings, so 10 Hz is far finer than needed.
+const COHERENCE_BAND_HZ: f64 = 10.0;
+
+impl AmbientNoise {
+    /// Draws a room's noise character from `cfg`.
+    pub fn draw<R: Rng + ?Sized>(cfg: &AmbientConfig, rng: &mut R) -> Self {
+        let hum_hz = cfg.hum_hz[rng.random_range(0..cfg.hum_hz.len())];
+        AmbientNoise {
+            tilt_db_per_octave: cfg.tilt_db_per_octave.draw(rng),
+            hvac_bump_db: cfg.hvac_bump_db.draw(rng),
+            hvac_centre_hz: cfg.hvac_centre_hz.draw(rng),
+            hum_hz,
+            hum_db: cfg.hum_db.draw(rng),
+        }
+    }
+
+    /// Amplitude (not power) of the broadband spectrum at `f_hz`, before normalisation.
+    fn amplitude(&self, f_hz: f64) -> f64 {
+        if f_hz <= 0.0 {
+            return 0.0;
+        }
+        let oct = (f_hz / 1000.0).log2();
+        let bump = (-0.5 * ((f_hz / self.hvac_centre_hz).log2() / 0.7).powi(2)).exp();
+        let db = self.tilt_db_per_octave * oct + self.hvac_bump_db * bump;
+        // 2nd-order high-pass at 20 Hz on the power spectrum.
+        let hp = (f_hz / 20.0).powi(4) / (1.0 + (f_hz / 20.0).powi(4));
+        10f64.powf(db / 20.0) * hp.sqrt()
+    }
+
+    /// Renders `frames` samples at `fs_hz` for mics at `positions_m`, with speed of sound `c`.
+    ///
+    /// Returns one channel per mic, with unit RMS over all channels. Allocates the output and
+    /// one FFT buffer per channel.
+    pub fn render<R: Rng + ?Sized>(
+        &self,
+        positions_m: &[[f64; 3]],
+        frames: usize,
+        fs_hz: f64,
+        c: f64,
+        rng: &mut R,
+    ) -> Vec<Vec<f32>> {
+        let m = positions_m.len();
+        if m == 0 || frames == 0 {
+            return vec![Vec::new(); m];
+        }
+        let n = frames.next_power_of_two().max(2);
+        let bins = n / 2 + 1;
+        let df = fs_hz / n as f64;
+        let mut spectra = vec![vec![Complex::new(0.0f64, 0.0); bins]; m];
+        let mut chol = vec![0.0f64; m * m];
+        let mut next_band = 0usize;
+        let band_bins = ((COHERENCE_BAND_HZ / df).round() as usize).max(1);
+        let mut z = vec![Complex::new(0.0f64, 0.0); m];
+        for k in 1..bins - 1 {
+            if k >= next_band {
+                let f = (k + band_bins / 2) as f64 * df;
+                coherence_cholesky(positions_m, f, c, &mut chol);
+                next_band = k + band_bins;
+            }
+            let a = self.amplitude(k as f64 * df);
+            for zi in z.iter_mut() {
+                let re: f64 = StandardNormal.sample(rng);
+                let im: f64 = StandardNormal.sample(rng);
+                *zi = Complex::new(re, im);
+            }
+            for i in 0..m {
+                let mut acc = Complex::new(0.0, 0.0);
+                for j in 0..=i {
+                    acc += z[j] * chol[i * m + j];
+                }
+                spectra[i][k] = acc * a;
+            }
+        }
+        let mut planner = RealFftPlanner::<f64>::new();
+        let ifft = planner.plan_fft_inverse(n);
+        let mut out: Vec<Vec<f64>> = Vec::with_capacity(m);
+        for spec in spectra.iter_mut() {
+            let mut time = vec![0.0f64; n];
+            // The DC and Nyquist bins are zero, so process cannot fail on them.
+            let _ = ifft.process(spec, &mut time);
+            time.truncate(frames);
+            out.push(time);
+        }
+        // Normalise the broadband part, then add coherent hum at its relative level.
+        let rms = rms_all(&out);
+        let hum_amp = 10f64.powf(self.hum_db / 20.0) * std::f64::consts::SQRT_2;
+        let phase0: f64 = rng.random::<f64>() * std::f64::consts::TAU;
+        let harmonics = [1.0, 0.5, 0.3, 0.15];
+        for ch in out.iter_mut() {
+            for (t, v) in ch.iter_mut().enumerate() {
+                let mut hum = 0.0;
+                for (h, w) in harmonics.iter().enumerate() {
+                    let f = self.hum_hz * (h + 1) as f64;
+                    hum += w * (std::f64::consts::TAU * f * t as f64 / fs_hz + phase0 * (h + 1) as f64).sin();
+                }
+                *v = *v / rms.max(1e-300) + hum_amp * hum / 1.2;
+            }
+        }
+        let rms2 = rms_all(&out).max(1e-300);
+        out.into_iter()
+            .map(|ch| ch.into_iter().map(|v| (v / rms2) as f32).collect())
+            .collect()
+    }
+}
+
+/// RMS over all samples of all channels.
+fn rms_all(chans: &[Vec<f64>]) -> f64 {
+    let (mut s, mut n) = (0.0, 0usize);
+    for c in chans {
+        s += c.iter().map(|v| v * v).sum::<f64>();
+        n += c.len();
+    }
+    (s / n.max(1) as f64).sqrt()
+}
+
+/// Lower Cholesky factor of the diffuse-field coherence matrix at `f_hz`, with a small
+/// diagonal load so the nearly rank-one low-frequency matrices stay factorable.
+fn coherence_cholesky(pos: &[[f64; 3]], f_hz: f64, c: f64, l: &mut [f64]) {
+    let m = pos.len();
+    let k = std::f64::consts::TAU * f_hz / c;
+    let mut g = vec![0.0f64; m * m];
+    for i in 0..m {
+        for j in 0..m {
+            let d = ((pos[i][0] - pos[j][0]).powi(2)
+                + (pos[i][1] - pos[j][1]).powi(2)
+                + (pos[i][2] - pos[j][2]).powi(2))
+            .sqrt();
+            let x = k * d;
+            g[i * m + j] = if x < 1e-9 { 1.0 } else { x.sin() / x };
+        }
+        g[i * m + i] += 1e-6;
+    }
+    l.iter_mut().for_each(|v| *v = 0.0);
+    for i in 0..m {
+        for j in 0..=i {
+            let mut s = g[i * m + j];
+            for p in 0..j {
+                s -= l[i * m + p] * l[j * m + p];
+            }
+            if i == j {
+                l[i * m + j] = s.max(1e-12).sqrt();
+            } else {
+                l[i * m + j] = s / l[j * m + j];
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    /// Magnitude-squared coherence of two channels in a band, by Welch averaging.
+    fn band_coherence(a: &[f32], b: &[f32], fs: f64, lo: f64, hi: f64) -> f64 {
+        let n = 1024;
+        let mut planner = RealFftPlanner::<f64>::new();
+        let fft = planner.plan_fft_forward(n);
+        let (mut sab, mut saa, mut sbb) = (Complex::new(0.0, 0.0), 0.0, 0.0);
+        for start in (0..a.len() - n).step_by(n / 2) {
+            let w = |i: usize| 0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / n as f64).cos();
+            let mut xa: Vec<f64> = (0..n).map(|i| a[start + i] as f64 * w(i)).collect();
+            let mut xb: Vec<f64> = (0..n).map(|i| b[start + i] as f64 * w(i)).collect();
+            let mut fa = fft.make_output_vec();
+            let mut fb = fft.make_output_vec();
+            fft.process(&mut xa, &mut fa).unwrap();
+            fft.process(&mut xb, &mut fb).unwrap();
+            for k in 0..fa.len() {
+                let f = k as f64 * fs / n as f64;
+                if f >= lo && f < hi {
+                    sab += fa[k] * fb[k].conj();
+                    saa += fa[k].norm_sqr();
+                    sbb += fb[k].norm_sqr();
+                }
+            }
+        }
+        sab.norm_sqr() / (saa * sbb)
+    }
+
+    #[test]
+    fn coherence_follows_the_diffuse_sinc_and_output_is_unit_rms() {
+        let noise = AmbientNoise {
+            tilt_db_per_octave: 0.0,
+            hvac_bump_db: 0.0,
+            hvac_centre_hz: 100.0,
+            hum_hz: 50.0,
+            hum_db: -120.0,
+        };
+        // Two mics 0.2 m apart: sinc(kd) = 1 at low f, first zero at c/(2d) = 857 Hz.
+        let pos = [[0.0, 0.0, 0.0], [0.2, 0.0, 0.0]];
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let x = noise.render(&pos, 44_100 * 4, 44_100.0, 343.0, &mut rng);
+        let rms = (x.iter().flatten().map(|v| (*v as f64).powi(2)).sum::<f64>()
+            / (2.0 * x[0].len() as f64))
+            .sqrt();
+        assert!((rms - 1.0).abs() < 1e-3, "rms {rms}");
+        let low = band_coherence(&x[0], &x[1], 44_100.0, 100.0, 250.0);
+        let null = band_coherence(&x[0], &x[1], 44_100.0, 820.0, 900.0);
+        assert!(low > 0.8, "low-frequency coherence {low}");
+        assert!(null < 0.1, "coherence near the sinc zero {null}");
+    }
+
+    #[test]
+    fn same_seed_same_noise() {
+        let cfg = AmbientConfig::default();
+        let pos = [[0.1, 0.1, 1.0], [0.1, -0.1, 1.0], [-0.1, 0.1, 1.0]];
+        let a = {
+            let mut r = ChaCha8Rng::seed_from_u64(7);
+            AmbientNoise::draw(&cfg, &mut r).render(&pos, 10_000, 44_100.0, 343.0, &mut r)
+        };
+        let b = {
+            let mut r = ChaCha8Rng::seed_from_u64(7);
+            AmbientNoise::draw(&cfg, &mut r).render(&pos, 10_000, 44_100.0, 343.0, &mut r)
+        };
+        assert_eq!(a, b);
+    }
+}

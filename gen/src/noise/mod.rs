@@ -1,0 +1,16 @@
+//! The sounds that are not the person: the empty room and the robot itself.
+//!
+//! - [`ambient`]: synthesised empty-room noise (coloured broadband spectrum, HVAC rumble,
+//!   mains hum) with the inter-mic coherence of a spherically isotropic (diffuse) field.
+//! - [`ego`]: the robot's self-noise when it drives (stepper whine following wheel speed,
+//!   rolling noise, caster clicks), as a mono source signal the pipeline radiates from the base.
+//! - [`bank`]: recorded multichannel noise (empty-room or robot-moving recordings), resampled
+//!   to 44.1 kHz and cut into segments.
+
+pub mod ambient;
+pub mod bank;
+pub mod ego;
+
+pub use ambient::{AmbientConfig, AmbientNoise};
+pub use bank::NoiseBank;
+pub use ego::{EgoConfig, EgoNoise};
