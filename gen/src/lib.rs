@@ -6,11 +6,14 @@
 //! original PyTorch code and `sneak-train` read alike.
 #![deny(missing_docs)]
 
+pub mod config;
 pub mod dataset;
 pub mod error;
 pub mod io;
 pub mod noise;
+pub mod plan;
 pub mod range;
 pub mod resample;
+pub mod seeds;
 
 pub use error::{GenError, Result};

@@ -9,8 +9,11 @@
 //! OUT/manifest.json                 config, seed, version, counts, content hashes — written last
 //! ```
 
+pub mod finish;
 pub mod labels;
 pub mod names;
+pub mod record;
+pub mod writer;
 
 pub use labels::{ClipLabel, centerpoint_x, robot_frame_azimuth};
 pub use names::{ClipName, RobotState};

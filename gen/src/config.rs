@@ -1,0 +1,262 @@
+//! The generator's config: every knob of a dataset, with the embedded defaults.
+//!
+//! `sneak-gen init` writes [`DEFAULT_TOML`], the commented default file; parsing it gives
+//! exactly [`GenConfig::default()`] (tested). Unknown keys anywhere are errors that name the key.
+
+use crate::dataset::RobotState;
+use crate::dataset::names::check_name_field;
+use crate::error::{GenError, Result};
+use crate::noise::{AmbientConfig, EgoConfig};
+use crate::range::Span;
+use serde::{Deserialize, Serialize};
+use sneak_footsteps::Style;
+use std::path::{Path, PathBuf};
+
+/// The commented default config, as `sneak-gen init` writes it.
+pub const DEFAULT_TOML: &str = include_str!("default.toml");
+
+/// Sample rate of every file the generator writes (Hz): the recorded dataset's rate.
+pub const FS_HZ: u32 = 44_100;
+
+/// A whole dataset's description.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GenConfig {
+    /// Master seed: every random draw derives from it.
+    pub seed: u64,
+    /// The date field of clip names (letters/digits/hyphens).
+    pub date: String,
+    /// Room names are `<room_prefix>-NN`.
+    pub room_prefix: String,
+    /// Number of rooms.
+    pub rooms: usize,
+    /// Minutes of person recordings per room, spread over styles × robot states.
+    pub minutes: f64,
+    /// Longest single take (s); longer spans are split into takes.
+    pub max_take_s: f64,
+    /// Empty-room clip time per room, as a fraction of the person time (on top of it).
+    pub empty_fraction: f64,
+    /// Length of each `emptycond` recording (s); the original code needs > 22 s.
+    pub emptycond_s: f64,
+    /// Participants per room (each with their own shoes and gait scale).
+    pub participants_per_room: usize,
+    /// Walking styles recorded.
+    pub styles: Vec<Style>,
+    /// Robot states recorded.
+    pub robot_states: Vec<RobotState>,
+    /// Mic layout: a preset name (`sneak-gen layouts`) or a path to a layout TOML.
+    pub layout: String,
+    /// Speed of sound (m/s).
+    pub c_m_s: f64,
+    /// Levels and character of everything that is not the person.
+    pub noise: NoiseConfig,
+    /// Optional folders of recordings that replace synthesis.
+    pub sources: SourcesConfig,
+}
+
+/// Levels of the noise the person is heard against.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct NoiseConfig {
+    /// Person-to-noise ratio per style (dB): mean person power over the recording, averaged over
+    /// mics, against the empty-room noise power. Drawn per recording.
+    pub pnr_db: StyleSpans,
+    /// Robot self-noise power re the empty-room noise when the robot drives (dB), per room.
+    pub ego_db: Span,
+    /// Uncorrelated mic self-noise re the empty-room noise (dB).
+    pub sensor_db: f64,
+    /// Synthesised empty-room noise.
+    pub ambient: AmbientConfig,
+    /// Synthesised robot self-noise.
+    pub ego: EgoConfig,
+}
+
+/// One range per walking style.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StyleSpans {
+    /// Standing, shifting weight.
+    pub still: Span,
+    /// Sneaking.
+    pub sneaky: Span,
+    /// Normal walking.
+    pub normal: Span,
+    /// Loud walking.
+    pub loud: Span,
+}
+
+impl StyleSpans {
+    /// The range of `style`.
+    pub fn get(&self, style: Style) -> Span {
+        match style {
+            Style::Still => self.still,
+            Style::Sneaky => self.sneaky,
+            Style::Normal => self.normal,
+            Style::Loud => self.loud,
+        }
+    }
+}
+
+/// Recorded material that replaces synthesis when given (CLI flags override these).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SourcesConfig {
+    /// Folder of multichannel empty-room WAVs (any rate; channel count = mics).
+    pub noise_dir: Option<PathBuf>,
+    /// Folder of multichannel robot-driving empty-room WAVs (e.g. the dataset's empty dynamic
+    /// recordings), used as self-noise when the robot drives.
+    pub self_noise_dir: Option<PathBuf>,
+    /// Folder of mono footstep WAVs used instead of synthesis.
+    pub footstep_dir: Option<PathBuf>,
+}
+
+impl Default for NoiseConfig {
+    fn default() -> Self {
+        NoiseConfig {
+            pnr_db: StyleSpans {
+                still: Span::new(-15.0, 0.0),
+                sneaky: Span::new(-10.0, 5.0),
+                normal: Span::new(0.0, 15.0),
+                loud: Span::new(5.0, 20.0),
+            },
+            ego_db: Span::new(-6.0, 6.0),
+            sensor_db: -40.0,
+            ambient: AmbientConfig::default(),
+            ego: EgoConfig::default(),
+        }
+    }
+}
+
+impl Default for GenConfig {
+    fn default() -> Self {
+        GenConfig {
+            seed: 1,
+            date: "20240101".into(),
+            room_prefix: "synth".into(),
+            rooms: 4,
+            minutes: 1.0,
+            max_take_s: 30.0,
+            empty_fraction: 0.5,
+            emptycond_s: 25.0,
+            participants_per_room: 2,
+            styles: Style::ALL.to_vec(),
+            robot_states: RobotState::ALL.to_vec(),
+            layout: "stretch4".into(),
+            c_m_s: 343.0,
+            noise: NoiseConfig::default(),
+            sources: SourcesConfig::default(),
+        }
+    }
+}
+
+impl GenConfig {
+    /// Parses a config file's text; `path` names it in errors (unknown keys included).
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Self> {
+        let cfg: GenConfig = toml::from_str(text).map_err(|e| GenError::Config {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// Reads and validates a config file.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| GenError::io(path, e))?;
+        Self::from_toml_str(&text, path)
+    }
+
+    /// The name of room `i`: `<prefix>-NN`.
+    pub fn room_name(&self, i: usize) -> String {
+        format!("{}-{:02}", self.room_prefix, i)
+    }
+
+    /// Checks every field; errors name the field and value.
+    pub fn validate(&self) -> Result<()> {
+        check_name_field("date", &self.date)?;
+        check_name_field("room_prefix", &self.room_prefix)?;
+        let positive = |field: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(GenError::field(field, v, "must be positive and finite"))
+            }
+        };
+        if self.rooms == 0 || self.rooms > 10_000 {
+            return Err(GenError::field("rooms", self.rooms, "must be between 1 and 10000"));
+        }
+        if !(self.minutes.is_finite() && self.minutes >= 0.0) {
+            return Err(GenError::field("minutes", self.minutes, "must be >= 0 and finite"));
+        }
+        positive("max_take_s", self.max_take_s)?;
+        if self.max_take_s < 2.0 {
+            return Err(GenError::field("max_take_s", self.max_take_s, "must be at least 2 s"));
+        }
+        if !(0.0..=10.0).contains(&self.empty_fraction) {
+            return Err(GenError::field("empty_fraction", self.empty_fraction, "must lie in [0, 10]"));
+        }
+        if !(self.emptycond_s >= 23.0 && self.emptycond_s <= 600.0) {
+            return Err(GenError::field(
+                "emptycond_s",
+                self.emptycond_s,
+                "must lie in [23, 600] s (the original code reads 1-s chunks past 20 s)",
+            ));
+        }
+        if self.participants_per_room == 0 || self.participants_per_room > 99 {
+            return Err(GenError::field(
+                "participants_per_room",
+                self.participants_per_room,
+                "must be between 1 and 99",
+            ));
+        }
+        if self.robot_states.is_empty() {
+            return Err(GenError::field("robot_states", "[]", "must list static and/or dynamic"));
+        }
+        if self.layout.trim().is_empty() {
+            return Err(GenError::field("layout", "\"\"", "must name a preset or a file"));
+        }
+        positive("c_m_s", self.c_m_s)?;
+        for style in Style::ALL {
+            self.noise
+                .pnr_db
+                .get(style)
+                .validate_within(&format!("noise.pnr_db.{style}"), -60.0, 60.0)?;
+        }
+        self.noise.ego_db.validate_within("noise.ego_db", -60.0, 60.0)?;
+        if !(-200.0..=0.0).contains(&self.noise.sensor_db) {
+            return Err(GenError::field("noise.sensor_db", self.noise.sensor_db, "must lie in [-200, 0] dB"));
+        }
+        self.noise.ambient.validate("noise.ambient")?;
+        self.noise.ego.validate("noise.ego")?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_file_is_the_default() {
+        let parsed = GenConfig::from_toml_str(DEFAULT_TOML, Path::new("default.toml")).unwrap();
+        assert_eq!(parsed, GenConfig::default());
+    }
+
+    #[test]
+    fn unknown_keys_and_bad_values_are_named() {
+        let err = GenConfig::from_toml_str("romos = 3\n", Path::new("my.toml")).unwrap_err().to_string();
+        assert!(err.contains("my.toml") && err.contains("romos"), "{err}");
+        let err = GenConfig::from_toml_str("[noise]\nsensr_db = 1\n", Path::new("my.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("sensr_db"), "{err}");
+        let err = GenConfig::from_toml_str("room_prefix = \"a_b\"\n", Path::new("x.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("room_prefix") && err.contains("a_b"), "{err}");
+        let err = GenConfig::from_toml_str("[noise.pnr_db]\nstill=[0.0,1.0]\nsneaky=[5.0,1.0]\nnormal=[0.0,1.0]\nloud=[0.0,1.0]\n", Path::new("x.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("noise.pnr_db.sneaky"), "{err}");
+    }
+}

@@ -1,0 +1,107 @@
+//! Writes rendered recordings into the layout, and assembles the tables once all are done.
+//!
+//! Order of operations makes every state of `OUT` safe to stop in:
+//! 1. a recording's clip WAVs (each written atomically), its DCASE table and metadata;
+//! 2. its marker `meta/recordings/NNNNN.json` — from now on it is complete;
+//! 3. when every recording of the plan has a marker: `data.csv`, `empty/empty_aug.csv`,
+//!    `meta/clips.csv`, and last `manifest.json`. A folder without `manifest.json` is not a
+//!    finished dataset; `--resume` finishes it.
+
+use crate::dataset::record::{Marker, Rendered};
+use crate::error::{GenError, Result};
+use crate::io::{wav_bytes_f32, write_atomic};
+use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind};
+use sha2::{Digest, Sha256};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Lowercase hex SHA-256 of `bytes`.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    let digest = Sha256::digest(bytes);
+    let mut s = String::with_capacity(64);
+    for b in digest.iter() {
+        let _ = write!(s, "{b:02x}");
+    }
+    s
+}
+
+/// Path of a recording's marker under `out`.
+pub fn marker_path(out: &Path, rec: &Recording) -> std::path::PathBuf {
+    out.join("meta").join("recordings").join(rec.marker_name())
+}
+
+/// Reads a recording's marker if it exists and parses.
+pub fn read_marker(out: &Path, rec: &Recording) -> Option<Marker> {
+    let text = std::fs::read_to_string(marker_path(out, rec)).ok()?;
+    let m: Marker = serde_json::from_str(&text).ok()?;
+    (m.recording == *rec).then_some(m)
+}
+
+/// Writes one rendered recording (its files, then its marker). Returns bytes written.
+pub fn write_recording(out: &Path, fs_hz: u32, r: &Rendered) -> Result<u64> {
+    let mut files = Vec::new();
+    let mut bytes_written = 0u64;
+    let clip_len = (CLIP_S * fs_hz as f64).round() as usize;
+    let hop = (CLIP_HOP_S * fs_hz as f64).round() as usize;
+    let mut emptycond_length_s = None;
+    match r.recording.kind {
+        RecordingKind::EmptyCond { .. } => {
+            let rel = format!("empty/{}.wav", r.info.emptycond);
+            let bytes = wav_bytes_f32(&r.audio, fs_hz)?;
+            write_atomic(&out.join(&rel), &bytes)?;
+            bytes_written += bytes.len() as u64;
+            files.push((rel, sha256_hex(&bytes)));
+            emptycond_length_s = Some(r.audio[0].len() as f64 / fs_hz as f64);
+        }
+        _ => {
+            for (k, clip) in r.clips.iter().enumerate() {
+                let start = k * hop;
+                let end = start + clip_len;
+                if r.audio.iter().any(|ch| ch.len() < end) {
+                    return Err(GenError::Invalid(format!(
+                        "recording {} is {} samples long; clip {k} needs {end}",
+                        r.recording.index,
+                        r.audio[0].len()
+                    )));
+                }
+                let chans: Vec<Vec<f32>> = r.audio.iter().map(|ch| ch[start..end].to_vec()).collect();
+                let bytes = wav_bytes_f32(&chans, fs_hz)?;
+                let rel = format!("{}/audio.wav", clip.path);
+                write_atomic(&out.join(&rel), &bytes)?;
+                bytes_written += bytes.len() as u64;
+                files.push((rel, sha256_hex(&bytes)));
+            }
+        }
+    }
+    // DCASE-style table: frame (100 ms), class, track, azimuth/elevation (deg), distance (m).
+    let mut dcase = String::from("frame,class,track,azimuth,elevation,distance\n");
+    if let RecordingKind::Person { style, .. } = r.recording.kind {
+        for (frame, p) in r.track.iter().enumerate() {
+            if let Some(xy) = p.person_xy_m {
+                let [x, y, yaw] = p.robot_pose;
+                let theta = crate::dataset::robot_frame_azimuth(xy, [x, y], yaw);
+                // DCASE azimuth is in (-180, 180], counter-clockwise from the front.
+                let mut az = theta.to_degrees();
+                if az > 180.0 {
+                    az -= 360.0;
+                }
+                let dist = ((xy[0] - x).powi(2) + (xy[1] - y).powi(2)).sqrt();
+                let _ = writeln!(dcase, "{frame},{},0,{az:.2},0.00,{dist:.3}", style.class_index());
+            }
+        }
+    }
+    let rel = format!("meta/dcase/{:05}.csv", r.recording.index);
+    write_atomic(&out.join(&rel), dcase.as_bytes())?;
+    files.push((rel, sha256_hex(dcase.as_bytes())));
+
+    let marker = Marker {
+        recording: r.recording.clone(),
+        clips: r.clips.clone(),
+        info: r.info.clone(),
+        files,
+        emptycond_length_s,
+    };
+    let json = serde_json::to_vec_pretty(&marker).map_err(|e| GenError::Invalid(e.to_string()))?;
+    write_atomic(&marker_path(out, &r.recording), &json)?;
+    Ok(bytes_written + json.len() as u64)
+}
