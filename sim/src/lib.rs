@@ -1,1 +1,60 @@
-//! `sneak-sim`: image-source room acoustics (placeholder; see issue 2).
+//! `sneak-sim`: fast image-source room acoustics for synthetic footstep data.
+//!
+//! A [`Room`] is a shoebox with per-wall energy absorption (broadband or per octave band,
+//! [`Absorption`]) and convex [`Occluder`]s; a [`Source`] emits towards any number of
+//! [`Mic`]s, each with its own first-order [`Directivity`] `p + (1 − p) cos θ`.
+//! [`compute_rir`] returns one [`Rir`] per mic in a [`RirSet`], by the image-source method
+//! of Allen & Berkley (1979), "Image method for efficiently simulating small-room
+//! acoustics", JASA 65(4):943–950. Each wall's energy absorption α becomes the pressure
+//! reflection β = √(1 − α); an image reached after n_w reflections on wall w arrives at
+//! `τ = r/c · fs` with amplitude `A Π_w β_w^{n_w} / r` (A = 1/(4π) or 1, see
+//! [`Convention`]), rendered with a Hann-windowed sinc.
+//!
+//! Beyond the plain ISM: images culled by arrival time (a sphere, not a cube), octave-band
+//! absorption through a crossover, air absorption, random ISM, a hybrid diffuse tail, the
+//! Allen–Berkley high-pass, occluders, rayon batches that are bit-identical for any thread
+//! count ([`compute_rir_batch`]), RT60 tools ([`rt60`]) and convolution/rendering
+//! ([`render`]).
+//!
+//! ```
+//! use sneak_sim::prelude::*;
+//! let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, 343.0).unwrap();
+//! let mics = [Mic::new([3.1, 2.6, 1.0], Directivity::CARDIOID, 45f64.to_radians(), 0.0)];
+//! let opts = RirOptions { length_s: 0.1, ..Default::default() };
+//! let set = compute_rir(&room, &Source::omni([1.5, 4.0, 1.2]), &mics, &opts).unwrap();
+//! let rir = &set.rirs[0];
+//! assert!((rir.direct_delay_samples - 274.553).abs() < 1e-3);
+//! ```
+#![deny(missing_docs)]
+
+mod band;
+mod compute;
+pub mod details;
+mod error;
+mod mic;
+mod occluder;
+mod options;
+pub mod render;
+mod rir;
+mod room;
+pub mod rt60;
+mod source;
+
+pub use band::{Absorption, Bands, AIR_ATTENUATION_20C, N_BANDS, OCTAVE_BANDS_HZ};
+pub use compute::{compute_rir, compute_rir_batch, compute_rir_into, validate, RirJob, RirWorkspace, MAX_IMAGE_MIC_PAIRS};
+pub use error::{Result, SimError};
+pub use mic::{look_vector, Directivity, Mic};
+pub use occluder::Occluder;
+pub use options::{Convention, HighPass, Hybrid, RandomIsm, RirOptions, MAX_SAMPLES};
+pub use rir::{Rir, RirSet};
+pub use room::{Room, WALL_NAMES};
+pub use source::Source;
+
+/// The everyday vocabulary: `use sneak_sim::prelude::*;`.
+pub mod prelude {
+    pub use crate::render::{fft_convolve, render_events, Convolver, Event};
+    pub use crate::{
+        compute_rir, compute_rir_batch, compute_rir_into, Absorption, Bands, Convention, Directivity, HighPass, Hybrid, Mic,
+        Occluder, RandomIsm, Rir, RirJob, RirOptions, RirSet, RirWorkspace, Room, SimError, Source, OCTAVE_BANDS_HZ,
+    };
+}

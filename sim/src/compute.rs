@@ -1,0 +1,459 @@
+//! [`compute_rir`]: the image-source method of Allen & Berkley (1979) for a shoebox.
+//!
+//! For every image inside the sphere of radius `c · length_s` around the mic array (see
+//! [`crate::details::image`]) and every mic, the arrival at `τ = r/c · fs` (+ the
+//! convention's delay) with amplitude `A · Π β_w^{n_w} · D_mic · D_src · T_occ / r` is added
+//! through the tabulated windowed-sinc kernel ([`crate::details::fdelay`]). Broadband walls
+//! use one lane; per-band walls, occluders or air absorption use eight lanes (seven bands)
+//! recombined by the crossover ([`crate::details::crossover`]).
+//!
+//! **Parallelism and determinism.** The x-images are cut into a fixed number of slabs of
+//! about equal work; each slab renders all mics into its own buffer and the buffers are
+//! summed in slab order. The partition depends only on the geometry, so the result is
+//! bit-identical for any rayon thread count.
+
+use crate::band::{Bands, AIR_ATTENUATION_20C, N_BANDS};
+use crate::details::crossover::Crossover;
+use crate::details::fdelay::FdKernel;
+use crate::details::image::{axis_images, slab_bounds, splitmix64, unit_signed, AxisImage};
+use crate::details::tail::DecayMoments;
+use crate::details::hpf;
+use crate::error::{Result, SimError};
+use crate::mic::Mic;
+use crate::options::{HighPass, RirOptions};
+use crate::rir::{Rir, RirSet};
+use crate::room::Room;
+use crate::source::Source;
+use rand::SeedableRng;
+use rand::RngExt;
+use rayon::prelude::*;
+use std::sync::Arc;
+
+/// Slabs for the broadband (1-lane) render.
+const SLABS_SCALAR: usize = 8;
+/// Slabs for the per-band (8-lane) render: fewer, since each buffer is 8× larger.
+const SLABS_BANDS: usize = 4;
+/// Largest accepted number of image–mic pairs per call.
+pub const MAX_IMAGE_MIC_PAIRS: f64 = 2.0e9;
+
+/// Reusable scratch space for [`compute_rir_into`]: image lists, per-slab buffers, the
+/// kernel table and the crossover plans. Keep one per thread in hot loops.
+#[derive(Debug, Default)]
+pub struct RirWorkspace {
+    xs: Vec<AxisImage>,
+    ys: Vec<AxisImage>,
+    zs: Vec<AxisImage>,
+    bounds: Vec<usize>,
+    slabs: Vec<Vec<f32>>,
+    lanes: Vec<[f32; 8]>,
+    air: Vec<[f32; 8]>,
+    crossover: Option<Crossover>,
+    kernel: Option<Arc<FdKernel>>,
+}
+
+impl RirWorkspace {
+    /// An empty workspace (buffers grow on first use).
+    pub fn new() -> Self {
+        Self::default()
+    }
+}
+
+/// One job of [`compute_rir_batch`].
+#[derive(Debug, Clone, Copy)]
+pub struct RirJob<'a> {
+    /// The room.
+    pub room: &'a Room,
+    /// The source.
+    pub source: Source,
+    /// The mics.
+    pub mics: &'a [Mic],
+}
+
+/// Computes the RIR from `source` to every mic of `mics` in `room`.
+///
+/// ```
+/// use sneak_sim::prelude::*;
+/// let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.3, 343.0).unwrap();
+/// let mics = [Mic::omni([3.0, 2.5, 1.0])];
+/// let set = compute_rir(&room, &Source::omni([1.5, 4.0, 1.2]), &mics, &RirOptions::default()).unwrap();
+/// assert_eq!(set.rirs[0].samples.len(), 22050);
+/// ```
+pub fn compute_rir(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -> Result<RirSet> {
+    let mut ws = RirWorkspace::new();
+    let mut out = RirSet { fs: opts.fs, rirs: Vec::new() };
+    compute_rir_into(&mut ws, room, source, mics, opts, &mut out)?;
+    Ok(out)
+}
+
+/// Computes many RIR sets in parallel (rayon). The result is identical for any thread count.
+pub fn compute_rir_batch(jobs: &[RirJob<'_>], opts: &RirOptions) -> Result<Vec<RirSet>> {
+    jobs.par_iter()
+        .map_init(RirWorkspace::new, |ws, job| {
+            let mut out = RirSet { fs: opts.fs, rirs: Vec::new() };
+            compute_rir_into(ws, job.room, &job.source, job.mics, opts, &mut out).map(|_| out)
+        })
+        .collect()
+}
+
+/// Validates every input; the first problem found is returned.
+pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -> Result<()> {
+    opts.validate()?;
+    room.validate()?;
+    source.validate()?;
+    room.check_point("source.position", source.position)?;
+    for (i, m) in mics.iter().enumerate() {
+        m.validate(&format!("mics[{i}]"))?;
+        room.check_point(&format!("mics[{i}].position"), m.position)?;
+    }
+    Ok(())
+}
+
+/// Per-mic constants of the inner loop.
+#[derive(Clone, Copy)]
+struct MicCtx {
+    pos: [f64; 3],
+    look: [f64; 3],
+    p: f64,
+    amp: f64,
+}
+
+/// Everything the slab renderer reads.
+struct Ctx<'a> {
+    ys: &'a [AxisImage],
+    zs: &'a [AxisImage],
+    /// Per-axis reflection gain per band, indexed like the image lists.
+    gx: Vec<[f64; N_BANDS]>,
+    gy: Vec<[f64; N_BANDS]>,
+    gz: Vec<[f64; N_BANDS]>,
+    mics: Vec<MicCtx>,
+    src: [f64; 3],
+    src_dir: Option<(f64, [f64; 3])>,
+    center: [f64; 3],
+    r2: f64,
+    n: usize,
+    fs_over_c: f64,
+    delay: f64,
+    tau_max: f64,
+    max_order: u32,
+    jitter: Option<(f64, u64)>,
+    kernel: &'a FdKernel,
+    room: &'a Room,
+    air: &'a [[f32; 8]],
+    lanes: usize,
+}
+
+/// Like [`compute_rir`], reusing `ws` and the sample buffers already in `out`.
+pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions, out: &mut RirSet) -> Result<()> {
+    validate(room, source, mics, opts)?;
+    let n = opts.n_samples();
+    let fs_over_c = opts.fs / opts.c;
+    let delay = opts.convention.delay_samples(opts.fd_taps);
+    let amp0 = opts.convention.amplitude();
+    let freq_dep = opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
+    let lanes = if freq_dep { 8 } else { 1 };
+
+    // Images stop at the end of the RIR, or at the hybrid transition.
+    let t_end = match opts.hybrid {
+        Some(h) => (h.transition_s * opts.fs).min(n as f64),
+        None => n as f64,
+    };
+    let r_max = ((t_end - delay) / fs_over_c).max(0.0);
+    let center = mean_position(mics);
+    let spread = mics.iter().map(|m| dist(m.position, center)).fold(0.0, f64::max);
+    let jitter = opts.random_ism.map(|r| (r.max_displacement_m, r.seed)).filter(|r| r.0 > 0.0);
+    let radius = r_max + spread + jitter.map_or(0.0, |j| j.0 * 3f64.sqrt()) + 1e-9;
+    let est = 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
+    if est > MAX_IMAGE_MIC_PAIRS {
+        return Err(SimError::TooLarge { field: "image-mic pairs (opts.length_s, room.size, mics)".into(), value: est, limit: MAX_IMAGE_MIC_PAIRS });
+    }
+
+    if ws.kernel.as_ref().is_none_or(|k| k.taps != opts.fd_taps) {
+        ws.kernel = Some(FdKernel::shared(opts.fd_taps));
+    }
+    let kernel = ws.kernel.clone().unwrap_or_else(|| FdKernel::shared(opts.fd_taps));
+    let s = source.position;
+    axis_images(s[0], room.size[0], center[0], radius, &mut ws.xs);
+    axis_images(s[1], room.size[1], center[1], radius, &mut ws.ys);
+    axis_images(s[2], room.size[2], center[2], radius, &mut ws.zs);
+    let beta: Vec<Bands> = room.walls.iter().map(|w| w.reflection()).collect();
+    let gains = |list: &[AxisImage], a: usize| -> Vec<[f64; N_BANDS]> {
+        list.iter()
+            .map(|e| std::array::from_fn(|b| beta[2 * a].0[b].powi(e.n_lo as i32) * beta[2 * a + 1].0[b].powi(e.n_hi as i32)))
+            .collect()
+    };
+    let (gx, gy, gz) = (gains(&ws.xs, 0), gains(&ws.ys, 1), gains(&ws.zs, 2));
+
+    // Air attenuation by arrival sample (all mics share r = (τ − delay) c / fs); one-sample
+    // resolution is a relative error below m c / (2 fs) ≈ 2e-6 at 8 kHz.
+    ws.air.clear();
+    if opts.air_absorption {
+        let step = 1.0 / fs_over_c;
+        ws.air.extend((0..=n).map(|i| {
+            let r = (i as f64 - delay).max(0.0) * step;
+            let mut a = [0.0f32; 8];
+            for b in 0..N_BANDS {
+                a[b] = (-0.5 * AIR_ATTENUATION_20C.0[b] * r).exp() as f32;
+            }
+            a
+        }));
+    }
+
+    let ctx = Ctx {
+        ys: &ws.ys,
+        zs: &ws.zs,
+        gx,
+        gy,
+        gz,
+        mics: mics
+            .iter()
+            .map(|m| MicCtx { pos: m.position, look: m.look(), p: m.directivity.p, amp: amp0 * m.gain })
+            .collect(),
+        src: s,
+        src_dir: source.unit_look().map(|(d, l)| (d.p, l)),
+        center,
+        r2: radius * radius,
+        n,
+        fs_over_c,
+        delay,
+        tau_max: t_end,
+        max_order: opts.max_order.unwrap_or(u32::MAX),
+        jitter,
+        kernel: &kernel,
+        room,
+        air: &ws.air,
+        lanes,
+    };
+
+    let k = if lanes == 1 { SLABS_SCALAR } else { SLABS_BANDS };
+    slab_bounds(&ws.xs, center[0], ctx.r2, k, &mut ws.bounds);
+    let per_slab = mics.len() * n * lanes;
+    ws.slabs.resize_with(k, Vec::new);
+    let xs = &ws.xs;
+    let bounds = &ws.bounds;
+    ws.slabs.par_iter_mut().enumerate().for_each(|(i, buf)| {
+        buf.clear();
+        buf.resize(per_slab, 0.0);
+        render_slab(&ctx, &xs[bounds[i]..bounds[i + 1]], bounds[i], buf);
+    });
+
+    // Fixed-order reduction into slab 0.
+    let (first, rest) = ws.slabs.split_at_mut(1);
+    let acc = &mut first[0];
+    acc.par_chunks_mut(4096).enumerate().for_each(|(c, chunk)| {
+        let off = c * 4096;
+        for other in rest.iter() {
+            let len = chunk.len();
+            for (a, b) in chunk.iter_mut().zip(&other[off..off + len]) {
+                *a += *b;
+            }
+        }
+    });
+
+    // Output buffers.
+    out.fs = opts.fs;
+    out.rirs.resize_with(mics.len(), || Rir { fs: opts.fs, samples: Vec::new(), direct_delay_samples: 0.0 });
+    let tail = opts.hybrid.map(|h| {
+        let refl: [[f64; N_BANDS]; 6] = std::array::from_fn(|w| room.walls[w].bands().map(|a| 1.0 - a).0);
+        let air = if opts.air_absorption { AIR_ATTENUATION_20C.0 } else { [0.0; N_BANDS] };
+        let start = (t_end.ceil().max(0.0) as usize).min(n);
+        (DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, start, n, if freq_dep { N_BANDS } else { 1 }), h.seed)
+    });
+    let src_gain = source.unit_look().map_or(1.0, |(d, _)| d.diffuse_energy_gain());
+    let tail_scale = 4.0 * std::f64::consts::PI * opts.c / (room.volume() * opts.fs) * src_gain;
+
+    for (m, (rir, mic)) in out.rirs.iter_mut().zip(mics).enumerate() {
+        rir.fs = opts.fs;
+        rir.direct_delay_samples = dist(mic.position, s) * fs_over_c + delay;
+        rir.samples.clear();
+        rir.samples.resize(n, 0.0);
+        let buf = &mut acc[m * n * lanes..(m + 1) * n * lanes];
+        let look = mic.look();
+        let p = mic.directivity.p;
+        let scale = tail_scale * (amp0 * mic.gain).powi(2);
+        if lanes == 1 {
+            rir.samples.copy_from_slice(buf);
+            if let Some((tm, seed)) = &tail {
+                let noise = vec_noise(tm, *seed, m);
+                for (j, i) in (tm.start()..tm.end()).enumerate() {
+                    rir.samples[i] += noise[j] * (scale * tm.energy(i, 0, p, &look)).sqrt() as f32;
+                }
+            }
+        } else {
+            ws.lanes.clear();
+            ws.lanes.extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
+            if let Some((tm, seed)) = &tail {
+                let lanes8 = &mut ws.lanes;
+                let noise = vec_noise(tm, *seed, m);
+                for (j, i) in (tm.start()..tm.end()).enumerate() {
+                    let z = noise[j];
+                    for b in 0..N_BANDS {
+                        lanes8[i][b] += z * (scale * tm.energy(i, b, p, &look)).sqrt() as f32;
+                    }
+                }
+            }
+            if ws.crossover.as_ref().is_none_or(|c| !c.fits(n, opts.fs)) {
+                ws.crossover = Some(Crossover::new(n, opts.fs));
+            }
+            if let Some(cx) = ws.crossover.as_mut() {
+                cx.apply(&ws.lanes, &mut rir.samples);
+            }
+        }
+        if opts.high_pass == HighPass::AllenBerkley {
+            hpf::allen_berkley(&mut rir.samples, opts.fs);
+        }
+    }
+    Ok(())
+}
+
+/// Standard normal noise for the tail of mic `m`, seeded by (seed, m).
+fn vec_noise(tm: &DecayMoments, seed: u64, m: usize) -> Vec<f32> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(splitmix64(seed ^ splitmix64(m as u64 + 1)));
+    let len = tm.end() - tm.start();
+    let mut v = Vec::with_capacity(len + 1);
+    while v.len() < len {
+        // Box–Muller: two normals per pair of uniforms.
+        let u1: f64 = 1.0 - rng.random::<f64>();
+        let u2: f64 = rng.random::<f64>();
+        let r = (-2.0 * u1.ln()).sqrt();
+        let (s, c) = (2.0 * std::f64::consts::PI * u2).sin_cos();
+        v.push((r * c) as f32);
+        v.push((r * s) as f32);
+    }
+    v.truncate(len);
+    v
+}
+
+/// Renders the images whose x-entry is in `xs` into `buf` (`mics × n × lanes`).
+fn render_slab(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f32]) {
+    let n = ctx.n;
+    let lanes = ctx.lanes;
+    let has_occluders = !ctx.room.occluders.is_empty();
+    for (jx, ex) in xs.iter().enumerate() {
+        let dx = ex.coord - ctx.center[0];
+        let dx2 = dx * dx;
+        if dx2 >= ctx.r2 {
+            break;
+        }
+        let ix = first_index + jx;
+        for (iy, ey) in ctx.ys.iter().enumerate() {
+            let dy = ey.coord - ctx.center[1];
+            let dxy2 = dx2 + dy * dy;
+            if dxy2 >= ctx.r2 {
+                break;
+            }
+            if ex.order + ey.order > ctx.max_order {
+                continue;
+            }
+            for (iz, ez) in ctx.zs.iter().enumerate() {
+                let dz = ez.coord - ctx.center[2];
+                if dxy2 + dz * dz >= ctx.r2 {
+                    break;
+                }
+                let order = ex.order + ey.order + ez.order;
+                if order > ctx.max_order {
+                    continue;
+                }
+                let mut img = [ex.coord, ey.coord, ez.coord];
+                if let Some((d, seed)) = ctx.jitter {
+                    if order > 0 {
+                        let key = splitmix64(seed ^ splitmix64(((ex.m as i64 as u64) << 1 | ex.q as u64) ^ splitmix64(((ey.m as i64 as u64) << 1 | ey.q as u64) ^ splitmix64((ez.m as i64 as u64) << 1 | ez.q as u64))));
+                        img[0] += d * unit_signed(key);
+                        img[1] += d * unit_signed(splitmix64(key));
+                        img[2] += d * unit_signed(splitmix64(splitmix64(key)));
+                    }
+                }
+                let (gx, gy, gz) = (&ctx.gx[ix], &ctx.gy[iy], &ctx.gz[iz]);
+                let g0 = gx[0] * gy[0] * gz[0];
+                if lanes == 1 && g0 == 0.0 {
+                    continue;
+                }
+                let mirror = [1.0 - 2.0 * ex.q as f64, 1.0 - 2.0 * ey.q as f64, 1.0 - 2.0 * ez.q as f64];
+                for (mi, mic) in ctx.mics.iter().enumerate() {
+                    let d = [img[0] - mic.pos[0], img[1] - mic.pos[1], img[2] - mic.pos[2]];
+                    let r = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                    let tau = r * ctx.fs_over_c + ctx.delay;
+                    if tau >= ctx.tau_max || r <= 0.0 {
+                        continue;
+                    }
+                    let inv_r = 1.0 / r;
+                    let mut a = mic.amp * inv_r;
+                    if mic.p != 1.0 {
+                        let cos = (mic.look[0] * d[0] + mic.look[1] * d[1] + mic.look[2] * d[2]) * inv_r;
+                        a *= mic.p + (1.0 - mic.p) * cos;
+                    }
+                    if let Some((p, look)) = &ctx.src_dir {
+                        // Emission direction: image→mic, mirrored back into the real room.
+                        let cos = -(look[0] * d[0] * mirror[0] + look[1] * d[1] * mirror[1] + look[2] * d[2] * mirror[2]) * inv_r;
+                        a *= p + (1.0 - p) * cos;
+                    }
+                    let occ = if has_occluders && order <= 1 {
+                        occlusion(ctx, img, [ex, ey, ez], mic.pos)
+                    } else {
+                        [1.0; N_BANDS]
+                    };
+                    let out = &mut buf[mi * n * lanes..(mi + 1) * n * lanes];
+                    if lanes == 1 {
+                        ctx.kernel.add(out, tau, (a * g0 * occ[0]) as f32);
+                    } else {
+                        let mut amp = [0.0f32; 8];
+                        let air = ctx.air.get((tau as usize).min(n)).copied();
+                        for b in 0..N_BANDS {
+                            let air_b = air.map_or(1.0, |v| v[b] as f64);
+                            amp[b] = (a * gx[b] * gy[b] * gz[b] * occ[b] * air_b) as f32;
+                        }
+                        let out8 = as_lanes(out);
+                        ctx.kernel.add_lanes(out8, tau, &amp);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Views an `n × 8` float buffer as `n` lanes of 8.
+fn as_lanes(x: &mut [f32]) -> &mut [[f32; 8]] {
+    let (chunks, _) = x.as_chunks_mut::<8>();
+    chunks
+}
+
+/// Per-band amplitude transmission of the path to an order ≤ 1 image (see
+/// [`crate::Occluder`]).
+fn occlusion(ctx: &Ctx<'_>, img: [f64; 3], e: [&AxisImage; 3], mic: [f64; 3]) -> [f64; N_BANDS] {
+    let mut t = [1.0; N_BANDS];
+    let mut legs: [([f64; 3], [f64; 3]); 2] = [(ctx.src, mic); 2];
+    let mut n_legs = 1;
+    if let Some(a) = (0..3).find(|&a| e[a].order == 1) {
+        // Reflection point: where image→mic crosses the wall plane (0 or L).
+        let wall = if e[a].m == 0 { 0.0 } else { ctx.room.size[a] };
+        let den = mic[a] - img[a];
+        let u = if den.abs() > 1e-12 { ((wall - img[a]) / den).clamp(0.0, 1.0) } else { 0.0 };
+        let p = [img[0] + u * (mic[0] - img[0]), img[1] + u * (mic[1] - img[1]), img[2] + u * (mic[2] - img[2])];
+        legs = [(ctx.src, p), (p, mic)];
+        n_legs = 2;
+    }
+    for o in &ctx.room.occluders {
+        for &(a, b) in &legs[..n_legs] {
+            if o.blocks(a, b) {
+                for (tb, ob) in t.iter_mut().zip(&o.transmission.0) {
+                    *tb *= ob.sqrt();
+                }
+            }
+        }
+    }
+    t
+}
+
+fn mean_position(mics: &[Mic]) -> [f64; 3] {
+    let mut c = [0.0; 3];
+    for m in mics {
+        for a in 0..3 {
+            c[a] += m.position[a];
+        }
+    }
+    let k = mics.len().max(1) as f64;
+    c.map(|v| v / k)
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}

@@ -1,0 +1,106 @@
+//! Expected energy decay of a shoebox ISM, used for the hybrid mode's diffuse tail.
+//!
+//! Images fill space with density 1/V, so in the shell reached at time t (radius r = ct)
+//! `4π r² c dt / V` pulses arrive, each of energy `(A g / r)²` (A the convention's
+//! amplitude, g the product of reflection coefficients and directivities; a unit
+//! band-limited pulse has unit energy). Along direction u a path of length r reflects
+//! `r |u_a| / L_a` times on axis a, half on each wall, so its energy decays as
+//! `exp(r κ(u))` with `κ(u) = Σ_a |u_a| (ln R_a,lo + ln R_a,hi) / (2 L_a) − m_air`,
+//! R = 1 − α the energy reflection. Hence the expected energy per sample at t:
+//!
+//! `E(t) = 4π c A² G² ⟨S²⟩ / (V fs) · ⟨D²(u) exp(c t κ(u))⟩_u`
+//!
+//! with D the mic pattern, ⟨S²⟩ the source pattern's diffuse gain and ⟨·⟩_u the mean over
+//! directions (a 24×24 equal-area grid on one octant; κ only depends on |u_a|, and the
+//! octant-mean of D² is `p² + (1−p)² Σ_a look_a² u_a²`). Unlike a Sabine/Eyring
+//! exponential, this keeps the ISM's slower, non-exponential late decay (directions near the
+//! long axis meet fewer walls per metre), which is why the full-length ISM shows T20 ≈ 0.6 s
+//! in a room whose Sabine RT60 is 0.5 s. gpuRIR uses the same idea with a single
+//! exponential fitted to a user-given T60.
+
+use crate::band::N_BANDS;
+
+/// Grid resolution per octant axis.
+const GRID: usize = 24;
+/// Envelope evaluated every `STEP` samples, linearly interpolated in between.
+const STEP: usize = 64;
+
+/// Direction moments of the decay: `M_k,b(t) = ⟨w_k(u) exp(c t κ_b(u))⟩` with
+/// w = (1, u_x², u_y², u_z²), sampled every [`STEP`] samples from `start`.
+#[derive(Debug, Clone, Default)]
+pub struct DecayMoments {
+    start: usize,
+    n: usize,
+    bands: usize,
+    /// `[grid point][band][k]`.
+    m: Vec<[[f64; 4]; N_BANDS]>,
+}
+
+impl DecayMoments {
+    /// Computes the moments for a room of `size` (m), energy reflections
+    /// `refl[wall][band]`, air attenuation `air[band]` (1/m), for samples `start..n` at
+    /// `fs` with sound speed `c`; `bands` = 1 (broadband, band 0) or 7.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(size: [f64; 3], refl: &[[f64; N_BANDS]; 6], air: &[f64; N_BANDS], c: f64, fs: f64, start: usize, n: usize, bands: usize) -> Self {
+        let n_grid = if n > start { (n - start).div_ceil(STEP) + 1 } else { 0 };
+        let mut m = vec![[[0.0; 4]; N_BANDS]; n_grid];
+        let w = 1.0 / (GRID * GRID) as f64;
+        for i in 0..GRID {
+            let mu = (i as f64 + 0.5) / GRID as f64;
+            let st = (1.0 - mu * mu).sqrt();
+            for j in 0..GRID {
+                let phi = (j as f64 + 0.5) / GRID as f64 * std::f64::consts::FRAC_PI_2;
+                let u = [st * phi.cos(), st * phi.sin(), mu];
+                let wk = [w, w * u[0] * u[0], w * u[1] * u[1], w * u[2] * u[2]];
+                for b in 0..bands {
+                    let mut kappa = -air[b];
+                    for a in 0..3 {
+                        let ln = refl[2 * a][b].max(1e-300).ln() + refl[2 * a + 1][b].max(1e-300).ln();
+                        kappa += u[a] * ln / (2.0 * size[a]);
+                    }
+                    // Geometric recursion over the grid: one exp per direction and band.
+                    let mut e = (kappa * c * start as f64 / fs).exp();
+                    let step = (kappa * c * STEP as f64 / fs).exp();
+                    for g in m.iter_mut() {
+                        for k in 0..4 {
+                            g[b][k] += wk[k] * e;
+                        }
+                        e *= step;
+                    }
+                }
+            }
+        }
+        DecayMoments { start, n, bands, m }
+    }
+
+    /// Energy per sample of band `b` at sample `i` (start ≤ i < n), for a mic of pattern
+    /// `p` and unit look vector `look`, before the scale factor.
+    #[inline]
+    pub fn energy(&self, i: usize, b: usize, p: f64, look: &[f64; 3]) -> f64 {
+        let x = (i - self.start) as f64 / STEP as f64;
+        let g = (x as usize).min(self.m.len().saturating_sub(2));
+        let f = x - g as f64;
+        let q = 1.0 - p;
+        let coef = [p * p, q * q * look[0] * look[0], q * q * look[1] * look[1], q * q * look[2] * look[2]];
+        let at = |g: usize| (0..4).map(|k| coef[k] * self.m[g][b][k]).sum::<f64>();
+        if self.m.len() < 2 {
+            return self.m.first().map_or(0.0, |_| at(0));
+        }
+        (1.0 - f) * at(g) + f * at(g + 1)
+    }
+
+    /// Number of bands computed (1 or 7).
+    pub fn bands(&self) -> usize {
+        self.bands
+    }
+
+    /// First sample of the tail.
+    pub fn start(&self) -> usize {
+        self.start
+    }
+
+    /// End (exclusive) of the tail.
+    pub fn end(&self) -> usize {
+        self.n
+    }
+}

@@ -1,0 +1,100 @@
+//! Receivers: first-order (cardioid-family) directivity and orientation.
+
+use crate::error::{finite, Result};
+
+/// First-order directivity pattern `g(θ) = p + (1 − p) cos θ`, **signed** (the rear lobe
+/// of a figure-8 or hypercardioid is negative, as in rir-generator and pyroomacoustics).
+///
+/// θ is the angle between the look vector and the direction towards the (image) source.
+/// `p = 1` is omnidirectional, `p = 0.5` a cardioid (null directly behind), `p = 0` a
+/// figure-8. Any `p` in [0, 1] is accepted.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Directivity {
+    /// Omnidirectional weight p ∈ [0, 1].
+    pub p: f64,
+}
+
+impl Directivity {
+    /// p = 1.
+    pub const OMNI: Directivity = Directivity { p: 1.0 };
+    /// p = 0.75.
+    pub const SUBCARDIOID: Directivity = Directivity { p: 0.75 };
+    /// p = 0.5.
+    pub const CARDIOID: Directivity = Directivity { p: 0.5 };
+    /// p = 0.37 (≈ maximum front-to-back ratio).
+    pub const SUPERCARDIOID: Directivity = Directivity { p: 0.37 };
+    /// p = 0.25 (≈ maximum directivity factor).
+    pub const HYPERCARDIOID: Directivity = Directivity { p: 0.25 };
+    /// p = 0 (bidirectional).
+    pub const FIGURE8: Directivity = Directivity { p: 0.0 };
+
+    /// Gain for `cos_theta` = cos of the angle between look vector and arrival direction.
+    #[inline]
+    pub fn gain(&self, cos_theta: f64) -> f64 {
+        self.p + (1.0 - self.p) * cos_theta
+    }
+
+    /// Mean of g² over the sphere, `p² + (1 − p)²/3`: the diffuse-field energy gain.
+    pub fn diffuse_energy_gain(&self) -> f64 {
+        self.p * self.p + (1.0 - self.p) * (1.0 - self.p) / 3.0
+    }
+
+    /// Whether the pattern is omnidirectional (p = 1), which skips the direction maths.
+    pub fn is_omni(&self) -> bool {
+        self.p == 1.0
+    }
+
+    /// Checks p ∈ [0, 1].
+    pub fn validate(&self, field: &str) -> Result<()> {
+        crate::error::unit(format!("{field}.p"), self.p)
+    }
+}
+
+/// Unit look vector for `azimuth` (rad, from +x toward +y) and `elevation` (rad, from the
+/// horizontal plane): `(cos el cos az, cos el sin az, sin el)`.
+pub fn look_vector(azimuth: f64, elevation: f64) -> [f64; 3] {
+    let (se, ce) = elevation.sin_cos();
+    let (sa, ca) = azimuth.sin_cos();
+    [ce * ca, ce * sa, se]
+}
+
+/// A microphone: position, pattern, orientation and linear gain.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mic {
+    /// Position (m), inside the room and outside occluders.
+    pub position: [f64; 3],
+    /// Pattern `p + (1 − p) cos θ`.
+    pub directivity: Directivity,
+    /// Look azimuth (rad), from +x toward +y.
+    pub azimuth: f64,
+    /// Look elevation (rad), from the horizontal plane (positive up).
+    pub elevation: f64,
+    /// Linear gain applied to every arrival (1 = none).
+    pub gain: f64,
+}
+
+impl Mic {
+    /// An omnidirectional mic of unit gain at `position` (m).
+    pub fn omni(position: [f64; 3]) -> Self {
+        Mic { position, directivity: Directivity::OMNI, azimuth: 0.0, elevation: 0.0, gain: 1.0 }
+    }
+
+    /// A mic of pattern `directivity` looking at `azimuth`, `elevation` (rad).
+    pub fn new(position: [f64; 3], directivity: Directivity, azimuth: f64, elevation: f64) -> Self {
+        Mic { position, directivity, azimuth, elevation, gain: 1.0 }
+    }
+
+    /// Unit look vector (see [`look_vector`]).
+    pub fn look(&self) -> [f64; 3] {
+        look_vector(self.azimuth, self.elevation)
+    }
+
+    /// Checks the pattern, angles and gain (the position is checked against the room by
+    /// [`crate::Room::check_point`]).
+    pub fn validate(&self, field: &str) -> Result<()> {
+        self.directivity.validate(&format!("{field}.directivity"))?;
+        finite(format!("{field}.azimuth"), self.azimuth)?;
+        finite(format!("{field}.elevation"), self.elevation)?;
+        finite(format!("{field}.gain"), self.gain)
+    }
+}

@@ -1,0 +1,96 @@
+//! The shoebox room: size, per-wall absorption, occluders.
+
+use crate::band::Absorption;
+use crate::error::{positive, Result, SimError};
+use crate::occluder::Occluder;
+
+/// Names of the six walls, in the order of [`Room::walls`].
+pub const WALL_NAMES: [&str; 6] = ["x=0", "x=Lx", "y=0", "y=Ly", "z=0 (floor)", "z=Lz (ceiling)"];
+
+/// An axis-aligned shoebox room `[0, Lx] × [0, Ly] × [0, Lz]` (m).
+///
+/// The walls are the planes x = 0, x = Lx, y = 0, y = Ly, z = 0 (floor) and z = Lz
+/// (ceiling), in that order in [`Room::walls`]. Each wall has an energy absorption α
+/// (broadband or per octave band); its image-source amplitude factor is β = √(1 − α).
+/// Occluders are convex obstacles inside the room that attenuate the paths they cut
+/// (see [`Occluder`]).
+#[derive(Debug, Clone)]
+pub struct Room {
+    /// Size `[Lx, Ly, Lz]` (m), each positive and finite.
+    pub size: [f64; 3],
+    /// Energy absorption of the walls x=0, x=Lx, y=0, y=Ly, z=0 (floor), z=Lz (ceiling).
+    pub walls: [Absorption; 6],
+    /// Convex obstacles (furniture, the robot body).
+    pub occluders: Vec<Occluder>,
+}
+
+impl Room {
+    /// A shoebox with the same absorption on all six walls and no occluders.
+    pub fn shoebox(size: [f64; 3], absorption: impl Into<Absorption>) -> Self {
+        Room { size, walls: [absorption.into(); 6], occluders: Vec::new() }
+    }
+
+    /// A shoebox whose uniform broadband absorption gives the Sabine reverberation time
+    /// `rt60` (s) at sound speed `c` (m/s): α = 24 ln(10) V / (c S T60)
+    /// (see [`crate::rt60::absorption_for_rt60_sabine`]). Errors if the room is too large
+    /// for that RT60 (α > 1).
+    pub fn from_rt60_sabine(size: [f64; 3], rt60: f64, c: f64) -> Result<Self> {
+        let a = crate::rt60::absorption_for_rt60_sabine(size, rt60, c)?;
+        Ok(Room::shoebox(size, a))
+    }
+
+    /// Volume V = Lx Ly Lz (m³).
+    pub fn volume(&self) -> f64 {
+        self.size[0] * self.size[1] * self.size[2]
+    }
+
+    /// Area (m²) of each wall, in the order of [`Room::walls`].
+    pub fn wall_areas(&self) -> [f64; 6] {
+        let [x, y, z] = self.size;
+        [y * z, y * z, x * z, x * z, x * y, x * y]
+    }
+
+    /// Total surface S = 2 (Lx Ly + Lx Lz + Ly Lz) (m²).
+    pub fn surface(&self) -> f64 {
+        self.wall_areas().iter().sum()
+    }
+
+    /// Whether any wall's absorption varies across bands.
+    pub fn is_frequency_dependent(&self) -> bool {
+        self.walls.iter().any(|w| !w.is_flat())
+            || self.occluders.iter().any(|o| !o.transmission.is_flat())
+    }
+
+    /// Checks size, absorption and occluders.
+    pub fn validate(&self) -> Result<()> {
+        for (i, &l) in self.size.iter().enumerate() {
+            positive(format!("room.size[{i}]"), l)?;
+            if l > 1.0e4 {
+                return Err(SimError::TooLarge { field: format!("room.size[{i}]"), value: l, limit: 1.0e4 });
+            }
+        }
+        for (i, w) in self.walls.iter().enumerate() {
+            w.validate(&format!("room.walls[{i}]"))?;
+        }
+        for (i, o) in self.occluders.iter().enumerate() {
+            o.validate(&format!("room.occluders[{i}]"))?;
+        }
+        Ok(())
+    }
+
+    /// Checks that `p` lies inside the room (boundary included) and outside every occluder.
+    pub fn check_point(&self, field: &str, p: [f64; 3]) -> Result<()> {
+        for (i, &v) in p.iter().enumerate() {
+            crate::error::finite(format!("{field}[{i}]"), v)?;
+        }
+        if (0..3).any(|i| p[i] < 0.0 || p[i] > self.size[i]) {
+            return Err(SimError::OutsideRoom { field: field.into(), position: p, size: self.size });
+        }
+        for (i, o) in self.occluders.iter().enumerate() {
+            if o.contains(p) {
+                return Err(SimError::InsideOccluder { field: field.into(), position: p, occluder: i });
+            }
+        }
+        Ok(())
+    }
+}
