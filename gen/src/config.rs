@@ -10,10 +10,29 @@ use crate::noise::{AmbientConfig, EgoConfig};
 use crate::range::Span;
 use serde::{Deserialize, Serialize};
 use sneak_footsteps::Style;
+use sneak_footsteps::sound::SynthConfig;
+use sneak_scenes::SceneConfig;
 use std::path::{Path, PathBuf};
 
-/// The commented default config, as `sneak-gen init` writes it.
+/// The hand-commented part of the default config (everything the generator itself owns).
 pub const DEFAULT_TOML: &str = include_str!("default.toml");
+
+/// The full default config as `sneak-gen init` writes it: [`DEFAULT_TOML`] followed by the
+/// `[scene]` and `[sound]` tables of the upstream crates, with their defaults.
+pub fn default_config_text() -> String {
+    #[derive(Serialize)]
+    struct Upstream<'a> {
+        scene: &'a SceneConfig,
+        sound: &'a SynthConfig,
+    }
+    let d = GenConfig::default();
+    let upstream = toml::to_string_pretty(&Upstream { scene: &d.scene, sound: &d.sound })
+        .unwrap_or_else(|e| format!("# (cannot print the upstream defaults: {e})\n"));
+    format!(
+        "{DEFAULT_TOML}\n# ---- The world (sneak-scenes) and the footstep sound (sneak-footsteps). ----\n\
+         # Their keys are documented in those crates (cargo doc); values shown are the defaults.\n\n{upstream}"
+    )
+}
 
 /// Sample rate of every file the generator writes (Hz): the recorded dataset's rate.
 pub const FS_HZ: u32 = 44_100;
@@ -44,14 +63,76 @@ pub struct GenConfig {
     pub styles: Vec<Style>,
     /// Robot states recorded.
     pub robot_states: Vec<RobotState>,
-    /// Mic layout: a preset name (`sneak-gen layouts`) or a path to a layout TOML.
-    pub layout: String,
     /// Speed of sound (m/s).
     pub c_m_s: f64,
     /// Levels and character of everything that is not the person.
     pub noise: NoiseConfig,
     /// Optional folders of recordings that replace synthesis.
     pub sources: SourcesConfig,
+    /// Room impulse responses.
+    pub rir: RirConfig,
+    /// Rooms, materials, furniture, robot motion and the mic layout (`sneak-scenes`).
+    pub scene: SceneConfig,
+    /// Footstep sound synthesis (`sneak-footsteps`).
+    pub sound: SynthConfig,
+    /// Gait and walking paths (`sneak-footsteps`).
+    pub gait: crate::walk::GaitSettings,
+}
+
+/// How the footstep and self-noise RIRs are computed (see `sneak_sim::RirOptions`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RirConfig {
+    /// RIR length as a multiple of the room's Sabine RT60.
+    pub length_rt60: f64,
+    /// Shortest RIR (s).
+    pub min_length_s: f64,
+    /// Longest RIR (s).
+    pub max_length_s: f64,
+    /// Exact images up to this time, then the diffuse tail (s).
+    pub transition_s: f64,
+    /// Fractional-delay kernel length (taps, odd).
+    pub fd_taps: usize,
+    /// Per-band air absorption.
+    pub air_absorption: bool,
+    /// Random-ISM displacement of image positions (m; 0 = off).
+    pub random_ism_m: f64,
+}
+
+impl Default for RirConfig {
+    fn default() -> Self {
+        RirConfig {
+            length_rt60: 1.0,
+            min_length_s: 0.15,
+            max_length_s: 1.2,
+            transition_s: 0.05,
+            fd_taps: 33,
+            air_absorption: true,
+            random_ism_m: 0.05,
+        }
+    }
+}
+
+impl RirConfig {
+    /// Checks the values; errors name the `rir.*` field.
+    pub fn validate(&self) -> Result<()> {
+        let check = |f: &str, v: f64, lo: f64, hi: f64| {
+            if v.is_finite() && (lo..=hi).contains(&v) {
+                Ok(())
+            } else {
+                Err(GenError::field(format!("rir.{f}"), v, format!("must lie in [{lo}, {hi}]")))
+            }
+        };
+        check("length_rt60", self.length_rt60, 0.1, 3.0)?;
+        check("min_length_s", self.min_length_s, 0.01, 5.0)?;
+        check("max_length_s", self.max_length_s, self.min_length_s, 5.0)?;
+        check("transition_s", self.transition_s, 0.0, 5.0)?;
+        check("random_ism_m", self.random_ism_m, 0.0, 0.5)?;
+        if self.fd_taps < 3 || self.fd_taps > 1001 {
+            return Err(GenError::field("rir.fd_taps", self.fd_taps, "must lie in [3, 1001]"));
+        }
+        Ok(())
+    }
 }
 
 /// Levels of the noise the person is heard against.
@@ -141,10 +222,13 @@ impl Default for GenConfig {
             participants_per_room: 2,
             styles: Style::ALL.to_vec(),
             robot_states: RobotState::ALL.to_vec(),
-            layout: "stretch4".into(),
             c_m_s: 343.0,
             noise: NoiseConfig::default(),
             sources: SourcesConfig::default(),
+            rir: RirConfig::default(),
+            scene: SceneConfig::default(),
+            sound: SynthConfig::default(),
+            gait: Default::default(),
         }
     }
 }
@@ -212,9 +296,9 @@ impl GenConfig {
         if self.robot_states.is_empty() {
             return Err(GenError::field("robot_states", "[]", "must list static and/or dynamic"));
         }
-        if self.layout.trim().is_empty() {
-            return Err(GenError::field("layout", "\"\"", "must name a preset or a file"));
-        }
+        self.rir.validate()?;
+        self.scene.validate().map_err(|e| GenError::field("scene", "…", e.to_string()))?;
+        self.sound.validate().map_err(|e| GenError::field("sound", "…", e.to_string()))?;
         positive("c_m_s", self.c_m_s)?;
         for style in Style::ALL {
             self.noise
@@ -240,6 +324,8 @@ mod tests {
     fn the_embedded_file_is_the_default() {
         let parsed = GenConfig::from_toml_str(DEFAULT_TOML, Path::new("default.toml")).unwrap();
         assert_eq!(parsed, GenConfig::default());
+        let full = GenConfig::from_toml_str(&default_config_text(), Path::new("init.toml")).unwrap();
+        assert_eq!(full, GenConfig::default());
     }
 
     #[test]

@@ -9,11 +9,15 @@
 pub mod config;
 pub mod dataset;
 pub mod error;
+pub mod font;
+pub mod generate;
 pub mod io;
 pub mod noise;
 pub mod plan;
 pub mod range;
+pub mod render;
 pub mod resample;
 pub mod seeds;
+pub mod walk;
 
 pub use error::{GenError, Result};

@@ -18,6 +18,12 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Render a labelled dataset in the Robot Kidnapper layout (the main job).
+    Generate(cmd::generate::Args),
+    /// Join shard folders into one dataset, identical to an unsharded run.
+    Merge(cmd::merge::Args),
+    /// Write the commented default config.
+    Init(cmd::init::Args),
     /// Compute one RIR set from a case file and write it as a WAV (one channel per mic).
     Rir(cmd::rir::Args),
     /// Write dry footstep sounds (one step per WAV) for listening and analysis.
@@ -31,6 +37,9 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Generate(a) => cmd::generate::run(a),
+        Command::Merge(a) => cmd::merge::run(a),
+        Command::Init(a) => cmd::init::run(a),
         Command::Rir(a) => cmd::rir::run(a),
         Command::Footsteps(a) => cmd::footsteps::run(a),
         Command::Plot(a) => cmd::plot::run(a),

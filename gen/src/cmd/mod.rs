@@ -1,6 +1,9 @@
 //! One module per subcommand: clap `Args` plus `run`.
 
 pub mod footsteps;
+pub mod generate;
+pub mod init;
 pub mod layouts;
+pub mod merge;
 pub mod plot;
 pub mod rir;

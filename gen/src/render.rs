@@ -1,0 +1,471 @@
+//! Rendering one recording: robot motion, a person's walk and steps, room acoustics, noise.
+//!
+//! For a recording of length T in room k:
+//! 1. the room's scene, noise character and participants come from seed streams of room k;
+//!    the robot's motion, the walk, the steps and every noise sample from the recording's
+//!    own stream — so a recording renders the same bytes wherever and whenever it is rendered;
+//! 2. each footstep is a source at its floor contact point, heard through an RIR set computed
+//!    for the mic poses at its onset, with the furniture and the robot's body as occluders;
+//! 3. the dry person signal is scaled to the drawn person-to-noise ratio against the room
+//!    noise (unit power), then room noise, robot self-noise (when driving) and mic self-noise
+//!    are added, the per-mic gains applied, and the sum scaled to a fixed recording level.
+
+use crate::config::{FS_HZ, GenConfig};
+use crate::dataset::labels::NEAR_FAR_THRESHOLD_M;
+use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, StepInfo, TrackPoint};
+use crate::dataset::{ClipLabel, ClipName, RobotState, centerpoint_x, robot_frame_azimuth};
+use crate::error::{GenError, Result};
+use crate::noise::{AmbientNoise, EgoNoise, NoiseBank};
+use crate::plan::{CLIP_HOP_S, Recording, RecordingKind, emptycond_key};
+use crate::seeds::{Stream, derive, rng};
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, Shoe};
+use sneak_scenes::{MicLayout, OccluderBox, RobotMotion, RobotPose, Scene, WorldMic};
+use sneak_sim::render::{Event, render_events};
+use sneak_sim::{Directivity, Hybrid, Mic, Occluder, RirOptions, RirSet, RirWorkspace, Room, Source, compute_rir_into};
+use std::sync::OnceLock;
+
+/// RMS of the room noise in the written files (≈ −50 dBFS), the same for every recording so
+/// that a room's background profile matches its clips.
+pub const ROOM_NOISE_RMS: f64 = 0.003;
+
+/// Height of the self-noise source above the floor (m): the drive wheels' contact line.
+const EGO_SOURCE_Z_M: f64 = 0.05;
+
+/// Everything shared by the recordings of one room.
+#[derive(Clone, Debug)]
+pub struct RoomContext {
+    /// The sampled scene (its motion is the static start pose; recordings plan their own).
+    pub scene: Scene,
+    /// Identifier written into the metadata.
+    pub scene_id: String,
+    /// Room noise character (synthesised noise).
+    pub ambient: AmbientNoise,
+    /// Robot self-noise character.
+    pub ego: EgoNoise,
+    /// Self-noise power re room noise (dB).
+    pub ego_db: f64,
+    /// Index into the recorded noise bank, when one is used.
+    pub noise_file: Option<usize>,
+    /// Index into the recorded self-noise bank, when one is used.
+    pub self_noise_file: Option<usize>,
+    /// Participants: (id, shoe).
+    pub participants: Vec<(String, Shoe)>,
+    /// What the footsteps hit.
+    pub floor: Floor,
+}
+
+/// The renderer: config, layout, recorded banks and per-room contexts (built lazily).
+pub struct Renderer {
+    cfg: GenConfig,
+    layout: MicLayout,
+    steps: FootstepSource,
+    noise_bank: Option<NoiseBank>,
+    self_noise_bank: Option<NoiseBank>,
+    rooms: Vec<OnceLock<std::result::Result<RoomContext, String>>>,
+}
+
+/// `meta/layout.json`: the mic positions in the robot frame, for the trainer's baselines.
+pub fn layout_json(r: &Renderer) -> Result<String> {
+    #[derive(serde::Serialize)]
+    struct M {
+        position: [f64; 3],
+        pattern: &'static str,
+        p: f64,
+        look_azimuth_deg: f64,
+        look_elevation_deg: f64,
+    }
+    #[derive(serde::Serialize)]
+    struct L<'a> {
+        name: &'a str,
+        frame: &'static str,
+        mics: Vec<M>,
+    }
+    let l = L {
+        name: &r.layout.name,
+        frame: "robot: x forward, y left, z up (m); azimuth counter-clockwise from forward (deg)",
+        mics: r
+            .layout
+            .mics
+            .iter()
+            .map(|m| M {
+                position: m.position_m,
+                pattern: m.pattern.name(),
+                p: m.pattern.omni_weight(),
+                look_azimuth_deg: m.look_azimuth_deg,
+                look_elevation_deg: m.look_elevation_deg,
+            })
+            .collect(),
+    };
+    serde_json::to_string_pretty(&l).map_err(|e| GenError::Invalid(e.to_string()))
+}
+
+fn scene_err(e: impl std::fmt::Display) -> GenError {
+    GenError::Scene(e.to_string())
+}
+
+fn sim_err(e: impl std::fmt::Display) -> GenError {
+    GenError::Sim(e.to_string())
+}
+
+impl Renderer {
+    /// Checks the config and loads the layout and any recorded banks (errors name the file).
+    pub fn new(cfg: &GenConfig) -> Result<Self> {
+        cfg.validate()?;
+        let layout = MicLayout::load(&cfg.scene.layout, &sneak_scenes::StretchGeometry::RE1).map_err(scene_err)?;
+        let n_mics = layout.len();
+        let steps = match &cfg.sources.footstep_dir {
+            Some(dir) => FootstepSource::Bank(SampleBank::load(dir, FS_HZ as f64).map_err(scene_err)?),
+            None => FootstepSource::Synth(FootstepSynth::new(cfg.sound.clone(), FS_HZ as f64).map_err(scene_err)?),
+        };
+        let noise_bank = cfg.sources.noise_dir.as_ref().map(|d| NoiseBank::load(d, n_mics, FS_HZ)).transpose()?;
+        let self_noise_bank = cfg.sources.self_noise_dir.as_ref().map(|d| NoiseBank::load(d, n_mics, FS_HZ)).transpose()?;
+        Ok(Renderer {
+            cfg: cfg.clone(),
+            layout,
+            steps,
+            noise_bank,
+            self_noise_bank,
+            rooms: (0..cfg.rooms).map(|_| OnceLock::new()).collect(),
+        })
+    }
+
+    /// The mic count of the layout (= channels of every file).
+    pub fn n_mics(&self) -> usize {
+        self.layout.len()
+    }
+
+    /// The context of room `k`, built on first use (same result whichever thread builds it).
+    pub fn room(&self, k: usize) -> Result<&RoomContext> {
+        self.rooms[k]
+            .get_or_init(|| self.build_room(k).map_err(|e| e.to_string()))
+            .as_ref()
+            .map_err(|e| GenError::Scene(format!("room {k}: {e}")))
+    }
+
+    fn build_room(&self, k: usize) -> Result<RoomContext> {
+        let seed = self.cfg.seed;
+        let mut scene_cfg = self.cfg.scene.clone();
+        scene_cfg.motion.kind = sneak_scenes::MotionKind::Static;
+        let scene_seed = derive(seed, Stream::Scene, &[k as u64]);
+        let scene = Scene::sample(&scene_cfg, scene_seed).map_err(scene_err)?;
+        let mut nrng = rng(seed, Stream::RoomNoise, &[k as u64]);
+        let ambient = AmbientNoise::draw(&self.cfg.noise.ambient, &mut nrng);
+        let ego = EgoNoise::draw(&self.cfg.noise.ego, &mut nrng);
+        let ego_db = self.cfg.noise.ego_db.draw(&mut nrng);
+        let noise_file = self.noise_bank.as_ref().map(|b| b.pick(&mut nrng));
+        let self_noise_file = self.self_noise_bank.as_ref().map(|b| b.pick(&mut nrng));
+        let mut prng = rng(seed, Stream::Participants, &[k as u64]);
+        let shoes = [Shoe::HardSole, Shoe::Sneaker, Shoe::Socks];
+        let participants = (0..self.cfg.participants_per_room)
+            .map(|p| (format!("p{:03}{}", k, p), shoes[prng.random_range(0..shoes.len())]))
+            .collect();
+        let floor = floor_of(&scene);
+        Ok(RoomContext {
+            scene_id: format!("{}:{scene_seed:016x}", self.cfg.room_name(k)),
+            scene,
+            ambient,
+            ego,
+            ego_db,
+            noise_file,
+            self_noise_file,
+            participants,
+            floor,
+        })
+    }
+
+    /// The RIR settings for a room: length from its Sabine RT60 (clamped), hybrid tail.
+    fn rir_options(&self, room: &Room, seed: u64) -> RirOptions {
+        let r = &self.cfg.rir;
+        // The slowest band decides how long the response must be.
+        let rt60 = sneak_sim::rt60::sabine(room, self.cfg.c_m_s).0.into_iter().fold(0.0f64, f64::max);
+        let rt60 = if rt60.is_finite() { rt60 } else { r.max_length_s };
+        RirOptions {
+            fs: FS_HZ as f64,
+            c: self.cfg.c_m_s,
+            length_s: (rt60 * r.length_rt60).clamp(r.min_length_s, r.max_length_s),
+            fd_taps: r.fd_taps,
+            air_absorption: r.air_absorption,
+            hybrid: Some(Hybrid { transition_s: r.transition_s, seed }),
+            random_ism: (r.random_ism_m > 0.0).then_some(sneak_sim::RandomIsm { max_displacement_m: r.random_ism_m, seed }),
+            ..RirOptions::default()
+        }
+    }
+
+    /// Renders one recording of the plan.
+    pub fn render(&self, rec: &Recording) -> Result<Rendered> {
+        let ctx = self.room(rec.room)?;
+        let cfg = &self.cfg;
+        let fs = FS_HZ as f64;
+        let frames = (rec.length_s * fs).round() as usize;
+        let mut rng = rng(cfg.seed, Stream::Recording, &[rec.index as u64]);
+        let robot_state = rec.kind.robot();
+        let motion = self.plan_motion(ctx, robot_state, rec.length_s, &mut rng)?;
+        let mut scene = ctx.scene.clone();
+        scene.motion = motion;
+        let n_mics = self.n_mics();
+
+        // --- the person -------------------------------------------------------------------
+        let mut info = RecordingInfo {
+            scene_id: ctx.scene_id.clone(),
+            emptycond: emptycond_key(&cfg.date, &rec.room_name, robot_state),
+            ..RecordingInfo::default()
+        };
+        let mut person = None;
+        let mut person_audio = vec![vec![0.0f32; frames]; n_mics];
+        if let RecordingKind::Person { style, .. } = rec.kind {
+            let pidx = rec.participant.unwrap_or(0) % ctx.participants.len().max(1);
+            let (pid, shoe) = ctx.participants[pidx].clone();
+            let walk = crate::walk::plan_person(&scene, &cfg.gait, style, rec.length_s, &mut rng)?;
+            let tail_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 1]);
+            let mut ws = RirWorkspace::new();
+            let mut events = Vec::with_capacity(walk.steps.len());
+            for (i, step) in walk.steps.iter().enumerate() {
+                let mut srng = crate::seeds::rng(cfg.seed, Stream::Recording, &[rec.index as u64, 2, i as u64]);
+                let signal = self.steps.step(style, ctx.floor, shoe, &mut srng);
+                let pose = scene.robot_pose_at(step.onset_s);
+                let room = acoustic_room(&scene, pose, true);
+                let mics = sim_mics(&scene.world_mics_at(step.onset_s));
+                let opts = self.rir_options(&room, tail_seed ^ i as u64);
+                let source = Source::omni([step.position_m[0], step.position_m[1], step.position_m[2].max(0.01)]);
+                let mut rirs = RirSet { fs, rirs: Vec::new() };
+                compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs).map_err(sim_err)?;
+                let onset = (step.onset_s * fs).round() as usize;
+                info.footsteps.push(StepInfo {
+                    onset_s: step.onset_s,
+                    position_m: step.position_m,
+                    dry_peak: signal.iter().fold(0.0f32, |m, v| m.max(v.abs())),
+                });
+                events.push(Event { onset, signal, rirs });
+            }
+            person_audio = render_events(&events, n_mics, frames).map_err(sim_err)?;
+            let p_person = mean_power(&person_audio);
+            let pnr_db = cfg.noise.pnr_db.get(style).draw(&mut rng);
+            let gain = if p_person > 0.0 { (10f64.powf(pnr_db / 10.0) / p_person).sqrt() } else { 0.0 };
+            for ch in person_audio.iter_mut() {
+                ch.iter_mut().for_each(|v| *v = (*v as f64 * gain) as f32);
+            }
+            info.pnr_db = Some(pnr_db);
+            info.participant = Some(pid);
+            person = Some(walk);
+        }
+
+        // --- room noise (unit power) ------------------------------------------------------
+        let mut mix = match (&self.noise_bank, ctx.noise_file) {
+            (Some(bank), Some(file)) => {
+                let (seg, _) = bank.segment(file, frames, &mut rng);
+                info.noise_source = bank.names[file].clone();
+                normalise_power(seg)
+            }
+            _ => {
+                info.noise_source = "synth".into();
+                let pos: Vec<[f64; 3]> = scene.world_mics_at(0.0).iter().map(|m| m.position_m).collect();
+                ctx.ambient.render(&pos, frames, fs, cfg.c_m_s, &mut rng)
+            }
+        };
+
+        // --- robot self-noise when driving -------------------------------------------------
+        if robot_state == RobotState::Dynamic {
+            let ego_gain = 10f64.powf(ctx.ego_db / 20.0);
+            let ego = match (&self.self_noise_bank, ctx.self_noise_file) {
+                (Some(bank), Some(file)) => {
+                    let (seg, _) = bank.segment(file, frames, &mut rng);
+                    info.self_noise_source = Some(bank.names[file].clone());
+                    normalise_power(seg)
+                }
+                _ => {
+                    info.self_noise_source = Some("synth".into());
+                    self.render_ego(ctx, &scene, frames, &mut rng)?
+                }
+            };
+            for (m, e) in mix.iter_mut().zip(&ego) {
+                for (a, b) in m.iter_mut().zip(e) {
+                    *a += (*b as f64 * ego_gain) as f32;
+                }
+            }
+            info.ego_db = Some(ctx.ego_db);
+        }
+
+        // --- sum, mic self-noise, mic gains, level ------------------------------------------
+        let sensor = 10f64.powf(cfg.noise.sensor_db / 20.0);
+        let gains: Vec<f64> = scene.world_mics_at(0.0).iter().map(|m| m.gain).collect();
+        let audio: Vec<Vec<f32>> = mix
+            .into_iter()
+            .zip(person_audio)
+            .zip(gains)
+            .map(|((noise, pers), g)| {
+                noise
+                    .into_iter()
+                    .zip(pers)
+                    .map(|(n, p)| {
+                        let s: f64 = StandardNormal.sample(&mut rng);
+                        ((n as f64 + p as f64 + sensor * s) * g * ROOM_NOISE_RMS) as f32
+                    })
+                    .collect()
+            })
+            .collect();
+
+        // --- labels -------------------------------------------------------------------------
+        let clips = self.label_clips(rec, &scene, person.as_ref(), &info);
+        let track = (0..=((rec.length_s / 0.1) as usize))
+            .map(|f| {
+                let t = f as f64 * 0.1;
+                let pose = scene.robot_pose_at(t);
+                TrackPoint {
+                    t_s: t,
+                    person_xy_m: person.as_ref().map(|w| w.position_at(t)),
+                    robot_pose: [pose.x_m, pose.y_m, pose.yaw_rad],
+                }
+            })
+            .collect();
+        Ok(Rendered { recording: rec.clone(), audio, clips, track, info })
+    }
+
+    /// Static: the scene's start pose. Dynamic: a fresh room-covering drive of the recording's length.
+    fn plan_motion(&self, ctx: &RoomContext, state: RobotState, length_s: f64, rng: &mut ChaCha8Rng) -> Result<RobotMotion> {
+        let start = ctx.scene.motion.start;
+        match state {
+            RobotState::Static => Ok(RobotMotion::stationary(start)),
+            RobotState::Dynamic => {
+                let mut mc = self.cfg.scene.motion.clone();
+                mc.kind = sneak_scenes::MotionKind::Dynamic;
+                mc.duration_s = length_s + 1.0;
+                RobotMotion::plan_dynamic(&ctx.scene.floor_plan(), &ctx.scene.robot, start, &mc, rng).map_err(scene_err)
+            }
+        }
+    }
+
+    /// Self-noise radiated from the base: 2-s Hann blocks at 1-s hops, each through the RIR of
+    /// the robot pose at its centre (the body does not occlude its own base).
+    fn render_ego(&self, ctx: &RoomContext, scene: &Scene, frames: usize, rng: &mut ChaCha8Rng) -> Result<Vec<Vec<f32>>> {
+        let fs = FS_HZ as f64;
+        let speed: Vec<(f64, f64)> = (0..frames).map(|i| scene.robot_speed_at(i as f64 / fs)).collect();
+        let dry = ctx.ego.render(&speed, fs, rng);
+        let hop = FS_HZ as usize;
+        let win = 2 * hop;
+        let mut events = Vec::new();
+        let mut ws = RirWorkspace::new();
+        let mut start = 0usize;
+        // Blocks start at −hop so that the periodic Hann windows sum to one everywhere.
+        let mut block = -(hop as i64);
+        while block < frames as i64 {
+            let centre_s = (block as f64 + hop as f64) / fs;
+            let pose = scene.robot_pose_at(centre_s.clamp(0.0, frames as f64 / fs));
+            let signal: Vec<f32> = (0..win)
+                .map(|j| {
+                    let idx = block + j as i64;
+                    if idx < 0 || idx as usize >= frames {
+                        0.0
+                    } else {
+                        let w = 0.5 - 0.5 * (std::f64::consts::TAU * j as f64 / win as f64).cos();
+                        (dry[idx as usize] as f64 * w) as f32
+                    }
+                })
+                .collect();
+            let room = acoustic_room(scene, pose, false);
+            let mics = sim_mics(&scene.world_mics_at(centre_s));
+            let src = Source::omni([pose.x_m, pose.y_m, EGO_SOURCE_Z_M]);
+            let opts = self.rir_options(&room, start as u64);
+            let mut rirs = RirSet { fs, rirs: Vec::new() };
+            compute_rir_into(&mut ws, &room, &src, &mics, &opts, &mut rirs).map_err(sim_err)?;
+            // Negative block starts are handled by skipping the leading half of the signal.
+            let (onset, signal) = if block < 0 {
+                (0usize, signal[(-block) as usize..].to_vec())
+            } else {
+                (block as usize, signal)
+            };
+            events.push(Event { onset, signal, rirs });
+            block += hop as i64;
+            start += 1;
+        }
+        let wet = render_events(&events, self.n_mics(), frames).map_err(sim_err)?;
+        Ok(normalise_power(wet))
+    }
+
+    /// Labels on the 4 Hz grid from the exact geometry at each clip's first sample.
+    fn label_clips(&self, rec: &Recording, scene: &Scene, walk: Option<&crate::walk::PersonWalk>, info: &RecordingInfo) -> Vec<ClipInfo> {
+        let cfg = &self.cfg;
+        let robot = rec.kind.robot();
+        let person = match rec.kind {
+            RecordingKind::Person { style, .. } => Some((info.participant.clone().unwrap_or_default(), style)),
+            _ => None,
+        };
+        (0..rec.clip_count())
+            .map(|k| {
+                let t0 = k as f64 * CLIP_HOP_S;
+                let pose = scene.robot_pose_at(t0);
+                let name = ClipName {
+                    date: cfg.date.clone(),
+                    room: rec.room_name.clone(),
+                    person: person.clone(),
+                    robot,
+                    take: rec.take,
+                    idx: k as u32,
+                }
+                .to_string();
+                let footsteps = info.footsteps.iter().filter(|s| s.onset_s >= t0 && s.onset_s < t0 + 1.0).count();
+                let (label, theta, r, pxy) = match (walk, &person) {
+                    (Some(w), Some((_, style))) => {
+                        let p = w.position_at(t0);
+                        let theta = robot_frame_azimuth(p, [pose.x_m, pose.y_m], pose.yaw_rad);
+                        let r = ((p[0] - pose.x_m).powi(2) + (p[1] - pose.y_m).powi(2)).sqrt();
+                        (
+                            ClipLabel { person: 1, centerpoint_x: centerpoint_x(theta), depth: r, emptycond: info.emptycond.clone(), classes: style.class_index() },
+                            Some(theta),
+                            Some(r),
+                            Some(p),
+                        )
+                    }
+                    _ => (ClipLabel { person: 0, centerpoint_x: -1.0, depth: -1.0, emptycond: info.emptycond.clone(), classes: 0 }, None, None, None),
+                };
+                let _ = NEAR_FAR_THRESHOLD_M;
+                ClipInfo { path: name, start_s: t0, label, theta_rad: theta, r_m: r, person_xy_m: pxy, robot_pose: [pose.x_m, pose.y_m, pose.yaw_rad], footsteps }
+            })
+            .collect()
+    }
+}
+
+/// The footstep floor class of a scene's floor material.
+fn floor_of(scene: &Scene) -> Floor {
+    scene.floor_material().floor_class().name().parse().unwrap_or(Floor::Wood)
+}
+
+/// The scene as a `sneak_sim::Room` at robot pose `pose` (furniture always, robot body optionally).
+pub fn acoustic_room(scene: &Scene, pose: RobotPose, with_robot: bool) -> Room {
+    let abs = scene.room.surface_absorption();
+    let boxes: Vec<OccluderBox> = if with_robot { scene.occluders(pose) } else { scene.room.furniture.iter().map(|f| f.occluder()).collect() };
+    Room {
+        size: scene.room.size_m,
+        walls: abs.map(|b| sneak_sim::Absorption::Bands(sneak_sim::Bands(b))),
+        occluders: boxes
+            .iter()
+            .map(|b| Occluder::cuboid(b.center_m, b.half_extents_m, b.yaw_rad, sneak_sim::Bands(b.transmission)))
+            .collect(),
+    }
+}
+
+/// Scene mics as simulator mics (gains are applied after mixing, so unit here).
+pub fn sim_mics(world: &[WorldMic]) -> Vec<Mic> {
+    world
+        .iter()
+        .map(|m| Mic::new(m.position_m, Directivity { p: m.pattern.omni_weight() }, m.azimuth_rad, m.elevation_rad))
+        .collect()
+}
+
+/// Mean power per sample, averaged over channels.
+fn mean_power(chans: &[Vec<f32>]) -> f64 {
+    let n: usize = chans.iter().map(Vec::len).sum();
+    chans.iter().flatten().map(|v| (*v as f64).powi(2)).sum::<f64>() / n.max(1) as f64
+}
+
+/// Scales to unit mean power (a silent input stays silent).
+fn normalise_power(mut chans: Vec<Vec<f32>>) -> Vec<Vec<f32>> {
+    let p = mean_power(&chans);
+    if p > 0.0 {
+        let g = 1.0 / p.sqrt();
+        chans.iter_mut().flatten().for_each(|v| *v = (*v as f64 * g) as f32);
+    }
+    chans
+}
