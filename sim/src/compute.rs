@@ -121,6 +121,8 @@ struct MicCtx {
 struct Ctx<'a> {
     ys: &'a [AxisImage],
     zs: &'a [AxisImage],
+    /// Squared distance of each z-image to the centre (ascending).
+    zabs2: Vec<f64>,
     /// Per-axis reflection gain per band, indexed like the image lists.
     gx: Vec<[f64; N_BANDS]>,
     gy: Vec<[f64; N_BANDS]>,
@@ -201,6 +203,7 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
     let ctx = Ctx {
         ys: &ws.ys,
         zs: &ws.zs,
+        zabs2: ws.zs.iter().map(|e| (e.coord - center[2]).powi(2)).collect(),
         gx,
         gy,
         gz,
@@ -256,10 +259,16 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
         let refl: [[f64; N_BANDS]; 6] = std::array::from_fn(|w| room.walls[w].bands().map(|a| 1.0 - a).0);
         let air = if opts.air_absorption { AIR_ATTENUATION_20C.0 } else { [0.0; N_BANDS] };
         let start = (t_end.ceil().max(0.0) as usize).min(n);
-        (DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, start, n, if freq_dep { N_BANDS } else { 1 }), h.seed)
+        // The model also covers a 20 ms calibration window before the transition.
+        let wstart = start.saturating_sub((0.02 * opts.fs) as usize);
+        (DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, if freq_dep { N_BANDS } else { 1 }), h.seed, start)
     });
     let src_gain = source.unit_look().map_or(1.0, |(d, _)| d.diffuse_energy_gain());
+    let src_p = source.unit_look().map_or(1.0, |(d, _)| d.p);
     let tail_scale = 4.0 * std::f64::consts::PI * opts.c / (room.volume() * opts.fs) * src_gain;
+    // Mean pulse-train level per metre of path: 4π A p p_s c / (V fs).
+    let mean_scale = 4.0 * std::f64::consts::PI * opts.c / (room.volume() * opts.fs) * src_p;
+    let r_of = |i: usize| ((i as f64 - delay) / fs_over_c).max(0.0);
 
     for (m, (rir, mic)) in out.rirs.iter_mut().zip(mics).enumerate() {
         rir.fs = opts.fs;
@@ -267,30 +276,36 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
         rir.samples.clear();
         rir.samples.resize(n, 0.0);
         let buf = &mut acc[m * n * lanes..(m + 1) * n * lanes];
-        let look = mic.look();
-        let p = mic.directivity.p;
-        let scale = tail_scale * (amp0 * mic.gain).powi(2);
-        if lanes == 1 {
-            rir.samples.copy_from_slice(buf);
-            if let Some((tm, seed)) = &tail {
-                let noise = vec_noise(tm, *seed, m);
-                for (j, i) in (tm.start()..tm.end()).enumerate() {
-                    rir.samples[i] += noise[j] * (scale * tm.energy(i, 0, p, &look)).sqrt() as f32;
+        if let Some((tm, seed, start)) = &tail {
+            let look = mic.look();
+            let p = mic.directivity.p;
+            let scale = tail_scale * (amp0 * mic.gain).powi(2);
+            let mscale = mean_scale * amp0 * mic.gain * p;
+            let noise = vec_noise(*start, n, *seed, m);
+            let direct_end = (rir.direct_delay_samples + opts.fd_taps as f64 / 2.0 + 1.0) as usize;
+            let w0 = tm.start().max(direct_end);
+            for b in 0..tm.bands() {
+                let mean = |i: usize| mscale * r_of(i) * tm.mean_decay(i, b);
+                // Level calibration: the lattice's pulses are not a Poisson train (room
+                // modes make the low end cluster), so match the exact ISM's variance in the
+                // 20 ms before the transition; the decay shape stays the model's.
+                let (mut vi, mut vm) = (0.0, 0.0);
+                for i in w0..*start {
+                    vi += (buf[i * lanes + b] as f64 - mean(i)).powi(2);
+                    vm += scale * tm.energy(i, b, p, &look);
+                }
+                let k = if *start >= w0 + 64 && vm > 0.0 && vi > 0.0 { (vi / vm).clamp(0.25, 8.0) } else { 1.0 };
+                for (j, i) in (*start..n).enumerate() {
+                    let e = k * scale * tm.energy(i, b, p, &look);
+                    buf[i * lanes + b] += (mean(i) + noise[j] as f64 * e.sqrt()) as f32;
                 }
             }
+        }
+        if lanes == 1 {
+            rir.samples.copy_from_slice(buf);
         } else {
             ws.lanes.clear();
             ws.lanes.extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
-            if let Some((tm, seed)) = &tail {
-                let lanes8 = &mut ws.lanes;
-                let noise = vec_noise(tm, *seed, m);
-                for (j, i) in (tm.start()..tm.end()).enumerate() {
-                    let z = noise[j];
-                    for b in 0..N_BANDS {
-                        lanes8[i][b] += z * (scale * tm.energy(i, b, p, &look)).sqrt() as f32;
-                    }
-                }
-            }
             if ws.crossover.as_ref().is_none_or(|c| !c.fits(n, opts.fs)) {
                 ws.crossover = Some(Crossover::new(n, opts.fs));
             }
@@ -305,10 +320,10 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
     Ok(())
 }
 
-/// Standard normal noise for the tail of mic `m`, seeded by (seed, m).
-fn vec_noise(tm: &DecayMoments, seed: u64, m: usize) -> Vec<f32> {
+/// Standard normal noise for samples `start..end` of mic `m`, seeded by (seed, m).
+fn vec_noise(start: usize, end: usize, seed: u64, m: usize) -> Vec<f32> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(splitmix64(seed ^ splitmix64(m as u64 + 1)));
-    let len = tm.end() - tm.start();
+    let len = end.saturating_sub(start);
     let mut v = Vec::with_capacity(len + 1);
     while v.len() < len {
         // Box–Muller: two normals per pair of uniforms.
@@ -323,11 +338,47 @@ fn vec_noise(tm: &DecayMoments, seed: u64, m: usize) -> Vec<f32> {
     v
 }
 
-/// Renders the images whose x-entry is in `xs` into `buf` (`mics × n × lanes`).
+/// Scratch for one (x, y) column of images: structure-of-arrays so that distances,
+/// delays and amplitudes of a whole column vectorise (f64 sqrt/div 4-wide under AVX2).
+#[derive(Default)]
+struct Column {
+    px: Vec<f64>,
+    py: Vec<f64>,
+    pz: Vec<f64>,
+    g: Vec<f64>,
+    mz: Vec<f64>,
+    iz: Vec<u32>,
+    order: Vec<u32>,
+    tau: Vec<f64>,
+    amp: Vec<f64>,
+}
+
+/// Renders the images whose x-entry is in `xs` (entries `first_index..` of the x list)
+/// into `buf` (`mics × n × lanes`).
 fn render_slab(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f32]) {
+    let mut col = Column::default();
+    #[cfg(target_arch = "x86_64")]
+    if ctx.kernel.simd() {
+        // SAFETY: AVX2 presence was checked when the kernel was built. The AVX2 build
+        // performs the same IEEE operations (no FMA contraction), so results are identical.
+        unsafe { render_slab_avx2(ctx, xs, first_index, buf, &mut col) };
+        return;
+    }
+    render_slab_body(ctx, xs, first_index, buf, &mut col)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn render_slab_avx2(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f32], col: &mut Column) {
+    render_slab_body(ctx, xs, first_index, buf, col)
+}
+
+#[inline(always)]
+fn render_slab_body(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f32], col: &mut Column) {
     let n = ctx.n;
     let lanes = ctx.lanes;
     let has_occluders = !ctx.room.occluders.is_empty();
+    let (sp, slook) = ctx.src_dir.unwrap_or((1.0, [0.0; 3]));
     for (jx, ex) in xs.iter().enumerate() {
         let dx = ex.coord - ctx.center[0];
         let dx2 = dx * dx;
@@ -335,6 +386,7 @@ fn render_slab(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f
             break;
         }
         let ix = first_index + jx;
+        let mx = 1.0 - 2.0 * ex.q as f64;
         for (iy, ey) in ctx.ys.iter().enumerate() {
             let dy = ey.coord - ctx.center[1];
             let dxy2 = dx2 + dy * dy;
@@ -344,70 +396,103 @@ fn render_slab(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f
             if ex.order + ey.order > ctx.max_order {
                 continue;
             }
-            for (iz, ez) in ctx.zs.iter().enumerate() {
-                let dz = ez.coord - ctx.center[2];
-                if dxy2 + dz * dz >= ctx.r2 {
-                    break;
-                }
+            let my = 1.0 - 2.0 * ey.q as f64;
+            // The column's z-images inside the sphere: a prefix of the sorted z list.
+            let lim = ctx.r2 - dxy2;
+            let count = ctx.zabs2.partition_point(|&a| a < lim);
+            let gxy = ctx.gx[ix][0] * ctx.gy[iy][0];
+            col.px.clear();
+            col.py.clear();
+            col.pz.clear();
+            col.g.clear();
+            col.mz.clear();
+            col.iz.clear();
+            col.order.clear();
+            for (iz, ez) in ctx.zs[..count].iter().enumerate() {
                 let order = ex.order + ey.order + ez.order;
                 if order > ctx.max_order {
+                    continue;
+                }
+                let g = gxy * ctx.gz[iz][0];
+                if lanes == 1 && g == 0.0 {
                     continue;
                 }
                 let mut img = [ex.coord, ey.coord, ez.coord];
                 if let Some((d, seed)) = ctx.jitter {
                     if order > 0 {
-                        let key = splitmix64(seed ^ splitmix64(((ex.m as i64 as u64) << 1 | ex.q as u64) ^ splitmix64(((ey.m as i64 as u64) << 1 | ey.q as u64) ^ splitmix64((ez.m as i64 as u64) << 1 | ez.q as u64))));
+                        let key = image_key(seed, ex, ey, ez);
                         img[0] += d * unit_signed(key);
                         img[1] += d * unit_signed(splitmix64(key));
                         img[2] += d * unit_signed(splitmix64(splitmix64(key)));
                     }
                 }
-                let (gx, gy, gz) = (&ctx.gx[ix], &ctx.gy[iy], &ctx.gz[iz]);
-                let g0 = gx[0] * gy[0] * gz[0];
-                if lanes == 1 && g0 == 0.0 {
-                    continue;
+                col.px.push(img[0]);
+                col.py.push(img[1]);
+                col.pz.push(img[2]);
+                col.g.push(g);
+                col.mz.push(1.0 - 2.0 * ez.q as f64);
+                col.iz.push(iz as u32);
+                col.order.push(order);
+            }
+            let len = col.px.len();
+            col.tau.resize(len, 0.0);
+            col.amp.resize(len, 0.0);
+            for (mi, mic) in ctx.mics.iter().enumerate() {
+                // Vectorised part: distance, delay, 1/r law and both directivities.
+                let q = 1.0 - mic.p;
+                let sq = 1.0 - sp;
+                for k in 0..len {
+                    let d0 = col.px[k] - mic.pos[0];
+                    let d1 = col.py[k] - mic.pos[1];
+                    let d2 = col.pz[k] - mic.pos[2];
+                    let r = (d0 * d0 + d1 * d1 + d2 * d2).sqrt();
+                    let inv = 1.0 / r;
+                    let cos = (mic.look[0] * d0 + mic.look[1] * d1 + mic.look[2] * d2) * inv;
+                    // Emission direction: image→mic, mirrored back into the real room.
+                    let cos_s = -(slook[0] * d0 * mx + slook[1] * d1 * my + slook[2] * d2 * col.mz[k]) * inv;
+                    col.tau[k] = r * ctx.fs_over_c + ctx.delay;
+                    col.amp[k] = mic.amp * inv * col.g[k] * (mic.p + q * cos) * (sp + sq * cos_s);
                 }
-                let mirror = [1.0 - 2.0 * ex.q as f64, 1.0 - 2.0 * ey.q as f64, 1.0 - 2.0 * ez.q as f64];
-                for (mi, mic) in ctx.mics.iter().enumerate() {
-                    let d = [img[0] - mic.pos[0], img[1] - mic.pos[1], img[2] - mic.pos[2]];
-                    let r = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                    let tau = r * ctx.fs_over_c + ctx.delay;
-                    if tau >= ctx.tau_max || r <= 0.0 {
+                let out = &mut buf[mi * n * lanes..(mi + 1) * n * lanes];
+                for k in 0..len {
+                    let tau = col.tau[k];
+                    let a = col.amp[k];
+                    if !(tau < ctx.tau_max) || !a.is_finite() {
                         continue;
                     }
-                    let inv_r = 1.0 / r;
-                    let mut a = mic.amp * inv_r;
-                    if mic.p != 1.0 {
-                        let cos = (mic.look[0] * d[0] + mic.look[1] * d[1] + mic.look[2] * d[2]) * inv_r;
-                        a *= mic.p + (1.0 - mic.p) * cos;
-                    }
-                    if let Some((p, look)) = &ctx.src_dir {
-                        // Emission direction: image→mic, mirrored back into the real room.
-                        let cos = -(look[0] * d[0] * mirror[0] + look[1] * d[1] * mirror[1] + look[2] * d[2] * mirror[2]) * inv_r;
-                        a *= p + (1.0 - p) * cos;
-                    }
-                    let occ = if has_occluders && order <= 1 {
-                        occlusion(ctx, img, [ex, ey, ez], mic.pos)
+                    let iz = col.iz[k] as usize;
+                    let occ = if has_occluders && col.order[k] <= 1 {
+                        occlusion(ctx, [col.px[k], col.py[k], col.pz[k]], [ex, &ctx.ys[iy], &ctx.zs[iz]], mic.pos)
                     } else {
                         [1.0; N_BANDS]
                     };
-                    let out = &mut buf[mi * n * lanes..(mi + 1) * n * lanes];
                     if lanes == 1 {
-                        ctx.kernel.add(out, tau, (a * g0 * occ[0]) as f32);
+                        ctx.kernel.add_inline(out, tau, (a * occ[0]) as f32);
                     } else {
-                        let mut amp = [0.0f32; 8];
+                        // `a` holds band 0's wall gain; per band, swap it for band b's.
+                        let a0 = a / col.g[k];
+                        let (gx, gy, gz) = (&ctx.gx[ix], &ctx.gy[iy], &ctx.gz[iz]);
                         let air = ctx.air.get((tau as usize).min(n)).copied();
+                        let mut amp = [0.0f32; 8];
                         for b in 0..N_BANDS {
                             let air_b = air.map_or(1.0, |v| v[b] as f64);
-                            amp[b] = (a * gx[b] * gy[b] * gz[b] * occ[b] * air_b) as f32;
+                            amp[b] = (a0 * gx[b] * gy[b] * gz[b] * occ[b] * air_b) as f32;
                         }
-                        let out8 = as_lanes(out);
-                        ctx.kernel.add_lanes(out8, tau, &amp);
+                        if a0.is_finite() {
+                            ctx.kernel.add_lanes_inline(as_lanes(out), tau, &amp);
+                        }
                     }
                 }
             }
         }
     }
+}
+
+/// Hash of an image's lattice indices (for random ISM).
+#[inline]
+fn image_key(seed: u64, ex: &AxisImage, ey: &AxisImage, ez: &AxisImage) -> u64 {
+    let k = |e: &AxisImage| ((e.m as i64 as u64) << 1) | e.q as u64;
+    splitmix64(seed ^ splitmix64(k(ex) ^ splitmix64(k(ey) ^ splitmix64(k(ez)))))
 }
 
 /// Views an `n × 8` float buffer as `n` lanes of 8.

@@ -82,7 +82,7 @@ impl FdKernel {
 
     /// For an arrival at `tau` (samples, ≥ 0): index of the first tap, table row and
     /// interpolation weight of the next row.
-    #[inline]
+    #[inline(always)]
     pub fn locate(&self, tau: f64) -> (isize, usize, f32) {
         let x = tau + self.offset;
         let fl = x.floor();
@@ -92,7 +92,7 @@ impl FdKernel {
     }
 
     /// Row `j` of the table.
-    #[inline]
+    #[inline(always)]
     pub fn row(&self, j: usize) -> &[f32] {
         &self.table[j * self.taps..(j + 1) * self.taps]
     }
@@ -144,6 +144,40 @@ impl FdKernel {
         add_lanes_scalar(o, r0, r1, 1.0 - f, f, amp);
     }
 
+    /// [`FdKernel::add`] without the SIMD dispatch: inlined into the caller so that it
+    /// takes the caller's target features (used inside the AVX2 image loop).
+    #[inline(always)]
+    pub fn add_inline(&self, out: &mut [f32], tau: f64, amp: f32) {
+        let (first, j, f) = self.locate(tau);
+        let (lo, hi) = clip(first, self.taps, out.len());
+        if lo >= hi {
+            return;
+        }
+        let r0 = &self.row(j)[lo..hi];
+        let r1 = &self.row(j + 1)[lo..hi];
+        let o = &mut out[(first + lo as isize) as usize..(first + hi as isize) as usize];
+        add_body(o, r0, r1, amp * (1.0 - f), amp * f);
+    }
+
+    /// [`FdKernel::add_lanes`] without the SIMD dispatch (see [`FdKernel::add_inline`]).
+    #[inline(always)]
+    pub fn add_lanes_inline(&self, out: &mut [[f32; 8]], tau: f64, amp: &[f32; 8]) {
+        let (first, j, f) = self.locate(tau);
+        let (lo, hi) = clip(first, self.taps, out.len());
+        if lo >= hi {
+            return;
+        }
+        let r0 = &self.row(j)[lo..hi];
+        let r1 = &self.row(j + 1)[lo..hi];
+        let o = &mut out[(first + lo as isize) as usize..(first + hi as isize) as usize];
+        add_lanes_body(o, r0, r1, 1.0 - f, f, amp);
+    }
+
+    /// Whether the AVX2 path is used.
+    pub fn simd(&self) -> bool {
+        self.avx2
+    }
+
     /// Disables the AVX2 path (to compare it with the portable one).
     pub fn without_simd(mut self) -> Self {
         self.avx2 = false;
@@ -152,7 +186,7 @@ impl FdKernel {
 }
 
 /// Tap range `[lo, hi)` of a kernel starting at `first` that lands inside `0..n`.
-#[inline]
+#[inline(always)]
 fn clip(first: isize, taps: usize, n: usize) -> (usize, usize) {
     let lo = (-first).max(0) as usize;
     let hi = ((n as isize - first).max(0) as usize).min(taps);

@@ -10,12 +10,14 @@
 //!
 //! `E(t) = 4π c A² G² ⟨S²⟩ / (V fs) · ⟨D²(u) exp(c t κ(u))⟩_u`
 //!
-//! with D the mic pattern, ⟨S²⟩ the source pattern's diffuse gain and ⟨·⟩_u the mean over
+//! (the variance of a Poisson pulse train, plus the square of its mean; see
+//! [`DecayMoments::mean_decay`]) with D the mic pattern, ⟨S²⟩ the source pattern's diffuse gain and ⟨·⟩_u the mean over
 //! directions (a 24×24 equal-area grid on one octant; κ only depends on |u_a|, and the
 //! octant-mean of D² is `p² + (1−p)² Σ_a look_a² u_a²`). Unlike a Sabine/Eyring
 //! exponential, this keeps the ISM's slower, non-exponential late decay (directions near the
 //! long axis meet fewer walls per metre), which is why the full-length ISM shows T20 ≈ 0.6 s
-//! in a room whose Sabine RT60 is 0.5 s. gpuRIR uses the same idea with a single
+//! in a room whose Sabine RT60 is 0.5 s. The level of the noise part is then calibrated
+//! against the exact ISM in the 20 ms before the transition (see `compute.rs`). gpuRIR uses the same idea with a single
 //! exponential fitted to a user-given T60.
 
 use crate::band::N_BANDS;
@@ -34,6 +36,8 @@ pub struct DecayMoments {
     bands: usize,
     /// `[grid point][band][k]`.
     m: Vec<[[f64; 4]; N_BANDS]>,
+    /// `⟨exp(c t κ_b(u) / 2)⟩` per grid point and band: the mean amplitude's decay.
+    half: Vec<[f64; N_BANDS]>,
 }
 
 impl DecayMoments {
@@ -44,6 +48,7 @@ impl DecayMoments {
     pub fn new(size: [f64; 3], refl: &[[f64; N_BANDS]; 6], air: &[f64; N_BANDS], c: f64, fs: f64, start: usize, n: usize, bands: usize) -> Self {
         let n_grid = if n > start { (n - start).div_ceil(STEP) + 1 } else { 0 };
         let mut m = vec![[[0.0; 4]; N_BANDS]; n_grid];
+        let mut half = vec![[0.0; N_BANDS]; n_grid];
         let w = 1.0 / (GRID * GRID) as f64;
         for i in 0..GRID {
             let mu = (i as f64 + 0.5) / GRID as f64;
@@ -61,16 +66,20 @@ impl DecayMoments {
                     // Geometric recursion over the grid: one exp per direction and band.
                     let mut e = (kappa * c * start as f64 / fs).exp();
                     let step = (kappa * c * STEP as f64 / fs).exp();
-                    for g in m.iter_mut() {
+                    let mut eh = (0.5 * kappa * c * start as f64 / fs).exp();
+                    let step_h = (0.5 * kappa * c * STEP as f64 / fs).exp();
+                    for (g, h) in m.iter_mut().zip(half.iter_mut()) {
                         for k in 0..4 {
                             g[b][k] += wk[k] * e;
                         }
+                        h[b] += w * eh;
                         e *= step;
+                        eh *= step_h;
                     }
                 }
             }
         }
-        DecayMoments { start, n, bands, m }
+        DecayMoments { start, n, bands, m, half }
     }
 
     /// Energy per sample of band `b` at sample `i` (start ≤ i < n), for a mic of pattern
@@ -87,6 +96,22 @@ impl DecayMoments {
             return self.m.first().map_or(0.0, |_| at(0));
         }
         (1.0 - f) * at(g) + f * at(g + 1)
+    }
+
+    /// `⟨exp(c t κ_b(u) / 2)⟩` at sample `i`: with all reflection coefficients positive the
+    /// ISM's pulses (≈ 30 per sample at 0.5 s in the anchor room) add up to a slowly
+    /// varying mean `ρ ā`, i.e. a DC/low-frequency component that dominates the raw late
+    /// energy. The tail reproduces it as `4π r A p p_s / (V fs/c) · ⟨e^{rκ/2}⟩` (ρ the
+    /// pulse rate per sample, ā the mean pulse amplitude; the cos term of D averages out).
+    #[inline]
+    pub fn mean_decay(&self, i: usize, b: usize) -> f64 {
+        let x = (i - self.start) as f64 / STEP as f64;
+        if self.half.len() < 2 {
+            return self.half.first().map_or(0.0, |h| h[b]);
+        }
+        let g = (x as usize).min(self.half.len() - 2);
+        let f = x - g as f64;
+        (1.0 - f) * self.half[g][b] + f * self.half[g + 1][b]
     }
 
     /// Number of bands computed (1 or 7).
