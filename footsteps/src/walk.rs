@@ -1,0 +1,409 @@
+//! The walking planner: a person walks between random waypoints around the robot.
+//!
+//! The walk is built step by step in time. Each step's body segment is checked against the
+//! walls and furniture (parry3d queries through [`sneak_scenes::FloorPlan`]), and, at every
+//! `check_interval_s` along it, against the robot's pose at that instant: the body stays
+//! `clearance_m` from the robot's footprint and within `distance_m` of the robot's centre.
+//! Turns are smoothed by limiting the heading change per step; sharper turns happen only to
+//! dodge the (possibly moving) robot. Standing still is checked the same way, with a look-ahead
+//! margin so that a person standing in the path of the driving robot steps away in time.
+//! If an attempt gets boxed in, the planner restarts from a new start with a new sub-seed.
+
+use crate::error::{WalkError, check, check_span};
+use crate::events::{Foot, Footstep};
+use crate::gait::{GaitConfig, GaitTable, StepSampler, uniform};
+use crate::path::{PathSample, Trajectory};
+use crate::style::Style;
+use rand::RngExt;
+use serde::{Deserialize, Serialize};
+use sneak_scenes::motion::wrap_pi;
+use sneak_scenes::{FloorPlan, Scene, rng_for};
+use std::f64::consts::PI;
+
+/// RNG stream id of walk planning (see `sneak_scenes::seed`).
+pub const WALK_STREAM: u64 = 100;
+
+/// Extra distance kept from the distance limits while standing, metres: the robot covers
+/// it in about one second, time enough to take a step away.
+const STAND_LOOKAHEAD_M: f64 = 0.3;
+
+/// Settings of the walking planner.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WalkConfig {
+    /// Gait per style.
+    pub gaits: GaitTable,
+    /// Minimum distance from the body centre to walls, furniture and the robot's footprint,
+    /// metres (body radius ≈ 0.25 m plus a margin).
+    pub clearance_m: f64,
+    /// Allowed distance from the body centre to the robot's centre, metres (the dataset
+    /// reaches 6 m).
+    pub distance_m: [f64; 2],
+    /// Time between robot-constraint checks along a step, seconds.
+    pub check_interval_s: f64,
+    /// Safety margin added to every constraint while planning, metres, so that the
+    /// constraints also hold between checks.
+    pub margin_m: f64,
+    /// Shortest distance to a new waypoint, metres.
+    pub goal_min_m: f64,
+    /// Restarts before giving up.
+    pub max_attempts: u32,
+}
+
+impl Default for WalkConfig {
+    fn default() -> Self {
+        WalkConfig {
+            gaits: GaitTable::default(),
+            clearance_m: 0.3,
+            distance_m: [0.6, 6.0],
+            check_interval_s: 0.02,
+            margin_m: 0.03,
+            goal_min_m: 1.0,
+            max_attempts: 20,
+        }
+    }
+}
+
+impl WalkConfig {
+    /// Checks every field and every gait.
+    pub fn validate(&self) -> Result<(), WalkError> {
+        let c = "walk config";
+        check(c, "clearance_m", self.clearance_m, 0.05, 1.0, "0.05..1 m")?;
+        check_span(c, "distance_m", self.distance_m, 0.0, 50.0, "ordered, 0..50 m")?;
+        if self.distance_m[1] - self.distance_m[0] < 4.0 * (self.margin_m + STAND_LOOKAHEAD_M) {
+            return Err(WalkError::InvalidValue {
+                context: c.into(),
+                field: "distance_m",
+                value: format!("{:?}", self.distance_m),
+                expected: "a range at least ~1.3 m wide",
+            });
+        }
+        check(c, "check_interval_s", self.check_interval_s, 0.001, 0.1, "0.001..0.1 s")?;
+        check(c, "margin_m", self.margin_m, 0.0, 0.5, "0..0.5 m")?;
+        check(c, "goal_min_m", self.goal_min_m, 0.0, 20.0, "0..20 m")?;
+        for style in Style::ALL {
+            self.gaits.get(style).validate(&format!("gait {style}"))?;
+        }
+        Ok(())
+    }
+}
+
+/// A planned walk: the body trajectory and the footsteps.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Walk {
+    /// Walking style.
+    pub style: Style,
+    /// Walker index (part of every step's sound seed).
+    pub walker: u64,
+    /// Requested duration, seconds; the trajectory covers at least `[0, duration_s]`.
+    pub duration_s: f64,
+    /// The walk's nominal cadence, Hz.
+    pub cadence_hz: f64,
+    /// The walk's nominal step length, metres.
+    pub step_length_m: f64,
+    /// The walk's step width, metres.
+    pub step_width_m: f64,
+    /// Body trajectory.
+    pub trajectory: Trajectory,
+    /// Footsteps in time order.
+    pub footsteps: Vec<Footstep>,
+}
+
+impl Walk {
+    /// Body position at `t_s`, world metres.
+    pub fn position_at(&self, t_s: f64) -> [f64; 2] {
+        self.trajectory.position_at(t_s)
+    }
+
+    /// Facing direction at `t_s`, radians from world +x toward +y.
+    pub fn heading_at(&self, t_s: f64) -> f64 {
+        self.trajectory.heading_at(t_s)
+    }
+
+    /// Whether the person is walking (not standing) at `t_s`.
+    pub fn is_moving(&self, t_s: f64) -> bool {
+        self.trajectory.is_moving(t_s)
+    }
+
+    /// Body speed at `t_s`, m/s.
+    pub fn speed_at(&self, t_s: f64) -> f64 {
+        self.trajectory.speed_at(t_s)
+    }
+
+    /// Footsteps with onset in `[t0_s, t1_s)`.
+    pub fn footsteps_between(&self, t0_s: f64, t1_s: f64) -> &[Footstep] {
+        let a = self.footsteps.partition_point(|f| f.onset_s < t0_s);
+        let b = self.footsteps.partition_point(|f| f.onset_s < t1_s);
+        &self.footsteps[a..b.max(a)]
+    }
+}
+
+/// Plans `duration_s` seconds of walking in `style` around the scene's robot.
+///
+/// Deterministic: the same scene, style, duration, config, `seed` and `walker` give a
+/// bit-identical walk.
+pub fn plan_walk(
+    scene: &Scene,
+    style: Style,
+    duration_s: f64,
+    cfg: &WalkConfig,
+    seed: u64,
+    walker: u64,
+) -> Result<Walk, WalkError> {
+    cfg.validate()?;
+    check("plan_walk", "duration_s", duration_s, 0.0, 1.0e5, "0..1e5 s")?;
+    let ctx = Ctx { plan: scene.floor_plan(), scene, cfg, gait: cfg.gaits.get(style) };
+    let mut last_stuck = 0.0;
+    let mut started = false;
+    for attempt in 0..cfg.max_attempts.max(1) {
+        let mut rng = rng_for(seed, &[WALK_STREAM, walker, attempt as u64]);
+        let Some(start) = ctx.sample_start(&mut rng) else { continue };
+        started = true;
+        match ctx.walk_from(start, style, duration_s, walker, &mut rng) {
+            Ok(walk) => return Ok(walk),
+            Err(t_s) => last_stuck = t_s,
+        }
+    }
+    if !started {
+        return Err(WalkError::NoFreeSpace {
+            size_m: scene.room.size_m,
+            furniture: scene.room.furniture.len(),
+            clearance_m: cfg.clearance_m,
+            distance_m: cfg.distance_m,
+        });
+    }
+    Err(WalkError::Stuck { attempts: cfg.max_attempts.max(1), t_s: last_stuck })
+}
+
+/// Planner state shared by every attempt.
+struct Ctx<'a> {
+    plan: FloorPlan,
+    scene: &'a Scene,
+    cfg: &'a WalkConfig,
+    gait: &'a GaitConfig,
+}
+
+/// The growing walk of one attempt.
+struct State {
+    samples: Vec<PathSample>,
+    footsteps: Vec<Footstep>,
+    pos: [f64; 2],
+    heading: f64,
+    t: f64,
+    foot: Foot,
+    goal: Option<[f64; 2]>,
+}
+
+impl Ctx<'_> {
+    fn clear(&self) -> f64 {
+        self.cfg.clearance_m + self.cfg.margin_m
+    }
+
+    /// Robot constraints at one instant, with `extra` metres of slack on the distance range.
+    fn robot_ok(&self, p: [f64; 2], t_s: f64, extra: f64) -> bool {
+        let pose = self.scene.robot_pose_at(t_s);
+        let d = pose.distance_to(p);
+        let [lo, hi] = self.cfg.distance_m;
+        let m = self.cfg.margin_m + extra;
+        d >= lo + m
+            && d <= hi - m
+            && self.scene.robot.footprint(pose).distance_to_point_m(p) >= self.clear()
+    }
+
+    /// Whether the body can move linearly from `a` at `t0` to `b` at `t1`.
+    fn move_ok(&self, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64) -> bool {
+        if !self.plan.segment_free(a, b, self.clear()) {
+            return false;
+        }
+        let n = ((t1 - t0) / self.cfg.check_interval_s).ceil().max(1.0) as usize;
+        (1..=n).all(|k| {
+            let f = k as f64 / n as f64;
+            let p = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
+            self.robot_ok(p, t0 + f * (t1 - t0), 0.0)
+        })
+    }
+
+    /// The latest time ≤ `t1` until which the body can stand at `p` from `t0`.
+    fn stand_until(&self, p: [f64; 2], t0: f64, t1: f64, extra: f64) -> f64 {
+        let n = ((t1 - t0) / self.cfg.check_interval_s).ceil().max(1.0) as usize;
+        for k in 1..=n {
+            let s = t0 + (t1 - t0) * k as f64 / n as f64;
+            if !self.robot_ok(p, s, extra) {
+                return t0 + (t1 - t0) * (k - 1) as f64 / n as f64;
+            }
+        }
+        t1
+    }
+
+    fn random_point<R: rand::Rng>(&self, rng: &mut R) -> [f64; 2] {
+        let c = self.clear();
+        let [lx, ly] = self.plan.size_m;
+        [uniform(rng, [c, (lx - c).max(c)]), uniform(rng, [c, (ly - c).max(c)])]
+    }
+
+    fn sample_start<R: rand::Rng>(&self, rng: &mut R) -> Option<[f64; 2]> {
+        (0..2000).map(|_| self.random_point(rng)).find(|p| {
+            self.plan.point_free(*p, self.clear()) && self.robot_ok(*p, 0.0, STAND_LOOKAHEAD_M)
+        })
+    }
+
+    /// A waypoint in free space, in line of sight, inside the distance band around the robot.
+    fn choose_goal<R: rand::Rng>(&self, st: &State, rng: &mut R) -> [f64; 2] {
+        let pose = self.scene.robot_pose_at(st.t);
+        let [lo, hi] = self.cfg.distance_m;
+        for _ in 0..48 {
+            let g = self.random_point(rng);
+            let d = pose.distance_to(g);
+            let far = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) >= self.cfg.goal_min_m;
+            if far
+                && d >= lo + STAND_LOOKAHEAD_M
+                && d <= hi - STAND_LOOKAHEAD_M
+                && self.plan.segment_free(st.pos, g, self.clear())
+            {
+                return g;
+            }
+        }
+        let h = uniform(rng, [-PI, PI]);
+        [st.pos[0] + 2.0 * h.cos(), st.pos[1] + 2.0 * h.sin()]
+    }
+
+    /// Stands at the current position until `t_end` or until the robot gets too close/far.
+    fn stand(&self, st: &mut State, t_end: f64, extra: f64) {
+        let until = self.stand_until(st.pos, st.t, t_end, extra);
+        if until > st.t {
+            if let Some(last) = st.samples.last_mut() {
+                last.moving = false;
+            }
+            st.samples.push(PathSample { t_s: until, position_m: st.pos, heading_rad: st.heading, moving: false });
+            st.t = until;
+        }
+    }
+
+    /// Takes one step toward the goal (or, to dodge, any feasible direction); if no step is
+    /// feasible, stands one step period; `Err` when even that is impossible.
+    fn step<R: rand::Rng>(
+        &self,
+        st: &mut State,
+        sampler: &StepSampler,
+        style: Style,
+        walker: u64,
+        rng: &mut R,
+    ) -> Result<(), f64> {
+        let d = sampler.draw(rng);
+        let goal = st.goal.unwrap_or(st.pos);
+        let desired = (goal[1] - st.pos[1]).atan2(goal[0] - st.pos[0]);
+        let turn = wrap_pi(desired - st.heading).clamp(-self.gait.max_turn_per_step_rad, self.gait.max_turn_per_step_rad);
+        let pose = self.scene.robot_pose_at(st.t);
+        let away = (st.pos[1] - pose.y_m).atan2(st.pos[0] - pose.x_m);
+        let near = pose.distance_to(st.pos) < 0.5 * (self.cfg.distance_m[0] + self.cfg.distance_m[1]);
+        let flee = if near { away } else { away + PI };
+        let mut cands = vec![st.heading + turn, desired];
+        for off in [0.0, 0.6, -0.6, 1.2, -1.2, 1.8, -1.8] {
+            cands.push(flee + off);
+        }
+        for _ in 0..8 {
+            cands.push(uniform(rng, [-PI, PI]));
+        }
+        let t1 = st.t + d.period_s;
+        for (k, h) in cands.into_iter().enumerate() {
+            let h = wrap_pi(h);
+            let p = [st.pos[0] + d.length_m * h.cos(), st.pos[1] + d.length_m * h.sin()];
+            if !self.move_ok(st.pos, p, st.t, t1) {
+                continue;
+            }
+            if k >= 2 {
+                st.goal = None; // dodged: pick a new waypoint from here
+            }
+            if let Some(last) = st.samples.last_mut() {
+                last.moving = true;
+                last.heading_rad = h;
+            }
+            st.samples.push(PathSample { t_s: t1, position_m: p, heading_rad: h, moving: false });
+            st.foot = st.foot.other();
+            let lateral = st.foot.side() * sampler.width_m / 2.0;
+            st.footsteps.push(Footstep {
+                index: st.footsteps.len() as u64,
+                walker,
+                onset_s: t1,
+                position_m: [p[0] - lateral * h.sin(), p[1] + lateral * h.cos(), 0.0],
+                foot: st.foot,
+                style,
+                heading_rad: h,
+                speed_m_s: d.length_m / d.period_s,
+                step_length_m: d.length_m,
+            });
+            st.pos = p;
+            st.heading = h;
+            st.t = t1;
+            return Ok(());
+        }
+        if self.stand_until(st.pos, st.t, t1, 0.0) >= t1 {
+            self.stand(st, t1, 0.0);
+            st.goal = None;
+            return Ok(());
+        }
+        Err(st.t)
+    }
+
+    fn walk_from<R: rand::Rng>(
+        &self,
+        start: [f64; 2],
+        style: Style,
+        duration_s: f64,
+        walker: u64,
+        rng: &mut R,
+    ) -> Result<Walk, f64> {
+        let sampler = StepSampler::new(self.gait, rng);
+        let heading = uniform(rng, [-PI, PI]);
+        let mut st = State {
+            samples: vec![PathSample { t_s: 0.0, position_m: start, heading_rad: heading, moving: false }],
+            footsteps: Vec::new(),
+            pos: start,
+            heading,
+            t: 0.0,
+            foot: if rng.random::<bool>() { Foot::Left } else { Foot::Right },
+            goal: None,
+        };
+        while st.t < duration_s {
+            if self.gait.is_bouted() {
+                let stand = uniform(rng, self.gait.stand_s);
+                let t_end = (st.t + stand).min(duration_s);
+                self.stand(&mut st, t_end, STAND_LOOKAHEAD_M);
+                if st.t >= duration_s {
+                    break;
+                }
+                let [n0, n1] = self.gait.steps_per_bout;
+                let n = rng.random_range(n0..=n1.max(n0));
+                st.goal = Some(self.choose_goal(&st, rng));
+                for _ in 0..n {
+                    self.step(&mut st, &sampler, style, walker, rng)?;
+                }
+                continue;
+            }
+            let reached = st.goal.is_some_and(|g| (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) < sampler.length_m);
+            if st.goal.is_none() || reached {
+                if reached && rng.random::<f64>() < self.gait.pause_probability {
+                    let pause = uniform(rng, self.gait.pause_s);
+                    let t_end = (st.t + pause).min(duration_s);
+                    self.stand(&mut st, t_end, STAND_LOOKAHEAD_M);
+                }
+                st.goal = Some(self.choose_goal(&st, rng));
+            }
+            self.step(&mut st, &sampler, style, walker, rng)?;
+        }
+        if st.t < duration_s {
+            // Zero-length stand cut short at the very end: close the trajectory.
+            st.samples.push(PathSample { t_s: duration_s, position_m: st.pos, heading_rad: st.heading, moving: false });
+        }
+        Ok(Walk {
+            style,
+            walker,
+            duration_s,
+            cadence_hz: sampler.cadence_hz,
+            step_length_m: sampler.length_m,
+            step_width_m: sampler.width_m,
+            trajectory: Trajectory { samples: st.samples },
+            footsteps: st.footsteps,
+        })
+    }
+}
