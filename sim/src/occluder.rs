@@ -64,6 +64,16 @@ impl Occluder {
         for (i, v) in [t.x, t.y, t.z].into_iter().enumerate() {
             finite(format!("{field}.pose.translation[{i}]"), v as f64)?;
         }
+        if let Some(c) = self.shape.as_cuboid() {
+            let he = c.half_extents;
+            for (i, v) in [he.x, he.y, he.z].into_iter().enumerate() {
+                positive(format!("{field}.half_extents[{i}]"), v as f64)?;
+            }
+        }
+        let r = self.pose.rotation;
+        for (i, v) in [r.x, r.y, r.z, r.w].into_iter().enumerate() {
+            finite(format!("{field}.pose.rotation[{i}]"), v as f64)?;
+        }
         let bs = self.shape.compute_local_bounding_sphere();
         positive(format!("{field}.shape.radius"), bs.radius() as f64)
     }
