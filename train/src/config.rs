@@ -1,0 +1,246 @@
+//! Experiment configuration: TOML (or JSON) with the paper's values as defaults.
+//!
+//! Every field has a default, so an empty TOML file is the paper's configuration
+//! (`run_train.sh` of the original: lr 1e-4, weight decay 1e-3, batch 40, 75 epochs,
+//! subsample 2 / 1, `--nostill`, empty augmentation p 0.5 w 0.2, loss weights 1e-3 / 0.5 / 1.5).
+//! The sections are `[data]`, `[features]`, `[model]`, `[loss]`, `[optim]`; see `docs/train.md`.
+
+use crate::error::{Error, Result};
+use crate::features::FeatureKind;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Where the data is and how it is split, subsampled and augmented.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct DataConfig {
+    /// The dataset root holding `data.csv` (the original's `--data_dir`).
+    pub data_dir: PathBuf,
+    /// The empty-room folder holding `empty_aug.csv` and `<emptycond>.wav`
+    /// (the original's `--empty_data_dir`). Default: `<data_dir>/empty`.
+    pub empty_dir: Option<PathBuf>,
+    /// Held-out room names (the `room` field of `path`); one or several. Empty = no test split.
+    pub test_rooms: Vec<String>,
+    /// Keep every n-th person row, in `data.csv` order (original `--subsample`, 2).
+    pub subsample: usize,
+    /// Keep every n-th empty row (original `--subsample_empty`, 1).
+    pub subsample_empty: usize,
+    /// Drop `still` clips (original `--nostill`, on in the script).
+    pub drop_still: bool,
+    /// Empty-room augmentation on the training split (original `--empty_aug`).
+    pub empty_aug: bool,
+    /// Probability that a training clip is augmented (0.5).
+    pub empty_aug_prob: f32,
+    /// Mixing weight w of the empty recording (0.2): clip' = n((1-w) n(clip) + w n(empty)).
+    pub empty_w: f32,
+    /// Near/far threshold on `depth`, metres (1.7): label 1 when depth >= threshold.
+    pub depth_threshold: f32,
+    /// Seconds of empty clips used for a room's background profile when the `emptycond`
+    /// key names clips rather than a recording (20 s, i.e. 80 clips at 4 Hz).
+    pub profile_seconds: f32,
+    /// Memory budget for cached (non-augmented) feature maps, MiB.
+    pub cache_mb: usize,
+    /// Optional mic layout file (JSON or TOML, see `layout.rs`); default: looked up in the dataset.
+    pub layout: Option<PathBuf>,
+}
+
+impl Default for DataConfig {
+    fn default() -> Self {
+        DataConfig {
+            data_dir: PathBuf::from("data"),
+            empty_dir: None,
+            test_rooms: Vec::new(),
+            subsample: 2,
+            subsample_empty: 1,
+            drop_still: true,
+            empty_aug: true,
+            empty_aug_prob: 0.5,
+            empty_w: 0.2,
+            depth_threshold: 1.7,
+            profile_seconds: 20.0,
+            cache_mb: 1024,
+            layout: None,
+        }
+    }
+}
+
+impl DataConfig {
+    /// The empty-room folder: `empty_dir` or `<data_dir>/empty`.
+    pub fn empty_dir(&self) -> PathBuf {
+        self.empty_dir.clone().unwrap_or_else(|| self.data_dir.join("empty"))
+    }
+}
+
+/// Input features.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct FeatureConfig {
+    /// `paper` (dB of |Re| + Im, per mic) or `logmag-ipd` (ours, see `features.rs`).
+    pub kind: FeatureKind,
+}
+
+impl Default for FeatureConfig {
+    fn default() -> Self {
+        FeatureConfig { kind: FeatureKind::Paper }
+    }
+}
+
+/// Loss weights (the original's `--reg_w`, `--depth_w`, `--cls_w`).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct LossConfig {
+    /// Weight of the wrap-around L1 angle loss, in pixels of a 1440-px panorama (1e-3).
+    pub reg_w: f32,
+    /// Weight of the near/far BCE (0.5).
+    pub depth_w: f32,
+    /// Weight of the presence BCE (1.5).
+    pub cls_w: f32,
+    /// Presence pos_weight; `None` = n_empty / n_person of the training split (the original's
+    /// effective behaviour: its `--cls_posw` flag is overwritten).
+    pub cls_pos_weight: Option<f32>,
+}
+
+impl Default for LossConfig {
+    fn default() -> Self {
+        LossConfig { reg_w: 1e-3, depth_w: 0.5, cls_w: 1.5, cls_pos_weight: None }
+    }
+}
+
+/// Optimisation settings.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct OptimConfig {
+    /// Adam learning rate (1e-4).
+    pub lr: f64,
+    /// Coupled L2 weight decay, as torch Adam's `weight_decay` (1e-3).
+    pub weight_decay: f32,
+    /// Training batch size (40). The last partial batch is dropped, as in the original.
+    pub batch_size: usize,
+    /// Test batch size (16).
+    pub test_batch_size: usize,
+    /// Epochs (75).
+    pub epochs: usize,
+    /// Stop each epoch after this many steps (for quick runs and tests).
+    pub max_steps_per_epoch: Option<usize>,
+    /// Evaluate on the test split after every epoch (the original does).
+    pub eval_every_epoch: bool,
+    /// Master seed: model init, shuffling and augmentation.
+    pub seed: u64,
+}
+
+impl Default for OptimConfig {
+    fn default() -> Self {
+        OptimConfig {
+            lr: 1e-4,
+            weight_decay: 1e-3,
+            batch_size: 40,
+            test_batch_size: 16,
+            epochs: 75,
+            max_steps_per_epoch: None,
+            eval_every_epoch: true,
+            seed: 0,
+        }
+    }
+}
+
+/// Fine-tuning options (used by `finetune`).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct FinetuneConfig {
+    /// The run folder whose final weights initialise the model.
+    pub init: Option<PathBuf>,
+    /// Freeze the shared per-mic encoder (and the back-sub CNN).
+    pub freeze_encoder: bool,
+}
+
+/// A whole experiment: the run's `config.json` holds one of these.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExperimentConfig {
+    /// Data.
+    pub data: DataConfig,
+    /// Features.
+    pub features: FeatureConfig,
+    /// Model.
+    pub model: crate::model::ModelConfig,
+    /// Losses.
+    pub loss: LossConfig,
+    /// Optimiser and schedule.
+    pub optim: OptimConfig,
+    /// Fine-tuning.
+    pub finetune: FinetuneConfig,
+    /// The run folder (checkpoints, curves, reports).
+    pub out: PathBuf,
+    /// Show a progress bar (only drawn on a terminal).
+    pub progress: bool,
+}
+
+impl ExperimentConfig {
+    /// Reads a TOML (or, by extension `.json`, JSON) experiment config.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(Error::io(path))?;
+        if path.extension().is_some_and(|e| e == "json") {
+            serde_json::from_str(&text)
+                .map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })
+        } else {
+            toml::from_str(&text).map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })
+        }
+    }
+
+    /// Writes the config as pretty JSON.
+    pub fn save_json(&self, path: &Path) -> Result<()> {
+        let s = serde_json::to_string_pretty(self).map_err(|e| Error::Numeric(e.to_string()))?;
+        std::fs::write(path, s).map_err(Error::io(path))
+    }
+
+    /// Checks ranges; errors name the setting.
+    pub fn validate(&self) -> Result<()> {
+        let d = &self.data;
+        if d.subsample == 0 {
+            return Err(Error::invalid("data.subsample", d.subsample, "must be >= 1"));
+        }
+        if d.subsample_empty == 0 {
+            return Err(Error::invalid("data.subsample_empty", d.subsample_empty, "must be >= 1"));
+        }
+        if !(0.0..=1.0).contains(&d.empty_aug_prob) {
+            return Err(Error::invalid("data.empty_aug_prob", d.empty_aug_prob, "must be in [0, 1]"));
+        }
+        if !(0.0..=1.0).contains(&d.empty_w) {
+            return Err(Error::invalid("data.empty_w", d.empty_w, "must be in [0, 1]"));
+        }
+        let o = &self.optim;
+        if o.batch_size == 0 {
+            return Err(Error::invalid("optim.batch_size", o.batch_size, "must be >= 1"));
+        }
+        if o.test_batch_size == 0 {
+            return Err(Error::invalid("optim.test_batch_size", o.test_batch_size, "must be >= 1"));
+        }
+        if !(o.lr > 0.0 && o.lr.is_finite()) {
+            return Err(Error::invalid("optim.lr", o.lr, "must be a positive number"));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::ModelKind;
+
+    #[test]
+    fn empty_toml_is_the_paper_config() {
+        let c: ExperimentConfig = toml::from_str("").unwrap();
+        assert_eq!(c.optim.lr, 1e-4);
+        assert_eq!(c.optim.batch_size, 40);
+        assert_eq!(c.optim.epochs, 75);
+        assert_eq!(c.data.subsample, 2);
+        assert_eq!(c.loss.cls_w, 1.5);
+        assert_eq!(c.model.kind, ModelKind::Paper);
+    }
+
+    #[test]
+    fn unknown_fields_are_rejected() {
+        let e = toml::from_str::<ExperimentConfig>("[optim]\nlearning_rate = 1\n");
+        assert!(e.is_err());
+    }
+}

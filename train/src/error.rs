@@ -1,0 +1,110 @@
+//! The crate's one error enum. Every variant names the file, the field or the value at fault.
+
+use std::path::PathBuf;
+
+/// Errors of `sneak-train`, split by phase: reading a dataset or config, then running.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// An I/O error on a named file.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file or folder.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// A WAV file could not be read or written.
+    #[error("{path}: WAV error: {source}")]
+    Wav {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: hound::Error,
+    },
+    /// A WAV file has the wrong shape or rate.
+    #[error("{path}: {what}")]
+    WavShape {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong, with the value found.
+        what: String,
+    },
+    /// A CSV file could not be parsed.
+    #[error("{path}: CSV error: {source}")]
+    Csv {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: csv::Error,
+    },
+    /// A CSV field holds a value that cannot be used.
+    #[error("{path}, row {row}, column `{field}`: bad value {value:?}: {why}")]
+    Field {
+        /// The file.
+        path: PathBuf,
+        /// 1-based data row (header excluded).
+        row: usize,
+        /// Column name.
+        field: String,
+        /// The offending value.
+        value: String,
+        /// Why it is rejected.
+        why: String,
+    },
+    /// A config file (TOML or JSON) could not be parsed.
+    #[error("{path}: config error: {msg}")]
+    Config {
+        /// The file.
+        path: PathBuf,
+        /// Parser message.
+        msg: String,
+    },
+    /// A setting has an invalid value.
+    #[error("setting `{field}` = {value:?}: {why}")]
+    Invalid {
+        /// The setting's name.
+        field: String,
+        /// Its value.
+        value: String,
+        /// Why it is rejected.
+        why: String,
+    },
+    /// The split or the dataset holds nothing usable.
+    #[error("{0}")]
+    Empty(String),
+    /// A model record or optimiser checkpoint could not be saved or loaded.
+    #[error("{path}: record error: {msg}")]
+    Record {
+        /// The file.
+        path: PathBuf,
+        /// The underlying message.
+        msg: String,
+    },
+    /// A numeric failure (NaN loss, tensor conversion).
+    #[error("numeric error: {0}")]
+    Numeric(String),
+    /// Plotting the training curves failed.
+    #[error("{path}: plot error: {msg}")]
+    Plot {
+        /// The PNG file.
+        path: PathBuf,
+        /// Message.
+        msg: String,
+    },
+}
+
+/// The crate's result alias.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl Error {
+    /// An [`Error::Io`] for `path`.
+    pub fn io(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Error {
+        let path = path.into();
+        move |source| Error::Io { path, source }
+    }
+    /// An [`Error::Invalid`] for a setting.
+    pub fn invalid(field: &str, value: impl std::fmt::Display, why: &str) -> Error {
+        Error::Invalid { field: field.to_string(), value: value.to_string(), why: why.to_string() }
+    }
+}

@@ -1,0 +1,276 @@
+//! Spectrogram features, exactly as the original (`dataset.py`), plus one set of our own.
+//!
+//! **`paper`** (2 channels per mic). The clip is first scaled by one RMS gain to 0.02 (all
+//! channels together, [`crate::audio::normalize_rms`]). Then, per mic, a centred STFT with
+//! n_fft 512, a periodic Hann window of 512, hop 128 and zero padding of 256 on each side gives
+//! 257 bins × 345 frames for 44 100 samples (librosa 0.10 `stft(center=True, pad_mode="constant")`).
+//! Channel 0 is `librosa.amplitude_to_db(real(X), ref=np.max)`:
+//! 20·log10(max(|Re X|, 1e-5) / max(max|Re X|, 1e-5)), floored at (its maximum − 80 dB), so in
+//! [−80, 0]; the reference is per clip and per mic. Channel 1 is the linear Im X.
+//!
+//! **`logmag-ipd`** (ours, 3 channels per mic, for the ablations). Channel 0 is the log magnitude
+//! |X| in dB relative to the loudest bin of *all* mics (so inter-mic level differences survive),
+//! floored at −80 dB and mapped to [0, 1] by (dB + 80)/80. Channels 1 and 2 are cos and sin of the
+//! inter-mic phase difference φ_i − φ_{(i+1) mod M} (a ring of mic pairs; for one mic both are
+//! cos 0 = 1 and sin 0 = 0). All channels are bounded, unlike the paper's raw Im.
+//!
+//! Feature maps are stored row-major as `[mic][channel][bin][frame]` in one `Vec<f32>`.
+
+use realfft::RealFftPlanner;
+use serde::{Deserialize, Serialize};
+
+/// FFT size (512).
+pub const N_FFT: usize = 512;
+/// Hop length (128).
+pub const HOP: usize = 128;
+/// Frequency bins, n_fft/2 + 1 (257).
+pub const N_BINS: usize = N_FFT / 2 + 1;
+/// dB floor below the maximum (librosa `top_db` = 80).
+pub const TOP_DB: f32 = 80.0;
+/// librosa `amin` for amplitudes (1e-5).
+pub const AMIN: f32 = 1e-5;
+
+/// Frames of a centred STFT of `n` samples: 1 + n / hop (345 for 44 100).
+pub fn n_frames(n: usize) -> usize {
+    1 + n / HOP
+}
+
+/// Which feature set.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq, Hash, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum FeatureKind {
+    /// The original's: dB of |Re X| (per-mic reference) and linear Im X.
+    #[default]
+    Paper,
+    /// Ours: global-reference log magnitude plus cos/sin of ring inter-mic phase differences.
+    LogmagIpd,
+}
+
+impl FeatureKind {
+    /// Channels per mic (2 or 3).
+    pub fn channels(self) -> usize {
+        match self {
+            FeatureKind::Paper => 2,
+            FeatureKind::LogmagIpd => 3,
+        }
+    }
+    /// Parses `paper` / `logmag-ipd`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "paper" => Some(FeatureKind::Paper),
+            "logmag-ipd" => Some(FeatureKind::LogmagIpd),
+            _ => None,
+        }
+    }
+}
+
+/// Shape of one clip's feature map: mics, channels per mic, bins, frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct FeatureShape {
+    /// Mics.
+    pub mics: usize,
+    /// Channels per mic.
+    pub channels: usize,
+    /// Frequency bins (257).
+    pub bins: usize,
+    /// Frames (345 for 1 s).
+    pub frames: usize,
+}
+
+impl FeatureShape {
+    /// For `mics` mics, `kind` features and clips of `samples` samples.
+    pub fn new(mics: usize, kind: FeatureKind, samples: usize) -> Self {
+        FeatureShape { mics, channels: kind.channels(), bins: N_BINS, frames: n_frames(samples) }
+    }
+    /// Total floats.
+    pub fn len(&self) -> usize {
+        self.mics * self.channels * self.bins * self.frames
+    }
+    /// True for a zero-sized shape.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// A centred, zero-padded STFT (periodic Hann window of n_fft). Reusable across calls.
+pub struct Stft {
+    fft: std::sync::Arc<dyn realfft::RealToComplex<f32>>,
+    window: Vec<f32>,
+    inbuf: Vec<f32>,
+    outbuf: Vec<realfft::num_complex::Complex<f32>>,
+    scratch: Vec<realfft::num_complex::Complex<f32>>,
+}
+
+impl Default for Stft {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Stft {
+    /// Plans the 512-point real FFT.
+    pub fn new() -> Self {
+        let fft = RealFftPlanner::<f32>::new().plan_fft_forward(N_FFT);
+        // scipy.signal.get_window("hann", 512, fftbins=True): periodic.
+        let window = (0..N_FFT)
+            .map(|n| (0.5 - 0.5 * (2.0 * std::f64::consts::PI * n as f64 / N_FFT as f64).cos()) as f32)
+            .collect();
+        let inbuf = fft.make_input_vec();
+        let outbuf = fft.make_output_vec();
+        let scratch = fft.make_scratch_vec();
+        Stft { fft, window, inbuf, outbuf, scratch }
+    }
+
+    /// STFT of `x`: (re, im), each `[bin][frame]` row-major, 257 × (1 + len/128).
+    pub fn process(&mut self, x: &[f32]) -> (Vec<f32>, Vec<f32>) {
+        let t = n_frames(x.len());
+        let mut re = vec![0.0; N_BINS * t];
+        let mut im = vec![0.0; N_BINS * t];
+        let half = (N_FFT / 2) as isize;
+        for f in 0..t {
+            let start = (f * HOP) as isize - half;
+            for k in 0..N_FFT {
+                let i = start + k as isize;
+                let v = if i >= 0 && (i as usize) < x.len() { x[i as usize] } else { 0.0 };
+                self.inbuf[k] = v * self.window[k];
+            }
+            // Lengths are the planner's own, so this cannot fail.
+            let _ = self.fft.process_with_scratch(&mut self.inbuf, &mut self.outbuf, &mut self.scratch);
+            for (b, c) in self.outbuf.iter().enumerate() {
+                re[b * t + f] = c.re;
+                im[b * t + f] = c.im;
+            }
+        }
+        (re, im)
+    }
+}
+
+/// librosa `amplitude_to_db(a, ref=np.max, amin=1e-5, top_db=80)` in place on magnitudes.
+fn amplitude_to_db_ref_max(mag: &mut [f32], reference: f32) {
+    let r = 20.0 * reference.max(AMIN).log10();
+    let mut mx = f32::NEG_INFINITY;
+    for v in mag.iter_mut() {
+        *v = 20.0 * v.max(AMIN).log10() - r;
+        mx = mx.max(*v);
+    }
+    let floor = mx - TOP_DB;
+    for v in mag.iter_mut() {
+        *v = v.max(floor);
+    }
+}
+
+/// Features of RMS-normalised audio (normalise first with [`crate::audio::normalize_rms`]).
+/// Returns `[mic][channel][bin][frame]`.
+pub fn compute(kind: FeatureKind, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
+    let m = channels.len();
+    let n = channels.first().map_or(0, Vec::len);
+    let shape = FeatureShape::new(m, kind, n);
+    let plane = shape.bins * shape.frames;
+    let mut out = vec![0.0; shape.len()];
+    let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
+    match kind {
+        FeatureKind::Paper => {
+            for (i, (re, im)) in spectra.iter().enumerate() {
+                let base = i * 2 * plane;
+                let mut mag: Vec<f32> = re.iter().map(|v| v.abs()).collect();
+                let mx = mag.iter().cloned().fold(0.0f32, f32::max);
+                amplitude_to_db_ref_max(&mut mag, mx);
+                out[base..base + plane].copy_from_slice(&mag);
+                out[base + plane..base + 2 * plane].copy_from_slice(im);
+            }
+        }
+        FeatureKind::LogmagIpd => {
+            let mut gmax = 0.0f32;
+            for (re, im) in &spectra {
+                for (a, b) in re.iter().zip(im) {
+                    gmax = gmax.max(a.hypot(*b));
+                }
+            }
+            let r = 20.0 * gmax.max(AMIN).log10();
+            for i in 0..m {
+                let (re, im) = &spectra[i];
+                let (re2, im2) = &spectra[(i + 1) % m];
+                let base = i * 3 * plane;
+                for p in 0..plane {
+                    let db = (20.0 * re[p].hypot(im[p]).max(AMIN).log10() - r).max(-TOP_DB);
+                    out[base + p] = (db + TOP_DB) / TOP_DB;
+                    let d = im[p].atan2(re[p]) - im2[p].atan2(re2[p]);
+                    out[base + plane + p] = d.cos();
+                    out[base + 2 * plane + p] = d.sin();
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Normalises a copy of `channels` to RMS 0.02 and computes its features.
+pub fn features_of(kind: FeatureKind, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
+    let mut c = channels.to_vec();
+    crate::audio::normalize_rms(&mut c);
+    compute(kind, &c, stft)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(v: &[f32], s: FeatureShape, mic: usize, ch: usize, bin: usize, frame: usize) -> f32 {
+        v[((mic * s.channels + ch) * s.bins + bin) * s.frames + frame]
+    }
+
+    #[test]
+    fn shape_is_2_257_345_per_mic() {
+        let x = vec![vec![0.1f32; 44100]; 4];
+        let f = features_of(FeatureKind::Paper, &x, &mut Stft::new());
+        let s = FeatureShape::new(4, FeatureKind::Paper, 44100);
+        assert_eq!((s.channels, s.bins, s.frames), (2, 257, 345));
+        assert_eq!(f.len(), 4 * 2 * 257 * 345);
+        let s3 = FeatureShape::new(4, FeatureKind::LogmagIpd, 44100);
+        assert_eq!(features_of(FeatureKind::LogmagIpd, &x, &mut Stft::new()).len(), s3.len());
+    }
+
+    /// Hand-checked: a constant signal. A periodic Hann window of N sums to N/2 and its DFT is
+    /// N/2 at bin 0 and −N/4 at bins ±1, zero elsewhere. So, in a frame fully inside the clip,
+    /// |Re| is 256·a at bin 0 (the maximum: 0 dB), 128·a at bin 1 (20·log10(1/2) = −6.02 dB) and
+    /// ~0 elsewhere (floored at −80 dB); Im is 0.
+    #[test]
+    fn constant_signal_hand_checked() {
+        let x = vec![vec![0.3f32; 44100]];
+        let s = FeatureShape::new(1, FeatureKind::Paper, 44100);
+        let f = features_of(FeatureKind::Paper, &x, &mut Stft::new());
+        let t = 100;
+        assert!(at(&f, s, 0, 0, 0, t).abs() < 1e-3);
+        assert!((at(&f, s, 0, 0, 1, t) + 6.0206).abs() < 1e-3);
+        assert!((at(&f, s, 0, 0, 5, t) + 80.0).abs() < 1e-3);
+        assert!(at(&f, s, 0, 1, 0, t).abs() < 1e-4);
+        // Edge frame 0 is half zero padding: smaller, but finite and >= -80.
+        assert!(at(&f, s, 0, 0, 0, 0) < 0.0 && at(&f, s, 0, 0, 0, 0) >= -80.0);
+    }
+
+    /// Hand-checked: sin(2π·64·n/512) of amplitude A. Frame starts are multiples of 128 − 256,
+    /// so every inner frame sees the same phase, and X[64] = −i·(N/4)·A = −128·A·i. After RMS
+    /// normalisation to 0.02, A = 0.02·√2, so Im X[64] = −128·0.028284 = −3.6204.
+    #[test]
+    fn sine_imaginary_part_hand_checked() {
+        let x: Vec<f32> =
+            (0..44100).map(|n| (2.0 * std::f64::consts::PI * 64.0 * n as f64 / 512.0).sin() as f32).collect();
+        let s = FeatureShape::new(1, FeatureKind::Paper, 44100);
+        let f = features_of(FeatureKind::Paper, &[x], &mut Stft::new());
+        let im = at(&f, s, 0, 1, 64, 150);
+        assert!((im + 128.0 * 0.02 * 2f32.sqrt()).abs() < 2e-3, "{im}");
+        // Re at bin 64 is ~0, so channel 0 there is at the floor, well below the Im peak.
+        assert!(at(&f, s, 0, 0, 64, 150) < -40.0);
+    }
+
+    #[test]
+    fn logmag_keeps_inter_mic_level() {
+        let a: Vec<f32> = (0..44100).map(|n| ((n * 7919) % 1000) as f32 / 1000.0 - 0.5).collect();
+        let b: Vec<f32> = a.iter().map(|v| v * 0.5).collect();
+        let s = FeatureShape::new(2, FeatureKind::LogmagIpd, 44100);
+        let f = features_of(FeatureKind::LogmagIpd, &[a, b], &mut Stft::new());
+        let d = (at(&f, s, 0, 0, 40, 100) - at(&f, s, 1, 0, 40, 100)) * 80.0;
+        assert!((d - 6.0206).abs() < 0.01, "{d}");
+        assert!((at(&f, s, 0, 1, 40, 100) - 1.0).abs() < 1e-4); // same phase: cos 0
+    }
+}

@@ -1,0 +1,77 @@
+//! Mic geometry, read for the GCC-PHAT / SRP-PHAT baselines.
+//!
+//! File format (JSON, or TOML with the same fields), positions in metres in the robot frame
+//! (x forward, y left, z up; azimuth θ counter-clockwise from +x), mics in WAV channel order:
+//!
+//! ```json
+//! { "name": "stretch-4", "mics": [ { "position": [0.1, 0.1, 1.0] }, { "position": [0.1, -0.1, 1.0] } ] }
+//! ```
+//!
+//! `name` and any other per-mic fields are optional and ignored. Looked up, in order: the
+//! `--layout FILE` flag (`data.layout`), `DIR/meta/layout.json`, `DIR/layout.json`,
+//! `DIR/layout.toml`.
+
+use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// One mic.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Mic {
+    /// Position [x, y, z], metres, robot frame.
+    pub position: [f64; 3],
+}
+
+/// A mic array.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Layout {
+    /// Optional name.
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Mics in channel order.
+    pub mics: Vec<Mic>,
+}
+
+impl Layout {
+    /// Reads a layout file (JSON unless the extension is `.toml`).
+    pub fn load(path: &Path) -> Result<Layout> {
+        let text = std::fs::read_to_string(path).map_err(Error::io(path))?;
+        let l: Layout = if path.extension().is_some_and(|e| e == "toml") {
+            toml::from_str(&text).map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })?
+        } else {
+            serde_json::from_str(&text).map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })?
+        };
+        if l.mics.is_empty() {
+            return Err(Error::Config { path: path.into(), msg: "`mics` is empty".into() });
+        }
+        Ok(l)
+    }
+
+    /// Finds the layout of a dataset: `explicit`, else the first of `meta/layout.json`,
+    /// `layout.json`, `layout.toml` under `data_dir`. `Ok(None)` when there is none.
+    pub fn find(data_dir: &Path, explicit: Option<&Path>) -> Result<Option<(Layout, PathBuf)>> {
+        if let Some(p) = explicit {
+            return Ok(Some((Layout::load(p)?, p.to_path_buf())));
+        }
+        for rel in ["meta/layout.json", "layout.json", "layout.toml"] {
+            let p = data_dir.join(rel);
+            if p.is_file() {
+                return Ok(Some((Layout::load(&p)?, p)));
+            }
+        }
+        Ok(None)
+    }
+
+    /// Writes the layout as JSON.
+    pub fn save_json(&self, path: &Path) -> Result<()> {
+        let s = serde_json::to_string_pretty(self).map_err(|e| Error::Numeric(e.to_string()))?;
+        std::fs::write(path, s).map_err(Error::io(path))
+    }
+
+    /// A square of 4 mics with half-side `h` metres at height `z` (front-left, front-right,
+    /// back-left, back-right), the shape of a Stretch-mounted 4-mic array.
+    pub fn square4(h: f64, z: f64) -> Layout {
+        let p = [[h, h, z], [h, -h, z], [-h, h, z], [-h, -h, z]];
+        Layout { name: Some(format!("square4-{h}")), mics: p.iter().map(|&position| Mic { position }).collect() }
+    }
+}

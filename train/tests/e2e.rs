@@ -1,0 +1,60 @@
+//! End to end: the `small` model trained for a bounded number of steps on a tiny dataset beats
+//! the 90° of chance on a held-out room by a wide margin; resume continues a run.
+//!
+//! By default the dataset is the generated fixture. Point it at another dataset in the same
+//! layout with `SNEAK_TRAIN_E2E_DATA=DIR SNEAK_TRAIN_E2E_TEST_ROOM=ROOM` (optional
+//! `SNEAK_TRAIN_E2E_EPOCHS`, `SNEAK_TRAIN_E2E_MAX_MAE`).
+
+use sneak_train::config::ExperimentConfig;
+use sneak_train::features::FeatureKind;
+use sneak_train::fixture::{FixtureConfig, write_fixture};
+use sneak_train::model::ModelKind;
+use sneak_train::training::{self, TrainOptions};
+use std::path::PathBuf;
+
+fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
+    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
+}
+
+#[test]
+fn small_model_learns_direction_on_held_out_room() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (data, room) = match std::env::var("SNEAK_TRAIN_E2E_DATA") {
+        Ok(d) => (PathBuf::from(d), std::env::var("SNEAK_TRAIN_E2E_TEST_ROOM").expect("set SNEAK_TRAIN_E2E_TEST_ROOM too")),
+        Err(_) => {
+            let d = tmp.path().join("data");
+            write_fixture(&d, &FixtureConfig { per_bucket: 8, empty_per_robot: 4, ..Default::default() }).unwrap();
+            (d, "room-c".to_string())
+        }
+    };
+    let mut cfg = ExperimentConfig::default();
+    cfg.data.data_dir = data;
+    cfg.data.test_rooms = vec![room];
+    cfg.data.subsample = 1;
+    cfg.features.kind = FeatureKind::LogmagIpd;
+    cfg.model.kind = ModelKind::Small;
+    cfg.optim.batch_size = 16;
+    cfg.optim.lr = 2e-3;
+    cfg.optim.epochs = env("SNEAK_TRAIN_E2E_EPOCHS", 16);
+    cfg.optim.eval_every_epoch = false;
+    cfg.out = tmp.path().join("run");
+    let opts = TrainOptions { quiet: true, ..Default::default() };
+    // Train half, "kill", resume for the rest.
+    let full = cfg.optim.epochs;
+    cfg.optim.epochs = full / 2;
+    let first = training::train(&cfg, &opts).unwrap();
+    assert_eq!(first.epochs, full / 2);
+    cfg.optim.epochs = full;
+    let s = training::train(&cfg, &TrainOptions { resume: true, ..opts }).unwrap();
+    assert_eq!(s.epochs, full);
+    assert_eq!(s.steps, 2 * first.steps);
+    let r = s.test.expect("test report");
+    let mae = r.overall.mae_deg.unwrap();
+    eprintln!("{}", r.to_markdown());
+    let max: f64 = env("SNEAK_TRAIN_E2E_MAX_MAE", 45.0);
+    assert!(mae < max, "held-out MAE {mae:.1}° not below {max}°");
+    assert!(cfg.out.join("curves.png").is_file() && cfg.out.join("metrics.csv").is_file());
+    // The saved run evaluates to the same figure.
+    let e = sneak_train::eval::evaluate(&cfg.out, &cfg.data, 16, false).unwrap();
+    assert!((e.overall.mae_deg.unwrap() - mae).abs() < 1e-6);
+}

@@ -1,0 +1,104 @@
+//! The reader on the generated fixture: split, subsampling, still-dropping, profiles, augmentation.
+
+use sneak_train::config::DataConfig;
+use sneak_train::data::{self, ClipSet, Movement};
+use sneak_train::features::{FeatureKind, Stft};
+use sneak_train::fixture::{FixtureConfig, write_fixture};
+
+fn fixture() -> (tempfile::TempDir, DataConfig) {
+    let dir = tempfile::tempdir().unwrap();
+    let cfg = FixtureConfig { per_bucket: 4, still_per_robot: 2, empty_per_robot: 3, ..Default::default() };
+    write_fixture(dir.path(), &cfg).unwrap();
+    let d = DataConfig { data_dir: dir.path().to_path_buf(), test_rooms: vec!["room-b".into()], ..Default::default() };
+    (dir, d)
+}
+
+#[test]
+fn split_subsample_and_still_semantics() {
+    let (_dir, cfg) = fixture();
+    let rows = data::read_csv(&cfg.data_dir, cfg.depth_threshold).unwrap();
+    // 3 rooms × 2 robot states × (3 moves × 4 + 2 still + 3 empty).
+    assert_eq!(rows.len(), 3 * 2 * (12 + 2 + 3));
+    assert_eq!(data::rooms(&rows), vec!["room-a", "room-b", "room-c"]);
+    let (train, test) = data::split(rows.clone(), &cfg).unwrap();
+    assert!(test.clips.iter().all(|c| c.meta.room == "room-b"));
+    assert!(train.clips.iter().all(|c| c.meta.room != "room-b"));
+    // Test side: 28 person rows (incl. 4 still) → every 2nd = 14; 6 empties kept; pos_weight
+    // = 6 / 14 computed before the stills are dropped.
+    assert!((test.pos_weight - 6.0 / 14.0).abs() < 1e-6, "{}", test.pos_weight);
+    assert!(test.clips.iter().all(|c| c.meta.movement != Movement::Still));
+    let persons: Vec<_> = test.clips.iter().filter(|c| c.person).collect();
+    let expected: Vec<String> = rows
+        .iter()
+        .filter(|c| c.meta.room == "room-b" && c.person)
+        .step_by(2)
+        .filter(|c| c.meta.movement != Movement::Still)
+        .map(|c| c.path.clone())
+        .collect();
+    assert_eq!(persons.iter().map(|c| c.path.clone()).collect::<Vec<_>>(), expected);
+    // Persons first, then empties.
+    let first_empty = test.clips.iter().position(|c| !c.person).unwrap();
+    assert!(test.clips[first_empty..].iter().all(|c| !c.person));
+    assert_eq!(test.clips.len() - first_empty, 6);
+    // Keeping stills.
+    let keep = DataConfig { drop_still: false, ..cfg.clone() };
+    let (_, t2) = data::split(rows.clone(), &keep).unwrap();
+    assert!(t2.clips.iter().any(|c| c.meta.movement == Movement::Still));
+    // Unknown room is an error naming it.
+    let bad = DataConfig { test_rooms: vec!["nowhere".into()], ..cfg };
+    let e = data::split(rows, &bad).unwrap_err().to_string();
+    assert!(e.contains("nowhere"), "{e}");
+}
+
+#[test]
+fn labels_profiles_and_augmentation() {
+    let (_dir, mut cfg) = fixture();
+    cfg.subsample = 1;
+    let rows = data::read_csv(&cfg.data_dir, cfg.depth_threshold).unwrap();
+    for c in rows.iter().filter(|c| c.person) {
+        assert!((c.theta - 2.0 * std::f32::consts::PI * c.centerpoint_x / 1440.0).abs() < 1e-4);
+        assert_eq!(c.far, if c.depth >= 1.7 { 1.0 } else { 0.0 });
+    }
+    assert!(rows.iter().filter(|c| !c.person).all(|c| c.far == -1.0));
+    let (train, _) = data::split(rows, &cfg).unwrap();
+    let mics = data::dataset_mics(&cfg.data_dir, &train.clips).unwrap();
+    assert_eq!(mics, 4);
+    let set = ClipSet::new(&cfg, train.clips, FeatureKind::Paper, mics, true).unwrap();
+    // room-a uses an emptycond recording, room-c its own empty clips by prefix.
+    assert!(set.profiles.contains_key("room-a_emptycond"));
+    assert!(set.profiles.contains_key("20240101_room-c_empty"));
+    assert!(set.aug.is_some());
+    let before = set.profiles["room-a_emptycond"].clone();
+    let mut stft = Stft::new();
+    let plain = set.item(0, None, &mut stft).unwrap();
+    assert_eq!(plain.spec.len(), 4 * 2 * 257 * 345);
+    // Same seed → same augmented item; some seed augments (p = 0.5).
+    let mut augmented = 0;
+    for s in 0..8u64 {
+        let a = set.item(0, Some(s), &mut stft).unwrap();
+        let b = set.item(0, Some(s), &mut stft).unwrap();
+        assert_eq!(a.spec, b.spec);
+        if a.spec != plain.spec {
+            augmented += 1;
+            assert_ne!(*a.profile, *before);
+        }
+    }
+    assert!(augmented > 0 && augmented < 8, "{augmented}");
+    // The cached room profile does not drift.
+    assert_eq!(*set.profiles["room-a_emptycond"], *before);
+}
+
+#[test]
+fn bad_csv_values_name_row_and_column() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("data.csv"),
+        "path,person,centerpoint_x,depth,emptycond,classes\n20240101_r-a_p_normal_static_1_0,1,abc,1.0,k,3\n",
+    )
+    .unwrap();
+    let e = data::read_csv(dir.path(), 1.7).unwrap_err().to_string();
+    assert!(e.contains("row 1") && e.contains("centerpoint_x") && e.contains("abc"), "{e}");
+    std::fs::write(dir.path().join("data.csv"), "path,person,centerpoint_x,depth,emptycond\nx_y,1,1,1,k\n").unwrap();
+    let e = data::read_csv(dir.path(), 1.7).unwrap_err().to_string();
+    assert!(e.contains("path") && e.contains("x_y"), "{e}");
+}
