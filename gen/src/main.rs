@@ -24,6 +24,8 @@ enum Command {
     Merge(cmd::merge::Args),
     /// Write the commented default config.
     Init(cmd::init::Args),
+    /// Summarise a dataset: clips per bucket, azimuth/distance histograms, PNR (text + PNG).
+    Inspect(cmd::inspect::Args),
     /// Compute one RIR set from a case file and write it as a WAV (one channel per mic).
     Rir(cmd::rir::Args),
     /// Write dry footstep sounds (one step per WAV) for listening and analysis.
@@ -40,6 +42,7 @@ fn main() -> ExitCode {
         Command::Generate(a) => cmd::generate::run(a),
         Command::Merge(a) => cmd::merge::run(a),
         Command::Init(a) => cmd::init::run(a),
+        Command::Inspect(a) => cmd::inspect::run(a),
         Command::Rir(a) => cmd::rir::run(a),
         Command::Footsteps(a) => cmd::footsteps::run(a),
         Command::Plot(a) => cmd::plot::run(a),

@@ -22,9 +22,9 @@ use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, Shoe};
-use sneak_scenes::{MicLayout, OccluderBox, RobotMotion, RobotPose, Scene, WorldMic};
+use sneak_scenes::{MicLayout, RobotMotion, Scene};
 use sneak_sim::render::{Event, render_events};
-use sneak_sim::{Directivity, Hybrid, Mic, Occluder, RirOptions, RirSet, RirWorkspace, Room, Source, compute_rir_into};
+use sneak_sim::{Hybrid, Mic, RirOptions, RirSet, RirWorkspace, Room, Source, compute_rir_into};
 use std::sync::OnceLock;
 
 /// RMS of the room noise in the written files (≈ −50 dBFS), the same for every recording so
@@ -226,8 +226,8 @@ impl Renderer {
                 let mut srng = crate::seeds::rng(cfg.seed, Stream::Recording, &[rec.index as u64, 2, i as u64]);
                 let signal = self.steps.step(style, ctx.floor, shoe, &mut srng);
                 let pose = scene.robot_pose_at(step.onset_s);
-                let room = acoustic_room(&scene, pose, true);
-                let mics = sim_mics(&scene.world_mics_at(step.onset_s));
+                let room = scene.sim_room(pose);
+                let mics = sim_mics(&scene, step.onset_s);
                 let opts = self.rir_options(&room, tail_seed ^ i as u64);
                 let source = Source::omni([step.position_m[0], step.position_m[1], step.position_m[2].max(0.01)]);
                 let mut rirs = RirSet { fs, rirs: Vec::new() };
@@ -348,6 +348,7 @@ impl Renderer {
         let mut events = Vec::new();
         let mut ws = RirWorkspace::new();
         let mut start = 0usize;
+        let window: Vec<f64> = (0..win).map(|j| 0.5 - 0.5 * (std::f64::consts::TAU * j as f64 / win as f64).cos()).collect();
         // Blocks start at −hop so that the periodic Hann windows sum to one everywhere.
         let mut block = -(hop as i64);
         while block < frames as i64 {
@@ -359,13 +360,12 @@ impl Renderer {
                     if idx < 0 || idx as usize >= frames {
                         0.0
                     } else {
-                        let w = 0.5 - 0.5 * (std::f64::consts::TAU * j as f64 / win as f64).cos();
-                        (dry[idx as usize] as f64 * w) as f32
+                        (dry[idx as usize] as f64 * window[j]) as f32
                     }
                 })
                 .collect();
-            let room = acoustic_room(scene, pose, false);
-            let mics = sim_mics(&scene.world_mics_at(centre_s));
+            let room = scene.room.to_sim(); // the body does not occlude its own base
+            let mics = sim_mics(scene, centre_s);
             let src = Source::omni([pose.x_m, pose.y_m, EGO_SOURCE_Z_M]);
             let opts = self.rir_options(&room, start as u64);
             let mut rirs = RirSet { fs, rirs: Vec::new() };
@@ -432,26 +432,12 @@ fn floor_of(scene: &Scene) -> Floor {
     scene.floor_material().floor_class().name().parse().unwrap_or(Floor::Wood)
 }
 
-/// The scene as a `sneak_sim::Room` at robot pose `pose` (furniture always, robot body optionally).
-pub fn acoustic_room(scene: &Scene, pose: RobotPose, with_robot: bool) -> Room {
-    let abs = scene.room.surface_absorption();
-    let boxes: Vec<OccluderBox> = if with_robot { scene.occluders(pose) } else { scene.room.furniture.iter().map(|f| f.occluder()).collect() };
-    Room {
-        size: scene.room.size_m,
-        walls: abs.map(|b| sneak_sim::Absorption::Bands(sneak_sim::Bands(b))),
-        occluders: boxes
-            .iter()
-            .map(|b| Occluder::cuboid(b.center_m, b.half_extents_m, b.yaw_rad, sneak_sim::Bands(b.transmission)))
-            .collect(),
-    }
-}
-
-/// Scene mics as simulator mics (gains are applied after mixing, so unit here).
-pub fn sim_mics(world: &[WorldMic]) -> Vec<Mic> {
-    world
-        .iter()
-        .map(|m| Mic::new(m.position_m, Directivity { p: m.pattern.omni_weight() }, m.azimuth_rad, m.elevation_rad))
-        .collect()
+/// Scene mics as simulator mics, with unit gain: the per-mic gains are applied after mixing,
+/// because a mic's gain scales everything it hears, not only the footsteps.
+fn sim_mics(scene: &Scene, t_s: f64) -> Vec<Mic> {
+    let mut mics = scene.sim_mics_at(t_s);
+    mics.iter_mut().for_each(|m| m.gain = 1.0);
+    mics
 }
 
 /// Mean power per sample, averaged over channels.

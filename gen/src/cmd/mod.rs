@@ -3,6 +3,7 @@
 pub mod footsteps;
 pub mod generate;
 pub mod init;
+pub mod inspect;
 pub mod layouts;
 pub mod merge;
 pub mod plot;

@@ -170,15 +170,10 @@ impl AmbientNoise {
         let rms = rms_all(&out);
         let hum_amp = 10f64.powf(self.hum_db / 20.0) * std::f64::consts::SQRT_2;
         let phase0: f64 = rng.random::<f64>() * std::f64::consts::TAU;
-        let harmonics = [1.0, 0.5, 0.3, 0.15];
+        let hum = hum_signal(self.hum_hz, phase0, frames, fs_hz);
         for ch in out.iter_mut() {
-            for (t, v) in ch.iter_mut().enumerate() {
-                let mut hum = 0.0;
-                for (h, w) in harmonics.iter().enumerate() {
-                    let f = self.hum_hz * (h + 1) as f64;
-                    hum += w * (std::f64::consts::TAU * f * t as f64 / fs_hz + phase0 * (h + 1) as f64).sin();
-                }
-                *v = *v / rms.max(1e-300) + hum_amp * hum / 1.2;
+            for (v, h) in ch.iter_mut().zip(&hum) {
+                *v = *v / rms.max(1e-300) + hum_amp * h;
             }
         }
         let rms2 = rms_all(&out).max(1e-300);
@@ -186,6 +181,31 @@ impl AmbientNoise {
             .map(|ch| ch.into_iter().map(|v| (v / rms2) as f32).collect())
             .collect()
     }
+}
+
+/// Mains hum: the fundamental and three decaying harmonics, coherent on every mic, with
+/// about unit RMS. Each harmonic is a rotating phasor (one complex multiply per sample)
+/// rather than a `sin` call per sample.
+fn hum_signal(f0_hz: f64, phase0: f64, frames: usize, fs_hz: f64) -> Vec<f64> {
+    const WEIGHTS: [f64; 4] = [1.0, 0.5, 0.3, 0.15];
+    let norm = WEIGHTS.iter().map(|w| w * w).sum::<f64>().sqrt();
+    let mut out = vec![0.0f64; frames];
+    for (h, w) in WEIGHTS.iter().enumerate() {
+        let k = (h + 1) as f64;
+        if k * f0_hz >= 0.45 * fs_hz {
+            break;
+        }
+        let step = Complex::from_polar(1.0, std::f64::consts::TAU * k * f0_hz / fs_hz);
+        let mut z = Complex::from_polar(1.0, phase0 * k);
+        for (i, v) in out.iter_mut().enumerate() {
+            *v += w / norm * z.im;
+            z *= step;
+            if i % 4096 == 4095 {
+                z /= z.norm(); // keep the phasor on the unit circle
+            }
+        }
+    }
+    out
 }
 
 /// RMS over all samples of all channels.

@@ -135,13 +135,17 @@ impl EgoNoise {
             // rolling part has unit RMS at the reference speed.
             let rolling = lp / ((1.0 - a) / (1.0 + a)).sqrt() * drive;
             let f0 = self.pole_pairs * wheel / std::f64::consts::TAU;
-            phase = (phase + std::f64::consts::TAU * f0 / fs_hz) % (std::f64::consts::TAU * 1e6);
+            phase = (phase + std::f64::consts::TAU * f0 / fs_hz) % std::f64::consts::TAU;
+            // sin(h·φ) for all harmonics from one sin/cos pair (Chebyshev recurrence).
+            let (s1, c1) = phase.sin_cos();
+            let (mut sh, mut ch) = (s1, c1);
             let mut whine = 0.0;
             for (h, amp) in self.harmonics.iter().enumerate() {
-                let fh = f0 * (h + 1) as f64;
-                if fh < 0.45 * fs_hz {
-                    whine += amp * (phase * (h + 1) as f64).sin();
+                if f0 * (h + 1) as f64 >= 0.45 * fs_hz {
+                    break;
                 }
+                whine += amp * sh;
+                (sh, ch) = (sh * c1 + ch * s1, ch * c1 - sh * s1);
             }
             whine *= whine_amp * std::f64::consts::SQRT_2 / norm_h * drive.min(1.5);
             travelled_m += (v.abs() + w.abs() * self.half_track_m) / fs_hz;

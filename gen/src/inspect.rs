@@ -1,0 +1,198 @@
+//! `inspect`: what a dataset folder holds — clips per bucket, azimuth and distance histograms,
+//! person-to-noise ratios — as text and as a PNG. Reads any Robot-Kidnapper-layout folder;
+//! the richer `meta/clips.csv` is used when present (our datasets).
+
+use crate::error::{GenError, Result};
+use crate::font;
+use plotters::prelude::*;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::Path;
+
+/// Azimuth histogram bin width (degrees).
+pub const THETA_BIN_DEG: f64 = 30.0;
+/// Distance histogram bin width (m).
+pub const R_BIN_M: f64 = 0.5;
+/// Distance histogram range (m).
+pub const R_MAX_M: f64 = 6.0;
+
+/// Summary statistics of a dataset.
+#[derive(Clone, Debug, Default)]
+pub struct Inspection {
+    /// Clips per bucket (`sneaky_static`, …, `empty_dynamic`, plus `still_*`).
+    pub buckets: BTreeMap<String, usize>,
+    /// Rooms and their clip counts.
+    pub rooms: BTreeMap<String, usize>,
+    /// Person clips per 30° azimuth bin (12 bins from 0°).
+    pub theta_hist: Vec<usize>,
+    /// Person clips per 0.5 m distance bin (0–6 m; the last bin takes everything beyond).
+    pub r_hist: Vec<usize>,
+    /// Person-to-noise ratios (dB) per style, one per recording (from `meta/clips.csv`).
+    pub pnr_db: BTreeMap<String, Vec<f64>>,
+}
+
+/// Reads `dir/data.csv` (and `dir/meta/clips.csv` when present).
+pub fn inspect(dir: &Path) -> Result<Inspection> {
+    let data = dir.join("data.csv");
+    let mut rdr = csv::Reader::from_path(&data).map_err(|e| GenError::Output {
+        path: data.clone(),
+        reason: format!("cannot read: {e}"),
+    })?;
+    let headers = rdr.headers().map_err(|e| GenError::Output { path: data.clone(), reason: e.to_string() })?.clone();
+    let col = |name: &str| {
+        headers.iter().position(|h| h == name).ok_or_else(|| GenError::Output {
+            path: data.clone(),
+            reason: format!("has no `{name}` column (columns: {:?})", headers.iter().collect::<Vec<_>>()),
+        })
+    };
+    let (c_path, c_person, c_x, c_depth) = (col("path")?, col("person")?, col("centerpoint_x")?, col("depth")?);
+    let mut ins = Inspection {
+        theta_hist: vec![0; (360.0 / THETA_BIN_DEG) as usize],
+        r_hist: vec![0; (R_MAX_M / R_BIN_M) as usize],
+        ..Default::default()
+    };
+    for (i, row) in rdr.records().enumerate() {
+        let row = row.map_err(|e| GenError::Output { path: data.clone(), reason: format!("row {}: {e}", i + 2) })?;
+        let path = &row[c_path];
+        let fields: Vec<&str> = path.split('_').collect();
+        let bucket = match fields.len() {
+            7 => format!("{}_{}", fields[3], fields[4]),
+            6 => format!("empty_{}", fields[3]),
+            n => {
+                return Err(GenError::Output {
+                    path: data.clone(),
+                    reason: format!("row {}: path {path:?} has {n} '_'-fields (expected 7 or 6)", i + 2),
+                });
+            }
+        };
+        *ins.buckets.entry(bucket).or_default() += 1;
+        if let Some(room) = fields.get(1) {
+            *ins.rooms.entry(room.to_string()).or_default() += 1;
+        }
+        let num = |c: usize, name: &str| -> Result<f64> {
+            row[c].trim().parse::<f64>().map_err(|_| GenError::Output {
+                path: data.clone(),
+                reason: format!("row {}: `{name}` = {:?} is not a number", i + 2, &row[c]),
+            })
+        };
+        if num(c_person, "person")? >= 0.5 {
+            let x = num(c_x, "centerpoint_x")?;
+            if (0.0..1440.0).contains(&x) {
+                let b = ((x / 4.0) / THETA_BIN_DEG) as usize;
+                let last = ins.theta_hist.len() - 1;
+                ins.theta_hist[b.min(last)] += 1;
+            }
+            let d = num(c_depth, "depth")?;
+            if d >= 0.0 {
+                let b = (d / R_BIN_M) as usize;
+                let last = ins.r_hist.len() - 1;
+                ins.r_hist[b.min(last)] += 1;
+            }
+        }
+    }
+    let clips = dir.join("meta").join("clips.csv");
+    if let Ok(mut rdr) = csv::Reader::from_path(&clips) {
+        let mut seen = std::collections::BTreeSet::new();
+        let h = rdr.headers().map(|h| h.clone()).unwrap_or_default();
+        let idx = |n: &str| h.iter().position(|x| x == n);
+        if let (Some(cp), Some(cr), Some(cn)) = (idx("path"), idx("recording"), idx("pnr_db")) {
+            for row in rdr.records().flatten() {
+                let Ok(pnr) = row[cn].parse::<f64>() else { continue };
+                if seen.insert(row[cr].to_string()) {
+                    let style = row[cp].split('_').nth(3).unwrap_or("?").to_string();
+                    ins.pnr_db.entry(style).or_default().push(pnr);
+                }
+            }
+        }
+    }
+    Ok(ins)
+}
+
+fn bar(n: usize, max: usize, width: usize) -> String {
+    "#".repeat(if max == 0 { 0 } else { (n * width).div_ceil(max) })
+}
+
+impl fmt::Display for Inspection {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let total: usize = self.buckets.values().sum();
+        writeln!(f, "{total} clips in {} rooms", self.rooms.len())?;
+        for (b, n) in &self.buckets {
+            writeln!(f, "  {b:16} {n:7}")?;
+        }
+        writeln!(f, "azimuth of person clips (counter-clockwise from the robot's front):")?;
+        let m = self.theta_hist.iter().copied().max().unwrap_or(0);
+        for (i, n) in self.theta_hist.iter().enumerate() {
+            let lo = i as f64 * THETA_BIN_DEG;
+            writeln!(f, "  {lo:5.0}-{:3.0} deg {n:6} {}", lo + THETA_BIN_DEG, bar(*n, m, 40))?;
+        }
+        writeln!(f, "distance of person clips (m; near < 1.7 m):")?;
+        let m = self.r_hist.iter().copied().max().unwrap_or(0);
+        for (i, n) in self.r_hist.iter().enumerate() {
+            let lo = i as f64 * R_BIN_M;
+            let hi = if i + 1 == self.r_hist.len() { "  +".to_string() } else { format!("{:3.1}", lo + R_BIN_M) };
+            writeln!(f, "  {lo:3.1}-{hi} m {n:6} {}", bar(*n, m, 40))?;
+        }
+        if !self.pnr_db.is_empty() {
+            writeln!(f, "person-to-noise ratio per recording (dB): min / median / max")?;
+            for (style, v) in &self.pnr_db {
+                let mut v = v.clone();
+                v.sort_by(f64::total_cmp);
+                writeln!(f, "  {style:8} {:6.1} / {:6.1} / {:6.1}  ({} recordings)", v[0], v[v.len() / 2], v[v.len() - 1], v.len())?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Inspection {
+    /// Draws the two histograms and the bucket counts side by side into a PNG at `path`.
+    pub fn plot(&self, path: &Path) -> Result<()> {
+        font::register();
+        let tmp = crate::io::partial_name(path).with_extension("png");
+        let draw = || -> std::result::Result<(), Box<dyn std::error::Error>> {
+            let root = BitMapBackend::new(&tmp, (1500, 420)).into_drawing_area();
+            root.fill(&WHITE)?;
+            let panels = root.split_evenly((1, 3));
+            let hist = |area: &DrawingArea<BitMapBackend, plotters::coord::Shift>, title: &str, xlabel: &str, w: f64, v: &[usize]| -> std::result::Result<(), Box<dyn std::error::Error>> {
+                let ymax = v.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
+                let mut c = ChartBuilder::on(area)
+                    .caption(title, ("sans-serif", 20))
+                    .margin(10)
+                    .x_label_area_size(35)
+                    .y_label_area_size(50)
+                    .build_cartesian_2d(0.0..w * v.len() as f64, 0.0..ymax)?;
+                c.configure_mesh().x_desc(xlabel).y_desc("clips").draw()?;
+                c.draw_series(v.iter().enumerate().map(|(i, n)| {
+                    Rectangle::new([(i as f64 * w, 0.0), ((i as f64 + 0.9) * w, *n as f64)], BLUE.mix(0.6).filled())
+                }))?;
+                Ok(())
+            };
+            hist(&panels[0], "azimuth of person clips", "deg (ccw from front)", THETA_BIN_DEG, &self.theta_hist)?;
+            hist(&panels[1], "distance of person clips", "m", R_BIN_M, &self.r_hist)?;
+            let names: Vec<&String> = self.buckets.keys().collect();
+            let counts: Vec<usize> = self.buckets.values().copied().collect();
+            let ymax = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
+            let mut c = ChartBuilder::on(&panels[2])
+                .caption("clips per bucket", ("sans-serif", 20))
+                .margin(10)
+                .x_label_area_size(35)
+                .y_label_area_size(50)
+                .build_cartesian_2d((0..names.len()).into_segmented(), 0.0..ymax)?;
+            c.configure_mesh()
+                .x_label_formatter(&|x| match x {
+                    SegmentValue::CenterOf(i) => names.get(*i).map(|s| s.replace('_', " ")).unwrap_or_default(),
+                    _ => String::new(),
+                })
+                .x_label_style(("sans-serif", 11))
+                .y_desc("clips")
+                .draw()?;
+            c.draw_series(counts.iter().enumerate().map(|(i, n)| {
+                Rectangle::new([(SegmentValue::Exact(i), 0.0), (SegmentValue::Exact(i + 1), *n as f64)], GREEN.mix(0.6).filled())
+            }))?;
+            root.present()?;
+            Ok(())
+        };
+        draw().map_err(|e| GenError::Output { path: path.to_path_buf(), reason: format!("cannot draw the plot: {e}") })?;
+        std::fs::rename(&tmp, path).map_err(|e| GenError::io(path, e))
+    }
+}
