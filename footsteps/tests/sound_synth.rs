@@ -5,7 +5,10 @@
 //! measured figures quoted in `docs/footsteps-sound.md`.
 
 use sneak_footsteps::Style;
-use sneak_footsteps::sound::{band_energy, step_rng, Floor, FootstepSynth, Shoe, SynthConfig};
+use sneak_footsteps::sound::{
+    band_energy, clothing_rustle, pa_to_db_spl, rustle_rng, step_rng, Floor, FootstepSource, FootstepSynth, Shoe,
+    SynthConfig,
+};
 
 const FS_HZ: f64 = 44_100.0;
 const STEPS: u64 = 60;
@@ -154,6 +157,39 @@ fn per_step_variation_in_level_timing_and_spectrum() {
     assert!(sd(&lens_f) > 0.01);
     assert!((1.0..6.0).contains(&sd(&levels)));
     assert!(sd(&tilt) > 1.0);
+}
+
+#[test]
+fn footstep_source_synth_equals_the_synthesiser() {
+    let s = synth();
+    let src = FootstepSource::from(s.clone());
+    for i in 0..5 {
+        let a = s.synthesize(Style::Sneaky, Floor::Linoleum, Shoe::Sneaker, &mut step_rng(3, 1, i));
+        let b = src.step(Style::Sneaky, Floor::Linoleum, Shoe::Sneaker, &mut step_rng(3, 1, i));
+        assert_eq!(bytes(&a), bytes(&b));
+    }
+    assert_eq!(src.fs_hz(), FS_HZ);
+}
+
+#[test]
+fn clothing_rustle_has_its_level_and_band_and_is_reproducible() {
+    let x = clothing_rustle(2.0, 30.0, FS_HZ, &mut rustle_rng(1, 0, 0));
+    assert_eq!(x.len(), 88_200);
+    let rms = (x.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>() / x.len() as f64).sqrt() as f32;
+    assert!((pa_to_db_spl(rms) - 30.0).abs() < 0.01);
+    let total = band_energy(&x, FS_HZ, 0.0, f64::INFINITY);
+    let share = band_energy(&x, FS_HZ, 400.0, 9000.0) / total;
+    println!("rustle: {:.1} % of its energy within 400–9000 Hz", 100.0 * share);
+    assert!(share > 0.9, "{share}");
+    assert_eq!(bytes(&x), bytes(&clothing_rustle(2.0, 30.0, FS_HZ, &mut rustle_rng(1, 0, 0))));
+    assert_ne!(bytes(&x), bytes(&clothing_rustle(2.0, 30.0, FS_HZ, &mut rustle_rng(1, 0, 1))));
+    assert!(clothing_rustle(0.0, 30.0, FS_HZ, &mut rustle_rng(1, 0, 0)).is_empty());
+    // Crackly, not steady: the 10 ms frame RMS varies a lot.
+    let frames: Vec<f64> = x.chunks(441).map(|c| c.iter().map(|v| f64::from(*v).powi(2)).sum::<f64>()).collect();
+    let mean = frames.iter().sum::<f64>() / frames.len() as f64;
+    let cv = (frames.iter().map(|f| (f - mean).powi(2)).sum::<f64>() / frames.len() as f64).sqrt() / mean;
+    println!("rustle: coefficient of variation of 10 ms frame energy {cv:.2}");
+    assert!(cv > 0.5, "{cv}");
 }
 
 fn bytes(x: &[f32]) -> Vec<u8> {
