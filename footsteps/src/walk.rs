@@ -251,11 +251,14 @@ impl Ctx<'_> {
     fn choose_goal<R: rand::Rng>(&self, st: &State, rng: &mut R) -> [f64; 2] {
         let pose = self.scene.robot_pose_at(st.t);
         let [lo, hi] = self.cfg.distance_m;
-        for _ in 0..48 {
+        for k in 0..48 {
             let g = self.random_point(rng);
             let d = pose.distance_to(g);
             let far = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) >= self.cfg.goal_min_m;
+            // People rarely turn round at a waypoint: the first tries keep within ±120°.
+            let turn = wrap_pi((g[1] - st.pos[1]).atan2(g[0] - st.pos[0]) - st.heading).abs();
             if far
+                && (k >= 24 || turn < 2.1)
                 && d >= lo + STAND_LOOKAHEAD_M
                 && d <= hi - STAND_LOOKAHEAD_M
                 && self.plan.segment_free(st.pos, g, self.clear())

@@ -51,12 +51,12 @@ fn furniture_colour(kind: FurnitureKind) -> RGBColor {
 pub fn plot_scene(out: &Path, scene: &Scene, walk: Option<&Walk>, opts: &PlotOptions) -> Result<()> {
     crate::font::register();
     let [lx, ly, lz] = scene.room.size_m;
-    let header_px = 70u32;
+    let header_px = 66u32;
     let legend_px = 36u32;
     let margin_px = 40u32;
     let width = opts.width_px.clamp(300, 4000);
     let plot_w = width - 2 * margin_px;
-    let height = header_px + legend_px + margin_px + ((plot_w as f64) * ly / lx).round() as u32;
+    let height = header_px + legend_px + 30 + ((plot_w.saturating_sub(40) as f64) * ly / lx).round() as u32;
     let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "plot.png".into());
     // The temporary name keeps the .png extension: the bitmap encoder picks the format by it.
     let tmp: PathBuf = out.with_file_name(format!(".{name}.partial.png"));
@@ -100,16 +100,16 @@ fn draw(
     let mut chart = ChartBuilder::on(&plot_area)
         .margin_left(margin_px)
         .margin_right(margin_px)
-        .margin_bottom(8)
-        .x_label_area_size(0)
-        .y_label_area_size(0)
+        .margin_bottom(4)
+        .x_label_area_size(22)
+        .y_label_area_size(40)
         .build_cartesian_2d(0.0..lx, 0.0..ly)?;
     chart
         .configure_mesh()
         .x_labels(((lx as usize) + 1).min(25))
         .y_labels(((ly as usize) + 1).min(25))
-        .light_line_style(RGBColor(235, 235, 235))
-        .bold_line_style(RGBColor(225, 225, 225))
+        .max_light_lines(0)
+        .bold_line_style(RGBColor(228, 228, 228))
         .x_label_formatter(&|v| format!("{v:.0} m"))
         .y_label_formatter(&|v| format!("{v:.0} m"))
         .label_style(("sans-serif", 12))
