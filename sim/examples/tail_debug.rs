@@ -7,7 +7,19 @@ fn main() {
     for p in [1.0, 0.5] {
         let mics = [Mic::new([3.1, 2.6, 1.0], Directivity { p }, 0.7, 0.0)];
         let full = compute_rir(&room, &src, &mics, &RirOptions::default()).unwrap();
-        let hy = compute_rir(&room, &src, &mics, &RirOptions { hybrid: Some(Hybrid { transition_s: 0.05, seed: 3 }), ..Default::default() }).unwrap();
+        let hy = compute_rir(
+            &room,
+            &src,
+            &mics,
+            &RirOptions {
+                hybrid: Some(Hybrid {
+                    transition_s: 0.05,
+                    seed: 3,
+                }),
+                ..Default::default()
+            },
+        )
+        .unwrap();
         for w in [(0.05, 0.1), (0.1, 0.2), (0.2, 0.3), (0.3, 0.5)] {
             let (a, b) = ((w.0 * 44100.0) as usize, (w.1 * 44100.0) as usize);
             let stat = |x: &[f32]| {
@@ -18,7 +30,11 @@ fn main() {
             };
             let (mf, ef) = stat(&full.rirs[0].samples[a..b]);
             let (mh, eh) = stat(&hy.rirs[0].samples[a..b]);
-            println!("p {p} {w:?}: full mean {mf:.3e} energy {ef:.3e} var {:.3e} | hybrid mean {mh:.3e} energy {eh:.3e} var {:.3e}", ef - mf * mf, eh - mh * mh);
+            println!(
+                "p {p} {w:?}: full mean {mf:.3e} energy {ef:.3e} var {:.3e} | hybrid mean {mh:.3e} energy {eh:.3e} var {:.3e}",
+                ef - mf * mf,
+                eh - mh * mh
+            );
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Octave bands and per-band quantities (absorption, transmission, air attenuation).
 
-use crate::error::{unit, Result};
+use crate::error::{Result, unit};
 
 /// Centre frequencies (Hz) of the seven octave bands used throughout the crate.
 pub const OCTAVE_BANDS_HZ: [f64; 7] = [125., 250., 500., 1000., 2000., 4000., 8000.];
@@ -96,4 +96,5 @@ impl From<f64> for Absorption {
 /// Air attenuation (1/m, energy) at 20 °C and 30–50 % relative humidity per octave band,
 /// pyroomacoustics' `20C_30-50%` table. A path of length d is attenuated in amplitude by
 /// `exp(−m d / 2)`.
-pub const AIR_ATTENUATION_20C: Bands = Bands([0.1e-3, 0.3e-3, 0.6e-3, 1.0e-3, 1.9e-3, 5.8e-3, 20.3e-3]);
+pub const AIR_ATTENUATION_20C: Bands =
+    Bands([0.1e-3, 0.3e-3, 0.6e-3, 1.0e-3, 1.9e-3, 5.8e-3, 20.3e-3]);

@@ -12,20 +12,20 @@
 //! summed in slab order. The partition depends only on the geometry, so the result is
 //! bit-identical for any rayon thread count.
 
-use crate::band::{Bands, AIR_ATTENUATION_20C, N_BANDS};
+use crate::band::{AIR_ATTENUATION_20C, Bands, N_BANDS};
 use crate::details::crossover::Crossover;
 use crate::details::fdelay::FdKernel;
-use crate::details::image::{axis_images, slab_bounds, splitmix64, unit_signed, AxisImage};
-use crate::details::tail::DecayMoments;
 use crate::details::hpf;
+use crate::details::image::{AxisImage, axis_images, slab_bounds, splitmix64, unit_signed};
+use crate::details::tail::DecayMoments;
 use crate::error::{Result, SimError};
 use crate::mic::Mic;
 use crate::options::{HighPass, RirOptions};
 use crate::rir::{Rir, RirSet};
 use crate::room::Room;
 use crate::source::Source;
-use rand::SeedableRng;
 use rand::RngExt;
+use rand::SeedableRng;
 use rayon::prelude::*;
 use std::sync::Arc;
 
@@ -78,9 +78,17 @@ pub struct RirJob<'a> {
 /// let set = compute_rir(&room, &Source::omni([1.5, 4.0, 1.2]), &mics, &RirOptions::default()).unwrap();
 /// assert_eq!(set.rirs[0].samples.len(), 22050);
 /// ```
-pub fn compute_rir(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -> Result<RirSet> {
+pub fn compute_rir(
+    room: &Room,
+    source: &Source,
+    mics: &[Mic],
+    opts: &RirOptions,
+) -> Result<RirSet> {
     let mut ws = RirWorkspace::new();
-    let mut out = RirSet { fs: opts.fs, rirs: Vec::new() };
+    let mut out = RirSet {
+        fs: opts.fs,
+        rirs: Vec::new(),
+    };
     compute_rir_into(&mut ws, room, source, mics, opts, &mut out)?;
     Ok(out)
 }
@@ -89,7 +97,10 @@ pub fn compute_rir(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions
 pub fn compute_rir_batch(jobs: &[RirJob<'_>], opts: &RirOptions) -> Result<Vec<RirSet>> {
     jobs.par_iter()
         .map_init(RirWorkspace::new, |ws, job| {
-            let mut out = RirSet { fs: opts.fs, rirs: Vec::new() };
+            let mut out = RirSet {
+                fs: opts.fs,
+                rirs: Vec::new(),
+            };
             compute_rir_into(ws, job.room, &job.source, job.mics, opts, &mut out).map(|_| out)
         })
         .collect()
@@ -145,7 +156,14 @@ struct Ctx<'a> {
 }
 
 /// Like [`compute_rir`], reusing `ws` and the sample buffers already in `out`.
-pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions, out: &mut RirSet) -> Result<()> {
+pub fn compute_rir_into(
+    ws: &mut RirWorkspace,
+    room: &Room,
+    source: &Source,
+    mics: &[Mic],
+    opts: &RirOptions,
+    out: &mut RirSet,
+) -> Result<()> {
     validate(room, source, mics, opts)?;
     let n = opts.n_samples();
     let fs_over_c = opts.fs / opts.c;
@@ -161,18 +179,31 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
     };
     let r_max = ((t_end - delay) / fs_over_c).max(0.0);
     let center = mean_position(mics);
-    let spread = mics.iter().map(|m| dist(m.position, center)).fold(0.0, f64::max);
-    let jitter = opts.random_ism.map(|r| (r.max_displacement_m, r.seed)).filter(|r| r.0 > 0.0);
+    let spread = mics
+        .iter()
+        .map(|m| dist(m.position, center))
+        .fold(0.0, f64::max);
+    let jitter = opts
+        .random_ism
+        .map(|r| (r.max_displacement_m, r.seed))
+        .filter(|r| r.0 > 0.0);
     let radius = r_max + spread + jitter.map_or(0.0, |j| j.0 * 3f64.sqrt()) + 1e-9;
     let est = 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
     if est > MAX_IMAGE_MIC_PAIRS {
-        return Err(SimError::TooLarge { field: "image-mic pairs (opts.length_s, room.size, mics)".into(), value: est, limit: MAX_IMAGE_MIC_PAIRS });
+        return Err(SimError::TooLarge {
+            field: "image-mic pairs (opts.length_s, room.size, mics)".into(),
+            value: est,
+            limit: MAX_IMAGE_MIC_PAIRS,
+        });
     }
 
     if ws.kernel.as_ref().is_none_or(|k| k.taps != opts.fd_taps) {
         ws.kernel = Some(FdKernel::shared(opts.fd_taps));
     }
-    let kernel = ws.kernel.clone().unwrap_or_else(|| FdKernel::shared(opts.fd_taps));
+    let kernel = ws
+        .kernel
+        .clone()
+        .unwrap_or_else(|| FdKernel::shared(opts.fd_taps));
     let s = source.position;
     axis_images(s[0], room.size[0], center[0], radius, &mut ws.xs);
     axis_images(s[1], room.size[1], center[1], radius, &mut ws.ys);
@@ -180,7 +211,11 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
     let beta: Vec<Bands> = room.walls.iter().map(|w| w.reflection()).collect();
     let gains = |list: &[AxisImage], a: usize| -> Vec<[f64; N_BANDS]> {
         list.iter()
-            .map(|e| std::array::from_fn(|b| beta[2 * a].0[b].powi(e.n_lo as i32) * beta[2 * a + 1].0[b].powi(e.n_hi as i32)))
+            .map(|e| {
+                std::array::from_fn(|b| {
+                    beta[2 * a].0[b].powi(e.n_lo as i32) * beta[2 * a + 1].0[b].powi(e.n_hi as i32)
+                })
+            })
             .collect()
     };
     let (gx, gy, gz) = (gains(&ws.xs, 0), gains(&ws.ys, 1), gains(&ws.zs, 2));
@@ -203,13 +238,22 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
     let ctx = Ctx {
         ys: &ws.ys,
         zs: &ws.zs,
-        zabs2: ws.zs.iter().map(|e| (e.coord - center[2]).powi(2)).collect(),
+        zabs2: ws
+            .zs
+            .iter()
+            .map(|e| (e.coord - center[2]).powi(2))
+            .collect(),
         gx,
         gy,
         gz,
         mics: mics
             .iter()
-            .map(|m| MicCtx { pos: m.position, look: m.look(), p: m.directivity.p, amp: amp0 * m.gain })
+            .map(|m| MicCtx {
+                pos: m.position,
+                look: m.look(),
+                p: m.directivity.p,
+                amp: amp0 * m.gain,
+            })
             .collect(),
         src: s,
         src_dir: source.unit_look().map(|(d, l)| (d.p, l)),
@@ -227,7 +271,11 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
         lanes,
     };
 
-    let k = if lanes == 1 { SLABS_SCALAR } else { SLABS_BANDS };
+    let k = if lanes == 1 {
+        SLABS_SCALAR
+    } else {
+        SLABS_BANDS
+    };
     slab_bounds(&ws.xs, center[0], ctx.r2, k, &mut ws.bounds);
     let per_slab = mics.len() * n * lanes;
     ws.slabs.resize_with(k, Vec::new);
@@ -254,16 +302,40 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
 
     // Output buffers.
     out.fs = opts.fs;
-    out.rirs.resize_with(mics.len(), || Rir { fs: opts.fs, samples: Vec::new(), direct_delay_samples: 0.0 });
+    out.rirs.resize_with(mics.len(), || Rir {
+        fs: opts.fs,
+        samples: Vec::new(),
+        direct_delay_samples: 0.0,
+    });
     let tail = opts.hybrid.map(|h| {
-        let refl: [[f64; N_BANDS]; 6] = std::array::from_fn(|w| room.walls[w].bands().map(|a| 1.0 - a).0);
-        let air = if opts.air_absorption { AIR_ATTENUATION_20C.0 } else { [0.0; N_BANDS] };
+        let refl: [[f64; N_BANDS]; 6] =
+            std::array::from_fn(|w| room.walls[w].bands().map(|a| 1.0 - a).0);
+        let air = if opts.air_absorption {
+            AIR_ATTENUATION_20C.0
+        } else {
+            [0.0; N_BANDS]
+        };
         let start = (t_end.ceil().max(0.0) as usize).min(n);
         // The model also covers a 20 ms calibration window before the transition.
         let wstart = start.saturating_sub((0.02 * opts.fs) as usize);
-        (DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, if freq_dep { N_BANDS } else { 1 }), h.seed, start)
+        (
+            DecayMoments::new(
+                room.size,
+                &refl,
+                &air,
+                opts.c,
+                opts.fs,
+                wstart,
+                n,
+                if freq_dep { N_BANDS } else { 1 },
+            ),
+            h.seed,
+            start,
+        )
     });
-    let src_gain = source.unit_look().map_or(1.0, |(d, _)| d.diffuse_energy_gain());
+    let src_gain = source
+        .unit_look()
+        .map_or(1.0, |(d, _)| d.diffuse_energy_gain());
     let src_p = source.unit_look().map_or(1.0, |(d, _)| d.p);
     let tail_scale = 4.0 * std::f64::consts::PI * opts.c / (room.volume() * opts.fs) * src_gain;
     // Mean pulse-train level per metre of path: 4π A p p_s c / (V fs).
@@ -294,7 +366,11 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
                     vi += (buf[i * lanes + b] as f64 - mean(i)).powi(2);
                     vm += scale * tm.energy(i, b, p, &look);
                 }
-                let k = if *start >= w0 + 64 && vm > 0.0 && vi > 0.0 { (vi / vm).clamp(0.25, 8.0) } else { 1.0 };
+                let k = if *start >= w0 + 64 && vm > 0.0 && vi > 0.0 {
+                    (vi / vm).clamp(0.25, 8.0)
+                } else {
+                    1.0
+                };
                 for (j, i) in (*start..n).enumerate() {
                     let e = k * scale * tm.energy(i, b, p, &look);
                     buf[i * lanes + b] += (mean(i) + noise[j] as f64 * e.sqrt()) as f32;
@@ -305,7 +381,8 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
             rir.samples.copy_from_slice(buf);
         } else {
             ws.lanes.clear();
-            ws.lanes.extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
+            ws.lanes
+                .extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
             if ws.crossover.as_ref().is_none_or(|c| !c.fits(n, opts.fs)) {
                 ws.crossover = Some(Crossover::new(n, opts.fs));
             }
@@ -322,7 +399,8 @@ pub fn compute_rir_into(ws: &mut RirWorkspace, room: &Room, source: &Source, mic
 
 /// Standard normal noise for samples `start..end` of mic `m`, seeded by (seed, m).
 fn vec_noise(start: usize, end: usize, seed: u64, m: usize) -> Vec<f32> {
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(splitmix64(seed ^ splitmix64(m as u64 + 1)));
+    let mut rng =
+        rand_chacha::ChaCha8Rng::seed_from_u64(splitmix64(seed ^ splitmix64(m as u64 + 1)));
     let len = end.saturating_sub(start);
     let mut v = Vec::with_capacity(len + 1);
     while v.len() < len {
@@ -369,117 +447,148 @@ fn render_slab(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn render_slab_avx2(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f32], col: &mut Column) {
+unsafe fn render_slab_avx2(
+    ctx: &Ctx<'_>,
+    xs: &[AxisImage],
+    first_index: usize,
+    buf: &mut [f32],
+    col: &mut Column,
+) {
     render_slab_body(ctx, xs, first_index, buf, col)
 }
 
 #[inline(always)]
-fn render_slab_body(ctx: &Ctx<'_>, xs: &[AxisImage], first_index: usize, buf: &mut [f32], col: &mut Column) {
+fn render_slab_body(
+    ctx: &Ctx<'_>,
+    xs: &[AxisImage],
+    first_index: usize,
+    buf: &mut [f32],
+    col: &mut Column,
+) {
     let n = ctx.n;
     let lanes = ctx.lanes;
     let has_occluders = !ctx.room.occluders.is_empty();
     let (sp, slook) = ctx.src_dir.unwrap_or((1.0, [0.0; 3]));
-    for (jx, ex) in xs.iter().enumerate() {
-        let dx = ex.coord - ctx.center[0];
-        let dx2 = dx * dx;
-        if dx2 >= ctx.r2 {
-            break;
-        }
-        let ix = first_index + jx;
-        let mx = 1.0 - 2.0 * ex.q as f64;
-        for (iy, ey) in ctx.ys.iter().enumerate() {
-            let dy = ey.coord - ctx.center[1];
-            let dxy2 = dx2 + dy * dy;
-            if dxy2 >= ctx.r2 {
+    // Broadband: all mics per column (4 × n floats stay in L2). Per-band: one mic at a time,
+    // since each mic's 8-lane buffer alone is 32 bytes per sample.
+    let groups = if lanes == 1 { 1 } else { ctx.mics.len() };
+    for group in 0..groups {
+        let mic_range = if lanes == 1 {
+            0..ctx.mics.len()
+        } else {
+            group..group + 1
+        };
+        for (jx, ex) in xs.iter().enumerate() {
+            let dx = ex.coord - ctx.center[0];
+            let dx2 = dx * dx;
+            if dx2 >= ctx.r2 {
                 break;
             }
-            if ex.order + ey.order > ctx.max_order {
-                continue;
-            }
-            let my = 1.0 - 2.0 * ey.q as f64;
-            // The column's z-images inside the sphere: a prefix of the sorted z list.
-            let lim = ctx.r2 - dxy2;
-            let count = ctx.zabs2.partition_point(|&a| a < lim);
-            let gxy = ctx.gx[ix][0] * ctx.gy[iy][0];
-            col.px.clear();
-            col.py.clear();
-            col.pz.clear();
-            col.g.clear();
-            col.mz.clear();
-            col.iz.clear();
-            col.order.clear();
-            for (iz, ez) in ctx.zs[..count].iter().enumerate() {
-                let order = ex.order + ey.order + ez.order;
-                if order > ctx.max_order {
+            let ix = first_index + jx;
+            let mx = 1.0 - 2.0 * ex.q as f64;
+            for (iy, ey) in ctx.ys.iter().enumerate() {
+                let dy = ey.coord - ctx.center[1];
+                let dxy2 = dx2 + dy * dy;
+                if dxy2 >= ctx.r2 {
+                    break;
+                }
+                if ex.order + ey.order > ctx.max_order {
                     continue;
                 }
-                let g = gxy * ctx.gz[iz][0];
-                if lanes == 1 && g == 0.0 {
-                    continue;
-                }
-                let mut img = [ex.coord, ey.coord, ez.coord];
-                if let Some((d, seed)) = ctx.jitter {
-                    if order > 0 {
-                        let key = image_key(seed, ex, ey, ez);
-                        img[0] += d * unit_signed(key);
-                        img[1] += d * unit_signed(splitmix64(key));
-                        img[2] += d * unit_signed(splitmix64(splitmix64(key)));
-                    }
-                }
-                col.px.push(img[0]);
-                col.py.push(img[1]);
-                col.pz.push(img[2]);
-                col.g.push(g);
-                col.mz.push(1.0 - 2.0 * ez.q as f64);
-                col.iz.push(iz as u32);
-                col.order.push(order);
-            }
-            let len = col.px.len();
-            col.tau.resize(len, 0.0);
-            col.amp.resize(len, 0.0);
-            for (mi, mic) in ctx.mics.iter().enumerate() {
-                // Vectorised part: distance, delay, 1/r law and both directivities.
-                let q = 1.0 - mic.p;
-                let sq = 1.0 - sp;
-                for k in 0..len {
-                    let d0 = col.px[k] - mic.pos[0];
-                    let d1 = col.py[k] - mic.pos[1];
-                    let d2 = col.pz[k] - mic.pos[2];
-                    let r = (d0 * d0 + d1 * d1 + d2 * d2).sqrt();
-                    let inv = 1.0 / r;
-                    let cos = (mic.look[0] * d0 + mic.look[1] * d1 + mic.look[2] * d2) * inv;
-                    // Emission direction: image→mic, mirrored back into the real room.
-                    let cos_s = -(slook[0] * d0 * mx + slook[1] * d1 * my + slook[2] * d2 * col.mz[k]) * inv;
-                    col.tau[k] = r * ctx.fs_over_c + ctx.delay;
-                    col.amp[k] = mic.amp * inv * col.g[k] * (mic.p + q * cos) * (sp + sq * cos_s);
-                }
-                let out = &mut buf[mi * n * lanes..(mi + 1) * n * lanes];
-                for k in 0..len {
-                    let tau = col.tau[k];
-                    let a = col.amp[k];
-                    if !(tau < ctx.tau_max) || !a.is_finite() {
+                let my = 1.0 - 2.0 * ey.q as f64;
+                // The column's z-images inside the sphere: a prefix of the sorted z list.
+                let lim = ctx.r2 - dxy2;
+                let count = ctx.zabs2.partition_point(|&a| a < lim);
+                let gxy = ctx.gx[ix][0] * ctx.gy[iy][0];
+                col.px.clear();
+                col.py.clear();
+                col.pz.clear();
+                col.g.clear();
+                col.mz.clear();
+                col.iz.clear();
+                col.order.clear();
+                for (iz, ez) in ctx.zs[..count].iter().enumerate() {
+                    let order = ex.order + ey.order + ez.order;
+                    if order > ctx.max_order {
                         continue;
                     }
-                    let iz = col.iz[k] as usize;
-                    let occ = if has_occluders && col.order[k] <= 1 {
-                        occlusion(ctx, [col.px[k], col.py[k], col.pz[k]], [ex, &ctx.ys[iy], &ctx.zs[iz]], mic.pos)
-                    } else {
-                        [1.0; N_BANDS]
-                    };
-                    if lanes == 1 {
-                        ctx.kernel.add_inline(out, tau, (a * occ[0]) as f32);
-                    } else {
-                        // `a` holds band 0's wall gain; per band, swap it for band b's.
-                        let a0 = a / col.g[k];
-                        let (gx, gy, gz) = (&ctx.gx[ix], &ctx.gy[iy], &ctx.gz[iz]);
-                        let air = ctx.air.get((tau as usize).min(n)).copied();
-                        let mut amp = [0.0f32; 8];
-                        for b in 0..N_BANDS {
-                            let air_b = air.map_or(1.0, |v| v[b] as f64);
-                            amp[b] = (a0 * gx[b] * gy[b] * gz[b] * occ[b] * air_b) as f32;
+                    let g = gxy * ctx.gz[iz][0];
+                    if lanes == 1 && g == 0.0 {
+                        continue;
+                    }
+                    let mut img = [ex.coord, ey.coord, ez.coord];
+                    if let Some((d, seed)) = ctx.jitter {
+                        if order > 0 {
+                            let key = image_key(seed, ex, ey, ez);
+                            img[0] += d * unit_signed(key);
+                            img[1] += d * unit_signed(splitmix64(key));
+                            img[2] += d * unit_signed(splitmix64(splitmix64(key)));
                         }
-                        if a0.is_finite() {
-                            ctx.kernel.add_lanes_inline(as_lanes(out), tau, &amp);
+                    }
+                    col.px.push(img[0]);
+                    col.py.push(img[1]);
+                    col.pz.push(img[2]);
+                    col.g.push(g);
+                    col.mz.push(1.0 - 2.0 * ez.q as f64);
+                    col.iz.push(iz as u32);
+                    col.order.push(order);
+                }
+                let len = col.px.len();
+                col.tau.resize(len, 0.0);
+                col.amp.resize(len, 0.0);
+                for mi in mic_range.clone() {
+                    let mic = &ctx.mics[mi];
+                    // Vectorised part: distance, delay, 1/r law and both directivities.
+                    let q = 1.0 - mic.p;
+                    let sq = 1.0 - sp;
+                    for k in 0..len {
+                        let d0 = col.px[k] - mic.pos[0];
+                        let d1 = col.py[k] - mic.pos[1];
+                        let d2 = col.pz[k] - mic.pos[2];
+                        let r = (d0 * d0 + d1 * d1 + d2 * d2).sqrt();
+                        let inv = 1.0 / r;
+                        let cos = (mic.look[0] * d0 + mic.look[1] * d1 + mic.look[2] * d2) * inv;
+                        // Emission direction: image→mic, mirrored back into the real room.
+                        let cos_s =
+                            -(slook[0] * d0 * mx + slook[1] * d1 * my + slook[2] * d2 * col.mz[k])
+                                * inv;
+                        col.tau[k] = r * ctx.fs_over_c + ctx.delay;
+                        col.amp[k] =
+                            mic.amp * inv * col.g[k] * (mic.p + q * cos) * (sp + sq * cos_s);
+                    }
+                    let out = &mut buf[mi * n * lanes..(mi + 1) * n * lanes];
+                    for k in 0..len {
+                        let tau = col.tau[k];
+                        let a = col.amp[k];
+                        if !(tau < ctx.tau_max) || !a.is_finite() {
+                            continue;
+                        }
+                        let iz = col.iz[k] as usize;
+                        let occ = if has_occluders && col.order[k] <= 1 {
+                            occlusion(
+                                ctx,
+                                [col.px[k], col.py[k], col.pz[k]],
+                                [ex, &ctx.ys[iy], &ctx.zs[iz]],
+                                mic.pos,
+                            )
+                        } else {
+                            [1.0; N_BANDS]
+                        };
+                        if lanes == 1 {
+                            ctx.kernel.add_inline(out, tau, (a * occ[0]) as f32);
+                        } else {
+                            // `a` holds band 0's wall gain; per band, swap it for band b's.
+                            let a0 = a / col.g[k];
+                            let (gx, gy, gz) = (&ctx.gx[ix], &ctx.gy[iy], &ctx.gz[iz]);
+                            let air = ctx.air.get((tau as usize).min(n)).copied();
+                            let mut amp = [0.0f32; 8];
+                            for b in 0..N_BANDS {
+                                let air_b = air.map_or(1.0, |v| v[b] as f64);
+                                amp[b] = (a0 * gx[b] * gy[b] * gz[b] * occ[b] * air_b) as f32;
+                            }
+                            if a0.is_finite() {
+                                ctx.kernel.add_lanes_inline(as_lanes(out), tau, &amp);
+                            }
                         }
                     }
                 }
@@ -511,8 +620,16 @@ fn occlusion(ctx: &Ctx<'_>, img: [f64; 3], e: [&AxisImage; 3], mic: [f64; 3]) ->
         // Reflection point: where image→mic crosses the wall plane (0 or L).
         let wall = if e[a].m == 0 { 0.0 } else { ctx.room.size[a] };
         let den = mic[a] - img[a];
-        let u = if den.abs() > 1e-12 { ((wall - img[a]) / den).clamp(0.0, 1.0) } else { 0.0 };
-        let p = [img[0] + u * (mic[0] - img[0]), img[1] + u * (mic[1] - img[1]), img[2] + u * (mic[2] - img[2])];
+        let u = if den.abs() > 1e-12 {
+            ((wall - img[a]) / den).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let p = [
+            img[0] + u * (mic[0] - img[0]),
+            img[1] + u * (mic[1] - img[1]),
+            img[2] + u * (mic[2] - img[2]),
+        ];
         legs = [(ctx.src, p), (p, mic)];
         n_legs = 2;
     }

@@ -67,7 +67,11 @@ pub(crate) fn positive(field: impl Into<String>, value: f64) -> Result<()> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(SimError::InvalidField { field: field.into(), value, reason: "must be positive and finite" })
+        Err(SimError::InvalidField {
+            field: field.into(),
+            value,
+            reason: "must be positive and finite",
+        })
     }
 }
 
@@ -76,7 +80,11 @@ pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<()> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(SimError::InvalidField { field: field.into(), value, reason: "must be finite" })
+        Err(SimError::InvalidField {
+            field: field.into(),
+            value,
+            reason: "must be finite",
+        })
     }
 }
 
@@ -85,6 +93,10 @@ pub(crate) fn unit(field: impl Into<String>, value: f64) -> Result<()> {
     if (0.0..=1.0).contains(&value) {
         Ok(())
     } else {
-        Err(SimError::InvalidField { field: field.into(), value, reason: "must be in [0, 1]" })
+        Err(SimError::InvalidField {
+            field: field.into(),
+            value,
+            reason: "must be in [0, 1]",
+        })
     }
 }

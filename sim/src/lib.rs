@@ -40,21 +40,25 @@ mod room;
 pub mod rt60;
 mod source;
 
-pub use band::{Absorption, Bands, AIR_ATTENUATION_20C, N_BANDS, OCTAVE_BANDS_HZ};
-pub use compute::{compute_rir, compute_rir_batch, compute_rir_into, validate, RirJob, RirWorkspace, MAX_IMAGE_MIC_PAIRS};
+pub use band::{AIR_ATTENUATION_20C, Absorption, Bands, N_BANDS, OCTAVE_BANDS_HZ};
+pub use compute::{
+    MAX_IMAGE_MIC_PAIRS, RirJob, RirWorkspace, compute_rir, compute_rir_batch, compute_rir_into,
+    validate,
+};
 pub use error::{Result, SimError};
-pub use mic::{look_vector, Directivity, Mic};
+pub use mic::{Directivity, Mic, look_vector};
 pub use occluder::Occluder;
-pub use options::{Convention, HighPass, Hybrid, RandomIsm, RirOptions, MAX_SAMPLES};
+pub use options::{Convention, HighPass, Hybrid, MAX_SAMPLES, RandomIsm, RirOptions};
 pub use rir::{Rir, RirSet};
 pub use room::{Room, WALL_NAMES};
 pub use source::Source;
 
 /// The everyday vocabulary: `use sneak_sim::prelude::*;`.
 pub mod prelude {
-    pub use crate::render::{fft_convolve, render_events, Convolver, Event};
+    pub use crate::render::{Convolver, Event, fft_convolve, render_events};
     pub use crate::{
-        compute_rir, compute_rir_batch, compute_rir_into, Absorption, Bands, Convention, Directivity, HighPass, Hybrid, Mic,
-        Occluder, RandomIsm, Rir, RirJob, RirOptions, RirSet, RirWorkspace, Room, SimError, Source, OCTAVE_BANDS_HZ,
+        Absorption, Bands, Convention, Directivity, HighPass, Hybrid, Mic, OCTAVE_BANDS_HZ,
+        Occluder, RandomIsm, Rir, RirJob, RirOptions, RirSet, RirWorkspace, Room, SimError, Source,
+        compute_rir, compute_rir_batch, compute_rir_into,
     };
 }

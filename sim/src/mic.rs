@@ -1,6 +1,6 @@
 //! Receivers: first-order (cardioid-family) directivity and orientation.
 
-use crate::error::{finite, Result};
+use crate::error::{Result, finite};
 
 /// First-order directivity pattern `g(θ) = p + (1 − p) cos θ`, **signed** (the rear lobe
 /// of a figure-8 or hypercardioid is negative, as in rir-generator and pyroomacoustics).
@@ -76,12 +76,24 @@ pub struct Mic {
 impl Mic {
     /// An omnidirectional mic of unit gain at `position` (m).
     pub fn omni(position: [f64; 3]) -> Self {
-        Mic { position, directivity: Directivity::OMNI, azimuth: 0.0, elevation: 0.0, gain: 1.0 }
+        Mic {
+            position,
+            directivity: Directivity::OMNI,
+            azimuth: 0.0,
+            elevation: 0.0,
+            gain: 1.0,
+        }
     }
 
     /// A mic of pattern `directivity` looking at `azimuth`, `elevation` (rad).
     pub fn new(position: [f64; 3], directivity: Directivity, azimuth: f64, elevation: f64) -> Self {
-        Mic { position, directivity, azimuth, elevation, gain: 1.0 }
+        Mic {
+            position,
+            directivity,
+            azimuth,
+            elevation,
+            gain: 1.0,
+        }
     }
 
     /// Unit look vector (see [`look_vector`]).

@@ -1,7 +1,7 @@
 //! Convex obstacles (robot body, furniture) that attenuate the paths they block.
 
 use crate::band::Bands;
-use crate::error::{finite, positive, Result};
+use crate::error::{Result, finite, positive};
 use parry3d::math::{Pose, Vector};
 use parry3d::query::Ray;
 use parry3d::shape::SharedShape;
@@ -30,7 +30,12 @@ pub struct Occluder {
 impl Occluder {
     /// A box of `half_extents` (m) centred at `center` (m), rotated by `yaw_rad` about the
     /// vertical axis, with energy transmission `transmission` per band.
-    pub fn cuboid(center: [f64; 3], half_extents: [f64; 3], yaw_rad: f64, transmission: Bands) -> Self {
+    pub fn cuboid(
+        center: [f64; 3],
+        half_extents: [f64; 3],
+        yaw_rad: f64,
+        transmission: Bands,
+    ) -> Self {
         let he = half_extents.map(|v| v as f32);
         Occluder {
             shape: SharedShape::cuboid(he[0], he[1], he[2]),
@@ -41,7 +46,11 @@ impl Occluder {
 
     /// Any parry3d shape at `pose`.
     pub fn new(shape: SharedShape, pose: Pose, transmission: Bands) -> Self {
-        Occluder { shape, pose, transmission }
+        Occluder {
+            shape,
+            pose,
+            transmission,
+        }
     }
 
     /// Whether the point `p` (m) is inside the shape (boundary counts as inside).
@@ -59,7 +68,8 @@ impl Occluder {
 
     /// Checks the transmission and the pose.
     pub fn validate(&self, field: &str) -> Result<()> {
-        self.transmission.validate_unit(&format!("{field}.transmission"))?;
+        self.transmission
+            .validate_unit(&format!("{field}.transmission"))?;
         let t = self.pose.translation;
         for (i, v) in [t.x, t.y, t.z].into_iter().enumerate() {
             finite(format!("{field}.pose.translation[{i}]"), v as f64)?;

@@ -1,6 +1,6 @@
 //! Settings of [`crate::compute_rir`].
 
-use crate::error::{finite, positive, Result, SimError};
+use crate::error::{Result, SimError, finite, positive};
 
 /// Amplitude and time origin of an arrival of path length r (m) after n reflections.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -119,12 +119,20 @@ pub const MAX_SAMPLES: f64 = 16_777_216.0;
 impl RirOptions {
     /// rir-generator's exact settings at `fs`: its `2 round(0.004 fs)`-tap kernel, no HPF.
     pub fn rir_generator(fs: f64) -> Self {
-        RirOptions { fs, fd_taps: 2 * (0.004 * fs).round() as usize, ..Default::default() }
+        RirOptions {
+            fs,
+            fd_taps: 2 * (0.004 * fs).round() as usize,
+            ..Default::default()
+        }
     }
 
     /// pyroomacoustics' conventions (β^n/r, +40 samples, 81 taps), no HPF.
     pub fn pyroomacoustics(fs: f64) -> Self {
-        RirOptions { fs, convention: Convention::Pyroomacoustics, ..Default::default() }
+        RirOptions {
+            fs,
+            convention: Convention::Pyroomacoustics,
+            ..Default::default()
+        }
     }
 
     /// Number of output samples, `round(length_s · fs)`.
@@ -139,24 +147,44 @@ impl RirOptions {
         positive("opts.length_s", self.length_s)?;
         let n = self.length_s * self.fs;
         if n > MAX_SAMPLES {
-            return Err(SimError::TooLarge { field: "opts.length_s * opts.fs".into(), value: n, limit: MAX_SAMPLES });
+            return Err(SimError::TooLarge {
+                field: "opts.length_s * opts.fs".into(),
+                value: n,
+                limit: MAX_SAMPLES,
+            });
         }
         if n < 1.0 {
-            return Err(SimError::InvalidField { field: "opts.length_s".into(), value: self.length_s, reason: "must give at least one sample" });
+            return Err(SimError::InvalidField {
+                field: "opts.length_s".into(),
+                value: self.length_s,
+                reason: "must give at least one sample",
+            });
         }
         if self.fd_taps < 2 || self.fd_taps > 4096 {
-            return Err(SimError::InvalidField { field: "opts.fd_taps".into(), value: self.fd_taps as f64, reason: "must be in [2, 4096]" });
+            return Err(SimError::InvalidField {
+                field: "opts.fd_taps".into(),
+                value: self.fd_taps as f64,
+                reason: "must be in [2, 4096]",
+            });
         }
         if let Some(r) = &self.random_ism {
             finite("opts.random_ism.max_displacement_m", r.max_displacement_m)?;
             if r.max_displacement_m < 0.0 || r.max_displacement_m > 1.0 {
-                return Err(SimError::InvalidField { field: "opts.random_ism.max_displacement_m".into(), value: r.max_displacement_m, reason: "must be in [0, 1] m" });
+                return Err(SimError::InvalidField {
+                    field: "opts.random_ism.max_displacement_m".into(),
+                    value: r.max_displacement_m,
+                    reason: "must be in [0, 1] m",
+                });
             }
         }
         if let Some(h) = &self.hybrid {
             finite("opts.hybrid.transition_s", h.transition_s)?;
             if h.transition_s < 0.0 {
-                return Err(SimError::InvalidField { field: "opts.hybrid.transition_s".into(), value: h.transition_s, reason: "must be >= 0" });
+                return Err(SimError::InvalidField {
+                    field: "opts.hybrid.transition_s".into(),
+                    value: h.transition_s,
+                    reason: "must be >= 0",
+                });
             }
         }
         Ok(())

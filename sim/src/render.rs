@@ -30,7 +30,9 @@ pub struct Convolver {
 
 impl std::fmt::Debug for Convolver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Convolver").field("plans", &self.plans.len()).finish()
+        f.debug_struct("Convolver")
+            .field("plans", &self.plans.len())
+            .finish()
     }
 }
 
@@ -50,7 +52,16 @@ impl Convolver {
         // Power-of-two-times-small-prime sizes keep rustfft on its fast radix paths.
         let nfft = fast_len(len);
         let planner = &mut self.planner;
-        let (fwd, inv) = self.plans.entry(nfft).or_insert_with(|| (planner.plan_fft_forward(nfft), planner.plan_fft_inverse(nfft))).clone();
+        let (fwd, inv) = self
+            .plans
+            .entry(nfft)
+            .or_insert_with(|| {
+                (
+                    planner.plan_fft_forward(nfft),
+                    planner.plan_fft_inverse(nfft),
+                )
+            })
+            .clone();
         let bins = nfft / 2 + 1;
         self.a.clear();
         self.a.extend_from_slice(signal);
@@ -60,7 +71,10 @@ impl Convolver {
         self.b.resize(nfft, 0.0);
         self.sa.resize(bins, Complex::default());
         self.sb.resize(bins, Complex::default());
-        self.scratch.resize(fwd.get_scratch_len().max(inv.get_scratch_len()), Complex::default());
+        self.scratch.resize(
+            fwd.get_scratch_len().max(inv.get_scratch_len()),
+            Complex::default(),
+        );
         let _ = fwd.process_with_scratch(&mut self.a, &mut self.sa, &mut self.scratch);
         let _ = fwd.process_with_scratch(&mut self.b, &mut self.sb, &mut self.scratch);
         let scale = 1.0 / nfft as f32;
@@ -79,7 +93,11 @@ impl Convolver {
 /// Smallest `2^a · {1, 3, 5}` ≥ n.
 fn fast_len(n: usize) -> usize {
     let p = n.next_power_of_two();
-    [p, p / 4 * 3, p / 8 * 5].into_iter().filter(|&m| m >= n).min().unwrap_or(p)
+    [p, p / 4 * 3, p / 8 * 5]
+        .into_iter()
+        .filter(|&m| m >= n)
+        .min()
+        .unwrap_or(p)
 }
 
 /// A dry sound starting at sample `onset` of the output, heard through its own RIR set.
@@ -97,10 +115,18 @@ pub struct Event {
 /// events of `signal * rirs[k]`, placed at `onset` (overlap-add, truncated at the end).
 /// Channels are computed in parallel, each summing its events in input order, so the result
 /// does not depend on the thread count.
-pub fn render_events(events: &[Event], n_channels: usize, n_samples: usize) -> Result<Vec<Vec<f32>>> {
+pub fn render_events(
+    events: &[Event],
+    n_channels: usize,
+    n_samples: usize,
+) -> Result<Vec<Vec<f32>>> {
     for (i, e) in events.iter().enumerate() {
         if e.rirs.n_channels() != n_channels {
-            return Err(SimError::Mismatch { field: format!("events[{i}].rirs.rirs"), expected: n_channels, actual: e.rirs.n_channels() });
+            return Err(SimError::Mismatch {
+                field: format!("events[{i}].rirs.rirs"),
+                expected: n_channels,
+                actual: e.rirs.n_channels(),
+            });
         }
     }
     Ok((0..n_channels)

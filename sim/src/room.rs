@@ -1,11 +1,18 @@
 //! The shoebox room: size, per-wall absorption, occluders.
 
 use crate::band::Absorption;
-use crate::error::{positive, Result, SimError};
+use crate::error::{Result, SimError, positive};
 use crate::occluder::Occluder;
 
 /// Names of the six walls, in the order of [`Room::walls`].
-pub const WALL_NAMES: [&str; 6] = ["x=0", "x=Lx", "y=0", "y=Ly", "z=0 (floor)", "z=Lz (ceiling)"];
+pub const WALL_NAMES: [&str; 6] = [
+    "x=0",
+    "x=Lx",
+    "y=0",
+    "y=Ly",
+    "z=0 (floor)",
+    "z=Lz (ceiling)",
+];
 
 /// An axis-aligned shoebox room `[0, Lx] × [0, Ly] × [0, Lz]` (m).
 ///
@@ -27,7 +34,11 @@ pub struct Room {
 impl Room {
     /// A shoebox with the same absorption on all six walls and no occluders.
     pub fn shoebox(size: [f64; 3], absorption: impl Into<Absorption>) -> Self {
-        Room { size, walls: [absorption.into(); 6], occluders: Vec::new() }
+        Room {
+            size,
+            walls: [absorption.into(); 6],
+            occluders: Vec::new(),
+        }
     }
 
     /// A shoebox whose uniform broadband absorption gives the Sabine reverberation time
@@ -66,7 +77,11 @@ impl Room {
         for (i, &l) in self.size.iter().enumerate() {
             positive(format!("room.size[{i}]"), l)?;
             if l > 1.0e4 {
-                return Err(SimError::TooLarge { field: format!("room.size[{i}]"), value: l, limit: 1.0e4 });
+                return Err(SimError::TooLarge {
+                    field: format!("room.size[{i}]"),
+                    value: l,
+                    limit: 1.0e4,
+                });
             }
         }
         for (i, w) in self.walls.iter().enumerate() {
@@ -84,11 +99,19 @@ impl Room {
             crate::error::finite(format!("{field}[{i}]"), v)?;
         }
         if (0..3).any(|i| p[i] < 0.0 || p[i] > self.size[i]) {
-            return Err(SimError::OutsideRoom { field: field.into(), position: p, size: self.size });
+            return Err(SimError::OutsideRoom {
+                field: field.into(),
+                position: p,
+                size: self.size,
+            });
         }
         for (i, o) in self.occluders.iter().enumerate() {
             if o.contains(p) {
-                return Err(SimError::InsideOccluder { field: field.into(), position: p, occluder: i });
+                return Err(SimError::InsideOccluder {
+                    field: field.into(),
+                    position: p,
+                    occluder: i,
+                });
             }
         }
         Ok(())

@@ -7,7 +7,7 @@
 //! `docs/sim.md`): use them as targets for absorption, not as test oracles for ISM decay.
 
 use crate::band::{Bands, N_BANDS};
-use crate::error::{positive, Result, SimError};
+use crate::error::{Result, SimError, positive};
 use crate::room::Room;
 
 const K60: f64 = 24.0 * std::f64::consts::LN_10;
@@ -16,7 +16,12 @@ const K60: f64 = 24.0 * std::f64::consts::LN_10;
 pub fn sabine(room: &Room, c: f64) -> Bands {
     let areas = room.wall_areas();
     Bands(std::array::from_fn(|b| {
-        let a: f64 = room.walls.iter().zip(areas).map(|(w, s)| s * w.bands().0[b]).sum();
+        let a: f64 = room
+            .walls
+            .iter()
+            .zip(areas)
+            .map(|(w, s)| s * w.bands().0[b])
+            .sum();
         K60 * room.volume() / (c * a)
     }))
 }
@@ -26,7 +31,13 @@ pub fn eyring(room: &Room, c: f64) -> Bands {
     let areas = room.wall_areas();
     let s = room.surface();
     Bands(std::array::from_fn(|b| {
-        let a: f64 = room.walls.iter().zip(areas).map(|(w, sw)| sw * w.bands().0[b]).sum::<f64>() / s;
+        let a: f64 = room
+            .walls
+            .iter()
+            .zip(areas)
+            .map(|(w, sw)| sw * w.bands().0[b])
+            .sum::<f64>()
+            / s;
         K60 * room.volume() / (-c * s * (1.0 - a).ln())
     }))
 }
@@ -48,7 +59,11 @@ pub fn absorption_for_rt60_sabine(size: [f64; 3], rt60: f64, c: f64) -> Result<f
     let (v, s) = check(size, rt60, c)?;
     let a = K60 * v / (c * s * rt60);
     if a > 1.0 {
-        return Err(SimError::InvalidField { field: "rt60".into(), value: rt60, reason: "too short for this room (Sabine absorption > 1)" });
+        return Err(SimError::InvalidField {
+            field: "rt60".into(),
+            value: rt60,
+            reason: "too short for this room (Sabine absorption > 1)",
+        });
     }
     Ok(a)
 }
@@ -80,14 +95,20 @@ pub fn schroeder_db(rir: &[f32]) -> Vec<f64> {
         e[i] = acc;
     }
     let total = acc.max(f64::MIN_POSITIVE);
-    e.iter().map(|&v| 10.0 * (v / total).max(1e-300).log10()).collect()
+    e.iter()
+        .map(|&v| 10.0 * (v / total).max(1e-300).log10())
+        .collect()
 }
 
 /// Least-squares slope (dB/s) of the decay curve between `hi` and `lo` dB (hi > lo),
 /// converted into a 60 dB time.
 fn fit(edc: &[f64], fs: f64, hi: f64, lo: f64) -> f64 {
-    let Some(i0) = edc.iter().position(|&v| v <= hi) else { return f64::NAN };
-    let Some(i1) = edc.iter().position(|&v| v <= lo) else { return f64::NAN };
+    let Some(i0) = edc.iter().position(|&v| v <= hi) else {
+        return f64::NAN;
+    };
+    let Some(i1) = edc.iter().position(|&v| v <= lo) else {
+        return f64::NAN;
+    };
     if i1 <= i0 + 1 {
         return f64::NAN;
     }
@@ -108,7 +129,11 @@ fn fit(edc: &[f64], fs: f64, hi: f64, lo: f64) -> f64 {
 /// least-squares line fits (ISO 3382 ranges).
 pub fn measure(rir: &[f32], fs: f64) -> Decay {
     let edc = schroeder_db(rir);
-    Decay { edt: fit(&edc, fs, 0.0, -10.0), t20: fit(&edc, fs, -5.0, -25.0), t30: fit(&edc, fs, -5.0, -35.0) }
+    Decay {
+        edt: fit(&edc, fs, 0.0, -10.0),
+        t20: fit(&edc, fs, -5.0, -25.0),
+        t30: fit(&edc, fs, -5.0, -35.0),
+    }
 }
 
 /// Number of bands of [`sabine`] / [`eyring`].

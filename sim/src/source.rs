@@ -1,6 +1,6 @@
 //! The sound source.
 
-use crate::error::{finite, Result, SimError};
+use crate::error::{Result, SimError, finite};
 use crate::mic::Directivity;
 
 /// A point source, omnidirectional unless `directivity` is set.
@@ -20,7 +20,10 @@ pub struct Source {
 impl Source {
     /// An omnidirectional source at `position` (m).
     pub fn omni(position: [f64; 3]) -> Self {
-        Source { position, directivity: None }
+        Source {
+            position,
+            directivity: None,
+        }
     }
 
     /// Checks the pattern and the look vector.
@@ -32,7 +35,11 @@ impl Source {
             }
             let n = (look[0] * look[0] + look[1] * look[1] + look[2] * look[2]).sqrt();
             if !(n > 1e-12) || !n.is_finite() {
-                return Err(SimError::InvalidField { field: "source.look".into(), value: n, reason: "must be a non-zero vector" });
+                return Err(SimError::InvalidField {
+                    field: "source.look".into(),
+                    value: n,
+                    reason: "must be a non-zero vector",
+                });
             }
         }
         Ok(())

@@ -23,9 +23,15 @@ fn check(case: Case) {
         let k = ls_ratio(&ours.samples[..n], &theirs[..n]);
         // Direct-path peak: the largest |h| within ±20 samples of r/c·fs (+ delay).
         let lo = ours.direct_delay_samples as usize - 20;
-        let (p0, p1) = (lo + peak(&ours.samples[lo..], 41), lo + peak(&theirs[lo..], 41));
+        let (p0, p1) = (
+            lo + peak(&ours.samples[lo..], 41),
+            lo + peak(&theirs[lo..], 41),
+        );
         let e = rel_l2(&ours.samples[..n], &theirs[..n]);
-        println!("{} mic {m}: ncc {c:.7} ratio {k:.6} rel_l2 {e:.2e} peak {p0}/{p1}", case.file);
+        println!(
+            "{} mic {m}: ncc {c:.7} ratio {k:.6} rel_l2 {e:.2e} peak {p0}/{p1}",
+            case.file
+        );
         assert!(c >= case.min_ncc, "{} mic {m}: ncc {c}", case.file);
         assert!((k - 1.0).abs() < 0.01, "{} mic {m}: ratio {k}", case.file);
         assert_eq!(p0, p1, "{} mic {m}: peak", case.file);
@@ -33,51 +39,114 @@ fn check(case: Case) {
 }
 
 fn rg(taps: usize) -> RirOptions {
-    RirOptions { fd_taps: taps, ..RirOptions::rir_generator(44100.0) }
+    RirOptions {
+        fd_taps: taps,
+        ..RirOptions::rir_generator(44100.0)
+    }
 }
 
 #[test]
 fn rir_generator_omni_full_exact_kernel() {
-    check(Case { file: "rg_omni_full_raw.npy", mics: omni_mics(), opts: rg(352), min_ncc: 0.99999 });
+    check(Case {
+        file: "rg_omni_full_raw.npy",
+        mics: omni_mics(),
+        opts: rg(352),
+        min_ncc: 0.99999,
+    });
 }
 
 #[test]
 fn rir_generator_cardioid_full_exact_kernel() {
-    check(Case { file: "rg_card_full_raw.npy", mics: cardioid_mics(), opts: rg(352), min_ncc: 0.99999 });
+    check(Case {
+        file: "rg_card_full_raw.npy",
+        mics: cardioid_mics(),
+        opts: rg(352),
+        min_ncc: 0.99999,
+    });
 }
 
 #[test]
 fn rir_generator_omni_order10() {
-    check(Case { file: "rg_omni_o10_raw.npy", mics: omni_mics(), opts: RirOptions { max_order: Some(10), ..rg(352) }, min_ncc: 0.99999 });
+    check(Case {
+        file: "rg_omni_o10_raw.npy",
+        mics: omni_mics(),
+        opts: RirOptions {
+            max_order: Some(10),
+            ..rg(352)
+        },
+        min_ncc: 0.99999,
+    });
 }
 
 #[test]
 fn rir_generator_with_default_81_taps() {
-    check(Case { file: "rg_omni_full_raw.npy", mics: omni_mics(), opts: rg(81), min_ncc: 0.998 });
-    check(Case { file: "rg_card_full_raw.npy", mics: cardioid_mics(), opts: rg(81), min_ncc: 0.998 });
+    check(Case {
+        file: "rg_omni_full_raw.npy",
+        mics: omni_mics(),
+        opts: rg(81),
+        min_ncc: 0.998,
+    });
+    check(Case {
+        file: "rg_card_full_raw.npy",
+        mics: cardioid_mics(),
+        opts: rg(81),
+        min_ncc: 0.998,
+    });
 }
 
 #[test]
 fn rir_generator_allen_berkley_hpf() {
-    let hp = RirOptions { high_pass: HighPass::AllenBerkley, ..rg(352) };
-    check(Case { file: "rg_omni_full_hpf.npy", mics: omni_mics(), opts: hp, min_ncc: 0.99999 });
-    check(Case { file: "rg_card_full_hpf.npy", mics: cardioid_mics(), opts: hp, min_ncc: 0.99999 });
+    let hp = RirOptions {
+        high_pass: HighPass::AllenBerkley,
+        ..rg(352)
+    };
+    check(Case {
+        file: "rg_omni_full_hpf.npy",
+        mics: omni_mics(),
+        opts: hp,
+        min_ncc: 0.99999,
+    });
+    check(Case {
+        file: "rg_card_full_hpf.npy",
+        mics: cardioid_mics(),
+        opts: hp,
+        min_ncc: 0.99999,
+    });
 }
 
 #[test]
 fn pyroomacoustics_omni_order10() {
-    let opts = RirOptions { max_order: Some(10), length_s: 8005.0 / 44100.0, ..RirOptions::pyroomacoustics(44100.0) };
-    check(Case { file: "pra_omni_o10_raw.npy", mics: omni_mics(), opts, min_ncc: 0.9995 });
+    let opts = RirOptions {
+        max_order: Some(10),
+        length_s: 8005.0 / 44100.0,
+        ..RirOptions::pyroomacoustics(44100.0)
+    };
+    check(Case {
+        file: "pra_omni_o10_raw.npy",
+        mics: omni_mics(),
+        opts,
+        min_ncc: 0.9995,
+    });
 }
 
 #[test]
 fn pyroomacoustics_cardioid_matches_rir_generator_cardioid_shifted() {
     // No pyroomacoustics cardioid file is stored; its convention differs from
     // rir-generator's only by 4π and 40 samples, so check exactly that relation.
-    let pra = compute_rir(&room(), &Source::omni(SOURCE), &cardioid_mics(), &RirOptions::pyroomacoustics(44100.0)).unwrap();
+    let pra = compute_rir(
+        &room(),
+        &Source::omni(SOURCE),
+        &cardioid_mics(),
+        &RirOptions::pyroomacoustics(44100.0),
+    )
+    .unwrap();
     let rg = compute_rir(&room(), &Source::omni(SOURCE), &cardioid_mics(), &rg(81)).unwrap();
     for (a, b) in pra.rirs.iter().zip(&rg.rirs) {
-        let shifted: Vec<f64> = b.samples.iter().map(|&v| v as f64 * 4.0 * std::f64::consts::PI).collect();
+        let shifted: Vec<f64> = b
+            .samples
+            .iter()
+            .map(|&v| v as f64 * 4.0 * std::f64::consts::PI)
+            .collect();
         let n = shifted.len() - 40;
         let c = ncc(&a.samples[40..40 + n], &shifted[..n]);
         assert!(c > 0.9999, "{c}");

@@ -7,7 +7,11 @@ use sneak_sim::prelude::*;
 
 fn field_of(e: &SimError) -> String {
     match e {
-        SimError::InvalidField { field, .. } | SimError::OutsideRoom { field, .. } | SimError::InsideOccluder { field, .. } | SimError::TooLarge { field, .. } | SimError::Mismatch { field, .. } => field.clone(),
+        SimError::InvalidField { field, .. }
+        | SimError::OutsideRoom { field, .. }
+        | SimError::InsideOccluder { field, .. }
+        | SimError::TooLarge { field, .. }
+        | SimError::Mismatch { field, .. } => field.clone(),
         _ => String::new(),
     }
 }
@@ -16,8 +20,13 @@ fn field_of(e: &SimError) -> String {
 fn each_bad_field_is_named() {
     let src = Source::omni(SOURCE);
     let mics = omni_mics();
-    let o = RirOptions { length_s: 0.05, ..Default::default() };
-    let err = |room: &Room, src: &Source, mics: &[Mic], o: &RirOptions| field_of(&compute_rir(room, src, mics, o).unwrap_err());
+    let o = RirOptions {
+        length_s: 0.05,
+        ..Default::default()
+    };
+    let err = |room: &Room, src: &Source, mics: &[Mic], o: &RirOptions| {
+        field_of(&compute_rir(room, src, mics, o).unwrap_err())
+    };
     let mut r = room();
     r.size[1] = -2.0;
     assert_eq!(err(&r, &src, &mics, &o), "room.size[1]");
@@ -28,20 +37,57 @@ fn each_bad_field_is_named() {
     assert_eq!(err(&r, &src, &mics, &o), "room.walls[3]");
     r.walls[3] = Absorption::Bands(Bands([0.1, 0.1, -0.1, 0.1, 0.1, 0.1, 0.1]));
     assert_eq!(err(&r, &src, &mics, &o), "room.walls[3][2]");
-    assert_eq!(err(&room(), &Source::omni([7.0, 1.0, 1.0]), &mics, &o), "source.position");
+    assert_eq!(
+        err(&room(), &Source::omni([7.0, 1.0, 1.0]), &mics, &o),
+        "source.position"
+    );
     let mut m = mics.clone();
     m[2].position = [1.0, 1.0, -0.1];
     assert_eq!(err(&room(), &src, &m, &o), "mics[2].position");
-    m[2] = Mic { directivity: Directivity { p: 2.0 }, ..mics[2] };
+    m[2] = Mic {
+        directivity: Directivity { p: 2.0 },
+        ..mics[2]
+    };
     assert_eq!(err(&room(), &src, &m, &o), "mics[2].directivity.p");
-    assert_eq!(err(&room(), &src, &mics, &RirOptions { fs: 0.0, ..o }), "opts.fs");
-    assert_eq!(err(&room(), &src, &mics, &RirOptions { c: f64::INFINITY, ..o }), "opts.c");
-    assert_eq!(err(&room(), &src, &mics, &RirOptions { fd_taps: 0, ..o }), "opts.fd_taps");
+    assert_eq!(
+        err(&room(), &src, &mics, &RirOptions { fs: 0.0, ..o }),
+        "opts.fs"
+    );
+    assert_eq!(
+        err(
+            &room(),
+            &src,
+            &mics,
+            &RirOptions {
+                c: f64::INFINITY,
+                ..o
+            }
+        ),
+        "opts.c"
+    );
+    assert_eq!(
+        err(&room(), &src, &mics, &RirOptions { fd_taps: 0, ..o }),
+        "opts.fd_taps"
+    );
     let msg = compute_rir(&r, &src, &mics, &o).unwrap_err().to_string();
-    assert!(msg.contains("room.walls[3][2]") && msg.contains("-0.1"), "{msg}");
+    assert!(
+        msg.contains("room.walls[3][2]") && msg.contains("-0.1"),
+        "{msg}"
+    );
     // A huge request is refused before any allocation.
-    assert!(matches!(compute_rir(&room(), &src, &mics, &RirOptions { length_s: 1e9, ..o }), Err(SimError::TooLarge { .. })));
-    assert!(matches!(compute_rir(&Room::shoebox([0.01, 0.01, 0.01], 0.0), &Source::omni([0.005; 3]), &[Mic::omni([0.004; 3])], &RirOptions { length_s: 2.0, ..o }), Err(SimError::TooLarge { .. })));
+    assert!(matches!(
+        compute_rir(&room(), &src, &mics, &RirOptions { length_s: 1e9, ..o }),
+        Err(SimError::TooLarge { .. })
+    ));
+    assert!(matches!(
+        compute_rir(
+            &Room::shoebox([0.01, 0.01, 0.01], 0.0),
+            &Source::omni([0.005; 3]),
+            &[Mic::omni([0.004; 3])],
+            &RirOptions { length_s: 2.0, ..o }
+        ),
+        Err(SimError::TooLarge { .. })
+    ));
 }
 
 /// Accepted cases (print with `SIM_PROPTEST_STATS=1 … -- --nocapture`).

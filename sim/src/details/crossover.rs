@@ -15,12 +15,20 @@ use std::sync::Arc;
 
 /// Weight of band `b` at frequency `f_hz` (see the module doc).
 pub fn band_weight(f_hz: f64, b: usize) -> f64 {
-    let x = if f_hz > 0.0 { (f_hz / 125.0).log2() } else { f64::NEG_INFINITY };
+    let x = if f_hz > 0.0 {
+        (f_hz / 125.0).log2()
+    } else {
+        f64::NEG_INFINITY
+    };
     let d = x - b as f64;
     if (b == 0 && d <= 0.0) || (b == N_BANDS - 1 && d >= 0.0) {
         return 1.0;
     }
-    if d.abs() >= 1.0 { 0.0 } else { (std::f64::consts::FRAC_PI_2 * d).cos().powi(2) }
+    if d.abs() >= 1.0 {
+        0.0
+    } else {
+        (std::f64::consts::FRAC_PI_2 * d).cos().powi(2)
+    }
 }
 
 /// FFT plans, weights and scratch for one RIR length; reuse it across calls.
@@ -38,7 +46,10 @@ pub struct Crossover {
 
 impl std::fmt::Debug for Crossover {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Crossover").field("n", &self.n).field("fs", &self.fs).finish()
+        f.debug_struct("Crossover")
+            .field("n", &self.n)
+            .field("fs", &self.fs)
+            .finish()
     }
 }
 
@@ -89,7 +100,9 @@ impl Crossover {
             }
             self.time[lanes.len()..].iter_mut().for_each(|t| *t = 0.0);
             // Lengths are fixed by construction, so the FFT cannot fail.
-            let _ = self.fwd.process_with_scratch(&mut self.time, &mut self.spec, &mut self.scratch);
+            let _ =
+                self.fwd
+                    .process_with_scratch(&mut self.time, &mut self.spec, &mut self.scratch);
             for ((a, s), w) in self.acc.iter_mut().zip(&self.spec).zip(&self.weights) {
                 *a += *s * w[b];
             }
@@ -99,7 +112,9 @@ impl Crossover {
         if let Some(last) = self.acc.last_mut() {
             last.im = 0.0;
         }
-        let _ = self.inv.process_with_scratch(&mut self.acc, &mut self.time, &mut self.scratch);
+        let _ = self
+            .inv
+            .process_with_scratch(&mut self.acc, &mut self.time, &mut self.scratch);
         let scale = 1.0 / nfft as f32;
         for (o, t) in out.iter_mut().zip(&self.time) {
             *o = t * scale;

@@ -28,13 +28,21 @@ pub const OVERSAMPLE: usize = 512;
 /// `sin(πt)/(πt)`, 1 at t = 0.
 #[inline]
 pub fn sinc(t: f64) -> f64 {
-    if t.abs() < 1e-12 { 1.0 } else { (PI * t).sin() / (PI * t) }
+    if t.abs() < 1e-12 {
+        1.0
+    } else {
+        (PI * t).sin() / (PI * t)
+    }
 }
 
 /// Exact kernel value `w(t) sinc(t)` for a width-`taps` Hann window (0 for |t| ≥ taps/2).
 pub fn exact(taps: usize, t: f64) -> f64 {
     let half = taps as f64 / 2.0;
-    if t.abs() >= half { 0.0 } else { 0.5 * (1.0 + (2.0 * PI * t / taps as f64).cos()) * sinc(t) }
+    if t.abs() >= half {
+        0.0
+    } else {
+        0.5 * (1.0 + (2.0 * PI * t / taps as f64).cos()) * sinc(t)
+    }
 }
 
 /// The tabulated kernel for one tap count.
@@ -56,7 +64,11 @@ impl FdKernel {
     /// Builds the table for `taps` taps (≥ 2).
     pub fn new(taps: usize) -> Self {
         let taps = taps.max(2);
-        let (half, offset) = if taps % 2 == 0 { (taps as isize / 2 - 1, 0.0) } else { ((taps as isize - 1) / 2, 0.5) };
+        let (half, offset) = if taps % 2 == 0 {
+            (taps as isize / 2 - 1, 0.0)
+        } else {
+            ((taps as isize - 1) / 2, 0.5)
+        };
         let mut table = Vec::with_capacity((OVERSAMPLE + 1) * taps);
         for j in 0..=OVERSAMPLE {
             let u = j as f64 / OVERSAMPLE as f64;
@@ -65,7 +77,13 @@ impl FdKernel {
                 table.push(exact(taps, t) as f32);
             }
         }
-        FdKernel { taps, half, offset, table, avx2: avx2_available() }
+        FdKernel {
+            taps,
+            half,
+            offset,
+            table,
+            avx2: avx2_available(),
+        }
     }
 
     /// A shared kernel for `taps`, built once per process (the table costs ~1 ms).
@@ -100,7 +118,10 @@ impl FdKernel {
     /// Interpolated tap `k` for an arrival at `tau` (for tests).
     pub fn tap(&self, tau: f64, k: usize) -> (isize, f32) {
         let (first, j, f) = self.locate(tau);
-        (first + k as isize, (1.0 - f) * self.row(j)[k] + f * self.row(j + 1)[k])
+        (
+            first + k as isize,
+            (1.0 - f) * self.row(j)[k] + f * self.row(j + 1)[k],
+        )
     }
 
     /// Adds `amp · kernel(i − tau)` into `out` (samples outside `out` are dropped).
@@ -135,13 +156,7 @@ impl FdKernel {
         let r0 = &self.row(j)[lo..hi];
         let r1 = &self.row(j + 1)[lo..hi];
         let o = &mut out[(first + lo as isize) as usize..(first + hi as isize) as usize];
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            // SAFETY: AVX2 presence was checked at construction.
-            unsafe { add_lanes_avx2(o, r0, r1, 1.0 - f, f, amp) };
-            return;
-        }
-        add_lanes_scalar(o, r0, r1, 1.0 - f, f, amp);
+        add_lanes_dispatch(self.avx2, o, r0, r1, 1.0 - f, f, amp);
     }
 
     /// [`FdKernel::add`] without the SIMD dispatch: inlined into the caller so that it
@@ -170,7 +185,7 @@ impl FdKernel {
         let r0 = &self.row(j)[lo..hi];
         let r1 = &self.row(j + 1)[lo..hi];
         let o = &mut out[(first + lo as isize) as usize..(first + hi as isize) as usize];
-        add_lanes_body(o, r0, r1, 1.0 - f, f, amp);
+        add_lanes_dispatch(self.avx2, o, r0, r1, 1.0 - f, f, amp);
     }
 
     /// Whether the AVX2 path is used.
@@ -223,6 +238,18 @@ fn add_lanes_body(o: &mut [[f32; 8]], r0: &[f32], r1: &[f32], w0: f32, w1: f32, 
     }
 }
 
+#[inline(always)]
+fn add_lanes_dispatch(avx2: bool, o: &mut [[f32; 8]], r0: &[f32], r1: &[f32], w0: f32, w1: f32, amp: &[f32; 8]) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: AVX2 presence was checked when the kernel was built.
+        unsafe { add_lanes_avx2(o, r0, r1, w0, w1, amp) };
+        return;
+    }
+    let _ = avx2;
+    add_lanes_scalar(o, r0, r1, w0, w1, amp);
+}
+
 fn add_scalar(o: &mut [f32], r0: &[f32], r1: &[f32], g0: f32, g1: f32) {
     add_body(o, r0, r1, g0, g1)
 }
@@ -240,7 +267,33 @@ unsafe fn add_avx2(o: &mut [f32], r0: &[f32], r1: &[f32], g0: f32, g1: f32) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn add_lanes_avx2(o: &mut [[f32; 8]], r0: &[f32], r1: &[f32], w0: f32, w1: f32, amp: &[f32; 8]) {
-    add_lanes_body(o, r0, r1, w0, w1, amp)
+    // Explicit intrinsics: left alone, LLVM vectorises across taps with shuffles; the
+    // natural vector here is the 8 lanes. Same mul-then-add as the portable body.
+    use std::arch::x86_64::*;
+    // SAFETY: AVX2 is enabled for this function; all pointers come from in-bounds slices of
+    // `[f32; 8]` (32 bytes, unaligned loads/stores).
+    unsafe {
+        let a = _mm256_loadu_ps(amp.as_ptr());
+        // Interpolate the taps first (vectorised over taps), then one 8-lane mul+add per tap.
+        let mut h = [0.0f32; 512];
+        let len = o.len();
+        for (start, chunk) in (0..len).step_by(512).map(|s| (s, (len - s).min(512))) {
+            add_body_into(&mut h[..chunk], &r0[start..start + chunk], &r1[start..start + chunk], w0, w1);
+            for (k, o) in o[start..start + chunk].iter_mut().enumerate() {
+                let p = o.as_mut_ptr();
+                let hk = _mm256_set1_ps(h[k]);
+                _mm256_storeu_ps(p, _mm256_add_ps(_mm256_loadu_ps(p), _mm256_mul_ps(hk, a)));
+            }
+        }
+    }
+}
+
+/// `h[k] = w0 r0[k] + w1 r1[k]` (the same expression as the portable body).
+#[inline(always)]
+fn add_body_into(h: &mut [f32], r0: &[f32], r1: &[f32], w0: f32, w1: f32) {
+    for ((h, &a), &b) in h.iter_mut().zip(r0).zip(r1) {
+        *h = w0 * a + w1 * b;
+    }
 }
 
 #[cfg(test)]
@@ -289,6 +342,11 @@ mod tests {
             b.add_lanes(&mut yl, tau, &amp);
         }
         assert!(x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits()));
-        assert!(xl.iter().flatten().zip(yl.iter().flatten()).all(|(p, q)| p.to_bits() == q.to_bits()));
+        assert!(
+            xl.iter()
+                .flatten()
+                .zip(yl.iter().flatten())
+                .all(|(p, q)| p.to_bits() == q.to_bits())
+        );
     }
 }

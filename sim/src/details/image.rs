@@ -47,7 +47,11 @@ pub fn axis_images(s: f64, l: f64, center: f64, radius: f64, out: &mut Vec<AxisI
     }
     // Ties broken by (m, q) so the order never depends on anything but the geometry.
     out.sort_by(|a, b| {
-        (a.coord - center).abs().total_cmp(&(b.coord - center).abs()).then(a.m.cmp(&b.m)).then(a.q.cmp(&b.q))
+        (a.coord - center)
+            .abs()
+            .total_cmp(&(b.coord - center).abs())
+            .then(a.m.cmp(&b.m))
+            .then(a.q.cmp(&b.q))
     });
 }
 
@@ -56,7 +60,10 @@ pub fn axis_images(s: f64, l: f64, center: f64, radius: f64, out: &mut Vec<AxisI
 /// boundaries. Depends only on the geometry, so results never depend on thread count.
 pub fn slab_bounds(xs: &[AxisImage], center: f64, r2: f64, k: usize, out: &mut Vec<usize>) {
     out.clear();
-    let n = xs.iter().take_while(|e| (e.coord - center).powi(2) < r2).count();
+    let n = xs
+        .iter()
+        .take_while(|e| (e.coord - center).powi(2) < r2)
+        .count();
     let w = |e: &AxisImage| (r2 - (e.coord - center).powi(2)).max(0.0);
     let total: f64 = xs[..n].iter().map(w).sum();
     out.push(0);

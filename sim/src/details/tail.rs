@@ -45,8 +45,21 @@ impl DecayMoments {
     /// `refl[wall][band]`, air attenuation `air[band]` (1/m), for samples `start..n` at
     /// `fs` with sound speed `c`; `bands` = 1 (broadband, band 0) or 7.
     #[allow(clippy::too_many_arguments)]
-    pub fn new(size: [f64; 3], refl: &[[f64; N_BANDS]; 6], air: &[f64; N_BANDS], c: f64, fs: f64, start: usize, n: usize, bands: usize) -> Self {
-        let n_grid = if n > start { (n - start).div_ceil(STEP) + 1 } else { 0 };
+    pub fn new(
+        size: [f64; 3],
+        refl: &[[f64; N_BANDS]; 6],
+        air: &[f64; N_BANDS],
+        c: f64,
+        fs: f64,
+        start: usize,
+        n: usize,
+        bands: usize,
+    ) -> Self {
+        let n_grid = if n > start {
+            (n - start).div_ceil(STEP) + 1
+        } else {
+            0
+        };
         let mut m = vec![[[0.0; 4]; N_BANDS]; n_grid];
         let mut half = vec![[0.0; N_BANDS]; n_grid];
         let w = 1.0 / (GRID * GRID) as f64;
@@ -60,7 +73,8 @@ impl DecayMoments {
                 for b in 0..bands {
                     let mut kappa = -air[b];
                     for a in 0..3 {
-                        let ln = refl[2 * a][b].max(1e-300).ln() + refl[2 * a + 1][b].max(1e-300).ln();
+                        let ln =
+                            refl[2 * a][b].max(1e-300).ln() + refl[2 * a + 1][b].max(1e-300).ln();
                         kappa += u[a] * ln / (2.0 * size[a]);
                     }
                     // Geometric recursion over the grid: one exp per direction and band.
@@ -79,7 +93,13 @@ impl DecayMoments {
                 }
             }
         }
-        DecayMoments { start, n, bands, m, half }
+        DecayMoments {
+            start,
+            n,
+            bands,
+            m,
+            half,
+        }
     }
 
     /// Energy per sample of band `b` at sample `i` (start ≤ i < n), for a mic of pattern
@@ -90,7 +110,12 @@ impl DecayMoments {
         let g = (x as usize).min(self.m.len().saturating_sub(2));
         let f = x - g as f64;
         let q = 1.0 - p;
-        let coef = [p * p, q * q * look[0] * look[0], q * q * look[1] * look[1], q * q * look[2] * look[2]];
+        let coef = [
+            p * p,
+            q * q * look[0] * look[0],
+            q * q * look[1] * look[1],
+            q * q * look[2] * look[2],
+        ];
         let at = |g: usize| (0..4).map(|k| coef[k] * self.m[g][b][k]).sum::<f64>();
         if self.m.len() < 2 {
             return self.m.first().map_or(0.0, |_| at(0));
