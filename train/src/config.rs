@@ -122,6 +122,10 @@ pub struct OptimConfig {
     pub epochs: usize,
     /// Stop each epoch after this many steps (for quick runs and tests).
     pub max_steps_per_epoch: Option<usize>,
+    /// Clip gradients to this global L2 norm (None = no clipping, as the original). The
+    /// atan2 angle loss has unbounded gradients when (sin, cos) nears (0, 0); short, high-lr
+    /// runs (tests, the quick start) benefit from clipping.
+    pub grad_clip: Option<f32>,
     /// Evaluate on the test split after every epoch (the original does).
     pub eval_every_epoch: bool,
     /// Master seed: model init, shuffling and augmentation.
@@ -137,6 +141,7 @@ impl Default for OptimConfig {
             test_batch_size: 16,
             epochs: 75,
             max_steps_per_epoch: None,
+            grad_clip: None,
             eval_every_epoch: true,
             seed: 0,
         }

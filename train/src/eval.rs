@@ -232,12 +232,13 @@ pub fn table_markdown(reports: &[EvalReport]) -> String {
 }
 
 /// Converts a host batch to tensors on `device`: (spec, profile) `[B, M, C, F, T]`.
-pub fn batch_tensors(b: &crate::data::HostBatch, device: &Device) -> (Tensor<5>, Tensor<5>) {
+/// The feature buffers are moved out of the batch (left empty), not copied.
+pub fn batch_tensors(b: &mut crate::data::HostBatch, device: &Device) -> (Tensor<5>, Tensor<5>) {
     let s = b.shape;
     let dims = [b.b, s.mics, s.channels, s.bins, s.frames];
     (
-        Tensor::from_data(TensorData::new(b.spec.clone(), dims), device),
-        Tensor::from_data(TensorData::new(b.profile.clone(), dims), device),
+        Tensor::from_data(TensorData::new(std::mem::take(&mut b.spec), dims), device),
+        Tensor::from_data(TensorData::new(std::mem::take(&mut b.profile), dims), device),
     )
 }
 
@@ -260,8 +261,8 @@ pub fn predict_set(
     let mut preds = vec![None; set.len()];
     let (mut lsum, mut nb) = (0.0, 0usize);
     for hb in Loader::new(set.clone(), order, batch, drop_last, None, None) {
-        let hb = hb?;
-        let (x, e) = batch_tensors(&hb, device);
+        let mut hb = hb?;
+        let (x, e) = batch_tensors(&mut hb, device);
         let out = net.forward(x, e);
         let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), device);
         let l = loss::losses(&out, t(&hb.theta), t(&hb.person), t(&hb.far), loss_cfg, pos_weight);
@@ -304,7 +305,7 @@ pub fn evaluate_net(
 /// Evaluates a saved run on `data` (its `data_dir` and `test_rooms`): rebuilds the network from
 /// the run's `net.json`, loads `model.bpk` (or the last checkpoint) and reports on the test split.
 pub fn evaluate(run: &std::path::Path, data: &crate::config::DataConfig, batch: usize, drop_last: bool) -> Result<EvalReport> {
-    let device = Device::flex();
+    let device = crate::backend::device();
     let loaded = crate::training::load_run(run, &device)?;
     let mut dcfg = loaded.config.data.clone();
     dcfg.data_dir = data.data_dir.clone();

@@ -1,8 +1,29 @@
 //! `sneak-train`: a burn trainer for acoustic person localisation on datasets in the
 //! Robot Kidnapper layout (the method of "The Un-Kidnappable Robot", ICRA 2024).
+//!
+//! It reads what `sneak-gen` writes (or the recorded dataset) from disk and does not depend on
+//! it. The flow, one module per stage:
+//! * [`data`]: `data.csv` reader, leave-rooms-out [`data::split`], background profiles,
+//!   empty-room augmentation, [`data::ClipSet`] and the background [`data::Loader`];
+//! * [`features`]: the original's STFT features (and our `logmag-ipd` set);
+//! * [`model`]: [`model::NetSpec`] → [`model::Net`] (`paper` or `small`);
+//! * [`loss`]: the original's losses; [`training`]: [`training::train`] / [`training::pretrain`];
+//!   [`finetune`], [`cv`];
+//! * [`eval`]: [`eval::EvalReport`] (the paper's tables); [`baselines`]: Table I baselines;
+//! * [`predict`]: sliding-window inference; [`bench`]: throughput; [`fixture`]: a synthetic
+//!   dataset for tests; [`layout`]: mic geometry; [`config`]: the TOML experiment config.
+//!
+//! ```
+//! use sneak_train::model::{ModelConfig, ModelKind, NetSpec, trainable_params};
+//! let spec = NetSpec { model: ModelConfig::default(), mics: 4, in_channels: 2 };
+//! assert_eq!(spec.model.kind, ModelKind::Paper);
+//! let net = spec.init(&burn::tensor::Device::flex());
+//! assert_eq!(trainable_params(&net), 8_374_472);
+//! ```
 #![deny(missing_docs)]
 
 pub mod audio;
+pub mod backend;
 pub mod config;
 pub mod data;
 pub mod error;

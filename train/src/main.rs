@@ -214,6 +214,9 @@ struct TrainArgs {
     /// Person-row subsampling (paper 2).
     #[arg(long)]
     subsample: Option<usize>,
+    /// Clip gradients to this L2 norm (paper: none).
+    #[arg(long)]
+    grad_clip: Option<f32>,
     /// Disable empty-room augmentation.
     #[arg(long)]
     no_aug: bool,
@@ -265,6 +268,9 @@ impl TrainArgs {
         }
         if let Some(v) = self.subsample {
             c.data.subsample = v;
+        }
+        if self.grad_clip.is_some() {
+            c.optim.grad_clip = self.grad_clip;
         }
         if self.no_aug {
             c.data.empty_aug = false;

@@ -18,8 +18,8 @@
 //! **small** (ours, ≈ 0.25 M parameters for 4 mics): per-mic learned scalar background weight
 //! w_m ∈ [−0.01, 1] (spec − w_m·E), mics stacked as channels (early fusion keeps inter-mic phase
 //! and level cues aligned per time-frequency bin), 4×4 average pooling (257×345 → 64×86), five
-//! 3×3 conv + BN + LeakyReLU blocks (32-48-64-96-128, strides 1-2-2-2-2), mean over time, then
-//! Linear(512→64) + LeakyReLU + Linear(64→4).
+//! 3×3 conv + BN + LeakyReLU blocks (32-48-64-96-128, strides 1-2-2-2-2), mean and max over time,
+//! then Linear(1024→64) + LeakyReLU + Linear(64→4).
 
 use burn::module::{Module, Param};
 use burn::nn::conv::{Conv2d, Conv2dConfig};
@@ -372,7 +372,7 @@ impl SmallNet {
             bs_w: cfg.background_sub.then(|| Param::from_tensor(Tensor::full([mics], 0.5, device))),
             pool: AvgPool2dConfig::new([4, 4]).with_strides([4, 4]).init(),
             blocks,
-            fc1: LinearConfig::new(last * fq, 64).init(device),
+            fc1: LinearConfig::new(2 * last * fq, 64).init(device),
             fc2: LinearConfig::new(64, 4).init(device),
             mics,
         }
@@ -380,17 +380,21 @@ impl SmallNet {
 
     fn forward(&self, spec: Tensor<5>, profile: Tensor<5>) -> Output {
         let [b, m, c, f, t] = spec.dims();
-        let mut x = spec;
+        // Pooling is linear, so pool(spec − w·E) = pool(spec) − w·pool(E): pool first, and the
+        // full-resolution maps never enter the autodiff graph.
+        let mut x = self.pool.forward(spec.reshape([b, m * c, f, t]));
         if let Some(w) = &self.bs_w {
+            let e = self.pool.forward(profile.reshape([b, m * c, f, t]));
+            let [_, _, fp, tp] = e.dims();
             let w = w.val().clamp(-0.01, 1.0).reshape([1, m, 1, 1, 1]);
-            x = x - profile * w;
+            x = (x.reshape([b, m, c, fp, tp]) - e.reshape([b, m, c, fp, tp]) * w).reshape([b, m * c, fp, tp]);
         }
-        let mut x = self.pool.forward(x.reshape([b, m * c, f, t]));
         for blk in &self.blocks {
             x = blk.forward(x);
         }
         let [_, ch, fq, _] = x.dims();
-        let x = x.mean_dim(3).reshape([b, ch * fq]);
+        // Footsteps are transients: keep the time-max beside the time-mean.
+        let x = Tensor::cat(vec![x.clone().mean_dim(3), x.max_dim(3)], 1).reshape([b, 2 * ch * fq]);
         let x = leaky_relu(self.fc1.forward(x), 0.2);
         split_heads(self.fc2.forward(x))
     }

@@ -28,6 +28,8 @@ pub struct EpochRow {
     pub test_presence_acc: f64,
     /// Wall seconds of the epoch's training.
     pub seconds: f64,
+    /// Seconds of the epoch the training loop waited for the loader.
+    pub data_wait_s: f64,
     /// Training samples per second.
     pub samples_per_s: f64,
 }

@@ -63,7 +63,7 @@ fn sigmoid(x: f32) -> f64 {
 
 /// Runs a saved run over `wav`.
 pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<PredictResult> {
-    let device = Device::flex();
+    let device = crate::backend::device();
     let loaded = training::load_run(run, &device)?;
     let net = loaded.net.valid();
     let kind = loaded.config.features.kind;

@@ -166,7 +166,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     };
 
     let spec = NetSpec { model: cfg.model.clone(), mics, in_channels: kind.channels() };
-    let device = Device::flex().autodiff();
+    let device = crate::backend::train_device();
     device.seed(cfg.optim.seed);
     let mut net = spec.init(&device);
     if let Some(init) = &opts.init {
@@ -184,7 +184,10 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         }
         net = load_weights(net, &w)?;
     }
-    let mut optim = AdamConfig::new().with_weight_decay(Some(WeightDecayConfig::new(cfg.optim.weight_decay))).init();
+    let mut optim = AdamConfig::new()
+        .with_weight_decay(Some(WeightDecayConfig::new(cfg.optim.weight_decay)))
+        .with_grad_clipping(cfg.optim.grad_clip.map(burn::optim::grad_clipping::GradientClippingConfig::Norm))
+        .init();
     let mut state = State::default();
     let state_path = ckpt.join("state.json");
     if opts.resume && state_path.is_file() {
@@ -208,7 +211,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     write_json(&out.join("net.json"), &meta)?;
 
     let tty = std::io::stderr().is_terminal() && cfg.progress && !opts.quiet;
-    let eval_device = Device::flex();
+    let eval_device = crate::backend::device();
     let o = &cfg.optim;
     for epoch in state.epochs_done..o.epochs {
         let order = data::epoch_order(train_set.len(), o.seed, epoch, true);
@@ -231,9 +234,12 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         bar.set_prefix(format!("{}/{}", epoch + 1, o.epochs));
         let t0 = Instant::now();
         let (mut s_tot, mut s_ang, mut s_far, mut s_pres, mut n) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
+        let mut wait = 0.0f64;
+        let mut tw = Instant::now();
         for hb in loader {
-            let hb = hb?;
-            let (x, e) = eval::batch_tensors(&hb, &device);
+            let mut hb = hb?;
+            wait += tw.elapsed().as_secs_f64();
+            let (x, e) = eval::batch_tensors(&mut hb, &device);
             let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), &device);
             let out_t = net.forward(x, e);
             let l = loss::losses(&out_t, t(&hb.theta), t(&hb.person), t(&hb.far), &cfg.loss, pos_weight);
@@ -251,6 +257,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             state.steps += 1;
             bar.set_message(format!("loss {:.4} (angle {:.0} px)", s_tot / n as f64, s_ang / n as f64));
             bar.inc(1);
+            tw = Instant::now();
         }
         bar.finish_and_clear();
         let secs = t0.elapsed().as_secs_f64();
@@ -265,6 +272,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             test_mae_deg: f64::NAN,
             test_presence_acc: f64::NAN,
             seconds: secs,
+            data_wait_s: wait,
             samples_per_s: (n * o.batch_size) as f64 / secs,
         };
         let last_epoch = epoch + 1 == o.epochs;
@@ -278,14 +286,16 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         }
         if !opts.quiet {
             eprintln!(
-                "epoch {}/{}: train loss {:.4} (angle {:.0} px), test MAE {:.1}°, presence acc {:.3}, {:.1} samples/s",
+                "epoch {}/{}: train loss {:.4} (angle {:.0} px), test MAE {:.1}°, presence acc {:.3}, {:.1} samples/s ({:.1} s of {:.1} s waiting for data)",
                 epoch + 1,
                 o.epochs,
                 row.train_loss,
                 row.train_angle_px,
                 row.test_mae_deg,
                 row.test_presence_acc,
-                row.samples_per_s
+                row.samples_per_s,
+                row.data_wait_s,
+                row.seconds
             );
         }
         state.history.push(row);

@@ -60,13 +60,16 @@ fn labels_profiles_and_augmentation() {
         assert_eq!(c.far, if c.depth >= 1.7 { 1.0 } else { 0.0 });
     }
     assert!(rows.iter().filter(|c| !c.person).all(|c| c.far == -1.0));
-    let (train, _) = data::split(rows, &cfg).unwrap();
+    let (train, test) = data::split(rows, &cfg).unwrap();
     let mics = data::dataset_mics(&cfg.data_dir, &train.clips).unwrap();
     assert_eq!(mics, 4);
     let set = ClipSet::new(&cfg, train.clips, FeatureKind::Paper, mics, true).unwrap();
-    // room-a uses an emptycond recording, room-c its own empty clips by prefix.
+    // Rooms a and c use an emptycond recording; the test room b its own empty clips by prefix.
     assert!(set.profiles.contains_key("room-a_emptycond"));
-    assert!(set.profiles.contains_key("20240101_room-c_empty"));
+    assert!(set.profiles.contains_key("room-c_emptycond"));
+    let tset = ClipSet::new(&cfg, test.clips, FeatureKind::Paper, mics, false).unwrap();
+    assert_eq!(tset.profiles.keys().collect::<Vec<_>>(), vec!["20240101_room-b_empty"]);
+    assert!(tset.aug.is_none());
     assert!(set.aug.is_some());
     let before = set.profiles["room-a_emptycond"].clone();
     let mut stft = Stft::new();
