@@ -81,9 +81,12 @@ impl Convolver {
         for (x, y) in self.sa.iter_mut().zip(&self.sb) {
             *x = *x * *y * scale;
         }
+        // realfft wants exactly real DC (and Nyquist) bins; rounding leaves ~1e-8 there.
         self.sa[0].im = 0.0;
-        if let Some(l) = self.sa.last_mut() {
-            l.im = 0.0;
+        if nfft % 2 == 0 {
+            if let Some(l) = self.sa.last_mut() {
+                l.im = 0.0;
+            }
         }
         let _ = inv.process_with_scratch(&mut self.sa, &mut self.a, &mut self.scratch);
         out.extend_from_slice(&self.a[..len]);
