@@ -39,7 +39,7 @@ fn durations_are_between_0_1_and_0_4_s() {
         for floor in Floor::ALL {
             for shoe in Shoe::ALL {
                 let (mut lo, mut hi) = (f64::INFINITY, 0f64);
-                for i in 0..20 {
+                for i in 0..100 {
                     let x = s.synthesize(style, floor, shoe, &mut step_rng(5, 0, i));
                     let d = x.len() as f64 / FS_HZ;
                     lo = lo.min(d);

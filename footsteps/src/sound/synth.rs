@@ -105,7 +105,7 @@ impl FootstepSynth {
         let scuff_db = mix.scuff_rms_db + fl.scuff_gain_db + sh.scuff_gain_db + step_db + jitter(rng, cfg.component_jitter_db);
 
         // --- Layout.
-        let tail_s = fl.modes.iter().map(|m| m.t60_s).fold(0.02, f64::max) * 1.2;
+        let tail_s = fl.modes.iter().map(|m| m.t60_s).fold(0.02, f64::max);
         let end_s = (onset_s + gap_s + toe_contact_s + tail_s).max(scuff_start_s + scuff_dur_s) + FADE_S;
         let len = (end_s * fs).ceil() as usize;
         let mut out = vec![0f32; len];
