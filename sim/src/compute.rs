@@ -205,9 +205,10 @@ pub fn compute_rir_into(
         .clone()
         .unwrap_or_else(|| FdKernel::shared(opts.fd_taps));
     let s = source.position;
-    axis_images(s[0], room.size[0], center[0], radius, &mut ws.xs);
-    axis_images(s[1], room.size[1], center[1], radius, &mut ws.ys);
-    axis_images(s[2], room.size[2], center[2], radius, &mut ws.zs);
+    let max_order = opts.max_order.unwrap_or(u32::MAX);
+    axis_images(s[0], room.size[0], center[0], radius, max_order, &mut ws.xs);
+    axis_images(s[1], room.size[1], center[1], radius, max_order, &mut ws.ys);
+    axis_images(s[2], room.size[2], center[2], radius, max_order, &mut ws.zs);
     let beta: Vec<Bands> = room.walls.iter().map(|w| w.reflection()).collect();
     let gains = |list: &[AxisImage], a: usize| -> Vec<[f64; N_BANDS]> {
         list.iter()
