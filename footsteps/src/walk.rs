@@ -27,6 +27,9 @@ pub const WALK_STREAM: u64 = 100;
 /// it in about one second, time enough to take a step away.
 const STAND_LOOKAHEAD_M: f64 = 0.3;
 
+/// Roll-backs allowed within one attempt before it is abandoned.
+const MAX_BACKTRACKS: u32 = 60;
+
 /// Settings of the walking planner.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -184,6 +187,7 @@ struct Ctx<'a> {
 }
 
 /// The growing walk of one attempt.
+#[derive(Clone)]
 struct State {
     samples: Vec<PathSample>,
     footsteps: Vec<Footstep>,
@@ -212,14 +216,19 @@ impl Ctx<'_> {
 
     /// Whether the body can move linearly from `a` at `t0` to `b` at `t1`.
     fn move_ok(&self, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64) -> bool {
+        self.move_ok_every(a, b, t0, t1, self.cfg.check_interval_s, 0.0)
+    }
+
+    /// [`Ctx::move_ok`] with robot checks every `dt_s` and `extra` metres of slack.
+    fn move_ok_every(&self, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64, dt_s: f64, extra: f64) -> bool {
         if !self.plan.segment_free(a, b, self.clear()) {
             return false;
         }
-        let n = ((t1 - t0) / self.cfg.check_interval_s).ceil().max(1.0) as usize;
+        let n = ((t1 - t0) / dt_s).ceil().max(1.0) as usize;
         (1..=n).all(|k| {
             let f = k as f64 / n as f64;
             let p = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
-            self.robot_ok(p, t0 + f * (t1 - t0), 0.0)
+            self.robot_ok(p, t0 + f * (t1 - t0), extra)
         })
     }
 
@@ -248,22 +257,30 @@ impl Ctx<'_> {
     }
 
     /// A waypoint in free space, in line of sight, inside the distance band around the robot.
-    fn choose_goal<R: rand::Rng>(&self, st: &State, rng: &mut R) -> [f64; 2] {
+    ///
+    /// The robot's motion is known in advance, so the first candidates must also be
+    /// reachable along a straight line at the walk's nominal speed *while the robot moves*
+    /// (checked coarsely): this keeps people out of corridors the robot is about to sweep.
+    fn choose_goal<R: rand::Rng>(&self, st: &State, speed_m_s: f64, rng: &mut R) -> [f64; 2] {
         let pose = self.scene.robot_pose_at(st.t);
         let [lo, hi] = self.cfg.distance_m;
-        for k in 0..48 {
+        for k in 0..64 {
             let g = self.random_point(rng);
             let d = pose.distance_to(g);
             let far = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) >= self.cfg.goal_min_m;
             // People rarely turn round at a waypoint: the first tries keep within ±120°.
             let turn = wrap_pi((g[1] - st.pos[1]).atan2(g[0] - st.pos[0]) - st.heading).abs();
             if far
-                && (k >= 24 || turn < 2.1)
+                && (k >= 20 || turn < 2.1)
                 && d >= lo + STAND_LOOKAHEAD_M
                 && d <= hi - STAND_LOOKAHEAD_M
                 && self.plan.segment_free(st.pos, g, self.clear())
             {
-                return g;
+                let len = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]);
+                let t1 = st.t + len / speed_m_s.max(0.05);
+                if k >= 40 || self.move_ok_every(st.pos, g, st.t, t1, 0.1, 0.1) {
+                    return g;
+                }
             }
         }
         let h = uniform(rng, [-PI, PI]);
@@ -348,6 +365,31 @@ impl Ctx<'_> {
         Err(st.t)
     }
 
+    /// One `still`-style bout: stand, then take one or two steps.
+    fn bout<R: rand::Rng>(
+        &self,
+        st: &mut State,
+        sampler: &StepSampler,
+        style: Style,
+        walker: u64,
+        duration_s: f64,
+        rng: &mut R,
+    ) -> Result<(), f64> {
+        let stand = uniform(rng, self.gait.stand_s);
+        let t_end = (st.t + stand).min(duration_s);
+        self.stand(st, t_end, STAND_LOOKAHEAD_M);
+        if st.t >= duration_s {
+            return Ok(());
+        }
+        let [n0, n1] = self.gait.steps_per_bout;
+        let n = rng.random_range(n0..=n1.max(n0));
+        st.goal = Some(self.choose_goal(st, sampler.cadence_hz * sampler.length_m, rng));
+        for _ in 0..n {
+            self.step(st, sampler, style, walker, rng)?;
+        }
+        Ok(())
+    }
+
     fn walk_from<R: rand::Rng>(
         &self,
         start: [f64; 2],
@@ -367,32 +409,43 @@ impl Ctx<'_> {
             foot: if rng.random::<bool>() { Foot::Left } else { Foot::Right },
             goal: None,
         };
+        // Snapshots taken at each new waypoint/bout; when boxed in, the walk rolls back to
+        // one (deeper after repeated failures) and re-plans with fresh draws.
+        let mut history: Vec<State> = Vec::new();
+        let (mut backtracks, mut fails_here, mut stuck_at) = (0u32, 0usize, f64::NEG_INFINITY);
         while st.t < duration_s {
-            if self.gait.is_bouted() {
-                let stand = uniform(rng, self.gait.stand_s);
-                let t_end = (st.t + stand).min(duration_s);
-                self.stand(&mut st, t_end, STAND_LOOKAHEAD_M);
-                if st.t >= duration_s {
-                    break;
+            let result = if self.gait.is_bouted() {
+                history.push(st.clone());
+                self.bout(&mut st, &sampler, style, walker, duration_s, rng)
+            } else {
+                let reached =
+                    st.goal.is_some_and(|g| (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) < sampler.length_m);
+                if st.goal.is_none() || reached {
+                    history.push(st.clone());
+                    if reached && rng.random::<f64>() < self.gait.pause_probability {
+                        let pause = uniform(rng, self.gait.pause_s);
+                        let t_end = (st.t + pause).min(duration_s);
+                        self.stand(&mut st, t_end, STAND_LOOKAHEAD_M);
+                    }
+                    st.goal = Some(self.choose_goal(&st, sampler.cadence_hz * sampler.length_m, rng));
                 }
-                let [n0, n1] = self.gait.steps_per_bout;
-                let n = rng.random_range(n0..=n1.max(n0));
-                st.goal = Some(self.choose_goal(&st, rng));
-                for _ in 0..n {
-                    self.step(&mut st, &sampler, style, walker, rng)?;
+                self.step(&mut st, &sampler, style, walker, rng)
+            };
+            if let Err(t_s) = result {
+                backtracks += 1;
+                if backtracks > MAX_BACKTRACKS {
+                    return Err(t_s);
                 }
-                continue;
+                fails_here = if t_s <= stuck_at + 1e-9 { fails_here + 1 } else { 0 };
+                stuck_at = stuck_at.max(t_s);
+                for _ in 0..fails_here / 2 {
+                    history.pop();
+                }
+                st = history.pop().ok_or(t_s)?;
             }
-            let reached = st.goal.is_some_and(|g| (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) < sampler.length_m);
-            if st.goal.is_none() || reached {
-                if reached && rng.random::<f64>() < self.gait.pause_probability {
-                    let pause = uniform(rng, self.gait.pause_s);
-                    let t_end = (st.t + pause).min(duration_s);
-                    self.stand(&mut st, t_end, STAND_LOOKAHEAD_M);
-                }
-                st.goal = Some(self.choose_goal(&st, rng));
+            if history.len() > 16 {
+                history.remove(0);
             }
-            self.step(&mut st, &sampler, style, walker, rng)?;
         }
         if st.t < duration_s {
             // Zero-length stand cut short at the very end: close the trajectory.

@@ -138,3 +138,30 @@ fn no_free_space_is_a_typed_error() {
         Err(WalkError::InvalidValue { field: "speed_m_s", .. })
     ));
 }
+
+/// Minute-long walks around a driving robot in small, cluttered rooms still plan.
+#[test]
+fn long_walks_in_small_cluttered_rooms_plan() {
+    let mut cfg = SceneConfig::default();
+    cfg.length_m = [3.5, 4.5];
+    cfg.width_m = [3.0, 4.0];
+    cfg.furniture_count = [3, 6];
+    cfg.motion.kind = MotionKind::Dynamic;
+    cfg.motion.duration_s = 61.0;
+    let wcfg = WalkConfig::default();
+    let t0 = std::time::Instant::now();
+    let mut failed = Vec::new();
+    for seed in 0..100u64 {
+        let scene = Scene::sample(&cfg, seed).unwrap();
+        let style = Style::ALL[(seed % 4) as usize];
+        match plan_walk(&scene, style, 60.0, &wcfg, seed, 0) {
+            Ok(walk) => {
+                assert!(walk.trajectory.end_s() >= 60.0);
+                check_walk(&scene, &walk, &wcfg, seed);
+            }
+            Err(e) => failed.push(format!("seed {seed} {style}: {e}")),
+        }
+    }
+    assert!(failed.is_empty(), "{failed:#?}");
+    eprintln!("100 one-minute walks in {:?}", t0.elapsed());
+}
