@@ -100,7 +100,7 @@ impl SampleBank {
             }
         }
         let bank = SampleBank { dir: dir.to_path_buf(), fs_hz, cfg, general, by_style };
-        if bank.len() == 0 {
+        if bank.is_empty() {
             return Err(SoundError::EmptyBank { dir: dir.to_path_buf() });
         }
         Ok(bank)

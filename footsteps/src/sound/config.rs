@@ -177,8 +177,7 @@ mod tests {
         c.sneaky.heel_toe_gap_s = [0.2, 0.1];
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains("sneaky.heel_toe_gap_s"), "{e}");
-        let mut c = SynthConfig::default();
-        c.mode_jitter = f64::NAN;
+        let c = SynthConfig { mode_jitter: f64::NAN, ..SynthConfig::default() };
         assert!(c.validate().unwrap_err().to_string().contains("mode_jitter"));
     }
 

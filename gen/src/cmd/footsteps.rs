@@ -261,6 +261,29 @@ mod tests {
     }
 
     #[test]
+    fn a_bank_at_48_khz_is_drawn_from_and_written_at_44_1_khz() {
+        let out = temp("bankrun");
+        let bank = temp("bankrun-src");
+        std::fs::create_dir_all(&bank).unwrap();
+        let spec = hound::WavSpec { channels: 1, sample_rate: 48_000, bits_per_sample: 16, sample_format: hound::SampleFormat::Int };
+        let mut w = hound::WavWriter::create(bank.join("step.wav"), spec).unwrap();
+        for i in 0..4800 {
+            w.write_sample(((i as f64 * 0.1).sin() * 10_000.0) as i16).unwrap();
+        }
+        w.finalize().unwrap();
+        let args = parse(&["-o", out.to_str().unwrap(), "-b", bank.to_str().unwrap(), "-s", "sneaky", "-n", "2"]).unwrap();
+        run(args).unwrap();
+        for name in ["sneaky_bank_0000.wav", "sneaky_bank_0001.wav"] {
+            let r = hound::WavReader::open(out.join(name)).unwrap();
+            assert_eq!((r.spec().channels, r.spec().sample_rate), (1, 44_100));
+            // 0.1 s at 48 kHz, resampled, then +-1 semitone of pitch jitter.
+            assert!((4000..4700).contains(&r.len()), "{name}: {} samples", r.len());
+        }
+        std::fs::remove_dir_all(&out).unwrap();
+        std::fs::remove_dir_all(&bank).unwrap();
+    }
+
+    #[test]
     fn a_bad_bank_fails_before_any_file_is_written() {
         let out = temp("badbank");
         let bank = temp("badbank-src");
