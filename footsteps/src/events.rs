@@ -58,3 +58,29 @@ pub struct Footstep {
     /// Length of that step, metres.
     pub step_length_m: f64,
 }
+
+/// The footstep synthesiser's floor type for a room's floor material (carpets → carpet,
+/// wood → wood, linoleum → linoleum, tile/marble → tile, everything else → concrete).
+pub fn sound_floor(material: sneak_scenes::Material) -> crate::sound::Floor {
+    use crate::sound::Floor;
+    use sneak_scenes::FloorClass;
+    match material.floor_class() {
+        FloorClass::Carpet => Floor::Carpet,
+        FloorClass::Wood => Floor::Wood,
+        FloorClass::Linoleum => Floor::Linoleum,
+        FloorClass::Tile => Floor::Tile,
+        FloorClass::Concrete => Floor::Concrete,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_floor_material_maps_to_a_sound_floor_of_the_same_name() {
+        for m in sneak_scenes::Material::ALL {
+            assert_eq!(sound_floor(m).name(), m.floor_class().name());
+        }
+    }
+}

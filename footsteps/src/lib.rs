@@ -26,7 +26,7 @@ pub mod style;
 pub mod walk;
 
 pub use error::WalkError;
-pub use events::{Foot, Footstep};
+pub use events::{Foot, Footstep, sound_floor};
 pub use gait::{GaitConfig, GaitTable};
 pub use path::{PathSample, Trajectory};
 pub use style::Style;
