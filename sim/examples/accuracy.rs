@@ -3,7 +3,7 @@
 //! (1) the fractional-delay table vs the exact windowed sinc, (2) 81/352-tap kernels vs an
 //! ideal (infinite) sinc delay, (3) the hybrid tail vs the full ISM on the anchor case.
 
-use sneak_sim::details::fdelay::{exact, sinc, FdKernel};
+use sneak_sim::details::fdelay::{FdKernel, exact, sinc};
 use sneak_sim::prelude::*;
 use sneak_sim::rt60;
 use std::f64::consts::PI;
@@ -23,7 +23,9 @@ fn main() {
         println!("taps {taps}: {worst:.2e}");
     }
 
-    println!("\n## kernel vs ideal delay (fs 44.1 kHz, offset 0.5 sample): |H(f)| in dB and rel. L2 error of a unit impulse");
+    println!(
+        "\n## kernel vs ideal delay (fs 44.1 kHz, offset 0.5 sample): |H(f)| in dB and rel. L2 error of a unit impulse"
+    );
     for taps in [32usize, 81, 160, 352] {
         let tau = 0.5;
         let mut row = String::new();
@@ -52,17 +54,44 @@ fn main() {
     println!("\n## hybrid vs full ISM (anchor: 6x5x3 m, Sabine 0.5 s, 4 outward cardioids, 0.5 s)");
     let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, 343.0).unwrap();
     let src = Source::omni([1.5, 4.0, 1.2]);
-    let pos = [[3.1, 2.6, 1.0], [2.9, 2.6, 1.0], [2.9, 2.4, 1.0], [3.1, 2.4, 1.0]];
-    let mics: Vec<Mic> = pos.iter().zip([45.0f64, 135.0, 225.0, 315.0]).map(|(&p, a)| Mic::new(p, Directivity::CARDIOID, a.to_radians(), 0.0)).collect();
+    let pos = [
+        [3.1, 2.6, 1.0],
+        [2.9, 2.6, 1.0],
+        [2.9, 2.4, 1.0],
+        [3.1, 2.4, 1.0],
+    ];
+    let mics: Vec<Mic> = pos
+        .iter()
+        .zip([45.0f64, 135.0, 225.0, 315.0])
+        .map(|(&p, a)| Mic::new(p, Directivity::CARDIOID, a.to_radians(), 0.0))
+        .collect();
     for hpf in [HighPass::None, HighPass::AllenBerkley] {
-        let base = RirOptions { high_pass: hpf, ..Default::default() };
+        let base = RirOptions {
+            high_pass: hpf,
+            ..Default::default()
+        };
         let full = compute_rir(&room, &src, &mics, &base).unwrap();
         for t in [0.03, 0.05, 0.08, 0.1, 0.2] {
             let mut stats = Vec::new();
             for seed in 0..4u64 {
-                let hy = compute_rir(&room, &src, &mics, &RirOptions { hybrid: Some(Hybrid { transition_s: t, seed }), ..base }).unwrap();
+                let hy = compute_rir(
+                    &room,
+                    &src,
+                    &mics,
+                    &RirOptions {
+                        hybrid: Some(Hybrid {
+                            transition_s: t,
+                            seed,
+                        }),
+                        ..base
+                    },
+                )
+                .unwrap();
                 for (a, b) in full.rirs.iter().zip(&hy.rirs) {
-                    let (da, db) = (rt60::measure(&a.samples, 44100.0), rt60::measure(&b.samples, 44100.0));
+                    let (da, db) = (
+                        rt60::measure(&a.samples, 44100.0),
+                        rt60::measure(&b.samples, 44100.0),
+                    );
                     let ncc = {
                         let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
                         for (x, y) in a.samples.iter().zip(&b.samples) {
@@ -72,15 +101,32 @@ fn main() {
                         }
                         ab / (aa * bb).sqrt()
                     };
-                    stats.push((ncc, b.energy() / a.energy(), db.t20 - da.t20, db.t30 - da.t30, db.edt - da.edt));
+                    stats.push((
+                        ncc,
+                        b.energy() / a.energy(),
+                        db.t20 - da.t20,
+                        db.t30 - da.t30,
+                        db.edt - da.edt,
+                    ));
                 }
             }
             let n = stats.len() as f64;
-            let mean = |f: fn(&(f64, f64, f64, f64, f64)) -> f64| stats.iter().map(f).sum::<f64>() / n;
-            let maxabs = |f: fn(&(f64, f64, f64, f64, f64)) -> f64| stats.iter().map(|s| f(s).abs()).fold(0.0, f64::max);
+            let mean =
+                |f: fn(&(f64, f64, f64, f64, f64)) -> f64| stats.iter().map(f).sum::<f64>() / n;
+            let maxabs = |f: fn(&(f64, f64, f64, f64, f64)) -> f64| {
+                stats.iter().map(|s| f(s).abs()).fold(0.0, f64::max)
+            };
             println!(
                 "hpf {hpf:?}, transition {t} s: NCC mean {:.4} | energy ratio mean {:.3} (max dev {:.3}) | ΔT20 mean {:+.3} s (max |.| {:.3}) | ΔT30 mean {:+.3} (max {:.3}) | ΔEDT mean {:+.3} (max {:.3})",
-                mean(|s| s.0), mean(|s| s.1), maxabs(|s| s.1 - 1.0), mean(|s| s.2), maxabs(|s| s.2), mean(|s| s.3), maxabs(|s| s.3), mean(|s| s.4), maxabs(|s| s.4)
+                mean(|s| s.0),
+                mean(|s| s.1),
+                maxabs(|s| s.1 - 1.0),
+                mean(|s| s.2),
+                maxabs(|s| s.2),
+                mean(|s| s.3),
+                maxabs(|s| s.3),
+                mean(|s| s.4),
+                maxabs(|s| s.4)
             );
         }
     }

@@ -38,6 +38,7 @@ pub mod render;
 mod rir;
 mod room;
 pub mod rt60;
+mod slab;
 mod source;
 
 pub use band::{AIR_ATTENUATION_20C, Absorption, Bands, N_BANDS, OCTAVE_BANDS_HZ};

@@ -239,7 +239,15 @@ fn add_lanes_body(o: &mut [[f32; 8]], r0: &[f32], r1: &[f32], w0: f32, w1: f32, 
 }
 
 #[inline(always)]
-fn add_lanes_dispatch(avx2: bool, o: &mut [[f32; 8]], r0: &[f32], r1: &[f32], w0: f32, w1: f32, amp: &[f32; 8]) {
+fn add_lanes_dispatch(
+    avx2: bool,
+    o: &mut [[f32; 8]],
+    r0: &[f32],
+    r1: &[f32],
+    w0: f32,
+    w1: f32,
+    amp: &[f32; 8],
+) {
     #[cfg(target_arch = "x86_64")]
     if avx2 {
         // SAFETY: AVX2 presence was checked when the kernel was built.
@@ -266,7 +274,14 @@ unsafe fn add_avx2(o: &mut [f32], r0: &[f32], r1: &[f32], g0: f32, g1: f32) {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn add_lanes_avx2(o: &mut [[f32; 8]], r0: &[f32], r1: &[f32], w0: f32, w1: f32, amp: &[f32; 8]) {
+unsafe fn add_lanes_avx2(
+    o: &mut [[f32; 8]],
+    r0: &[f32],
+    r1: &[f32],
+    w0: f32,
+    w1: f32,
+    amp: &[f32; 8],
+) {
     // Explicit intrinsics: left alone, LLVM vectorises across taps with shuffles; the
     // natural vector here is the 8 lanes. Same mul-then-add as the portable body.
     use std::arch::x86_64::*;
@@ -278,7 +293,13 @@ unsafe fn add_lanes_avx2(o: &mut [[f32; 8]], r0: &[f32], r1: &[f32], w0: f32, w1
         let mut h = [0.0f32; 512];
         let len = o.len();
         for (start, chunk) in (0..len).step_by(512).map(|s| (s, (len - s).min(512))) {
-            add_body_into(&mut h[..chunk], &r0[start..start + chunk], &r1[start..start + chunk], w0, w1);
+            add_body_into(
+                &mut h[..chunk],
+                &r0[start..start + chunk],
+                &r1[start..start + chunk],
+                w0,
+                w1,
+            );
             for (k, o) in o[start..start + chunk].iter_mut().enumerate() {
                 let p = o.as_mut_ptr();
                 let hk = _mm256_set1_ps(h[k]);

@@ -28,13 +28,23 @@ pub struct AxisImage {
 /// Fills `out` with the images along one axis (wall length `l`, source coordinate `s`)
 /// whose coordinate is within `radius` of `center` and whose order on this axis is at most
 /// `max_order`, sorted by that distance.
-pub fn axis_images(s: f64, l: f64, center: f64, radius: f64, max_order: u32, out: &mut Vec<AxisImage>) {
+pub fn axis_images(
+    s: f64,
+    l: f64,
+    center: f64,
+    radius: f64,
+    max_order: u32,
+    out: &mut Vec<AxisImage>,
+) {
     out.clear();
-    let m_max = (((radius + center.abs() + s.abs()) / (2.0 * l)).ceil() as i64 + 1).min(max_order as i64 / 2 + 1);
+    let m_max = (((radius + center.abs() + s.abs()) / (2.0 * l)).ceil() as i64 + 1)
+        .min(max_order as i64 / 2 + 1);
     for m in -m_max..=m_max {
         for q in 0..2u8 {
             let coord = (1.0 - 2.0 * q as f64) * s + 2.0 * m as f64 * l;
-            if (coord - center).abs() < radius && (2 * m - q as i64).unsigned_abs() <= max_order as u64 {
+            if (coord - center).abs() < radius
+                && (2 * m - q as i64).unsigned_abs() <= max_order as u64
+            {
                 out.push(AxisImage {
                     coord,
                     m: m as i32,
