@@ -11,8 +11,9 @@
 //!   pair (whole 1-s clip, lags within ±d/c, parabolic refinement) gives τ = t_a − t_b; with u
 //!   the unit vector a→b, n the facing normal and v = n turned 90° counter-clockwise,
 //!   θ = ∠n + asin(clamp((v·u)·c·τ/d)), so θ stays within ±90° of ∠n.
-//! * **SRP-PHAT** (DiBiase 2000): the azimuth on a 1° grid that maximises the sum over all mic
-//!   pairs of the PHAT cross-correlations at the far-field lags (linear interpolation).
+//! * **SRP-PHAT** (DiBiase 2000): the azimuth that maximises the sum over all mic pairs of the
+//!   PHAT cross-correlations at the far-field lags (linear interpolation), searched over 1° of
+//!   azimuth × 10° of elevation.
 //!
 //! Mic positions come from the dataset's layout file (see `layout.rs`); the speed of sound is
 //! 343 m/s. Baselines output no near/far, and only `uniform` outputs (random) presence.
@@ -178,33 +179,41 @@ pub fn gcc_phat(phat: &Phat, l: &Layout, c: PairCandidate) -> f64 {
     (c.facing + alpha).rem_euclid(2.0 * PI)
 }
 
-/// SRP-PHAT azimuth over all pairs on a 1° grid.
+/// SRP-PHAT azimuth over all pairs: the maximum of the steered response over a grid of 1° in
+/// azimuth × 10° in elevation (−80°…80°, far field, 3-D mic positions); the azimuth of the best
+/// cell. Searching elevation matters for floor-level footsteps heard by mics ~1 m up: their
+/// horizontal delays shrink by cos(elevation).
 pub fn srp_phat(phat: &Phat, l: &Layout) -> f64 {
     let fs = SAMPLE_RATE as f64;
     let m = l.mics.len();
     let mut pairs = Vec::new();
     for a in 0..m {
         for b in a + 1..m {
-            let ((ux, uy), d) = pair_geom(l, a, b);
+            let (pa, pb) = (l.mics[a].position, l.mics[b].position);
+            let dv = [pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]];
+            let d = (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]).sqrt();
             let max_lag = (d / SPEED_OF_SOUND * fs).ceil() as usize + 2;
-            pairs.push((ux * d, uy * d, max_lag, phat.xcorr(a, b, max_lag)));
+            pairs.push((dv, max_lag, phat.xcorr(a, b, max_lag)));
         }
     }
     let (mut best, mut bv) = (0.0, f64::NEG_INFINITY);
-    for g in 0..360 {
-        let th = (g as f64).to_radians();
-        let (ex, ey) = (th.cos(), th.sin());
-        let mut p = 0.0;
-        for (dx, dy, ml, r) in &pairs {
-            // τ_ab = t_a − t_b = e·(p_b − p_a)/c.
-            let k = (ex * dx + ey * dy) / SPEED_OF_SOUND * fs + *ml as f64;
-            let i = k.floor().clamp(0.0, (r.len() - 2) as f64) as usize;
-            let f = (k - i as f64).clamp(0.0, 1.0);
-            p += r[i] as f64 * (1.0 - f) + r[i + 1] as f64 * f;
-        }
-        if p > bv {
-            bv = p;
-            best = th;
+    for el_step in -8..=8 {
+        let el = (el_step as f64 * 10.0).to_radians();
+        for g in 0..360 {
+            let th = (g as f64).to_radians();
+            let e = [el.cos() * th.cos(), el.cos() * th.sin(), el.sin()];
+            let mut p = 0.0;
+            for (dv, ml, r) in &pairs {
+                // τ_ab = t_a − t_b = e·(p_b − p_a)/c.
+                let k = (e[0] * dv[0] + e[1] * dv[1] + e[2] * dv[2]) / SPEED_OF_SOUND * fs + *ml as f64;
+                let i = k.floor().clamp(0.0, (r.len() - 2) as f64) as usize;
+                let f = (k - i as f64).clamp(0.0, 1.0);
+                p += r[i] as f64 * (1.0 - f) + r[i + 1] as f64 * f;
+            }
+            if p > bv {
+                bv = p;
+                best = th;
+            }
         }
     }
     best

@@ -15,10 +15,11 @@ use std::process::ExitCode;
 /// recordings in DIR/empty/ (empty_aug.csv, <emptycond>.wav), optional DIR/meta/layout.json.
 ///
 /// Quick start (CPU, minutes):
-///   sneak-train fixture --out /tmp/fx
-///   sneak-train pretrain --data /tmp/fx --test-room room-c --model small --epochs 15 --batch 16 --lr 1e-3 --out runs/fx
+///   sneak-train fixture --out /tmp/fx --per-bucket 8 --empty-per-robot 4
+///   sneak-train pretrain --data /tmp/fx --test-room room-c --model small --features logmag-ipd \
+///       --epochs 20 --batch 16 --lr 1e-3 --grad-clip 1.0 --subsample 1 --out runs/fx
 ///   sneak-train eval --run runs/fx --data /tmp/fx --test-room room-c
-///   sneak-train baselines --data /tmp/fx --test-room room-c
+///   sneak-train baselines --data /tmp/fx --test-room room-c --subsample 1
 #[derive(Parser)]
 #[command(name = "sneak-train", version, about, long_about, verbatim_doc_comment)]
 struct Cli {

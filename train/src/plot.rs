@@ -5,6 +5,11 @@ use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// JSON writes NaN as `null`; read `null` back as NaN.
+fn nan_or<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
 /// One epoch's row of `metrics.csv`.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct EpochRow {
@@ -13,24 +18,34 @@ pub struct EpochRow {
     /// Optimiser steps so far.
     pub step: usize,
     /// Mean training loss of the epoch.
+    #[serde(deserialize_with = "nan_or")]
     pub train_loss: f64,
     /// Mean training angle loss, pixels.
+    #[serde(deserialize_with = "nan_or")]
     pub train_angle_px: f64,
     /// Mean training near/far BCE.
+    #[serde(deserialize_with = "nan_or")]
     pub train_far: f64,
     /// Mean training presence BCE.
+    #[serde(deserialize_with = "nan_or")]
     pub train_presence: f64,
     /// Test loss (NaN when not evaluated).
+    #[serde(deserialize_with = "nan_or")]
     pub test_loss: f64,
     /// Test angular MAE, degrees (NaN when not evaluated).
+    #[serde(deserialize_with = "nan_or")]
     pub test_mae_deg: f64,
     /// Test presence accuracy (NaN when not evaluated).
+    #[serde(deserialize_with = "nan_or")]
     pub test_presence_acc: f64,
     /// Wall seconds of the epoch's training.
+    #[serde(deserialize_with = "nan_or")]
     pub seconds: f64,
     /// Seconds of the epoch the training loop waited for the loader.
+    #[serde(deserialize_with = "nan_or")]
     pub data_wait_s: f64,
     /// Training samples per second.
+    #[serde(deserialize_with = "nan_or")]
     pub samples_per_s: f64,
 }
 

@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::features::{self, FeatureShape, Stft};
 use crate::training;
 use burn::module::Module;
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Tensor, TensorData};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
