@@ -237,11 +237,9 @@ pub fn compute_rir_into(
         lanes,
     };
 
-    let k = if lanes == 1 {
-        SLABS_SCALAR
-    } else {
-        SLABS_BANDS
-    };
+    // Fewer slabs for small image sets (e.g. hybrid): less buffer zeroing and reduction. The
+    // count depends only on the geometry, never on the thread count.
+    let k = ((est / 100_000.0).ceil() as usize).clamp(2, if lanes == 1 { SLABS_SCALAR } else { SLABS_BANDS });
     slab_bounds(&ws.xs, center[0], ctx.r2, k, &mut ws.bounds);
     let per_slab = mics.len() * n * lanes;
     ws.slabs.resize_with(k, Vec::new);
@@ -337,9 +335,21 @@ pub fn compute_rir_into(
                 } else {
                     1.0
                 };
-                for (j, i) in (*start..n).enumerate() {
-                    let e = k * scale * tm.energy(i, b, p, &look);
-                    buf[i * lanes + b] += (mean(i) + noise[j] as f64 * e.sqrt()) as f32;
+                // Envelope and mean evaluated every 64 samples (1.5 ms at 44.1 kHz), linearly
+                // interpolated in between: both are smooth on that scale.
+                let at = |i: usize| ((k * scale * tm.energy(i, b, p, &look)).sqrt(), mean(i));
+                let mut i0 = *start;
+                while i0 < n {
+                    let i1 = (i0 + 64).min(n);
+                    let ((s0, m0), (s1, m1)) = (at(i0), at(i1 - 1));
+                    let len = ((i1 - i0) as f64 - 1.0).max(1.0);
+                    for (t, i) in (i0..i1).enumerate() {
+                        let f = t as f64 / len;
+                        let sd = s0 + f * (s1 - s0);
+                        let mu = m0 + f * (m1 - m0);
+                        buf[i * lanes + b] += (mu + noise[i - *start] as f64 * sd) as f32;
+                    }
+                    i0 = i1;
                 }
             }
         }
