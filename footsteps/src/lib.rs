@@ -15,6 +15,21 @@
 //! Sound: [`sound`] synthesises the waveform of each footstep (the generator combines the
 //! two). From upstream this crate takes `sneak-scenes` (scenes, free-space queries through
 //! parry3d, seed derivation) and `Style` is shared by both halves.
+//!
+//! ```
+//! use sneak_footsteps::{plan_walk, Style, WalkConfig};
+//! use sneak_scenes::{MotionKind, Scene, SceneConfig};
+//! let mut cfg = SceneConfig::default();
+//! cfg.motion.kind = MotionKind::Dynamic;
+//! let scene = Scene::sample(&cfg, 3).unwrap();
+//! let walk = plan_walk(&scene, Style::Sneaky, 10.0, &WalkConfig::default(), 3, 0).unwrap();
+//! let t = 4.2;
+//! let (pose, body) = (scene.robot_pose_at(t), walk.position_at(t));
+//! let d = pose.distance_to(body);
+//! assert!((0.6..=6.0).contains(&d));
+//! let _azimuth_rad = pose.azimuth_of(body); // label: CCW from the robot's forward axis
+//! assert!(walk.footsteps.iter().all(|f| f.position_m[2] == 0.0));
+//! ```
 #![deny(missing_docs)]
 
 pub mod error;

@@ -108,3 +108,24 @@ fn dynamic_robot_stays_in_free_space_over_1000_seeds() {
     }
     assert!(moved > 950, "only {moved} of 1000 robots moved");
 }
+
+#[test]
+fn a_user_layout_file_replaces_presets_and_errors_name_the_file() {
+    let dir = std::env::temp_dir().join(format!("sneak-scenes-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("my.toml");
+    std::fs::write(&good, MicLayout::preset_toml("front2").unwrap().replace("front2", "mine")).unwrap();
+    let l = MicLayout::load(good.to_str().unwrap(), &StretchGeometry::RE1).unwrap();
+    assert_eq!((l.name.as_str(), l.len()), ("mine", 2));
+    let mut cfg = SceneConfig::default();
+    cfg.layout = good.display().to_string();
+    assert_eq!(Scene::sample(&cfg, 5).unwrap().layout, l);
+
+    let bad = dir.join("inside.toml");
+    std::fs::write(&bad, "name = \"x\"\n[[mics]]\nposition_m = [-0.05, 0.09, 0.5]\npattern = \"omni\"\nlook_azimuth_deg = 0\n").unwrap();
+    let err = MicLayout::load(bad.to_str().unwrap(), &StretchGeometry::RE1).unwrap_err();
+    assert!(matches!(err, SceneError::MicInsideRobot { index: 0, part: "mast", .. }), "{err:?}");
+    let msg = err.to_string();
+    assert!(msg.contains("inside.toml") && msg.contains("mic 0") && msg.contains("mast"), "{msg}");
+    std::fs::remove_dir_all(&dir).ok();
+}
