@@ -192,6 +192,44 @@ fn clothing_rustle_has_its_level_and_band_and_is_reproducible() {
     assert!(cv > 0.5, "{cv}");
 }
 
+#[test]
+fn parameters_are_in_natural_units_so_48_khz_gives_the_same_steps_statistically() {
+    let a = synth();
+    let b = FootstepSynth::new(SynthConfig::default(), 48_000.0).unwrap();
+    for (style, floor, shoe) in [(Style::Loud, Floor::Wood, Shoe::HardSole), (Style::Sneaky, Floor::Carpet, Shoe::Socks)] {
+        let (mut ea, mut eb) = (0.0, 0.0);
+        for i in 0..40 {
+            let xa = a.synthesize(style, floor, shoe, &mut step_rng(4, 0, i));
+            let xb = b.synthesize(style, floor, shoe, &mut step_rng(4, 0, i));
+            // Timing is drawn first, so the durations agree to a sample.
+            assert!((xa.len() as f64 / FS_HZ - xb.len() as f64 / 48_000.0).abs() < 5e-5);
+            ea += band_energy(&xa, FS_HZ, 0.0, f64::INFINITY);
+            eb += band_energy(&xb, 48_000.0, 0.0, f64::INFINITY);
+        }
+        let d = db(eb / ea);
+        println!("{style} {floor} {shoe}: energy at 48 kHz re 44.1 kHz {d:.2} dB");
+        assert!(d.abs() < 1.0, "{d}");
+    }
+    assert!(FootstepSynth::new(SynthConfig::default(), 1000.0).is_err());
+}
+
+proptest::proptest! {
+    // Fixed proptest seed and no regression files: the test is deterministic like the others.
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: 64,
+        failure_persistence: None,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(20_261_212),
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+    #[test]
+    fn any_seed_gives_a_finite_bounded_step(seed: u64, walker: u64, step: u64, s in 0usize..4, f in 0usize..5, h in 0usize..3) {
+        let x = synth().synthesize(Style::ALL[s], Floor::ALL[f], Shoe::ALL[h], &mut step_rng(seed, walker, step));
+        let d = x.len() as f64 / FS_HZ;
+        proptest::prop_assert!((0.1..=0.4).contains(&d), "{} s", d);
+        proptest::prop_assert!(x.iter().all(|v| v.is_finite() && v.abs() < 1.0), "peaks stay below 1 Pa (94 dB SPL)");
+    }
+}
+
 fn bytes(x: &[f32]) -> Vec<u8> {
     x.iter().flat_map(|v| v.to_le_bytes()).collect()
 }
