@@ -153,7 +153,12 @@ pub fn compute_rir_into(
         .map(|r| (r.max_displacement_m, r.seed))
         .filter(|r| r.0 > 0.0);
     let radius = r_max + spread + jitter.map_or(0.0, |j| j.0 * 3f64.sqrt()) + 1e-9;
-    let est = 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
+    let mut est = 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
+    if let Some(o) = opts.max_order {
+        // Images of order ≤ N: 1 + 2N(2N² + 3N + 4)/3 (the L1 "diamond").
+        let o = o as f64;
+        est = est.min((1.0 + 2.0 * o * (2.0 * o * o + 3.0 * o + 4.0) / 3.0) * mics.len() as f64);
+    }
     if est > MAX_IMAGE_MIC_PAIRS {
         return Err(SimError::TooLarge {
             field: "image-mic pairs (opts.length_s, room.size, mics)".into(),

@@ -6,7 +6,7 @@
 //! ISM decays more slowly than both (T20 ≈ 0.58–0.66 s for a Sabine 0.5 s room, see
 //! `docs/sim.md`): use them as targets for absorption, not as test oracles for ISM decay.
 
-use crate::band::{Bands, N_BANDS};
+use crate::band::Bands;
 use crate::error::{Result, SimError, positive};
 use crate::room::Room;
 
@@ -135,6 +135,3 @@ pub fn measure(rir: &[f32], fs: f64) -> Decay {
         t30: fit(&edc, fs, -5.0, -35.0),
     }
 }
-
-/// Number of bands of [`sabine`] / [`eyring`].
-pub const BANDS: usize = N_BANDS;
