@@ -11,7 +11,7 @@ const TOL_M: f64 = 1e-4;
 
 fn scene_for(seed: u64) -> Scene {
     let mut cfg = SceneConfig::default();
-    cfg.motion.kind = if seed % 2 == 0 { MotionKind::Dynamic } else { MotionKind::Static };
+    cfg.motion.kind = if seed.is_multiple_of(2) { MotionKind::Dynamic } else { MotionKind::Static };
     cfg.motion.duration_s = DURATION_S + 2.0;
     Scene::sample(&cfg, seed).unwrap()
 }
@@ -142,10 +142,12 @@ fn no_free_space_is_a_typed_error() {
 /// Minute-long walks around a driving robot in small, cluttered rooms still plan.
 #[test]
 fn long_walks_in_small_cluttered_rooms_plan() {
-    let mut cfg = SceneConfig::default();
-    cfg.length_m = [3.5, 4.5];
-    cfg.width_m = [3.0, 4.0];
-    cfg.furniture_count = [3, 6];
+    let mut cfg = SceneConfig {
+        length_m: [3.5, 4.5],
+        width_m: [3.0, 4.0],
+        furniture_count: [3, 6],
+        ..SceneConfig::default()
+    };
     cfg.motion.kind = MotionKind::Dynamic;
     cfg.motion.duration_s = 61.0;
     let wcfg = WalkConfig::default();

@@ -117,8 +117,7 @@ fn a_user_layout_file_replaces_presets_and_errors_name_the_file() {
     std::fs::write(&good, MicLayout::preset_toml("front2").unwrap().replace("front2", "mine")).unwrap();
     let l = MicLayout::load(good.to_str().unwrap(), &StretchGeometry::RE1).unwrap();
     assert_eq!((l.name.as_str(), l.len()), ("mine", 2));
-    let mut cfg = SceneConfig::default();
-    cfg.layout = good.display().to_string();
+    let cfg = SceneConfig { layout: good.display().to_string(), ..SceneConfig::default() };
     assert_eq!(Scene::sample(&cfg, 5).unwrap().layout, l);
 
     let bad = dir.join("inside.toml");
