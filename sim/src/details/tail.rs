@@ -28,7 +28,7 @@ const GRID: usize = 24;
 const STEP: usize = 64;
 
 /// Direction moments of the decay: `M_k,b(t) = ⟨w_k(u) exp(c t κ_b(u))⟩` with
-/// w = (1, u_x², u_y², u_z²), sampled every [`STEP`] samples from `start`.
+/// w = (1, u_x², u_y², u_z²), sampled every 64 samples from `start`.
 #[derive(Debug, Clone, Default)]
 pub struct DecayMoments {
     start: usize,
