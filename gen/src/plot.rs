@@ -226,3 +226,33 @@ where
     chart.draw_series(std::iter::once(PathElement::new(vec![wing(0.5), tip, wing(-0.5)], colour.stroke_width(2))))?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sneak_footsteps::{Style, WalkConfig, plan_walk};
+    use sneak_scenes::{MotionKind, SceneConfig};
+
+    #[test]
+    fn writes_a_png_atomically_and_identically_for_the_same_seed() {
+        let dir = std::env::temp_dir().join(format!("sneak-plot-test-{}", std::process::id()));
+        let mut cfg = SceneConfig::default();
+        cfg.motion.kind = MotionKind::Dynamic;
+        let scene = Scene::sample(&cfg, 2).unwrap();
+        let walk = plan_walk(&scene, Style::Loud, 10.0, &WalkConfig::default(), 2, 0).unwrap();
+        let opts = PlotOptions { width_px: 400, duration_s: 10.0, ..PlotOptions::default() };
+        let (a, b) = (dir.join("a.png"), dir.join("b.png"));
+        plot_scene(&a, &scene, Some(&walk), &opts).unwrap();
+        plot_scene(&b, &scene, Some(&walk), &opts).unwrap();
+        let bytes = std::fs::read(&a).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG");
+        assert_eq!(bytes, std::fs::read(&b).unwrap());
+        let leftovers: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name().to_string_lossy().contains("partial"))
+            .collect();
+        assert!(leftovers.is_empty());
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
