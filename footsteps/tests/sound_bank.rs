@@ -4,7 +4,8 @@
 
 use sneak_footsteps::Style;
 use sneak_footsteps::sound::{
-    band_energy, read_wav_mono, step_rng, BankConfig, Floor, FootstepSource, SampleBank, Shoe, SoundError,
+    BankConfig, Floor, FootstepSource, SampleBank, Shoe, SoundError, band_energy, read_wav_mono,
+    step_rng,
 };
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
@@ -31,11 +32,18 @@ impl Drop for TempDir {
 
 fn tone(freq_hz: f64, rate_hz: u32, dur_s: f64, amp: f64) -> Vec<f64> {
     let n = (dur_s * f64::from(rate_hz)) as usize;
-    (0..n).map(|i| amp * (2.0 * PI * freq_hz * i as f64 / f64::from(rate_hz)).sin()).collect()
+    (0..n)
+        .map(|i| amp * (2.0 * PI * freq_hz * i as f64 / f64::from(rate_hz)).sin())
+        .collect()
 }
 
 fn write_i16(path: &Path, rate_hz: u32, channels: u16, x: &[f64]) {
-    let spec = hound::WavSpec { channels, sample_rate: rate_hz, bits_per_sample: 16, sample_format: hound::SampleFormat::Int };
+    let spec = hound::WavSpec {
+        channels,
+        sample_rate: rate_hz,
+        bits_per_sample: 16,
+        sample_format: hound::SampleFormat::Int,
+    };
     let mut w = hound::WavWriter::create(path, spec).unwrap();
     for v in x {
         for _ in 0..channels {
@@ -46,7 +54,12 @@ fn write_i16(path: &Path, rate_hz: u32, channels: u16, x: &[f64]) {
 }
 
 fn write_f32(path: &Path, rate_hz: u32, x: &[f64]) {
-    let spec = hound::WavSpec { channels: 1, sample_rate: rate_hz, bits_per_sample: 32, sample_format: hound::SampleFormat::Float };
+    let spec = hound::WavSpec {
+        channels: 1,
+        sample_rate: rate_hz,
+        bits_per_sample: 32,
+        sample_format: hound::SampleFormat::Float,
+    };
     let mut w = hound::WavWriter::create(path, spec).unwrap();
     for v in x {
         w.write_sample(*v as f32).unwrap();
@@ -55,7 +68,12 @@ fn write_f32(path: &Path, rate_hz: u32, x: &[f64]) {
 }
 
 fn write_i24(path: &Path, rate_hz: u32, x: &[f64]) {
-    let spec = hound::WavSpec { channels: 1, sample_rate: rate_hz, bits_per_sample: 24, sample_format: hound::SampleFormat::Int };
+    let spec = hound::WavSpec {
+        channels: 1,
+        sample_rate: rate_hz,
+        bits_per_sample: 24,
+        sample_format: hound::SampleFormat::Int,
+    };
     let mut w = hound::WavWriter::create(path, spec).unwrap();
     for v in x {
         w.write_sample((v * 8_388_607.0).round() as i32).unwrap();
@@ -77,14 +95,20 @@ fn peak_hz(x: &[f32], fs_hz: f64) -> f64 {
     let mut spec = fft.make_output_vec();
     fft.process(&mut buf, &mut spec).unwrap();
     let mag: Vec<f64> = spec.iter().map(|c| c.norm().max(1e-30).ln()).collect();
-    let k = (1..mag.len() - 1).max_by(|&a, &b| mag[a].total_cmp(&mag[b])).unwrap();
+    let k = (1..mag.len() - 1)
+        .max_by(|&a, &b| mag[a].total_cmp(&mag[b]))
+        .unwrap();
     let (a, b, c) = (mag[k - 1], mag[k], mag[k + 1]);
     let delta = 0.5 * (a - c) / (a - 2.0 * b + c);
     (k as f64 + delta) * fs_hz / n as f64
 }
 
 fn exact() -> BankConfig {
-    BankConfig { gain_jitter_db: 0.0, pitch_jitter_semitones: 0.0, full_scale_pa: 1.0 }
+    BankConfig {
+        gain_jitter_db: 0.0,
+        pitch_jitter_semitones: 0.0,
+        full_scale_pa: 1.0,
+    }
 }
 
 #[test]
@@ -94,7 +118,10 @@ fn a_1_khz_tone_at_48_khz_16_bit_stays_1_khz_at_44_1_khz() {
     write_i16(&path, 48_000, 1, &tone(1000.0, 48_000, 0.5, 0.5));
     let y = read_wav_mono(&path, FS_HZ).unwrap();
     let f = peak_hz(&y, FS_HZ);
-    println!("48 kHz 16-bit 1 kHz tone after resampling: {} samples, peak at {f:.3} Hz", y.len());
+    println!(
+        "48 kHz 16-bit 1 kHz tone after resampling: {} samples, peak at {f:.3} Hz",
+        y.len()
+    );
     assert!((y.len() as i64 - 22_050).abs() <= 1, "length {}", y.len());
     assert!((f - 1000.0).abs() < 0.5, "peak at {f} Hz");
     // The energy stays in the tone's band, and the amplitude is preserved.
@@ -112,8 +139,16 @@ fn a_1_khz_tone_at_48_khz_16_bit_stays_1_khz_at_44_1_khz() {
 #[test]
 fn float_and_24_bit_files_at_other_rates_load_and_resample() {
     let d = TempDir::new("formats");
-    write_f32(&d.0.join("a_float_22k.wav"), 22_050, &tone(440.0, 22_050, 0.3, 0.25));
-    write_i24(&d.0.join("b_int24_96k.WAV"), 96_000, &tone(3000.0, 96_000, 0.3, 0.25));
+    write_f32(
+        &d.0.join("a_float_22k.wav"),
+        22_050,
+        &tone(440.0, 22_050, 0.3, 0.25),
+    );
+    write_i24(
+        &d.0.join("b_int24_96k.WAV"),
+        96_000,
+        &tone(3000.0, 96_000, 0.3, 0.25),
+    );
     std::fs::write(d.0.join("notes.txt"), "not a wav").unwrap();
     let a = read_wav_mono(&d.0.join("a_float_22k.wav"), FS_HZ).unwrap();
     let b = read_wav_mono(&d.0.join("b_int24_96k.WAV"), FS_HZ).unwrap();
@@ -129,10 +164,27 @@ fn float_and_24_bit_files_at_other_rates_load_and_resample() {
 fn style_subfolders_are_used_for_their_style_and_the_top_level_for_the_rest() {
     let d = TempDir::new("styles");
     std::fs::create_dir(d.0.join("sneaky")).unwrap();
-    write_i16(&d.0.join("sneaky").join("s.wav"), 44_100, 1, &tone(500.0, 44_100, 0.1, 0.1));
-    write_i16(&d.0.join("any.wav"), 44_100, 1, &tone(2000.0, 44_100, 0.2, 0.1));
+    write_i16(
+        &d.0.join("sneaky").join("s.wav"),
+        44_100,
+        1,
+        &tone(500.0, 44_100, 0.1, 0.1),
+    );
+    write_i16(
+        &d.0.join("any.wav"),
+        44_100,
+        1,
+        &tone(2000.0, 44_100, 0.2, 0.1),
+    );
     let bank = SampleBank::load_with(&d.0, FS_HZ, exact()).unwrap();
-    assert_eq!((bank.len(), bank.style_len(Style::Sneaky), bank.style_len(Style::Loud)), (2, 1, 0));
+    assert_eq!(
+        (
+            bank.len(),
+            bank.style_len(Style::Sneaky),
+            bank.style_len(Style::Loud)
+        ),
+        (2, 1, 0)
+    );
     for i in 0..10 {
         assert_eq!(bank.draw(Style::Sneaky, &mut step_rng(1, 0, i)).len(), 4410);
         assert_eq!(bank.draw(Style::Loud, &mut step_rng(1, 0, i)).len(), 8820);
@@ -143,29 +195,56 @@ fn style_subfolders_are_used_for_their_style_and_the_top_level_for_the_rest() {
 fn draws_are_reproducible_and_jitter_gain_and_pitch_within_their_ranges() {
     let d = TempDir::new("jitter");
     for (k, f) in [800.0, 1200.0, 1600.0].into_iter().enumerate() {
-        write_i16(&d.0.join(format!("t{k}.wav")), 48_000, 1, &tone(f, 48_000, 0.25, 0.5));
+        write_i16(
+            &d.0.join(format!("t{k}.wav")),
+            48_000,
+            1,
+            &tone(f, 48_000, 0.25, 0.5),
+        );
     }
-    let cfg = BankConfig { gain_jitter_db: 3.0, pitch_jitter_semitones: 1.0, full_scale_pa: 0.2 };
+    let cfg = BankConfig {
+        gain_jitter_db: 3.0,
+        pitch_jitter_semitones: 1.0,
+        full_scale_pa: 0.2,
+    };
     let bank = SampleBank::load_with(&d.0, FS_HZ, cfg).unwrap();
     let plain = SampleBank::load_with(&d.0, FS_HZ, exact()).unwrap();
-    let originals: Vec<Vec<f32>> = (0..3).map(|k| read_wav_mono(&d.0.join(format!("t{k}.wav")), FS_HZ).unwrap()).collect();
+    let originals: Vec<Vec<f32>> = (0..3)
+        .map(|k| read_wav_mono(&d.0.join(format!("t{k}.wav")), FS_HZ).unwrap())
+        .collect();
     let source = FootstepSource::Bank(bank.clone());
     let mut lens = Vec::new();
     for i in 0..30 {
         let a = bank.draw(Style::Normal, &mut step_rng(9, 2, i));
         // Same rng state, same bytes: again, through a clone, and through FootstepSource.
         assert_eq!(a, bank.draw(Style::Normal, &mut step_rng(9, 2, i)));
-        assert_eq!(a, source.step(Style::Normal, Floor::Tile, Shoe::Socks, &mut step_rng(9, 2, i)));
+        assert_eq!(
+            a,
+            source.step(
+                Style::Normal,
+                Floor::Tile,
+                Shoe::Socks,
+                &mut step_rng(9, 2, i)
+            )
+        );
         // Which clip was drawn: the plain bank draws the same index from the same stream.
-        let k = originals.iter().position(|o| *o == plain.draw(Style::Normal, &mut step_rng(9, 2, i))).unwrap();
+        let k = originals
+            .iter()
+            .position(|o| *o == plain.draw(Style::Normal, &mut step_rng(9, 2, i)))
+            .unwrap();
         let f0 = [800.0, 1200.0, 1600.0][k];
         let speed = originals[k].len() as f64 / a.len() as f64;
         let f = peak_hz(&a, FS_HZ);
         // Pitch and duration change by the same factor, within ±1 semitone.
-        assert!((f / f0 / speed - 1.0).abs() < 0.01, "draw {i}: f {f:.1} Hz, speed {speed:.4}");
+        assert!(
+            (f / f0 / speed - 1.0).abs() < 0.01,
+            "draw {i}: f {f:.1} Hz, speed {speed:.4}"
+        );
         assert!((2f64.powf(-1.0 / 12.0) - 0.002..=2f64.powf(1.0 / 12.0) + 0.002).contains(&speed));
         // Gain: 0.2 Pa full scale × 0.5 amplitude, ±3 dB.
-        let peak = a[a.len() / 4..3 * a.len() / 4].iter().fold(0f32, |m, v| m.max(v.abs()));
+        let peak = a[a.len() / 4..3 * a.len() / 4]
+            .iter()
+            .fold(0f32, |m, v| m.max(v.abs()));
         let g_db = 20.0 * (peak / 0.1).log10();
         assert!(g_db.abs() <= 3.1, "draw {i}: gain {g_db:.2} dB");
         lens.push(a.len());
@@ -184,21 +263,31 @@ fn err_of(r: Result<SampleBank, SoundError>) -> SoundError {
 
 #[test]
 fn unreadable_or_empty_folders_are_typed_errors_naming_the_folder() {
-    let missing = std::env::temp_dir().join(format!("sneak-sound-{}-does-not-exist", std::process::id()));
+    let missing =
+        std::env::temp_dir().join(format!("sneak-sound-{}-does-not-exist", std::process::id()));
     let e = err_of(SampleBank::load(&missing, FS_HZ));
-    assert!(matches!(&e, SoundError::ReadDir { dir, .. } if *dir == missing), "{e:?}");
+    assert!(
+        matches!(&e, SoundError::ReadDir { dir, .. } if *dir == missing),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("does-not-exist"), "{e}");
 
     let d = TempDir::new("empty");
     std::fs::write(d.0.join("readme.md"), "no samples here").unwrap();
     std::fs::create_dir(d.0.join("loud")).unwrap();
     let e = err_of(SampleBank::load(&d.0, FS_HZ));
-    assert!(matches!(&e, SoundError::EmptyBank { dir } if *dir == d.0), "{e:?}");
+    assert!(
+        matches!(&e, SoundError::EmptyBank { dir } if *dir == d.0),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("no .wav files"), "{e}");
 
     // A file given as the folder.
     let f = d.0.join("readme.md");
-    assert!(matches!(err_of(SampleBank::load(&f, FS_HZ)), SoundError::ReadDir { .. }));
+    assert!(matches!(
+        err_of(SampleBank::load(&f, FS_HZ)),
+        SoundError::ReadDir { .. }
+    ));
 }
 
 #[test]
@@ -208,7 +297,10 @@ fn corrupt_stereo_and_empty_wavs_are_typed_errors_naming_the_file() {
     let bad = d.0.join("broken.wav");
     std::fs::write(&bad, b"RIFF\x10\x00\x00\x00WAVEjunkjunkjunk").unwrap();
     let e = err_of(SampleBank::load(&d.0, FS_HZ));
-    assert!(matches!(&e, SoundError::Wav { path, .. } if *path == bad), "{e:?}");
+    assert!(
+        matches!(&e, SoundError::Wav { path, .. } if *path == bad),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("broken.wav"), "{e}");
 
     let d = TempDir::new("truncated");
@@ -217,7 +309,10 @@ fn corrupt_stereo_and_empty_wavs_are_typed_errors_naming_the_file() {
     let bytes = std::fs::read(&t).unwrap();
     std::fs::write(&t, &bytes[..30]).unwrap();
     let e = err_of(SampleBank::load(&d.0, FS_HZ));
-    assert!(matches!(&e, SoundError::Wav { path, .. } if *path == t), "{e:?}");
+    assert!(
+        matches!(&e, SoundError::Wav { path, .. } if *path == t),
+        "{e:?}"
+    );
 
     // Stereo where mono is expected, in a style subfolder.
     let d = TempDir::new("stereo");
@@ -225,23 +320,43 @@ fn corrupt_stereo_and_empty_wavs_are_typed_errors_naming_the_file() {
     let st = d.0.join("normal").join("both_feet.wav");
     write_i16(&st, 44_100, 2, &tone(1000.0, 44_100, 0.1, 0.5));
     let e = err_of(SampleBank::load(&d.0, FS_HZ));
-    assert!(matches!(&e, SoundError::NotMono { path, channels: 2 } if *path == st), "{e:?}");
-    assert!(e.to_string().contains("both_feet.wav") && e.to_string().contains("2 channels"), "{e}");
+    assert!(
+        matches!(&e, SoundError::NotMono { path, channels: 2 } if *path == st),
+        "{e:?}"
+    );
+    assert!(
+        e.to_string().contains("both_feet.wav") && e.to_string().contains("2 channels"),
+        "{e}"
+    );
 
     // A header with no samples.
     let d = TempDir::new("nosamples");
     let z = d.0.join("zero.wav");
     write_i16(&z, 44_100, 1, &[]);
     let e = err_of(SampleBank::load(&d.0, FS_HZ));
-    assert!(matches!(&e, SoundError::EmptyWav { path } if *path == z), "{e:?}");
+    assert!(
+        matches!(&e, SoundError::EmptyWav { path } if *path == z),
+        "{e:?}"
+    );
 }
 
 #[test]
 fn bad_rates_and_configs_are_rejected_before_reading() {
     let d = TempDir::new("badcfg");
-    write_i16(&d.0.join("x.wav"), 44_100, 1, &tone(1000.0, 44_100, 0.1, 0.5));
-    assert!(matches!(err_of(SampleBank::load(&d.0, 44_100.5)), SoundError::InvalidSampleRate { .. }));
-    let cfg = BankConfig { pitch_jitter_semitones: -1.0, ..BankConfig::default() };
+    write_i16(
+        &d.0.join("x.wav"),
+        44_100,
+        1,
+        &tone(1000.0, 44_100, 0.1, 0.5),
+    );
+    assert!(matches!(
+        err_of(SampleBank::load(&d.0, 44_100.5)),
+        SoundError::InvalidSampleRate { .. }
+    ));
+    let cfg = BankConfig {
+        pitch_jitter_semitones: -1.0,
+        ..BankConfig::default()
+    };
     let e = err_of(SampleBank::load_with(&d.0, FS_HZ, cfg));
     assert!(e.to_string().contains("pitch_jitter_semitones"), "{e}");
 }

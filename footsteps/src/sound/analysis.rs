@@ -48,7 +48,8 @@ pub fn band_energy(x: &[f32], fs_hz: f64, lo_hz: f64, hi_hz: f64) -> f64 {
         *i = f64::from(*v);
     }
     let mut spec = fft.make_output_vec();
-    fft.process(&mut input, &mut spec).expect("buffers come from the same plan");
+    fft.process(&mut input, &mut spec)
+        .expect("buffers come from the same plan");
     let df = fs_hz / n as f64;
     let mut e = 0.0;
     for (k, c) in spec.iter().enumerate() {

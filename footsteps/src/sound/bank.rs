@@ -5,7 +5,9 @@ use super::error::{Result, SoundError};
 use crate::Style;
 use rand::{Rng, RngExt};
 use rubato::audioadapter_buffers::direct::InterleavedSlice;
-use rubato::{Async, Fft, FixedAsync, FixedSync, Resampler, SincInterpolationParameters, WindowFunction};
+use rubato::{
+    Async, Fft, FixedAsync, FixedSync, Resampler, SincInterpolationParameters, WindowFunction,
+};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -25,7 +27,11 @@ pub struct BankConfig {
 
 impl Default for BankConfig {
     fn default() -> Self {
-        BankConfig { gain_jitter_db: 3.0, pitch_jitter_semitones: 1.0, full_scale_pa: 0.2 }
+        BankConfig {
+            gain_jitter_db: 3.0,
+            pitch_jitter_semitones: 1.0,
+            full_scale_pa: 0.2,
+        }
     }
 }
 
@@ -33,13 +39,27 @@ impl BankConfig {
     /// Checks every field; the error names the first bad one.
     pub fn validate(&self) -> Result<()> {
         if !(self.gain_jitter_db.is_finite() && (0.0..=20.0).contains(&self.gain_jitter_db)) {
-            return Err(SoundError::config("gain_jitter_db", self.gain_jitter_db, "must lie in 0..=20 dB"));
+            return Err(SoundError::config(
+                "gain_jitter_db",
+                self.gain_jitter_db,
+                "must lie in 0..=20 dB",
+            ));
         }
-        if !(self.pitch_jitter_semitones.is_finite() && (0.0..=12.0).contains(&self.pitch_jitter_semitones)) {
-            return Err(SoundError::config("pitch_jitter_semitones", self.pitch_jitter_semitones, "must lie in 0..=12 semitones"));
+        if !(self.pitch_jitter_semitones.is_finite()
+            && (0.0..=12.0).contains(&self.pitch_jitter_semitones))
+        {
+            return Err(SoundError::config(
+                "pitch_jitter_semitones",
+                self.pitch_jitter_semitones,
+                "must lie in 0..=12 semitones",
+            ));
         }
         if !(self.full_scale_pa.is_finite() && self.full_scale_pa > 0.0) {
-            return Err(SoundError::config("full_scale_pa", self.full_scale_pa, "must be a positive pressure in Pa"));
+            return Err(SoundError::config(
+                "full_scale_pa",
+                self.full_scale_pa,
+                "must be a positive pressure in Pa",
+            ));
         }
         Ok(())
     }
@@ -99,9 +119,17 @@ impl SampleBank {
                 by_style[style_slot(style)] = load_folder(&sub, fs_hz)?;
             }
         }
-        let bank = SampleBank { dir: dir.to_path_buf(), fs_hz, cfg, general, by_style };
+        let bank = SampleBank {
+            dir: dir.to_path_buf(),
+            fs_hz,
+            cfg,
+            general,
+            by_style,
+        };
         if bank.is_empty() {
-            return Err(SoundError::EmptyBank { dir: dir.to_path_buf() });
+            return Err(SoundError::EmptyBank {
+                dir: dir.to_path_buf(),
+            });
         }
         Ok(bank)
     }
@@ -170,7 +198,11 @@ impl SampleBank {
             0.0
         };
         let gain = self.cfg.full_scale_pa * 10f32.powf(gain_db / 20.0);
-        let mut out = if semis != 0.0 { pitch_shift(&clip.samples, f64::from(semis)) } else { clip.samples.clone() };
+        let mut out = if semis != 0.0 {
+            pitch_shift(&clip.samples, f64::from(semis))
+        } else {
+            clip.samples.clone()
+        };
         for v in &mut out {
             *v *= gain;
         }
@@ -186,24 +218,39 @@ fn check_rate(fs_hz: f64) -> Result<()> {
     if fs_hz.is_finite() && fs_hz.fract() == 0.0 && (8_000.0..=384_000.0).contains(&fs_hz) {
         Ok(())
     } else {
-        Err(SoundError::InvalidSampleRate { fs_hz, reason: "a sample bank needs an integer rate in 8000..=384000 Hz" })
+        Err(SoundError::InvalidSampleRate {
+            fs_hz,
+            reason: "a sample bank needs an integer rate in 8000..=384000 Hz",
+        })
     }
 }
 
 /// Reads every `.wav` directly in `dir`, in name order.
 fn load_folder(dir: &Path, fs_hz: f64) -> Result<Vec<Clip>> {
-    let entries = std::fs::read_dir(dir).map_err(|source| SoundError::ReadDir { dir: dir.to_path_buf(), source })?;
+    let entries = std::fs::read_dir(dir).map_err(|source| SoundError::ReadDir {
+        dir: dir.to_path_buf(),
+        source,
+    })?;
     let mut paths = Vec::new();
     for entry in entries {
-        let entry = entry.map_err(|source| SoundError::ReadDir { dir: dir.to_path_buf(), source })?;
+        let entry = entry.map_err(|source| SoundError::ReadDir {
+            dir: dir.to_path_buf(),
+            source,
+        })?;
         let path = entry.path();
-        let is_wav = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("wav"));
+        let is_wav = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("wav"));
         if is_wav && path.is_file() {
             paths.push(path);
         }
     }
     paths.sort();
-    paths.into_iter().map(|p| read_wav_mono(&p, fs_hz).map(|samples| Clip { samples })).collect()
+    paths
+        .into_iter()
+        .map(|p| read_wav_mono(&p, fs_hz).map(|samples| Clip { samples }))
+        .collect()
 }
 
 /// Reads one mono WAV (8/16/24/32-bit integer or 32-bit float) and resamples it to `fs_hz`
@@ -214,14 +261,23 @@ fn load_folder(dir: &Path, fs_hz: f64) -> Result<Vec<Clip>> {
 /// - Allocates: the samples.
 pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
     check_rate(fs_hz)?;
-    let wav_err = |source| SoundError::Wav { path: path.to_path_buf(), source };
+    let wav_err = |source| SoundError::Wav {
+        path: path.to_path_buf(),
+        source,
+    };
     let mut reader = hound::WavReader::open(path).map_err(wav_err)?;
     let spec = reader.spec();
     if spec.channels != 1 {
-        return Err(SoundError::NotMono { path: path.to_path_buf(), channels: spec.channels });
+        return Err(SoundError::NotMono {
+            path: path.to_path_buf(),
+            channels: spec.channels,
+        });
     }
     let samples: Vec<f32> = match spec.sample_format {
-        hound::SampleFormat::Float => reader.samples::<f32>().collect::<std::result::Result<_, _>>().map_err(wav_err)?,
+        hound::SampleFormat::Float => reader
+            .samples::<f32>()
+            .collect::<std::result::Result<_, _>>()
+            .map_err(wav_err)?,
         hound::SampleFormat::Int => {
             let scale = 1.0 / (1u64 << (spec.bits_per_sample.clamp(1, 32) - 1)) as f32;
             reader
@@ -232,7 +288,9 @@ pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
         }
     };
     if samples.is_empty() {
-        return Err(SoundError::EmptyWav { path: path.to_path_buf() });
+        return Err(SoundError::EmptyWav {
+            path: path.to_path_buf(),
+        });
     }
     let rate = spec.sample_rate as usize;
     let target = fs_hz as usize;
@@ -245,9 +303,13 @@ pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
         to_hz: fs_hz,
         source,
     };
-    let mut resampler = Fft::<f32>::new(rate, target, 1024, 1, FixedSync::Both).map_err(|e| res_err(Box::new(e)))?;
-    let input = InterleavedSlice::new(&samples[..], 1, samples.len()).map_err(|e| res_err(Box::new(e)))?;
-    let out = resampler.process_all(&input, samples.len(), None).map_err(|e| res_err(Box::new(e)))?;
+    let mut resampler = Fft::<f32>::new(rate, target, 1024, 1, FixedSync::Both)
+        .map_err(|e| res_err(Box::new(e)))?;
+    let input =
+        InterleavedSlice::new(&samples[..], 1, samples.len()).map_err(|e| res_err(Box::new(e)))?;
+    let out = resampler
+        .process_all(&input, samples.len(), None)
+        .map_err(|e| res_err(Box::new(e)))?;
     Ok(out.take_data())
 }
 
@@ -256,8 +318,11 @@ pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
 fn pitch_shift(x: &[f32], semitones: f64) -> Vec<f32> {
     let ratio = 2f64.powf(-semitones / 12.0);
     let params = SincInterpolationParameters::new(128, WindowFunction::BlackmanHarris2);
-    let mut r = Async::<f32>::new_sinc(ratio, 1.0, &params, 1024, 1, FixedAsync::Input)
-        .expect("ratio within 2^(±1) and valid sinc parameters (BankConfig::validate bounds the jitter)");
+    let mut r = Async::<f32>::new_sinc(ratio, 1.0, &params, 1024, 1, FixedAsync::Input).expect(
+        "ratio within 2^(±1) and valid sinc parameters (BankConfig::validate bounds the jitter)",
+    );
     let input = InterleavedSlice::new(x, 1, x.len()).expect("a mono slice of its own length");
-    r.process_all(&input, x.len(), None).expect("buffers sized by process_all").take_data()
+    r.process_all(&input, x.len(), None)
+        .expect("buffers sized by process_all")
+        .take_data()
 }

@@ -134,13 +134,20 @@ impl SynthConfig {
             check_range(&f("heel_toe_gap_s"), m.heel_toe_gap_s, 0.0, 0.5)?;
             check_range(&f("scuff_duration_s"), m.scuff_duration_s, 0.005, 0.5)?;
             if !(m.contact_scale.is_finite() && (0.1..=10.0).contains(&m.contact_scale)) {
-                return Err(SoundError::config(f("contact_scale"), m.contact_scale, "must lie in 0.1..=10"));
+                return Err(SoundError::config(
+                    f("contact_scale"),
+                    m.contact_scale,
+                    "must lie in 0.1..=10",
+                ));
             }
         }
         check_range("onset_s", self.onset_s, 0.0, 0.1)?;
         check_db("step_jitter_db", self.step_jitter_db, 0.0, 20.0)?;
         check_db("component_jitter_db", self.component_jitter_db, 0.0, 20.0)?;
-        for (name, v) in [("mode_jitter", self.mode_jitter), ("band_jitter", self.band_jitter)] {
+        for (name, v) in [
+            ("mode_jitter", self.mode_jitter),
+            ("band_jitter", self.band_jitter),
+        ] {
             if !(v.is_finite() && (0.0..0.5).contains(&v)) {
                 return Err(SoundError::config(name, v, "must lie in 0..0.5"));
             }
@@ -153,7 +160,11 @@ fn check_db(field: &str, v: f32, lo: f32, hi: f32) -> Result<()> {
     if v.is_finite() && (lo..=hi).contains(&v) {
         Ok(())
     } else {
-        Err(SoundError::config(field, v, "dB value out of its range (levels −20..=140 dB SPL, jitters 0..=20 dB, relative −60..=20 dB)"))
+        Err(SoundError::config(
+            field,
+            v,
+            "dB value out of its range (levels −20..=140 dB SPL, jitters 0..=20 dB, relative −60..=20 dB)",
+        ))
     }
 }
 
@@ -161,7 +172,11 @@ fn check_range(field: &str, r: [f64; 2], lo: f64, hi: f64) -> Result<()> {
     if r.iter().all(|v| v.is_finite()) && lo <= r[0] && r[0] <= r[1] && r[1] <= hi {
         Ok(())
     } else {
-        Err(SoundError::config(field, r, "range must be [lo, hi] with lo <= hi, inside the field's documented limits (s)"))
+        Err(SoundError::config(
+            field,
+            r,
+            "range must be [lo, hi] with lo <= hi, inside the field's documented limits (s)",
+        ))
     }
 }
 
@@ -177,8 +192,16 @@ mod tests {
         c.sneaky.heel_toe_gap_s = [0.2, 0.1];
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains("sneaky.heel_toe_gap_s"), "{e}");
-        let c = SynthConfig { mode_jitter: f64::NAN, ..SynthConfig::default() };
-        assert!(c.validate().unwrap_err().to_string().contains("mode_jitter"));
+        let c = SynthConfig {
+            mode_jitter: f64::NAN,
+            ..SynthConfig::default()
+        };
+        assert!(
+            c.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("mode_jitter")
+        );
     }
 
     #[test]

@@ -90,7 +90,15 @@ pub enum SoundError {
 pub type Result<T, E = SoundError> = std::result::Result<T, E>;
 
 impl SoundError {
-    pub(crate) fn config(field: impl Into<String>, value: impl std::fmt::Debug, reason: &'static str) -> SoundError {
-        SoundError::InvalidConfig { field: field.into(), value: format!("{value:?}"), reason }
+    pub(crate) fn config(
+        field: impl Into<String>,
+        value: impl std::fmt::Debug,
+        reason: &'static str,
+    ) -> SoundError {
+        SoundError::InvalidConfig {
+            field: field.into(),
+            value: format!("{value:?}"),
+            reason,
+        }
     }
 }

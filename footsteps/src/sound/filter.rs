@@ -116,7 +116,13 @@ impl Resonator {
     pub fn new(freq_hz: f64, t60_s: f64, fs_hz: f64) -> Resonator {
         let theta = 2.0 * PI * freq_hz.clamp(1.0, 0.49 * fs_hz) / fs_hz;
         let r = 10f64.powf(-3.0 / (t60_s.max(1e-4) * fs_hz));
-        Resonator { g: theta.sin(), c1: 2.0 * r * theta.cos(), c2: -r * r, y1: 0.0, y2: 0.0 }
+        Resonator {
+            g: theta.sin(),
+            c1: 2.0 * r * theta.cos(),
+            c2: -r * r,
+            y1: 0.0,
+            y2: 0.0,
+        }
     }
 
     /// Filters one sample.
@@ -138,7 +144,9 @@ mod tests {
         let fs = 44_100.0;
         let mut r = Resonator::new(441.0, 0.1, fs);
         let n = 4410; // 0.1 s
-        let y: Vec<f32> = (0..=n).map(|i| r.tick(if i == 0 { 1.0 } else { 0.0 })).collect();
+        let y: Vec<f32> = (0..=n)
+            .map(|i| r.tick(if i == 0 { 1.0 } else { 0.0 }))
+            .collect();
         // First period's peak is ~1, and after t60 the envelope is ~1e-3.
         let first = y[..100].iter().fold(0f32, |m, v| m.max(v.abs()));
         let last = y[n - 100..].iter().fold(0f32, |m, v| m.max(v.abs()));
@@ -146,7 +154,10 @@ mod tests {
         assert!((first - 0.963).abs() < 0.01, "first-period peak {first}");
         assert!((last / first - 1e-3).abs() < 3e-4, "decay {}", last / first);
         // Zero crossings: 441 Hz gives 2 crossings every 100 samples.
-        let crossings = y.windows(2).filter(|w| w[0].signum() != w[1].signum()).count();
+        let crossings = y
+            .windows(2)
+            .filter(|w| w[0].signum() != w[1].signum())
+            .count();
         assert!((crossings as i64 - 88).abs() <= 2, "{crossings} crossings");
     }
 

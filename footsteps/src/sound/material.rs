@@ -38,7 +38,13 @@ pub enum Floor {
 
 impl Floor {
     /// All floors.
-    pub const ALL: [Floor; 5] = [Floor::Carpet, Floor::Wood, Floor::Concrete, Floor::Linoleum, Floor::Tile];
+    pub const ALL: [Floor; 5] = [
+        Floor::Carpet,
+        Floor::Wood,
+        Floor::Concrete,
+        Floor::Linoleum,
+        Floor::Tile,
+    ];
 
     /// The lowercase name.
     pub fn name(self) -> &'static str {
@@ -147,7 +153,11 @@ pub(crate) struct Mode {
 }
 
 const fn m(freq_hz: f64, t60_s: f64, gain: f32) -> Mode {
-    Mode { freq_hz, t60_s, gain }
+    Mode {
+        freq_hz,
+        t60_s,
+        gain,
+    }
 }
 
 /// What a floor does to a step.
@@ -172,7 +182,12 @@ pub(crate) struct FloorAcoustics {
 }
 
 static CARPET: FloorAcoustics = FloorAcoustics {
-    modes: &[m(50.0, 0.03, 1.0), m(150.0, 0.02, 0.6), m(400.0, 0.012, 0.3), m(900.0, 0.008, 0.1)],
+    modes: &[
+        m(50.0, 0.03, 1.0),
+        m(150.0, 0.02, 0.6),
+        m(400.0, 0.012, 0.3),
+        m(900.0, 0.008, 0.1),
+    ],
     impact_gain_db: -10.0,
     hardness: 0.05,
     scuff_hp_hz: 400.0,

@@ -66,8 +66,8 @@ mod seed;
 mod source;
 mod synth;
 
-pub use analysis::{band_energy, db_spl_to_pa, pa_to_db_spl, P_REF_PA};
-pub use bank::{read_wav_mono, BankConfig, SampleBank};
+pub use analysis::{P_REF_PA, band_energy, db_spl_to_pa, pa_to_db_spl};
+pub use bank::{BankConfig, SampleBank, read_wav_mono};
 pub use config::{StyleMix, SynthConfig};
 pub use error::{Result, SoundError};
 pub use material::{Floor, Shoe};

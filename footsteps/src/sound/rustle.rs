@@ -30,7 +30,12 @@ const EVENT_RATE_HZ: f64 = 40.0;
 /// let rms = (r.iter().map(|v| v * v).sum::<f32>() / r.len() as f32).sqrt();
 /// assert!((pa_to_db_spl(rms) - 30.0).abs() < 0.01);
 /// ```
-pub fn clothing_rustle<R: Rng + ?Sized>(duration_s: f64, rms_db: f32, fs_hz: f64, rng: &mut R) -> Vec<f32> {
+pub fn clothing_rustle<R: Rng + ?Sized>(
+    duration_s: f64,
+    rms_db: f32,
+    fs_hz: f64,
+    rng: &mut R,
+) -> Vec<f32> {
     if !(duration_s > 0.0 && fs_hz > 0.0) {
         return Vec::new();
     }
@@ -45,14 +50,29 @@ pub fn clothing_rustle<R: Rng + ?Sized>(duration_s: f64, rms_db: f32, fs_hz: f64
             break;
         }
         let tau_s = rng.random_range(0.003..=0.015);
-        let a = rng.random_range(f32::EPSILON..1.0).powf(-1.0 / 1.5).min(8.0);
+        let a = rng
+            .random_range(f32::EPSILON..1.0)
+            .powf(-1.0 / 1.5)
+            .min(8.0);
         let len = ((5.0 * tau_s * fs_hz) as usize).min(n - start);
         for (i, o) in out[start..start + len].iter_mut().enumerate() {
             *o += a * gauss(rng) * (-(i as f64) / (tau_s * fs_hz)).exp() as f32;
         }
     }
-    Biquad::new(BiquadKind::Highpass, 600.0, std::f64::consts::FRAC_1_SQRT_2, fs_hz).process(&mut out);
-    Biquad::new(BiquadKind::Lowpass, 6000.0, std::f64::consts::FRAC_1_SQRT_2, fs_hz).process(&mut out);
+    Biquad::new(
+        BiquadKind::Highpass,
+        600.0,
+        std::f64::consts::FRAC_1_SQRT_2,
+        fs_hz,
+    )
+    .process(&mut out);
+    Biquad::new(
+        BiquadKind::Lowpass,
+        6000.0,
+        std::f64::consts::FRAC_1_SQRT_2,
+        fs_hz,
+    )
+    .process(&mut out);
     let r = rms(&out);
     if r > 0.0 {
         let g = db_spl_to_pa(rms_db) / r;

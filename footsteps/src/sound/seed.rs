@@ -8,7 +8,10 @@ const TAG_RUSTLE: u64 = u64::from_le_bytes(*b"sneakRst");
 
 fn derive(master_seed: u64, tag: u64, walker: u64, index: u64) -> ChaCha8Rng {
     let mut seed = [0u8; 32];
-    for (chunk, word) in seed.chunks_exact_mut(8).zip([master_seed, tag, walker, index]) {
+    for (chunk, word) in seed
+        .chunks_exact_mut(8)
+        .zip([master_seed, tag, walker, index])
+    {
         chunk.copy_from_slice(&word.to_le_bytes());
     }
     ChaCha8Rng::from_seed(seed)

@@ -19,7 +19,13 @@ impl FootstepSource {
     /// One step, in Pa at 1 m, at [`fs_hz`](FootstepSource::fs_hz).
     ///
     /// - Allocates: the output.
-    pub fn step<R: Rng + ?Sized>(&self, style: Style, floor: Floor, shoe: Shoe, rng: &mut R) -> Vec<f32> {
+    pub fn step<R: Rng + ?Sized>(
+        &self,
+        style: Style,
+        floor: Floor,
+        shoe: Shoe,
+        rng: &mut R,
+    ) -> Vec<f32> {
         match self {
             FootstepSource::Synth(s) => s.synthesize(style, floor, shoe, rng),
             FootstepSource::Bank(b) => b.draw(style, rng),

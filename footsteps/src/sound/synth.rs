@@ -59,7 +59,10 @@ impl FootstepSynth {
     pub fn new(cfg: SynthConfig, fs_hz: f64) -> Result<FootstepSynth> {
         cfg.validate()?;
         if !(fs_hz.is_finite() && (8_000.0..=384_000.0).contains(&fs_hz)) {
-            return Err(SoundError::InvalidSampleRate { fs_hz, reason: "must lie in 8000..=384000 Hz" });
+            return Err(SoundError::InvalidSampleRate {
+                fs_hz,
+                reason: "must lie in 8000..=384000 Hz",
+            });
         }
         Ok(FootstepSynth { cfg, fs_hz })
     }
@@ -82,7 +85,13 @@ impl FootstepSynth {
     /// [`step_rng`](super::step_rng) so that a step does not depend on the steps before it).
     ///
     /// - Allocates: the output and a few scratch buffers of at most the output's length.
-    pub fn synthesize<R: Rng + ?Sized>(&self, style: Style, floor: Floor, shoe: Shoe, rng: &mut R) -> Vec<f32> {
+    pub fn synthesize<R: Rng + ?Sized>(
+        &self,
+        style: Style,
+        floor: Floor,
+        shoe: Shoe,
+        rng: &mut R,
+    ) -> Vec<f32> {
         let cfg = &self.cfg;
         let mix = cfg.mix(style);
         let fl = floor.acoustics();
@@ -102,22 +111,56 @@ impl FootstepSynth {
         let heel_db = mix.heel_peak_db + fl.impact_gain_db + sh.impact_gain_db + step_db;
         let toe_db = heel_db + mix.toe_rel_db + jitter(rng, cfg.component_jitter_db);
         let heel_db = heel_db + jitter(rng, cfg.component_jitter_db);
-        let scuff_db = mix.scuff_rms_db + fl.scuff_gain_db + sh.scuff_gain_db + step_db + jitter(rng, cfg.component_jitter_db);
+        let scuff_db = mix.scuff_rms_db
+            + fl.scuff_gain_db
+            + sh.scuff_gain_db
+            + step_db
+            + jitter(rng, cfg.component_jitter_db);
 
         // --- Layout.
         let tail_s = fl.modes.iter().map(|m| m.t60_s).fold(0.02, f64::max);
-        let end_s = (onset_s + gap_s + toe_contact_s + tail_s).max(scuff_start_s + scuff_dur_s) + FADE_S;
+        let end_s =
+            (onset_s + gap_s + toe_contact_s + tail_s).max(scuff_start_s + scuff_dur_s) + FADE_S;
         let len = (end_s * fs).ceil() as usize;
         let mut out = vec![0f32; len];
 
         // --- Sub-events.
-        let imp = ImpactParams { fl, sh, mode_jitter: cfg.mode_jitter, tail_s };
-        self.add_impact(&mut out, onset_s, heel_contact_s, db_spl_to_pa(heel_db), &imp, rng);
-        self.add_impact(&mut out, onset_s + gap_s, toe_contact_s, db_spl_to_pa(toe_db), &imp, rng);
-        let lp_hz = fl.scuff_lp_hz * sh.scuff_lp_scale * (1.0 + rng.random_range(-cfg.band_jitter..=cfg.band_jitter));
+        let imp = ImpactParams {
+            fl,
+            sh,
+            mode_jitter: cfg.mode_jitter,
+            tail_s,
+        };
+        self.add_impact(
+            &mut out,
+            onset_s,
+            heel_contact_s,
+            db_spl_to_pa(heel_db),
+            &imp,
+            rng,
+        );
+        self.add_impact(
+            &mut out,
+            onset_s + gap_s,
+            toe_contact_s,
+            db_spl_to_pa(toe_db),
+            &imp,
+            rng,
+        );
+        let lp_hz = fl.scuff_lp_hz
+            * sh.scuff_lp_scale
+            * (1.0 + rng.random_range(-cfg.band_jitter..=cfg.band_jitter));
         let hp_hz = fl.scuff_hp_hz * (1.0 + rng.random_range(-cfg.band_jitter..=cfg.band_jitter));
         let scuff_pa = db_spl_to_pa(scuff_db);
-        self.add_scuff(&mut out, scuff_start_s, scuff_dur_s, hp_hz, lp_hz.max(hp_hz * 1.5), scuff_pa, rng);
+        self.add_scuff(
+            &mut out,
+            scuff_start_s,
+            scuff_dur_s,
+            hp_hz,
+            lp_hz.max(hp_hz * 1.5),
+            scuff_pa,
+            rng,
+        );
         let squeak_roll: f32 = rng.random();
         if squeak_roll < fl.squeak * sh.squeak {
             self.add_squeak(&mut out, scuff_start_s, scuff_dur_s, scuff_pa, rng);
@@ -136,7 +179,15 @@ impl FootstepSynth {
     }
 
     /// Adds one impact (heel or toe) with peak `peak_pa`, starting at `t0_s`.
-    fn add_impact<R: Rng + ?Sized>(&self, out: &mut [f32], t0_s: f64, contact_s: f64, peak_pa: f32, p: &ImpactParams, rng: &mut R) {
+    fn add_impact<R: Rng + ?Sized>(
+        &self,
+        out: &mut [f32],
+        t0_s: f64,
+        contact_s: f64,
+        peak_pa: f32,
+        p: &ImpactParams,
+        rng: &mut R,
+    ) {
         let fs = self.fs_hz;
         let start = (t0_s * fs).round() as usize;
         if start >= out.len() {
@@ -147,7 +198,11 @@ impl FootstepSynth {
         let n_contact = ((contact_s * fs).round() as usize).max(1);
         // Half-sine force pulse.
         let force = |i: usize| {
-            if i < n_contact { (PI * (i as f64 + 0.5) / n_contact as f64).sin() as f32 } else { 0.0 }
+            if i < n_contact {
+                (PI * (i as f64 + 0.5) / n_contact as f64).sin() as f32
+            } else {
+                0.0
+            }
         };
         let mut modal = vec![0f32; n];
         for mode in p.fl.modes {
@@ -184,7 +239,16 @@ impl FootstepSynth {
 
     /// Adds the scuff (friction noise) with RMS `rms_pa` over its duration.
     #[allow(clippy::too_many_arguments)]
-    fn add_scuff<R: Rng + ?Sized>(&self, out: &mut [f32], t0_s: f64, dur_s: f64, hp_hz: f64, lp_hz: f64, rms_pa: f32, rng: &mut R) {
+    fn add_scuff<R: Rng + ?Sized>(
+        &self,
+        out: &mut [f32],
+        t0_s: f64,
+        dur_s: f64,
+        hp_hz: f64,
+        lp_hz: f64,
+        rms_pa: f32,
+        rng: &mut R,
+    ) {
         let fs = self.fs_hz;
         let start = (t0_s * fs).round() as usize;
         if start >= out.len() {
@@ -224,7 +288,14 @@ impl FootstepSynth {
     }
 
     /// Adds a stick-slip squeak inside the scuff span, peak 1–2.5 × the scuff RMS.
-    fn add_squeak<R: Rng + ?Sized>(&self, out: &mut [f32], t0_s: f64, scuff_dur_s: f64, scuff_pa: f32, rng: &mut R) {
+    fn add_squeak<R: Rng + ?Sized>(
+        &self,
+        out: &mut [f32],
+        t0_s: f64,
+        scuff_dur_s: f64,
+        scuff_pa: f32,
+        rng: &mut R,
+    ) {
         let fs = self.fs_hz;
         let f0_hz = rng.random_range(1000.0..=2800.0);
         let glide = rng.random_range(-0.1..=0.1);
@@ -239,7 +310,8 @@ impl FootstepSynth {
             let f = f0_hz * (1.0 + glide * u);
             phase += 2.0 * PI * f / fs;
             let w = 0.5 * (1.0 - (2.0 * PI * u).cos());
-            let v = (phase.sin() + 0.5 * (2.0 * phase).sin() + 0.25 * (3.0 * phase).sin()) / 1.75 * w;
+            let v =
+                (phase.sin() + 0.5 * (2.0 * phase).sin() + 0.25 * (3.0 * phase).sin()) / 1.75 * w;
             if 3.0 * f < 0.45 * fs {
                 out[start + i] += amp * v as f32;
             }
@@ -255,11 +327,19 @@ struct ImpactParams<'a> {
 }
 
 fn uniform<R: Rng + ?Sized>(rng: &mut R, r: [f64; 2]) -> f64 {
-    if r[1] > r[0] { rng.random_range(r[0]..=r[1]) } else { r[0] }
+    if r[1] > r[0] {
+        rng.random_range(r[0]..=r[1])
+    } else {
+        r[0]
+    }
 }
 
 fn jitter<R: Rng + ?Sized>(rng: &mut R, pm_db: f32) -> f32 {
-    if pm_db > 0.0 { rng.random_range(-pm_db..=pm_db) } else { 0.0 }
+    if pm_db > 0.0 {
+        rng.random_range(-pm_db..=pm_db)
+    } else {
+        0.0
+    }
 }
 
 pub(crate) fn gauss<R: Rng + ?Sized>(rng: &mut R) -> f32 {

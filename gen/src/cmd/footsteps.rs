@@ -9,7 +9,8 @@
 use anyhow::Context;
 use sneak_footsteps::Style;
 use sneak_footsteps::sound::{
-    band_energy, pa_to_db_spl, step_rng, Floor, FootstepSource, FootstepSynth, SampleBank, Shoe, SynthConfig,
+    Floor, FootstepSource, FootstepSynth, SampleBank, Shoe, SynthConfig, band_energy, pa_to_db_spl,
+    step_rng,
 };
 use std::path::PathBuf;
 
@@ -18,10 +19,12 @@ const FS_HZ: u32 = 44_100;
 
 /// Arguments of `sneak-gen footsteps`.
 #[derive(clap::Args, Debug, Clone, PartialEq)]
-#[command(long_about = "Write N dry footstep sounds, one step per mono float32 WAV at 44.1 kHz, \
+#[command(
+    long_about = "Write N dry footstep sounds, one step per mono float32 WAV at 44.1 kHz, \
     for listening and analysis. Samples are sound pressure in Pa at 1 m, free field, at the level \
     the synthesis gives them (not normalised), so that styles, floors and shoes compare. Step i is \
-    drawn from its own RNG (seed, walker 0, step i), so any step can be regenerated alone.")]
+    drawn from its own RNG (seed, walker 0, step i), so any step can be regenerated alone."
+)]
 pub struct Args {
     /// Walking style: still, sneaky, normal or loud.
     #[arg(
@@ -115,7 +118,8 @@ impl Plan {
         let fs_hz = f64::from(FS_HZ);
         let source = match &args.bank {
             Some(dir) => FootstepSource::Bank(
-                SampleBank::load(dir, fs_hz).with_context(|| format!("loading the sample bank {}", dir.display()))?,
+                SampleBank::load(dir, fs_hz)
+                    .with_context(|| format!("loading the sample bank {}", dir.display()))?,
             ),
             None => FootstepSource::Synth(FootstepSynth::new(SynthConfig::default(), fs_hz)?),
         };
@@ -134,7 +138,12 @@ impl Plan {
     /// Renders step `i` (Pa at 1 m, 44.1 kHz).
     pub fn render(&self, i: u32) -> Vec<f32> {
         let a = &self.args;
-        self.source.step(a.style, a.floor, a.shoe, &mut step_rng(a.seed, 0, u64::from(i)))
+        self.source.step(
+            a.style,
+            a.floor,
+            a.shoe,
+            &mut step_rng(a.seed, 0, u64::from(i)),
+        )
     }
 }
 
@@ -148,7 +157,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         let x = plan.render(i);
         let path = out.join(plan.file_name(i));
         let bytes = sneak_gen::io::wav_bytes_f32(std::slice::from_ref(&x), FS_HZ)?;
-        sneak_gen::io::write_atomic(&path, &bytes).with_context(|| format!("writing {}", path.display()))?;
+        sneak_gen::io::write_atomic(&path, &bytes)
+            .with_context(|| format!("writing {}", path.display()))?;
         let d = x.len() as f64 / f64::from(FS_HZ);
         min_s = min_s.min(d);
         max_s = max_s.max(d);
@@ -186,29 +196,50 @@ mod tests {
     #[test]
     fn defaults_and_out_is_required() {
         let a = parse(&["--out", "d"]).unwrap();
-        assert_eq!((a.style, a.floor, a.shoe, a.count, a.seed), (Style::Normal, Floor::Wood, Shoe::Sneaker, 10, 0));
+        assert_eq!(
+            (a.style, a.floor, a.shoe, a.count, a.seed),
+            (Style::Normal, Floor::Wood, Shoe::Sneaker, 10, 0)
+        );
         assert_eq!(a.bank, None);
         assert!(parse(&[]).is_err());
     }
 
     #[test]
     fn flag_style() {
-        assert_eq!(parse(&["-o", "d", "--style", "sneaky"]).unwrap().style, Style::Sneaky);
-        assert_eq!(parse(&["-o", "d", "-s", "LOUD"]).unwrap().style, Style::Loud);
+        assert_eq!(
+            parse(&["-o", "d", "--style", "sneaky"]).unwrap().style,
+            Style::Sneaky
+        );
+        assert_eq!(
+            parse(&["-o", "d", "-s", "LOUD"]).unwrap().style,
+            Style::Loud
+        );
         assert!(parse(&["-o", "d", "-s", "tiptoe"]).is_err());
     }
 
     #[test]
     fn flag_floor() {
-        assert_eq!(parse(&["-o", "d", "--floor", "carpet"]).unwrap().floor, Floor::Carpet);
-        assert_eq!(parse(&["-o", "d", "-f", "tile"]).unwrap().floor, Floor::Tile);
+        assert_eq!(
+            parse(&["-o", "d", "--floor", "carpet"]).unwrap().floor,
+            Floor::Carpet
+        );
+        assert_eq!(
+            parse(&["-o", "d", "-f", "tile"]).unwrap().floor,
+            Floor::Tile
+        );
         assert!(parse(&["-o", "d", "-f", "grass"]).is_err());
     }
 
     #[test]
     fn flag_shoe() {
-        assert_eq!(parse(&["-o", "d", "--shoe", "hard-sole"]).unwrap().shoe, Shoe::HardSole);
-        assert_eq!(parse(&["-o", "d", "-H", "socks"]).unwrap().shoe, Shoe::Socks);
+        assert_eq!(
+            parse(&["-o", "d", "--shoe", "hard-sole"]).unwrap().shoe,
+            Shoe::HardSole
+        );
+        assert_eq!(
+            parse(&["-o", "d", "-H", "socks"]).unwrap().shoe,
+            Shoe::Socks
+        );
         assert!(parse(&["-o", "d", "-H", "boots"]).is_err());
     }
 
@@ -222,7 +253,12 @@ mod tests {
 
     #[test]
     fn flag_seed() {
-        assert_eq!(parse(&["-o", "d", "--seed", "18446744073709551615"]).unwrap().seed, u64::MAX);
+        assert_eq!(
+            parse(&["-o", "d", "--seed", "18446744073709551615"])
+                .unwrap()
+                .seed,
+            u64::MAX
+        );
         assert_eq!(parse(&["-o", "d", "-x", "7"]).unwrap().seed, 7);
         assert!(parse(&["-o", "d", "-x", "seven"]).is_err());
     }
@@ -230,12 +266,19 @@ mod tests {
     #[test]
     fn flag_out_and_bank() {
         let a = parse(&["--out", "o", "--bank", "b"]).unwrap();
-        assert_eq!((a.out, a.bank), (PathBuf::from("o"), Some(PathBuf::from("b"))));
-        assert_eq!(parse(&["-o", "o", "-b", "b"]).unwrap().bank, Some(PathBuf::from("b")));
+        assert_eq!(
+            (a.out, a.bank),
+            (PathBuf::from("o"), Some(PathBuf::from("b")))
+        );
+        assert_eq!(
+            parse(&["-o", "o", "-b", "b"]).unwrap().bank,
+            Some(PathBuf::from("b"))
+        );
     }
 
     fn temp(name: &str) -> PathBuf {
-        let p = std::env::temp_dir().join(format!("sneak-gen-footsteps-{}-{name}", std::process::id()));
+        let p =
+            std::env::temp_dir().join(format!("sneak-gen-footsteps-{}-{name}", std::process::id()));
         let _ = std::fs::remove_dir_all(&p);
         p
     }
@@ -243,16 +286,42 @@ mod tests {
     #[test]
     fn writes_count_mono_float_wavs_reproducibly_and_leaves_no_temporaries() {
         let out = temp("run");
-        let args = parse(&["-o", out.to_str().unwrap(), "-s", "loud", "-f", "tile", "-H", "hard-sole", "-n", "3", "-x", "5"]).unwrap();
+        let args = parse(&[
+            "-o",
+            out.to_str().unwrap(),
+            "-s",
+            "loud",
+            "-f",
+            "tile",
+            "-H",
+            "hard-sole",
+            "-n",
+            "3",
+            "-x",
+            "5",
+        ])
+        .unwrap();
         run(args.clone()).unwrap();
-        let mut names: Vec<String> =
-            std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        let mut names: Vec<String> = std::fs::read_dir(&out)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
         names.sort();
-        assert_eq!(names, ["loud_tile_hard-sole_0000.wav", "loud_tile_hard-sole_0001.wav", "loud_tile_hard-sole_0002.wav"]);
+        assert_eq!(
+            names,
+            [
+                "loud_tile_hard-sole_0000.wav",
+                "loud_tile_hard-sole_0001.wav",
+                "loud_tile_hard-sole_0002.wav"
+            ]
+        );
         let first = std::fs::read(out.join(&names[0])).unwrap();
         let r = hound::WavReader::open(out.join(&names[0])).unwrap();
         let spec = r.spec();
-        assert_eq!((spec.channels, spec.sample_rate, spec.bits_per_sample), (1, 44_100, 32));
+        assert_eq!(
+            (spec.channels, spec.sample_rate, spec.bits_per_sample),
+            (1, 44_100, 32)
+        );
         assert_eq!(spec.sample_format, hound::SampleFormat::Float);
         // Same seed, same bytes; and step 0 does not depend on --count.
         run(Args { count: 1, ..args }).unwrap();
@@ -265,19 +334,39 @@ mod tests {
         let out = temp("bankrun");
         let bank = temp("bankrun-src");
         std::fs::create_dir_all(&bank).unwrap();
-        let spec = hound::WavSpec { channels: 1, sample_rate: 48_000, bits_per_sample: 16, sample_format: hound::SampleFormat::Int };
+        let spec = hound::WavSpec {
+            channels: 1,
+            sample_rate: 48_000,
+            bits_per_sample: 16,
+            sample_format: hound::SampleFormat::Int,
+        };
         let mut w = hound::WavWriter::create(bank.join("step.wav"), spec).unwrap();
         for i in 0..4800 {
-            w.write_sample(((i as f64 * 0.1).sin() * 10_000.0) as i16).unwrap();
+            w.write_sample(((i as f64 * 0.1).sin() * 10_000.0) as i16)
+                .unwrap();
         }
         w.finalize().unwrap();
-        let args = parse(&["-o", out.to_str().unwrap(), "-b", bank.to_str().unwrap(), "-s", "sneaky", "-n", "2"]).unwrap();
+        let args = parse(&[
+            "-o",
+            out.to_str().unwrap(),
+            "-b",
+            bank.to_str().unwrap(),
+            "-s",
+            "sneaky",
+            "-n",
+            "2",
+        ])
+        .unwrap();
         run(args).unwrap();
         for name in ["sneaky_bank_0000.wav", "sneaky_bank_0001.wav"] {
             let r = hound::WavReader::open(out.join(name)).unwrap();
             assert_eq!((r.spec().channels, r.spec().sample_rate), (1, 44_100));
             // 0.1 s at 48 kHz, resampled, then +-1 semitone of pitch jitter.
-            assert!((4000..4700).contains(&r.len()), "{name}: {} samples", r.len());
+            assert!(
+                (4000..4700).contains(&r.len()),
+                "{name}: {} samples",
+                r.len()
+            );
         }
         std::fs::remove_dir_all(&out).unwrap();
         std::fs::remove_dir_all(&bank).unwrap();
@@ -290,7 +379,10 @@ mod tests {
         std::fs::create_dir_all(&bank).unwrap();
         let args = parse(&["-o", out.to_str().unwrap(), "-b", bank.to_str().unwrap()]).unwrap();
         let e = format!("{:#}", run(args).unwrap_err());
-        assert!(e.contains("no .wav files") && e.contains("badbank-src"), "{e}");
+        assert!(
+            e.contains("no .wav files") && e.contains("badbank-src"),
+            "{e}"
+        );
         assert!(!out.exists());
         std::fs::remove_dir_all(&bank).unwrap();
     }
