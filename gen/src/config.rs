@@ -10,6 +10,7 @@ use crate::noise::{AmbientConfig, EgoConfig};
 use crate::range::Span;
 use serde::{Deserialize, Serialize};
 use sneak_footsteps::Style;
+use sneak_footsteps::WalkConfig;
 use sneak_footsteps::sound::SynthConfig;
 use sneak_scenes::SceneConfig;
 use std::path::{Path, PathBuf};
@@ -18,15 +19,16 @@ use std::path::{Path, PathBuf};
 pub const DEFAULT_TOML: &str = include_str!("default.toml");
 
 /// The full default config as `sneak-gen init` writes it: [`DEFAULT_TOML`] followed by the
-/// `[scene]` and `[sound]` tables of the upstream crates, with their defaults.
+/// `[scene]`, `[walk]` and `[sound]` tables of the upstream crates, with their defaults.
 pub fn default_config_text() -> String {
     #[derive(Serialize)]
     struct Upstream<'a> {
         scene: &'a SceneConfig,
+        walk: &'a WalkConfig,
         sound: &'a SynthConfig,
     }
     let d = GenConfig::default();
-    let upstream = toml::to_string_pretty(&Upstream { scene: &d.scene, sound: &d.sound })
+    let upstream = toml::to_string_pretty(&Upstream { scene: &d.scene, walk: &d.walk, sound: &d.sound })
         .unwrap_or_else(|e| format!("# (cannot print the upstream defaults: {e})\n"));
     format!(
         "{DEFAULT_TOML}\n# ---- The world (sneak-scenes) and the footstep sound (sneak-footsteps). ----\n\
@@ -76,7 +78,7 @@ pub struct GenConfig {
     /// Footstep sound synthesis (`sneak-footsteps`).
     pub sound: SynthConfig,
     /// Gait and walking paths (`sneak-footsteps`).
-    pub gait: crate::walk::GaitSettings,
+    pub walk: WalkConfig,
 }
 
 /// How the footstep and self-noise RIRs are computed (see `sneak_sim::RirOptions`).
@@ -97,6 +99,8 @@ pub struct RirConfig {
     pub air_absorption: bool,
     /// Random-ISM displacement of image positions (m; 0 = off).
     pub random_ism_m: f64,
+    /// Allen–Berkley 100 Hz high-pass on every RIR (removes the raw ISM's DC offset).
+    pub high_pass: bool,
 }
 
 impl Default for RirConfig {
@@ -109,6 +113,7 @@ impl Default for RirConfig {
             fd_taps: 33,
             air_absorption: true,
             random_ism_m: 0.05,
+            high_pass: true,
         }
     }
 }
@@ -228,7 +233,7 @@ impl Default for GenConfig {
             rir: RirConfig::default(),
             scene: SceneConfig::default(),
             sound: SynthConfig::default(),
-            gait: Default::default(),
+            walk: WalkConfig::default(),
         }
     }
 }
@@ -299,6 +304,7 @@ impl GenConfig {
         self.rir.validate()?;
         self.scene.validate().map_err(|e| GenError::field("scene", "…", e.to_string()))?;
         self.sound.validate().map_err(|e| GenError::field("sound", "…", e.to_string()))?;
+        self.walk.validate().map_err(|e| GenError::field("walk", "…", e.to_string()))?;
         positive("c_m_s", self.c_m_s)?;
         for style in Style::ALL {
             self.noise

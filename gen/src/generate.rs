@@ -71,6 +71,7 @@ fn prepare_out(out: &Path, cfg_text: &str, resume: bool) -> Result<()> {
                         reason: "already holds a dataset of this config; pass --resume to finish it, or choose an empty folder".into(),
                     });
                 }
+                remove_partials(out)?;
             }
             Ok(_) => {
                 return Err(GenError::Output {
@@ -88,6 +89,19 @@ fn prepare_out(out: &Path, cfg_text: &str, resume: bool) -> Result<()> {
     }
     std::fs::create_dir_all(out.join("meta").join("recordings")).map_err(|e| GenError::io(out, e))?;
     write_atomic(&stored, cfg_text.as_bytes())
+}
+
+/// Deletes the temporary files (`.*.partial`) a killed run left behind.
+fn remove_partials(dir: &Path) -> Result<()> {
+    for entry in std::fs::read_dir(dir).map_err(|e| GenError::io(dir, e))? {
+        let p = entry.map_err(|e| GenError::io(dir, e))?.path();
+        if p.is_dir() {
+            remove_partials(&p)?;
+        } else if p.file_name().is_some_and(|n| n.to_string_lossy().ends_with(".partial")) {
+            std::fs::remove_file(&p).map_err(|e| GenError::io(&p, e))?;
+        }
+    }
+    Ok(())
 }
 
 /// Renders and writes the recordings of `opts.shard` that are not complete yet, then — for an

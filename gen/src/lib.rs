@@ -20,6 +20,5 @@ pub mod range;
 pub mod render;
 pub mod resample;
 pub mod seeds;
-pub mod walk;
 
 pub use error::{GenError, Result};

@@ -21,6 +21,7 @@ use crate::seeds::{Stream, derive, rng};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
+use sneak_footsteps::{Walk, plan_walk};
 use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, Shoe};
 use sneak_scenes::{MicLayout, RobotMotion, Scene};
 use sneak_sim::render::{Event, render_events};
@@ -162,7 +163,7 @@ impl Renderer {
         let participants = (0..self.cfg.participants_per_room)
             .map(|p| (format!("p{:03}{}", k, p), shoes[prng.random_range(0..shoes.len())]))
             .collect();
-        let floor = floor_of(&scene);
+        let floor = sneak_footsteps::events::sound_floor(scene.floor_material());
         Ok(RoomContext {
             scene_id: format!("{}:{scene_seed:016x}", self.cfg.room_name(k)),
             scene,
@@ -189,6 +190,7 @@ impl Renderer {
             fd_taps: r.fd_taps,
             air_absorption: r.air_absorption,
             hybrid: Some(Hybrid { transition_s: r.transition_s, seed }),
+            high_pass: if r.high_pass { sneak_sim::HighPass::AllenBerkley } else { sneak_sim::HighPass::None },
             random_ism: (r.random_ism_m > 0.0).then_some(sneak_sim::RandomIsm { max_displacement_m: r.random_ism_m, seed }),
             ..RirOptions::default()
         }
@@ -218,11 +220,12 @@ impl Renderer {
         if let RecordingKind::Person { style, .. } = rec.kind {
             let pidx = rec.participant.unwrap_or(0) % ctx.participants.len().max(1);
             let (pid, shoe) = ctx.participants[pidx].clone();
-            let walk = crate::walk::plan_person(&scene, &cfg.gait, style, rec.length_s, &mut rng)?;
+            let walk_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 3]);
+            let walk = plan_walk(&scene, style, rec.length_s, &cfg.walk, walk_seed, rec.index as u64).map_err(scene_err)?;
             let tail_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 1]);
             let mut ws = RirWorkspace::new();
-            let mut events = Vec::with_capacity(walk.steps.len());
-            for (i, step) in walk.steps.iter().enumerate() {
+            let mut events = Vec::with_capacity(walk.footsteps.len());
+            for (i, step) in walk.footsteps.iter().enumerate() {
                 let mut srng = crate::seeds::rng(cfg.seed, Stream::Recording, &[rec.index as u64, 2, i as u64]);
                 let signal = self.steps.step(style, ctx.floor, shoe, &mut srng);
                 let pose = scene.robot_pose_at(step.onset_s);
@@ -337,13 +340,14 @@ impl Renderer {
         }
     }
 
-    /// Self-noise radiated from the base: 2-s Hann blocks at 1-s hops, each through the RIR of
-    /// the robot pose at its centre (the body does not occlude its own base).
+    /// Self-noise radiated from the base: 4-s Hann blocks at 2-s hops, each through the RIR of
+    /// the robot pose at its centre (the body does not occlude its own base). At 0.25 m/s the
+    /// robot moves 0.5 m per hop; the direct path, which dominates, is fixed to the body anyway.
     fn render_ego(&self, ctx: &RoomContext, scene: &Scene, frames: usize, rng: &mut ChaCha8Rng) -> Result<Vec<Vec<f32>>> {
         let fs = FS_HZ as f64;
         let speed: Vec<(f64, f64)> = (0..frames).map(|i| scene.robot_speed_at(i as f64 / fs)).collect();
         let dry = ctx.ego.render(&speed, fs, rng);
-        let hop = FS_HZ as usize;
+        let hop = 2 * FS_HZ as usize;
         let win = 2 * hop;
         let mut events = Vec::new();
         let mut ws = RirWorkspace::new();
@@ -385,7 +389,7 @@ impl Renderer {
     }
 
     /// Labels on the 4 Hz grid from the exact geometry at each clip's first sample.
-    fn label_clips(&self, rec: &Recording, scene: &Scene, walk: Option<&crate::walk::PersonWalk>, info: &RecordingInfo) -> Vec<ClipInfo> {
+    fn label_clips(&self, rec: &Recording, scene: &Scene, walk: Option<&Walk>, info: &RecordingInfo) -> Vec<ClipInfo> {
         let cfg = &self.cfg;
         let robot = rec.kind.robot();
         let person = match rec.kind {
@@ -425,11 +429,6 @@ impl Renderer {
             })
             .collect()
     }
-}
-
-/// The footstep floor class of a scene's floor material.
-fn floor_of(scene: &Scene) -> Floor {
-    scene.floor_material().floor_class().name().parse().unwrap_or(Floor::Wood)
 }
 
 /// Scene mics as simulator mics, with unit gain: the per-mic gains are applied after mixing,

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 pub enum Preset {
     /// 4 rooms x 1 min of walking (+ empties): about a minute on 2 cores.
     Default,
-    /// 2 rooms x 0.2 min: seconds; for tests and smoke runs.
+    /// 2 rooms x 0.8 min: seconds; for smoke runs.
     Tiny,
     /// 8 rooms x 10 min: a pretraining set (tens of GB).
     Large,
@@ -24,7 +24,8 @@ impl Preset {
             Preset::Default => {}
             Preset::Tiny => {
                 c.rooms = 2;
-                c.minutes = 0.2;
+                c.minutes = 0.8;
+                c.empty_fraction = 0.25;
                 c.emptycond_s = 23.0;
             }
             Preset::Large => {
