@@ -42,3 +42,5 @@ pub mod bench;
 pub mod cv;
 pub mod finetune;
 pub mod predict;
+#[cfg(feature = "ablate")]
+pub mod ablate;

@@ -10,6 +10,9 @@ use sneak_train::{baselines, bench, cv, eval, finetune, fixture, predict, traini
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+#[cfg(feature = "ablate")]
+mod cmd_ablate;
+
 /// Train and evaluate acoustic person localisation ("The Un-Kidnappable Robot", ICRA 2024) on
 /// datasets in the Robot Kidnapper layout: DIR/data.csv + DIR/<path>/audio.wav, empty-room
 /// recordings in DIR/empty/ (empty_aug.csv, <emptycond>.wav), optional DIR/meta/layout.json.
@@ -149,6 +152,9 @@ enum Cmd {
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
     },
+    /// Mic-layout ablation on paired synthetic datasets (sneak-gen): table (Markdown, JSON) and bar chart.
+    #[cfg(feature = "ablate")]
+    Ablate(cmd_ablate::AblateArgs),
     /// Write the small synthetic fixture dataset (for the quick start and tests).
     Fixture {
         /// Output folder.
@@ -390,6 +396,8 @@ fn run(cli: Cli) -> Result<()> {
                 std::fs::write(&p, serde_json::to_string_pretty(&r)?).with_context(|| format!("writing {}", p.display()))?;
             }
         }
+        #[cfg(feature = "ablate")]
+        Cmd::Ablate(a) => cmd_ablate::run(a)?,
         Cmd::Fixture { out, rooms, per_bucket, empty_per_robot, seed } => {
             if rooms == 0 {
                 bail!("--rooms must be at least 1");
