@@ -50,6 +50,9 @@ pub struct RirWorkspace {
     air: Vec<[f32; 8]>,
     crossover: Option<Crossover>,
     kernel: Option<Arc<FdKernel>>,
+    /// The last hybrid-tail decay model and the inputs it was computed from: it depends on the
+    /// room and options only, so a generator rendering many sources in one room reuses it.
+    decay: Option<(Vec<u64>, Arc<DecayMoments>)>,
 }
 
 impl RirWorkspace {
@@ -287,17 +290,26 @@ pub fn compute_rir_into(
         let start = (t_end.ceil().max(0.0) as usize).min(n);
         // The model also covers a 20 ms calibration window before the transition.
         let wstart = start.saturating_sub((0.02 * opts.fs) as usize);
+        let bands = if freq_dep { N_BANDS } else { 1 };
+        let key: Vec<u64> = room
+            .size
+            .iter()
+            .chain(refl.iter().flatten())
+            .chain(air.iter())
+            .chain([opts.c, opts.fs].iter())
+            .map(|v| v.to_bits())
+            .chain([wstart as u64, n as u64, bands as u64])
+            .collect();
+        let moments = match &ws.decay {
+            Some((k, m)) if *k == key => m.clone(),
+            _ => {
+                let m = Arc::new(DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands));
+                ws.decay = Some((key, m.clone()));
+                m
+            }
+        };
         (
-            DecayMoments::new(
-                room.size,
-                &refl,
-                &air,
-                opts.c,
-                opts.fs,
-                wstart,
-                n,
-                if freq_dep { N_BANDS } else { 1 },
-            ),
+            moments,
             h.seed,
             start,
         )
