@@ -340,18 +340,19 @@ pub fn check_paired(a: &Path, b: &Path) -> Result<PairCheck> {
 
 /// Generates (or reuses) the dataset of `cfg` in `dir`. A folder holding a finished dataset of
 /// the same config is reused; one of another config is replaced (it lives under ablate's `out`).
-pub fn generate_dataset(cfg: &GenConfig, dir: &Path, progress: bool) -> Result<()> {
+/// Returns whether anything was rendered (false = reused).
+pub fn generate_dataset(cfg: &GenConfig, dir: &Path, progress: bool) -> Result<bool> {
     let text = toml::to_string_pretty(cfg).map_err(|e| Error::invalid("generator config", "", &e.to_string()))?;
     let stored = std::fs::read_to_string(dir.join("meta").join("config.toml")).ok();
     if stored.as_deref() == Some(text.as_str()) && dir.join("manifest.json").is_file() {
-        return Ok(());
+        return Ok(false);
     }
     if dir.exists() && stored.as_deref() != Some(text.as_str()) {
         std::fs::remove_dir_all(dir).map_err(Error::io(dir))?;
     }
     let opts = GenerateOptions { out: dir.to_path_buf(), shard: 0, num_shards: 1, resume: true, progress };
     generate(cfg, &opts).map_err(|e| Error::invalid("sneak-gen generate", dir.display(), &e.to_string()))?;
-    Ok(())
+    Ok(true)
 }
 
 /// One row of the table.
@@ -438,12 +439,12 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
         if !datasets.contains_key(&label) {
             let dir = cfg.out.join("data").join(&label);
             let t = Instant::now();
+            let generated = generate_dataset(&cfg.gen_config(&v.layout), &dir, !cfg.quiet)?;
             if !cfg.quiet {
-                eprintln!("ablate: generating {} ({})", dir.display(), v.layout);
-            }
-            generate_dataset(&cfg.gen_config(&v.layout), &dir, !cfg.quiet)?;
-            if !cfg.quiet {
-                eprintln!("ablate: {} ready in {:.1} s", dir.display(), t.elapsed().as_secs_f64());
+                match generated {
+                    true => eprintln!("ablate: generated {} ({}) in {:.1} s", dir.display(), v.layout, t.elapsed().as_secs_f64()),
+                    false => eprintln!("ablate: reusing {} ({})", dir.display(), v.layout),
+                }
             }
             let rows_csv = crate::data::read_csv(&dir, cfg.train.data.depth_threshold)?;
             let mics = crate::data::dataset_mics(&dir, &rows_csv[..rows_csv.len().min(1)])?;
