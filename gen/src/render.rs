@@ -11,7 +11,6 @@
 //!    are added, the per-mic gains applied, and the sum scaled to a fixed recording level.
 
 use crate::config::{FS_HZ, GenConfig};
-use crate::dataset::labels::NEAR_FAR_THRESHOLD_M;
 use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, StepInfo, TrackPoint};
 use crate::dataset::{ClipLabel, ClipName, RobotState, centerpoint_x, robot_frame_azimuth};
 use crate::error::{GenError, Result};
@@ -424,7 +423,6 @@ impl Renderer {
                     }
                     _ => (ClipLabel { person: 0, centerpoint_x: -1.0, depth: -1.0, emptycond: info.emptycond.clone(), classes: 0 }, None, None, None),
                 };
-                let _ = NEAR_FAR_THRESHOLD_M;
                 ClipInfo { path: name, start_s: t0, label, theta_rad: theta, r_m: r, person_xy_m: pxy, robot_pose: [pose.x_m, pose.y_m, pose.yaw_rad], footsteps }
             })
             .collect()
