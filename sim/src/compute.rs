@@ -16,8 +16,9 @@ use crate::band::{AIR_ATTENUATION_20C, Bands, N_BANDS};
 use crate::details::crossover::Crossover;
 use crate::details::fdelay::FdKernel;
 use crate::details::hpf;
-use crate::details::image::{AxisImage, axis_images, slab_bounds, splitmix64};
+use crate::details::image::{AxisImage, axis_images, slab_bounds};
 use crate::details::tail::DecayMoments;
+use crate::details::tail_noise::TailNoise;
 use crate::error::{Result, SimError};
 use crate::mic::Mic;
 use crate::options::{HighPass, RirOptions};
@@ -25,8 +26,6 @@ use crate::rir::{Rir, RirSet};
 use crate::room::Room;
 use crate::slab::{Ctx, MicCtx, render_slab};
 use crate::source::Source;
-use rand::RngExt;
-use rand::SeedableRng;
 use rayon::prelude::*;
 use std::sync::Arc;
 
@@ -34,6 +33,9 @@ use std::sync::Arc;
 const SLABS_SCALAR: usize = 8;
 /// Slabs for the per-band (8-lane) render: fewer, since each buffer is 8× larger.
 const SLABS_BANDS: usize = 4;
+/// Samples of crossover output kept past the last image in hybrid mode (46 ms at 44.1 kHz):
+/// the zero-phase band filters ring for ≈ ±20 ms.
+const CROSSOVER_RING: usize = 2048;
 /// Largest accepted number of image–mic pairs per call.
 pub const MAX_IMAGE_MIC_PAIRS: f64 = 2.0e9;
 
@@ -48,6 +50,7 @@ pub struct RirWorkspace {
     slabs: Vec<Vec<f32>>,
     lanes: Vec<[f32; 8]>,
     air: Vec<[f32; 8]>,
+    air_key: Option<[u64; 3]>,
     crossover: Option<Crossover>,
     kernel: Option<Arc<FdKernel>>,
     /// The last hybrid-tail decay model and the inputs it was computed from: it depends on the
@@ -146,6 +149,12 @@ pub fn compute_rir_into(
         None => n as f64,
     };
     let r_max = ((t_end - delay) / fs_over_c).max(0.0);
+    // Samples the images can reach: all of them, or in hybrid mode the transition plus the
+    // kernel's half-width (the tail is added later, straight into the output).
+    let n_buf = match opts.hybrid {
+        Some(_) => (t_end.ceil().max(0.0) as usize + opts.fd_taps / 2 + 2).min(n),
+        None => n,
+    };
     let center = mean_position(mics);
     let spread = mics
         .iter()
@@ -156,7 +165,8 @@ pub fn compute_rir_into(
         .map(|r| (r.max_displacement_m, r.seed))
         .filter(|r| r.0 > 0.0);
     let radius = r_max + spread + jitter.map_or(0.0, |j| j.0 * 3f64.sqrt()) + 1e-9;
-    let mut est = 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
+    let mut est =
+        4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
     if let Some(o) = opts.max_order {
         // Images of order ≤ N: 1 + 2N(2N² + 3N + 4)/3 (the L1 "diamond").
         let o = o as f64;
@@ -196,17 +206,22 @@ pub fn compute_rir_into(
 
     // Air attenuation by arrival sample (all mics share r = (τ − delay) c / fs); one-sample
     // resolution is a relative error below m c / (2 fs) ≈ 2e-6 at 8 kHz.
-    ws.air.clear();
     if opts.air_absorption {
-        let step = 1.0 / fs_over_c;
-        ws.air.extend((0..=n).map(|i| {
-            let r = (i as f64 - delay).max(0.0) * step;
-            let mut a = [0.0f32; 8];
-            for b in 0..N_BANDS {
-                a[b] = (-0.5 * AIR_ATTENUATION_20C.0[b] * r).exp() as f32;
-            }
-            a
-        }));
+        // Depends on (length, delay, fs/c) only: rebuilt only when one of them changes.
+        let key = [n_buf as u64, delay.to_bits(), fs_over_c.to_bits()];
+        if ws.air_key != Some(key) {
+            ws.air.clear();
+            let step = 1.0 / fs_over_c;
+            ws.air.extend((0..=n_buf).map(|i| {
+                let r = (i as f64 - delay).max(0.0) * step;
+                let mut a = [0.0f32; 8];
+                for b in 0..N_BANDS {
+                    a[b] = (-0.5 * AIR_ATTENUATION_20C.0[b] * r).exp() as f32;
+                }
+                a
+            }));
+            ws.air_key = Some(key);
+        }
     }
 
     let ctx = Ctx {
@@ -233,7 +248,7 @@ pub fn compute_rir_into(
         src_dir: source.unit_look().map(|(d, l)| (d.p, l)),
         center,
         r2: radius * radius,
-        n,
+        n: n_buf,
         fs_over_c,
         delay,
         tau_max: t_end,
@@ -241,15 +256,22 @@ pub fn compute_rir_into(
         jitter,
         kernel: &kernel,
         room,
-        air: &ws.air,
+        air: if opts.air_absorption { &ws.air } else { &[] },
         lanes,
     };
 
     // Fewer slabs for small image sets (e.g. hybrid): less buffer zeroing and reduction. The
     // count depends only on the geometry, never on the thread count.
-    let k = ((est / 100_000.0).ceil() as usize).clamp(2, if lanes == 1 { SLABS_SCALAR } else { SLABS_BANDS });
+    let k = ((est / 100_000.0).ceil() as usize).clamp(
+        2,
+        if lanes == 1 {
+            SLABS_SCALAR
+        } else {
+            SLABS_BANDS
+        },
+    );
     slab_bounds(&ws.xs, center[0], ctx.r2, k, &mut ws.bounds);
-    let per_slab = mics.len() * n * lanes;
+    let per_slab = mics.len() * n_buf * lanes;
     ws.slabs.resize_with(k, Vec::new);
     let xs = &ws.xs;
     let bounds = &ws.bounds;
@@ -303,16 +325,14 @@ pub fn compute_rir_into(
         let moments = match &ws.decay {
             Some((k, m)) if *k == key => m.clone(),
             _ => {
-                let m = Arc::new(DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands));
+                let m = Arc::new(DecayMoments::new(
+                    room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands,
+                ));
                 ws.decay = Some((key, m.clone()));
                 m
             }
         };
-        (
-            moments,
-            h.seed,
-            start,
-        )
+        (moments, h.seed, start)
     });
     let src_gain = source
         .unit_look()
@@ -328,15 +348,37 @@ pub fn compute_rir_into(
         rir.direct_delay_samples = dist(mic.position, s) * fs_over_c + delay;
         rir.samples.clear();
         rir.samples.resize(n, 0.0);
-        let buf = &mut acc[m * n * lanes..(m + 1) * n * lanes];
+        let buf = &acc[m * n_buf * lanes..(m + 1) * n_buf * lanes];
+        // The images: one lane as is, or the bands recombined by the crossover (whose
+        // zero-phase ringing, ≈ ±20 ms, may run past the last image).
+        if lanes == 1 {
+            rir.samples[..n_buf].copy_from_slice(buf);
+        } else {
+            ws.lanes.clear();
+            ws.lanes
+                .extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
+            if ws
+                .crossover
+                .as_ref()
+                .is_none_or(|c| !c.fits(n_buf, opts.fs))
+            {
+                ws.crossover = Some(Crossover::new(n_buf, opts.fs));
+            }
+            if let Some(cx) = ws.crossover.as_mut() {
+                let end = (n_buf + CROSSOVER_RING).min(n);
+                cx.apply(&ws.lanes, &mut rir.samples[..end]);
+            }
+        }
         if let Some((tm, seed, start)) = &tail {
             let look = mic.look();
             let p = mic.directivity.p;
             let scale = tail_scale * (amp0 * mic.gain).powi(2);
             let mscale = mean_scale * amp0 * mic.gain * p;
-            let noise = vec_noise(*start, n, *seed, m);
             let direct_end = (rir.direct_delay_samples + opts.fd_taps as f64 / 2.0 + 1.0) as usize;
             let w0 = tm.start().max(direct_end);
+            let bank = TailNoise::shared(opts.fs, n, m);
+            let offset = bank.offset(*seed, m);
+            let out_tail = &mut rir.samples[*start..];
             for b in 0..tm.bands() {
                 let mean = |i: usize| mscale * r_of(i) * tm.mean_decay(i, b);
                 // Level calibration: the lattice's pulses are not a Poisson train (room
@@ -352,35 +394,20 @@ pub fn compute_rir_into(
                 } else {
                     1.0
                 };
-                // Envelope and mean evaluated every 64 samples (1.5 ms at 44.1 kHz), linearly
-                // interpolated in between: both are smooth on that scale.
-                let at = |i: usize| ((k * scale * tm.energy(i, b, p, &look)).sqrt(), mean(i));
-                let mut i0 = *start;
-                while i0 < n {
-                    let i1 = (i0 + 64).min(n);
-                    let ((s0, m0), (s1, m1)) = (at(i0), at(i1 - 1));
-                    let len = ((i1 - i0) as f64 - 1.0).max(1.0);
-                    for (t, i) in (i0..i1).enumerate() {
-                        let f = t as f64 / len;
-                        let sd = s0 + f * (s1 - s0);
-                        let mu = m0 + f * (m1 - m0);
-                        buf[i * lanes + b] += (mu + noise[i - *start] as f64 * sd) as f32;
-                    }
-                    i0 = i1;
+                let band = (tm.bands() > 1).then_some(b);
+                bank.add_enveloped(band, offset, out_tail, |j| {
+                    (k * scale * tm.energy(start + j, b, p, &look)).sqrt() as f32
+                });
+            }
+            // The mean pulse level is smooth (≪ 125 Hz): only the lowest band passes it.
+            let mean0 = |i: usize| mscale * r_of(i) * tm.mean_decay(i, 0);
+            for (q, chunk) in out_tail.chunks_mut(64).enumerate() {
+                let i0 = start + 64 * q;
+                let (m0, m1) = (mean0(i0), mean0(i0 + chunk.len() - 1));
+                let d = (m1 - m0) / (chunk.len() as f64 - 1.0).max(1.0);
+                for (t, o) in chunk.iter_mut().enumerate() {
+                    *o += (m0 + d * t as f64) as f32;
                 }
-            }
-        }
-        if lanes == 1 {
-            rir.samples.copy_from_slice(buf);
-        } else {
-            ws.lanes.clear();
-            ws.lanes
-                .extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
-            if ws.crossover.as_ref().is_none_or(|c| !c.fits(n, opts.fs)) {
-                ws.crossover = Some(Crossover::new(n, opts.fs));
-            }
-            if let Some(cx) = ws.crossover.as_mut() {
-                cx.apply(&ws.lanes, &mut rir.samples);
             }
         }
         if opts.high_pass == HighPass::AllenBerkley {
@@ -388,25 +415,6 @@ pub fn compute_rir_into(
         }
     }
     Ok(())
-}
-
-/// Standard normal noise for samples `start..end` of mic `m`, seeded by (seed, m).
-fn vec_noise(start: usize, end: usize, seed: u64, m: usize) -> Vec<f32> {
-    let mut rng =
-        rand_chacha::ChaCha8Rng::seed_from_u64(splitmix64(seed ^ splitmix64(m as u64 + 1)));
-    let len = end.saturating_sub(start);
-    let mut v = Vec::with_capacity(len + 1);
-    while v.len() < len {
-        // Box–Muller: two normals per pair of uniforms.
-        let u1: f64 = 1.0 - rng.random::<f64>();
-        let u2: f64 = rng.random::<f64>();
-        let r = (-2.0 * u1.ln()).sqrt();
-        let (s, c) = (2.0 * std::f64::consts::PI * u2).sin_cos();
-        v.push((r * c) as f32);
-        v.push((r * s) as f32);
-    }
-    v.truncate(len);
-    v
 }
 
 fn mean_position(mics: &[Mic]) -> [f64; 3] {

@@ -59,7 +59,8 @@ pub struct RandomIsm {
 pub struct Hybrid {
     /// Time (s) after which images are replaced by the tail.
     pub transition_s: f64,
-    /// Seed of the tail noise (mic m uses a stream derived from (seed, m)).
+    /// Seed of the tail noise: mic m reads its octave-band noise bank
+    /// ([`crate::details::tail_noise`]) from an offset drawn from (seed, m).
     pub seed: u64,
 }
 

@@ -159,7 +159,15 @@ fn first_arrival_above_order(order: i64, mic: [f64; 3]) -> f64 {
     let (l, s) = ([6.0, 5.0, 3.0], SOURCE);
     let mut best = f64::INFINITY;
     let axis = |a: usize| -> Vec<(f64, i64)> {
-        (-30i64..=30).flat_map(|m| (0..2i64).map(move |q| (m, q))).map(|(m, q)| ((1 - 2 * q) as f64 * s[a] + 2.0 * m as f64 * l[a] - mic[a], (2 * m - q).abs())).collect()
+        (-30i64..=30)
+            .flat_map(|m| (0..2i64).map(move |q| (m, q)))
+            .map(|(m, q)| {
+                (
+                    (1 - 2 * q) as f64 * s[a] + 2.0 * m as f64 * l[a] - mic[a],
+                    (2 * m - q).abs(),
+                )
+            })
+            .collect()
     };
     let (xs, ys, zs) = (axis(0), axis(1), axis(2));
     for &(dx, ox) in &xs {
@@ -179,13 +187,19 @@ fn cardioid_order_limited_matches_rir_generator_before_the_first_higher_order_ar
     // No order-limited cardioid file is stored, but before the first order-11 arrival (minus
     // the kernel's half width) an order-10 RIR must equal the full one.
     let reference = npy("rg_card_full_raw.npy");
-    let opts = RirOptions { max_order: Some(10), ..rg(352) };
+    let opts = RirOptions {
+        max_order: Some(10),
+        ..rg(352)
+    };
     let set = compute_rir(&room(), &Source::omni(SOURCE), &cardioid_mics(), &opts).unwrap();
     for (m, (ours, theirs)) in set.rirs.iter().zip(&reference).enumerate() {
         let end = (first_arrival_above_order(10, MICS[m]) - 177.0) as usize;
         let c = ncc(&ours.samples[..end], &theirs[..end]);
         let k = ls_ratio(&ours.samples[..end], &theirs[..end]);
         println!("cardioid order 10, mic {m}, first {end} samples: ncc {c:.7} ratio {k:.6}");
-        assert!(end > 2500 && c > 0.99999 && (k - 1.0).abs() < 1e-3, "{end} {c} {k}");
+        assert!(
+            end > 2500 && c > 0.99999 && (k - 1.0).abs() < 1e-3,
+            "{end} {c} {k}"
+        );
     }
 }

@@ -418,3 +418,64 @@ fn hybrid_tail_matches_full_ism_energy_and_decay() {
         }
     }
 }
+
+#[test]
+fn per_band_hybrid_tail_matches_the_full_ism_in_every_octave() {
+    // Hard lows, soft highs, air absorption: the tail's bank noise and envelopes must give
+    // each octave the exact ISM's late energy, not only the broadband total.
+    let mut r = room();
+    r.walls = [Absorption::Bands(Bands([0.05, 0.08, 0.12, 0.2, 0.3, 0.4, 0.5])); 6];
+    let o = RirOptions {
+        length_s: 0.5,
+        air_absorption: true,
+        high_pass: HighPass::AllenBerkley,
+        ..Default::default()
+    };
+    let full = compute_rir(&r, &Source::omni(SOURCE), &cardioid_mics(), &o).unwrap();
+    let hy = compute_rir(
+        &r,
+        &Source::omni(SOURCE),
+        &cardioid_mics(),
+        &RirOptions {
+            hybrid: Some(Hybrid {
+                transition_s: 0.05,
+                seed: 3,
+            }),
+            ..o
+        },
+    )
+    .unwrap();
+    // Late part only (after the transition), pooled over the mics.
+    let late = |x: &[f32]| x[2646..22050].to_vec();
+    for f in [250.0, 500.0, 1000.0, 2000.0, 4000.0, 8000.0] {
+        let (mut ea, mut eb) = (0.0, 0.0);
+        for (a, b) in full.rirs.iter().zip(&hy.rirs) {
+            ea += band_energy(&late(&a.samples), f, 44100.0);
+            eb += band_energy(&late(&b.samples), f, 44100.0);
+        }
+        let db = 10.0 * (eb / ea).log10();
+        println!("{f} Hz: hybrid/full late energy {db:+.2} dB");
+        // Measured: +3.3, +2.5, +2.2, +2.4, −0.8, −0.8 dB (the same as the per-RIR filtered
+        // noise this bank replaced, +3.3 … −0.5 dB): the model's per-band calibration, not
+        // the bank, sets this error.
+        assert!(db.abs() < 4.0, "{f} Hz: {db:+.2} dB");
+    }
+    // Different seeds give different tails (offsets into the bank), same seed the same.
+    let again = |seed| {
+        compute_rir(
+            &r,
+            &Source::omni(SOURCE),
+            &cardioid_mics(),
+            &RirOptions {
+                hybrid: Some(Hybrid {
+                    transition_s: 0.05,
+                    seed,
+                }),
+                ..o
+            },
+        )
+        .unwrap()
+    };
+    assert!(again(3).rirs[0].samples == hy.rirs[0].samples);
+    assert!(again(4).rirs[0].samples[3000..] != hy.rirs[0].samples[3000..]);
+}
