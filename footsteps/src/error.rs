@@ -62,7 +62,12 @@ pub(crate) fn check(
     if v.is_finite() && v >= lo && v <= hi {
         Ok(())
     } else {
-        Err(WalkError::InvalidValue { context: context.into(), field, value: v.to_string(), expected })
+        Err(WalkError::InvalidValue {
+            context: context.into(),
+            field,
+            value: v.to_string(),
+            expected,
+        })
     }
 }
 
@@ -78,6 +83,11 @@ pub(crate) fn check_span(
     if s.iter().all(|v| v.is_finite() && *v >= lo && *v <= hi) && s[0] <= s[1] {
         Ok(())
     } else {
-        Err(WalkError::InvalidValue { context: context.into(), field, value: format!("{s:?}"), expected })
+        Err(WalkError::InvalidValue {
+            context: context.into(),
+            field,
+            value: format!("{s:?}"),
+            expected,
+        })
     }
 }

@@ -89,15 +89,71 @@ impl GaitConfig {
 
     /// Checks ranges, and that speed = cadence × step length can meet the speed range.
     pub fn validate(&self, context: &str) -> Result<(), WalkError> {
-        check_span(context, "speed_m_s", self.speed_m_s, 0.01, 5.0, "ordered, 0.01..5 m/s")?;
-        check_span(context, "cadence_hz", self.cadence_hz, 0.1, 5.0, "ordered, 0.1..5 Hz")?;
-        check_span(context, "step_length_m", self.step_length_m, 0.05, 1.5, "ordered, 0.05..1.5 m")?;
-        check_span(context, "step_width_m", self.step_width_m, 0.0, 0.4, "ordered, 0..0.4 m")?;
+        check_span(
+            context,
+            "speed_m_s",
+            self.speed_m_s,
+            0.01,
+            5.0,
+            "ordered, 0.01..5 m/s",
+        )?;
+        check_span(
+            context,
+            "cadence_hz",
+            self.cadence_hz,
+            0.1,
+            5.0,
+            "ordered, 0.1..5 Hz",
+        )?;
+        check_span(
+            context,
+            "step_length_m",
+            self.step_length_m,
+            0.05,
+            1.5,
+            "ordered, 0.05..1.5 m",
+        )?;
+        check_span(
+            context,
+            "step_width_m",
+            self.step_width_m,
+            0.0,
+            0.4,
+            "ordered, 0..0.4 m",
+        )?;
         check(context, "step_cv", self.step_cv, 0.0, 0.5, "0..0.5")?;
-        check(context, "max_turn_per_step_rad", self.max_turn_per_step_rad, 0.01, 3.2, "0.01..pi")?;
-        check(context, "pause_probability", self.pause_probability, 0.0, 1.0, "0..1")?;
-        check_span(context, "pause_s", self.pause_s, 0.0, 60.0, "ordered, 0..60 s")?;
-        check_span(context, "stand_s", self.stand_s, 0.0, 60.0, "ordered, 0..60 s")?;
+        check(
+            context,
+            "max_turn_per_step_rad",
+            self.max_turn_per_step_rad,
+            0.01,
+            3.2,
+            "0.01..pi",
+        )?;
+        check(
+            context,
+            "pause_probability",
+            self.pause_probability,
+            0.0,
+            1.0,
+            "0..1",
+        )?;
+        check_span(
+            context,
+            "pause_s",
+            self.pause_s,
+            0.0,
+            60.0,
+            "ordered, 0..60 s",
+        )?;
+        check_span(
+            context,
+            "stand_s",
+            self.stand_s,
+            0.0,
+            60.0,
+            "ordered, 0..60 s",
+        )?;
         let [c0, c1] = self.cadence_hz;
         let [l0, l1] = self.step_length_m;
         if c0 * l0 > self.speed_m_s[1] || c1 * l1 < self.speed_m_s[0] {
@@ -188,7 +244,10 @@ pub struct StepSampler {
 impl StepSampler {
     /// Draws the nominal values of one walk.
     pub fn new<R: rand::Rng>(gait: &GaitConfig, rng: &mut R) -> StepSampler {
-        let (mut c, mut l) = (uniform(rng, gait.cadence_hz), uniform(rng, gait.step_length_m));
+        let (mut c, mut l) = (
+            uniform(rng, gait.cadence_hz),
+            uniform(rng, gait.step_length_m),
+        );
         for _ in 0..32 {
             if (gait.speed_m_s[0]..=gait.speed_m_s[1]).contains(&(c * l)) {
                 break;
@@ -197,7 +256,12 @@ impl StepSampler {
             l = uniform(rng, gait.step_length_m);
         }
         let (c, l) = fit(gait, c, l);
-        StepSampler { gait: gait.clone(), cadence_hz: c, length_m: l, width_m: uniform(rng, gait.step_width_m) }
+        StepSampler {
+            gait: gait.clone(),
+            cadence_hz: c,
+            length_m: l,
+            width_m: uniform(rng, gait.step_width_m),
+        }
     }
 
     /// The next step: nominal values with `step_cv` jitter, clamped into the gait's ranges.
@@ -206,7 +270,10 @@ impl StepSampler {
         let c = self.cadence_hz * (1.0 + cv * normal(rng));
         let l = self.length_m * (1.0 + cv * normal(rng));
         let (c, l) = fit(&self.gait, c, l);
-        StepDraw { period_s: 1.0 / c, length_m: l }
+        StepDraw {
+            period_s: 1.0 / c,
+            length_m: l,
+        }
     }
 }
 
@@ -256,9 +323,18 @@ mod tests {
                     let d = s.draw(&mut rng);
                     let (c, v) = (1.0 / d.period_s, d.length_m / d.period_s);
                     let eps = 1e-9;
-                    assert!(c >= g.cadence_hz[0] - eps && c <= g.cadence_hz[1] + eps, "{style} {c}");
-                    assert!(d.length_m >= g.step_length_m[0] - eps && d.length_m <= g.step_length_m[1] + eps);
-                    assert!(v >= g.speed_m_s[0] - eps && v <= g.speed_m_s[1] + eps, "{style} {v}");
+                    assert!(
+                        c >= g.cadence_hz[0] - eps && c <= g.cadence_hz[1] + eps,
+                        "{style} {c}"
+                    );
+                    assert!(
+                        d.length_m >= g.step_length_m[0] - eps
+                            && d.length_m <= g.step_length_m[1] + eps
+                    );
+                    assert!(
+                        v >= g.speed_m_s[0] - eps && v <= g.speed_m_s[1] + eps,
+                        "{style} {v}"
+                    );
                 }
             }
         }

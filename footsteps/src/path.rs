@@ -26,12 +26,15 @@ impl Trajectory {
     /// Index of the interval containing `t_s` (clamped to the ends).
     fn interval(&self, t_s: f64) -> usize {
         let i = self.samples.partition_point(|s| s.t_s <= t_s);
-        i.saturating_sub(1).min(self.samples.len().saturating_sub(1))
+        i.saturating_sub(1)
+            .min(self.samples.len().saturating_sub(1))
     }
 
     /// Body position at `t_s`, metres (clamped to the first/last knot outside the span).
     pub fn position_at(&self, t_s: f64) -> [f64; 2] {
-        let Some(first) = self.samples.first() else { return [0.0, 0.0] };
+        let Some(first) = self.samples.first() else {
+            return [0.0, 0.0];
+        };
         if t_s <= first.t_s {
             return first.position_m;
         }
@@ -51,13 +54,17 @@ impl Trajectory {
 
     /// Facing direction at `t_s`, radians.
     pub fn heading_at(&self, t_s: f64) -> f64 {
-        self.samples.get(self.interval(t_s)).map_or(0.0, |s| s.heading_rad)
+        self.samples
+            .get(self.interval(t_s))
+            .map_or(0.0, |s| s.heading_rad)
     }
 
     /// Whether the body is moving at `t_s` (false before the start and after the end).
     pub fn is_moving(&self, t_s: f64) -> bool {
         match (self.samples.first(), self.samples.last()) {
-            (Some(f), Some(l)) if t_s >= f.t_s && t_s < l.t_s => self.samples[self.interval(t_s)].moving,
+            (Some(f), Some(l)) if t_s >= f.t_s && t_s < l.t_s => {
+                self.samples[self.interval(t_s)].moving
+            }
             _ => false,
         }
     }
@@ -67,7 +74,8 @@ impl Trajectory {
         let i = self.interval(t_s);
         match (self.samples.get(i), self.samples.get(i + 1)) {
             (Some(a), Some(b)) if a.moving && t_s >= a.t_s && t_s < b.t_s => {
-                let d = (b.position_m[0] - a.position_m[0]).hypot(b.position_m[1] - a.position_m[1]);
+                let d =
+                    (b.position_m[0] - a.position_m[0]).hypot(b.position_m[1] - a.position_m[1]);
                 d / (b.t_s - a.t_s)
             }
             _ => 0.0,
@@ -88,9 +96,24 @@ mod tests {
     fn interpolates_between_knots() {
         let tr = Trajectory {
             samples: vec![
-                PathSample { t_s: 0.0, position_m: [0.0, 0.0], heading_rad: 0.0, moving: true },
-                PathSample { t_s: 1.0, position_m: [1.0, 0.0], heading_rad: 0.0, moving: false },
-                PathSample { t_s: 3.0, position_m: [1.0, 0.0], heading_rad: 1.0, moving: false },
+                PathSample {
+                    t_s: 0.0,
+                    position_m: [0.0, 0.0],
+                    heading_rad: 0.0,
+                    moving: true,
+                },
+                PathSample {
+                    t_s: 1.0,
+                    position_m: [1.0, 0.0],
+                    heading_rad: 0.0,
+                    moving: false,
+                },
+                PathSample {
+                    t_s: 3.0,
+                    position_m: [1.0, 0.0],
+                    heading_rad: 1.0,
+                    moving: false,
+                },
             ],
         };
         assert_eq!(tr.position_at(0.5), [0.5, 0.0]);

@@ -72,7 +72,14 @@ impl WalkConfig {
     pub fn validate(&self) -> Result<(), WalkError> {
         let c = "walk config";
         check(c, "clearance_m", self.clearance_m, 0.05, 1.0, "0.05..1 m")?;
-        check_span(c, "distance_m", self.distance_m, 0.0, 50.0, "ordered, 0..50 m")?;
+        check_span(
+            c,
+            "distance_m",
+            self.distance_m,
+            0.0,
+            50.0,
+            "ordered, 0..50 m",
+        )?;
         if self.distance_m[1] - self.distance_m[0] < 4.0 * (self.margin_m + STAND_LOOKAHEAD_M) {
             return Err(WalkError::InvalidValue {
                 context: c.into(),
@@ -81,7 +88,14 @@ impl WalkConfig {
                 expected: "a range at least ~1.3 m wide",
             });
         }
-        check(c, "check_interval_s", self.check_interval_s, 0.001, 0.1, "0.001..0.1 s")?;
+        check(
+            c,
+            "check_interval_s",
+            self.check_interval_s,
+            0.001,
+            0.1,
+            "0.001..0.1 s",
+        )?;
         check(c, "margin_m", self.margin_m, 0.0, 0.5, "0..0.5 m")?;
         check(c, "goal_min_m", self.goal_min_m, 0.0, 20.0, "0..20 m")?;
         for style in Style::ALL {
@@ -154,13 +168,27 @@ pub fn plan_walk(
     walker: u64,
 ) -> Result<Walk, WalkError> {
     cfg.validate()?;
-    check("plan_walk", "duration_s", duration_s, 0.0, 1.0e5, "0..1e5 s")?;
-    let ctx = Ctx { plan: scene.floor_plan(), scene, cfg, gait: cfg.gaits.get(style) };
+    check(
+        "plan_walk",
+        "duration_s",
+        duration_s,
+        0.0,
+        1.0e5,
+        "0..1e5 s",
+    )?;
+    let ctx = Ctx {
+        plan: scene.floor_plan(),
+        scene,
+        cfg,
+        gait: cfg.gaits.get(style),
+    };
     let mut last_stuck = 0.0;
     let mut started = false;
     for attempt in 0..cfg.max_attempts.max(1) {
         let mut rng = rng_for(seed, &[WALK_STREAM, walker, attempt as u64]);
-        let Some(start) = ctx.sample_start(&mut rng) else { continue };
+        let Some(start) = ctx.sample_start(&mut rng) else {
+            continue;
+        };
         started = true;
         match ctx.walk_from(start, style, duration_s, walker, &mut rng) {
             Ok(walk) => return Ok(walk),
@@ -175,7 +203,10 @@ pub fn plan_walk(
             distance_m: cfg.distance_m,
         });
     }
-    Err(WalkError::Stuck { attempts: cfg.max_attempts.max(1), t_s: last_stuck })
+    Err(WalkError::Stuck {
+        attempts: cfg.max_attempts.max(1),
+        t_s: last_stuck,
+    })
 }
 
 /// Planner state shared by every attempt.
@@ -220,7 +251,15 @@ impl Ctx<'_> {
     }
 
     /// [`Ctx::move_ok`] with robot checks every `dt_s` and `extra` metres of slack.
-    fn move_ok_every(&self, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64, dt_s: f64, extra: f64) -> bool {
+    fn move_ok_every(
+        &self,
+        a: [f64; 2],
+        b: [f64; 2],
+        t0: f64,
+        t1: f64,
+        dt_s: f64,
+        extra: f64,
+    ) -> bool {
         if !self.plan.segment_free(a, b, self.clear()) {
             return false;
         }
@@ -247,7 +286,10 @@ impl Ctx<'_> {
     fn random_point<R: rand::Rng>(&self, rng: &mut R) -> [f64; 2] {
         let c = self.clear();
         let [lx, ly] = self.plan.size_m;
-        [uniform(rng, [c, (lx - c).max(c)]), uniform(rng, [c, (ly - c).max(c)])]
+        [
+            uniform(rng, [c, (lx - c).max(c)]),
+            uniform(rng, [c, (ly - c).max(c)]),
+        ]
     }
 
     fn sample_start<R: rand::Rng>(&self, rng: &mut R) -> Option<[f64; 2]> {
@@ -294,7 +336,12 @@ impl Ctx<'_> {
             if let Some(last) = st.samples.last_mut() {
                 last.moving = false;
             }
-            st.samples.push(PathSample { t_s: until, position_m: st.pos, heading_rad: st.heading, moving: false });
+            st.samples.push(PathSample {
+                t_s: until,
+                position_m: st.pos,
+                heading_rad: st.heading,
+                moving: false,
+            });
             st.t = until;
         }
     }
@@ -312,10 +359,14 @@ impl Ctx<'_> {
         let d = sampler.draw(rng);
         let goal = st.goal.unwrap_or(st.pos);
         let desired = (goal[1] - st.pos[1]).atan2(goal[0] - st.pos[0]);
-        let turn = wrap_pi(desired - st.heading).clamp(-self.gait.max_turn_per_step_rad, self.gait.max_turn_per_step_rad);
+        let turn = wrap_pi(desired - st.heading).clamp(
+            -self.gait.max_turn_per_step_rad,
+            self.gait.max_turn_per_step_rad,
+        );
         let pose = self.scene.robot_pose_at(st.t);
         let away = (st.pos[1] - pose.y_m).atan2(st.pos[0] - pose.x_m);
-        let near = pose.distance_to(st.pos) < 0.5 * (self.cfg.distance_m[0] + self.cfg.distance_m[1]);
+        let near =
+            pose.distance_to(st.pos) < 0.5 * (self.cfg.distance_m[0] + self.cfg.distance_m[1]);
         let flee = if near { away } else { away + PI };
         let mut cands = vec![st.heading + turn, desired];
         for off in [0.0, 0.6, -0.6, 1.2, -1.2, 1.8, -1.8] {
@@ -327,7 +378,10 @@ impl Ctx<'_> {
         let t1 = st.t + d.period_s;
         for (k, h) in cands.into_iter().enumerate() {
             let h = wrap_pi(h);
-            let p = [st.pos[0] + d.length_m * h.cos(), st.pos[1] + d.length_m * h.sin()];
+            let p = [
+                st.pos[0] + d.length_m * h.cos(),
+                st.pos[1] + d.length_m * h.sin(),
+            ];
             if !self.move_ok(st.pos, p, st.t, t1) {
                 continue;
             }
@@ -338,7 +392,12 @@ impl Ctx<'_> {
                 last.moving = true;
                 last.heading_rad = h;
             }
-            st.samples.push(PathSample { t_s: t1, position_m: p, heading_rad: h, moving: false });
+            st.samples.push(PathSample {
+                t_s: t1,
+                position_m: p,
+                heading_rad: h,
+                moving: false,
+            });
             st.foot = st.foot.other();
             let lateral = st.foot.side() * sampler.width_m / 2.0;
             st.footsteps.push(Footstep {
@@ -401,12 +460,21 @@ impl Ctx<'_> {
         let sampler = StepSampler::new(self.gait, rng);
         let heading = uniform(rng, [-PI, PI]);
         let mut st = State {
-            samples: vec![PathSample { t_s: 0.0, position_m: start, heading_rad: heading, moving: false }],
+            samples: vec![PathSample {
+                t_s: 0.0,
+                position_m: start,
+                heading_rad: heading,
+                moving: false,
+            }],
             footsteps: Vec::new(),
             pos: start,
             heading,
             t: 0.0,
-            foot: if rng.random::<bool>() { Foot::Left } else { Foot::Right },
+            foot: if rng.random::<bool>() {
+                Foot::Left
+            } else {
+                Foot::Right
+            },
             goal: None,
         };
         // Snapshots taken at each new waypoint/bout; when boxed in, the walk rolls back to
@@ -418,8 +486,9 @@ impl Ctx<'_> {
                 history.push(st.clone());
                 self.bout(&mut st, &sampler, style, walker, duration_s, rng)
             } else {
-                let reached =
-                    st.goal.is_some_and(|g| (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) < sampler.length_m);
+                let reached = st
+                    .goal
+                    .is_some_and(|g| (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) < sampler.length_m);
                 if st.goal.is_none() || reached {
                     history.push(st.clone());
                     if reached && rng.random::<f64>() < self.gait.pause_probability {
@@ -427,7 +496,8 @@ impl Ctx<'_> {
                         let t_end = (st.t + pause).min(duration_s);
                         self.stand(&mut st, t_end, STAND_LOOKAHEAD_M);
                     }
-                    st.goal = Some(self.choose_goal(&st, sampler.cadence_hz * sampler.length_m, rng));
+                    st.goal =
+                        Some(self.choose_goal(&st, sampler.cadence_hz * sampler.length_m, rng));
                 }
                 self.step(&mut st, &sampler, style, walker, rng)
             };
@@ -436,7 +506,11 @@ impl Ctx<'_> {
                 if backtracks > MAX_BACKTRACKS {
                     return Err(t_s);
                 }
-                fails_here = if t_s <= stuck_at + 1e-9 { fails_here + 1 } else { 0 };
+                fails_here = if t_s <= stuck_at + 1e-9 {
+                    fails_here + 1
+                } else {
+                    0
+                };
                 stuck_at = stuck_at.max(t_s);
                 for _ in 0..fails_here / 2 {
                     history.pop();
@@ -449,7 +523,12 @@ impl Ctx<'_> {
         }
         if st.t < duration_s {
             // Zero-length stand cut short at the very end: close the trajectory.
-            st.samples.push(PathSample { t_s: duration_s, position_m: st.pos, heading_rad: st.heading, moving: false });
+            st.samples.push(PathSample {
+                t_s: duration_s,
+                position_m: st.pos,
+                heading_rad: st.heading,
+                moving: false,
+            });
         }
         Ok(Walk {
             style,
@@ -458,7 +537,9 @@ impl Ctx<'_> {
             cadence_hz: sampler.cadence_hz,
             step_length_m: sampler.length_m,
             step_width_m: sampler.width_m,
-            trajectory: Trajectory { samples: st.samples },
+            trajectory: Trajectory {
+                samples: st.samples,
+            },
             footsteps: st.footsteps,
         })
     }

@@ -11,7 +11,11 @@ const TOL_M: f64 = 1e-4;
 
 fn scene_for(seed: u64) -> Scene {
     let mut cfg = SceneConfig::default();
-    cfg.motion.kind = if seed.is_multiple_of(2) { MotionKind::Dynamic } else { MotionKind::Static };
+    cfg.motion.kind = if seed.is_multiple_of(2) {
+        MotionKind::Dynamic
+    } else {
+        MotionKind::Static
+    };
     cfg.motion.duration_s = DURATION_S + 2.0;
     Scene::sample(&cfg, seed).unwrap()
 }
@@ -20,7 +24,10 @@ fn check_walk(scene: &Scene, walk: &Walk, cfg: &WalkConfig, seed: u64) {
     let plan = scene.floor_plan();
     let gait = cfg.gaits.get(walk.style);
     let samples = &walk.trajectory.samples;
-    assert!(walk.trajectory.end_s() >= DURATION_S, "seed {seed}: walk too short");
+    assert!(
+        walk.trajectory.end_s() >= DURATION_S,
+        "seed {seed}: walk too short"
+    );
     // Static obstacles: every body segment keeps the clearance from walls and furniture.
     for w in samples.windows(2) {
         assert!(w[1].t_s > w[0].t_s, "seed {seed}: knots not increasing");
@@ -35,11 +42,23 @@ fn check_walk(scene: &Scene, walk: &Walk, cfg: &WalkConfig, seed: u64) {
             let len = (b[0] - a[0]).hypot(b[1] - a[1]);
             let eps = 1e-9;
             let (v, c) = (len / dt, 1.0 / dt);
-            assert!(v >= gait.speed_m_s[0] - eps && v <= gait.speed_m_s[1] + eps, "seed {seed}: speed {v}");
-            assert!(c >= gait.cadence_hz[0] - eps && c <= gait.cadence_hz[1] + eps, "seed {seed}: cadence {c}");
-            assert!(len >= gait.step_length_m[0] - eps && len <= gait.step_length_m[1] + eps, "seed {seed}: step {len}");
+            assert!(
+                v >= gait.speed_m_s[0] - eps && v <= gait.speed_m_s[1] + eps,
+                "seed {seed}: speed {v}"
+            );
+            assert!(
+                c >= gait.cadence_hz[0] - eps && c <= gait.cadence_hz[1] + eps,
+                "seed {seed}: cadence {c}"
+            );
+            assert!(
+                len >= gait.step_length_m[0] - eps && len <= gait.step_length_m[1] + eps,
+                "seed {seed}: step {len}"
+            );
         } else {
-            assert_eq!(w[0].position_m, w[1].position_m, "seed {seed}: standing but moved");
+            assert_eq!(
+                w[0].position_m, w[1].position_m,
+                "seed {seed}: standing but moved"
+            );
         }
     }
     // The robot, at its pose at every instant (5 ms grid, finer than the planner's checks).
@@ -48,21 +67,34 @@ fn check_walk(scene: &Scene, walk: &Walk, cfg: &WalkConfig, seed: u64) {
         let p = walk.position_at(t);
         let pose = scene.robot_pose_at(t);
         let d = pose.distance_to(p);
-        assert!(d >= cfg.distance_m[0] - TOL_M && d <= cfg.distance_m[1] + TOL_M, "seed {seed}: t={t} distance {d}");
+        assert!(
+            d >= cfg.distance_m[0] - TOL_M && d <= cfg.distance_m[1] + TOL_M,
+            "seed {seed}: t={t} distance {d}"
+        );
         let gap = scene.robot.footprint(pose).distance_to_point_m(p);
-        assert!(gap >= cfg.clearance_m - TOL_M, "seed {seed}: t={t} body {gap} m from the robot");
+        assert!(
+            gap >= cfg.clearance_m - TOL_M,
+            "seed {seed}: t={t} body {gap} m from the robot"
+        );
         t += 0.005;
     }
     // Footsteps: alternate, on the floor, beside the path, in time order, outside furniture.
     for (i, f) in walk.footsteps.iter().enumerate() {
         assert_eq!(f.index, i as u64);
         assert_eq!(f.position_m[2], 0.0);
-        assert!(plan.clearance_m([f.position_m[0], f.position_m[1]]) > 0.0, "seed {seed}: foot in furniture");
+        assert!(
+            plan.clearance_m([f.position_m[0], f.position_m[1]]) > 0.0,
+            "seed {seed}: foot in furniture"
+        );
         let body = walk.position_at(f.onset_s);
         let off = (f.position_m[0] - body[0]).hypot(f.position_m[1] - body[1]);
-        assert!((off - walk.step_width_m / 2.0).abs() < 1e-9, "seed {seed}: lateral offset {off}");
+        assert!(
+            (off - walk.step_width_m / 2.0).abs() < 1e-9,
+            "seed {seed}: lateral offset {off}"
+        );
         // Left foot lies to the left of the heading.
-        let cross = f.heading_rad.cos() * (f.position_m[1] - body[1]) - f.heading_rad.sin() * (f.position_m[0] - body[0]);
+        let cross = f.heading_rad.cos() * (f.position_m[1] - body[1])
+            - f.heading_rad.sin() * (f.position_m[0] - body[0]);
         assert_eq!(cross > 0.0, f.foot == Foot::Left, "seed {seed}: foot side");
         if i > 0 {
             let prev = &walk.footsteps[i - 1];
@@ -86,7 +118,10 @@ fn walks_respect_obstacles_robot_and_gait_over_1000_seeds() {
     }
     // Per 10 s: still takes a few steps, sneaky fewer than normal/loud.
     let per_walk = steps.map(|s| s as f64 / 250.0);
-    assert!(per_walk[0] < per_walk[1] && per_walk[1] < per_walk[2], "{per_walk:?}");
+    assert!(
+        per_walk[0] < per_walk[1] && per_walk[1] < per_walk[2],
+        "{per_walk:?}"
+    );
     assert!(per_walk[0] >= 1.0, "{per_walk:?}");
 }
 
@@ -118,15 +153,23 @@ fn still_style_stands_about_five_seconds_between_short_bouts() {
         .map(|w| w[1].t_s - w[0].t_s)
         .sum();
     assert!(standing > 0.7 * 60.0, "stood {standing} s of 60");
-    assert!((6..=30).contains(&walk.footsteps.len()), "{} steps", walk.footsteps.len());
+    assert!(
+        (6..=30).contains(&walk.footsteps.len()),
+        "{} steps",
+        walk.footsteps.len()
+    );
 }
 
 #[test]
 fn no_free_space_is_a_typed_error() {
     let mut scene = scene_for(1);
     let [lx, ly, _] = scene.room.size_m;
-    scene.room.furniture =
-        vec![Furniture { kind: FurnitureKind::Bed, center_m: [lx / 2.0, ly / 2.0], size_m: [lx, ly, 0.5], yaw_rad: 0.0 }];
+    scene.room.furniture = vec![Furniture {
+        kind: FurnitureKind::Bed,
+        center_m: [lx / 2.0, ly / 2.0],
+        size_m: [lx, ly, 0.5],
+        yaw_rad: 0.0,
+    }];
     match plan_walk(&scene, Style::Normal, 5.0, &WalkConfig::default(), 0, 0) {
         Err(WalkError::NoFreeSpace { furniture: 1, .. }) => {}
         other => panic!("{other:?}"),
@@ -135,7 +178,10 @@ fn no_free_space_is_a_typed_error() {
     bad.gaits.normal.speed_m_s = [3.0, 4.0];
     assert!(matches!(
         plan_walk(&scene_for(1), Style::Normal, 5.0, &bad, 0, 0),
-        Err(WalkError::InvalidValue { field: "speed_m_s", .. })
+        Err(WalkError::InvalidValue {
+            field: "speed_m_s",
+            ..
+        })
     ));
 }
 

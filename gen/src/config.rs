@@ -28,8 +28,12 @@ pub fn default_config_text() -> String {
         sound: &'a SynthConfig,
     }
     let d = GenConfig::default();
-    let upstream = toml::to_string_pretty(&Upstream { scene: &d.scene, walk: &d.walk, sound: &d.sound })
-        .unwrap_or_else(|e| format!("# (cannot print the upstream defaults: {e})\n"));
+    let upstream = toml::to_string_pretty(&Upstream {
+        scene: &d.scene,
+        walk: &d.walk,
+        sound: &d.sound,
+    })
+    .unwrap_or_else(|e| format!("# (cannot print the upstream defaults: {e})\n"));
     format!(
         "{DEFAULT_TOML}\n# ---- The world (sneak-scenes) and the footstep sound (sneak-footsteps). ----\n\
          # Their keys are documented in those crates (cargo doc); values shown are the defaults.\n\n{upstream}"
@@ -125,7 +129,11 @@ impl RirConfig {
             if v.is_finite() && (lo..=hi).contains(&v) {
                 Ok(())
             } else {
-                Err(GenError::field(format!("rir.{f}"), v, format!("must lie in [{lo}, {hi}]")))
+                Err(GenError::field(
+                    format!("rir.{f}"),
+                    v,
+                    format!("must lie in [{lo}, {hi}]"),
+                ))
             }
         };
         check("length_rt60", self.length_rt60, 0.1, 3.0)?;
@@ -134,7 +142,11 @@ impl RirConfig {
         check("transition_s", self.transition_s, 0.0, 5.0)?;
         check("random_ism_m", self.random_ism_m, 0.0, 0.5)?;
         if self.fd_taps < 3 || self.fd_taps > 1001 {
-            return Err(GenError::field("rir.fd_taps", self.fd_taps, "must lie in [3, 1001]"));
+            return Err(GenError::field(
+                "rir.fd_taps",
+                self.fd_taps,
+                "must lie in [3, 1001]",
+            ));
         }
         Ok(())
     }
@@ -272,17 +284,33 @@ impl GenConfig {
             }
         };
         if self.rooms == 0 || self.rooms > 10_000 {
-            return Err(GenError::field("rooms", self.rooms, "must be between 1 and 10000"));
+            return Err(GenError::field(
+                "rooms",
+                self.rooms,
+                "must be between 1 and 10000",
+            ));
         }
         if !(self.minutes.is_finite() && self.minutes >= 0.0) {
-            return Err(GenError::field("minutes", self.minutes, "must be >= 0 and finite"));
+            return Err(GenError::field(
+                "minutes",
+                self.minutes,
+                "must be >= 0 and finite",
+            ));
         }
         positive("max_take_s", self.max_take_s)?;
         if self.max_take_s < 2.0 {
-            return Err(GenError::field("max_take_s", self.max_take_s, "must be at least 2 s"));
+            return Err(GenError::field(
+                "max_take_s",
+                self.max_take_s,
+                "must be at least 2 s",
+            ));
         }
         if !(0.0..=10.0).contains(&self.empty_fraction) {
-            return Err(GenError::field("empty_fraction", self.empty_fraction, "must lie in [0, 10]"));
+            return Err(GenError::field(
+                "empty_fraction",
+                self.empty_fraction,
+                "must lie in [0, 10]",
+            ));
         }
         if !(self.emptycond_s >= 23.0 && self.emptycond_s <= 600.0) {
             return Err(GenError::field(
@@ -299,22 +327,39 @@ impl GenConfig {
             ));
         }
         if self.robot_states.is_empty() {
-            return Err(GenError::field("robot_states", "[]", "must list static and/or dynamic"));
+            return Err(GenError::field(
+                "robot_states",
+                "[]",
+                "must list static and/or dynamic",
+            ));
         }
         self.rir.validate()?;
-        self.scene.validate().map_err(|e| GenError::field("scene", "…", e.to_string()))?;
-        self.sound.validate().map_err(|e| GenError::field("sound", "…", e.to_string()))?;
-        self.walk.validate().map_err(|e| GenError::field("walk", "…", e.to_string()))?;
+        self.scene
+            .validate()
+            .map_err(|e| GenError::field("scene", "…", e.to_string()))?;
+        self.sound
+            .validate()
+            .map_err(|e| GenError::field("sound", "…", e.to_string()))?;
+        self.walk
+            .validate()
+            .map_err(|e| GenError::field("walk", "…", e.to_string()))?;
         positive("c_m_s", self.c_m_s)?;
         for style in Style::ALL {
-            self.noise
-                .pnr_db
-                .get(style)
-                .validate_within(&format!("noise.pnr_db.{style}"), -60.0, 60.0)?;
+            self.noise.pnr_db.get(style).validate_within(
+                &format!("noise.pnr_db.{style}"),
+                -60.0,
+                60.0,
+            )?;
         }
-        self.noise.ego_db.validate_within("noise.ego_db", -60.0, 60.0)?;
+        self.noise
+            .ego_db
+            .validate_within("noise.ego_db", -60.0, 60.0)?;
         if !(-200.0..=0.0).contains(&self.noise.sensor_db) {
-            return Err(GenError::field("noise.sensor_db", self.noise.sensor_db, "must lie in [-200, 0] dB"));
+            return Err(GenError::field(
+                "noise.sensor_db",
+                self.noise.sensor_db,
+                "must lie in [-200, 0] dB",
+            ));
         }
         self.noise.ambient.validate("noise.ambient")?;
         self.noise.ego.validate("noise.ego")?;
@@ -330,13 +375,16 @@ mod tests {
     fn the_embedded_file_is_the_default() {
         let parsed = GenConfig::from_toml_str(DEFAULT_TOML, Path::new("default.toml")).unwrap();
         assert_eq!(parsed, GenConfig::default());
-        let full = GenConfig::from_toml_str(&default_config_text(), Path::new("init.toml")).unwrap();
+        let full =
+            GenConfig::from_toml_str(&default_config_text(), Path::new("init.toml")).unwrap();
         assert_eq!(full, GenConfig::default());
     }
 
     #[test]
     fn unknown_keys_and_bad_values_are_named() {
-        let err = GenConfig::from_toml_str("romos = 3\n", Path::new("my.toml")).unwrap_err().to_string();
+        let err = GenConfig::from_toml_str("romos = 3\n", Path::new("my.toml"))
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("my.toml") && err.contains("romos"), "{err}");
         let err = GenConfig::from_toml_str("[noise]\nsensr_db = 1\n", Path::new("my.toml"))
             .unwrap_err()
@@ -346,9 +394,12 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(err.contains("room_prefix") && err.contains("a_b"), "{err}");
-        let err = GenConfig::from_toml_str("[noise.pnr_db]\nstill=[0.0,1.0]\nsneaky=[5.0,1.0]\nnormal=[0.0,1.0]\nloud=[0.0,1.0]\n", Path::new("x.toml"))
-            .unwrap_err()
-            .to_string();
+        let err = GenConfig::from_toml_str(
+            "[noise.pnr_db]\nstill=[0.0,1.0]\nsneaky=[5.0,1.0]\nnormal=[0.0,1.0]\nloud=[0.0,1.0]\n",
+            Path::new("x.toml"),
+        )
+        .unwrap_err()
+        .to_string();
         assert!(err.contains("noise.pnr_db.sneaky"), "{err}");
     }
 }

@@ -84,7 +84,11 @@ impl GenError {
     }
 
     /// A range error on a config field.
-    pub fn field(field: impl Into<String>, value: impl ToString, reason: impl Into<String>) -> Self {
+    pub fn field(
+        field: impl Into<String>,
+        value: impl ToString,
+        reason: impl Into<String>,
+    ) -> Self {
         GenError::Field {
             field: field.into(),
             value: value.to_string(),

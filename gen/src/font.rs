@@ -3,7 +3,10 @@
 use std::sync::Once;
 
 /// DejaVu Sans (see `assets/fonts/README.md` for its origin and licence).
-static DEJAVU_SANS: &[u8] = include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/fonts/DejaVuSans.ttf"));
+static DEJAVU_SANS: &[u8] = include_bytes!(concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../assets/fonts/DejaVuSans.ttf"
+));
 
 /// Registers the embedded font as plotters' `sans-serif` (idempotent, thread-safe).
 pub fn register() {
@@ -11,6 +14,10 @@ pub fn register() {
     ONCE.call_once(|| {
         // The bytes are a valid TrueType file, so registration cannot fail; a failure would
         // only mean text renders blank, never a panic.
-        let _ = plotters::style::register_font("sans-serif", plotters::style::FontStyle::Normal, DEJAVU_SANS);
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            plotters::style::FontStyle::Normal,
+            DEJAVU_SANS,
+        );
     });
 }

@@ -55,13 +55,16 @@ impl Summary {
 
 /// The effective config as stored in `meta/config.toml` (the identity a resume checks).
 fn config_text(cfg: &GenConfig) -> Result<String> {
-    toml::to_string_pretty(cfg).map_err(|e| GenError::Invalid(format!("cannot serialise the config: {e}")))
+    toml::to_string_pretty(cfg)
+        .map_err(|e| GenError::Invalid(format!("cannot serialise the config: {e}")))
 }
 
 /// Makes `out` ready: new (empty or absent) folder, or — with `resume` — one written by the same config.
 fn prepare_out(out: &Path, cfg_text: &str, resume: bool) -> Result<()> {
     let stored = out.join("meta").join("config.toml");
-    let non_empty = std::fs::read_dir(out).map(|mut d| d.next().is_some()).unwrap_or(false);
+    let non_empty = std::fs::read_dir(out)
+        .map(|mut d| d.next().is_some())
+        .unwrap_or(false);
     if non_empty {
         match std::fs::read_to_string(&stored) {
             Ok(prev) if prev == cfg_text => {
@@ -82,12 +85,14 @@ fn prepare_out(out: &Path, cfg_text: &str, resume: bool) -> Result<()> {
             Err(_) => {
                 return Err(GenError::Output {
                     path: out.to_path_buf(),
-                    reason: "is not empty and is not a sneak-gen dataset; choose an empty folder".into(),
+                    reason: "is not empty and is not a sneak-gen dataset; choose an empty folder"
+                        .into(),
                 });
             }
         }
     }
-    std::fs::create_dir_all(out.join("meta").join("recordings")).map_err(|e| GenError::io(out, e))?;
+    std::fs::create_dir_all(out.join("meta").join("recordings"))
+        .map_err(|e| GenError::io(out, e))?;
     write_atomic(&stored, cfg_text.as_bytes())
 }
 
@@ -97,7 +102,10 @@ fn remove_partials(dir: &Path) -> Result<()> {
         let p = entry.map_err(|e| GenError::io(dir, e))?.path();
         if p.is_dir() {
             remove_partials(&p)?;
-        } else if p.file_name().is_some_and(|n| n.to_string_lossy().ends_with(".partial")) {
+        } else if p
+            .file_name()
+            .is_some_and(|n| n.to_string_lossy().ends_with(".partial"))
+        {
             std::fs::remove_file(&p).map_err(|e| GenError::io(&p, e))?;
         }
     }
@@ -118,11 +126,21 @@ pub fn generate(cfg: &GenConfig, opts: &GenerateOptions) -> Result<Summary> {
     let renderer = Renderer::new(cfg)?; // loads layouts and banks: fails before any file exists
     let text = config_text(cfg)?;
     prepare_out(&opts.out, &text, opts.resume)?;
-    write_atomic(&opts.out.join("meta").join("layout.json"), layout_json(&renderer)?.as_bytes())?;
+    write_atomic(
+        &opts.out.join("meta").join("layout.json"),
+        layout_json(&renderer)?.as_bytes(),
+    )?;
 
     let all = plan(cfg);
-    let mine: Vec<&Recording> = all.iter().filter(|r| in_shard(r.index, opts.shard, opts.num_shards)).collect();
-    let todo: Vec<&Recording> = mine.iter().copied().filter(|r| read_marker(&opts.out, r).is_none()).collect();
+    let mine: Vec<&Recording> = all
+        .iter()
+        .filter(|r| in_shard(r.index, opts.shard, opts.num_shards))
+        .collect();
+    let todo: Vec<&Recording> = mine
+        .iter()
+        .copied()
+        .filter(|r| read_marker(&opts.out, r).is_none())
+        .collect();
     let skipped = mine.len() - todo.len();
     let total_audio: f64 = todo.iter().map(|r| r.length_s).sum();
 
@@ -171,7 +189,9 @@ pub fn generate(cfg: &GenConfig, opts: &GenerateOptions) -> Result<Summary> {
 /// Joins shard folders (each made by `generate --shard I --num-shards N` with one config)
 /// into `out`, which then equals the unsharded dataset byte for byte.
 pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Manifest> {
-    let first = shards.first().ok_or_else(|| GenError::Invalid("merge needs at least one shard folder".into()))?;
+    let first = shards
+        .first()
+        .ok_or_else(|| GenError::Invalid("merge needs at least one shard folder".into()))?;
     let cfg_path = first.join("meta").join("config.toml");
     let text = std::fs::read_to_string(&cfg_path).map_err(|e| GenError::io(&cfg_path, e))?;
     for s in &shards[1..] {
@@ -180,7 +200,10 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Manifest> {
         if t != text {
             return Err(GenError::Output {
                 path: s.clone(),
-                reason: format!("was generated with a different config than {}", first.display()),
+                reason: format!(
+                    "was generated with a different config than {}",
+                    first.display()
+                ),
             });
         }
     }
@@ -194,7 +217,10 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Manifest> {
         if read_marker(out, rec).is_some() {
             continue;
         }
-        let Some((dir, marker)) = shards.iter().find_map(|s| read_marker(s, rec).map(|m| (s, m))) else {
+        let Some((dir, marker)) = shards
+            .iter()
+            .find_map(|s| read_marker(s, rec).map(|m| (s, m)))
+        else {
             continue; // reported by finish() with the list of missing recordings
         };
         for (rel, _) in &marker.files {

@@ -38,21 +38,41 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
         path: data.clone(),
         reason: format!("cannot read: {e}"),
     })?;
-    let headers = rdr.headers().map_err(|e| GenError::Output { path: data.clone(), reason: e.to_string() })?.clone();
-    let col = |name: &str| {
-        headers.iter().position(|h| h == name).ok_or_else(|| GenError::Output {
+    let headers = rdr
+        .headers()
+        .map_err(|e| GenError::Output {
             path: data.clone(),
-            reason: format!("has no `{name}` column (columns: {:?})", headers.iter().collect::<Vec<_>>()),
-        })
+            reason: e.to_string(),
+        })?
+        .clone();
+    let col = |name: &str| {
+        headers
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| GenError::Output {
+                path: data.clone(),
+                reason: format!(
+                    "has no `{name}` column (columns: {:?})",
+                    headers.iter().collect::<Vec<_>>()
+                ),
+            })
     };
-    let (c_path, c_person, c_x, c_depth) = (col("path")?, col("person")?, col("centerpoint_x")?, col("depth")?);
+    let (c_path, c_person, c_x, c_depth) = (
+        col("path")?,
+        col("person")?,
+        col("centerpoint_x")?,
+        col("depth")?,
+    );
     let mut ins = Inspection {
         theta_hist: vec![0; (360.0 / THETA_BIN_DEG) as usize],
         r_hist: vec![0; (R_MAX_M / R_BIN_M) as usize],
         ..Default::default()
     };
     for (i, row) in rdr.records().enumerate() {
-        let row = row.map_err(|e| GenError::Output { path: data.clone(), reason: format!("row {}: {e}", i + 2) })?;
+        let row = row.map_err(|e| GenError::Output {
+            path: data.clone(),
+            reason: format!("row {}: {e}", i + 2),
+        })?;
         let path = &row[c_path];
         let fields: Vec<&str> = path.split('_').collect();
         let bucket = match fields.len() {
@@ -61,7 +81,10 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
             n => {
                 return Err(GenError::Output {
                     path: data.clone(),
-                    reason: format!("row {}: path {path:?} has {n} '_'-fields (expected 7 or 6)", i + 2),
+                    reason: format!(
+                        "row {}: path {path:?} has {n} '_'-fields (expected 7 or 6)",
+                        i + 2
+                    ),
                 });
             }
         };
@@ -97,7 +120,9 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
         let idx = |n: &str| h.iter().position(|x| x == n);
         if let (Some(cp), Some(cr), Some(cn)) = (idx("path"), idx("recording"), idx("pnr_db")) {
             for row in rdr.records().flatten() {
-                let Ok(pnr) = row[cn].parse::<f64>() else { continue };
+                let Ok(pnr) = row[cn].parse::<f64>() else {
+                    continue;
+                };
                 if seen.insert(row[cr].to_string()) {
                     let style = row[cp].split('_').nth(3).unwrap_or("?").to_string();
                     ins.pnr_db.entry(style).or_default().push(pnr);
@@ -109,7 +134,11 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
 }
 
 fn bar(n: usize, max: usize, width: usize) -> String {
-    "#".repeat(if max == 0 { 0 } else { (n * width).div_ceil(max) })
+    "#".repeat(if max == 0 {
+        0
+    } else {
+        (n * width).div_ceil(max)
+    })
 }
 
 impl fmt::Display for Inspection {
@@ -119,25 +148,47 @@ impl fmt::Display for Inspection {
         for (b, n) in &self.buckets {
             writeln!(f, "  {b:16} {n:7}")?;
         }
-        writeln!(f, "azimuth of person clips (counter-clockwise from the robot's front):")?;
+        writeln!(
+            f,
+            "azimuth of person clips (counter-clockwise from the robot's front):"
+        )?;
         let m = self.theta_hist.iter().copied().max().unwrap_or(0);
         for (i, n) in self.theta_hist.iter().enumerate() {
             let lo = i as f64 * THETA_BIN_DEG;
-            writeln!(f, "  {lo:5.0}-{:3.0} deg {n:6} {}", lo + THETA_BIN_DEG, bar(*n, m, 40))?;
+            writeln!(
+                f,
+                "  {lo:5.0}-{:3.0} deg {n:6} {}",
+                lo + THETA_BIN_DEG,
+                bar(*n, m, 40)
+            )?;
         }
         writeln!(f, "distance of person clips (m; near < 1.7 m):")?;
         let m = self.r_hist.iter().copied().max().unwrap_or(0);
         for (i, n) in self.r_hist.iter().enumerate() {
             let lo = i as f64 * R_BIN_M;
-            let hi = if i + 1 == self.r_hist.len() { "  +".to_string() } else { format!("{:3.1}", lo + R_BIN_M) };
+            let hi = if i + 1 == self.r_hist.len() {
+                "  +".to_string()
+            } else {
+                format!("{:3.1}", lo + R_BIN_M)
+            };
             writeln!(f, "  {lo:3.1}-{hi} m {n:6} {}", bar(*n, m, 40))?;
         }
         if !self.pnr_db.is_empty() {
-            writeln!(f, "person-to-noise ratio per recording (dB): min / median / max")?;
+            writeln!(
+                f,
+                "person-to-noise ratio per recording (dB): min / median / max"
+            )?;
             for (style, v) in &self.pnr_db {
                 let mut v = v.clone();
                 v.sort_by(f64::total_cmp);
-                writeln!(f, "  {style:8} {:6.1} / {:6.1} / {:6.1}  ({} recordings)", v[0], v[v.len() / 2], v[v.len() - 1], v.len())?;
+                writeln!(
+                    f,
+                    "  {style:8} {:6.1} / {:6.1} / {:6.1}  ({} recordings)",
+                    v[0],
+                    v[v.len() / 2],
+                    v[v.len() - 1],
+                    v.len()
+                )?;
             }
         }
         Ok(())
@@ -153,7 +204,12 @@ impl Inspection {
             let root = BitMapBackend::new(&tmp, (1500, 420)).into_drawing_area();
             root.fill(&WHITE)?;
             let panels = root.split_evenly((1, 3));
-            let hist = |area: &DrawingArea<BitMapBackend, plotters::coord::Shift>, title: &str, xlabel: &str, w: f64, v: &[usize]| -> std::result::Result<(), Box<dyn std::error::Error>> {
+            let hist = |area: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
+                        title: &str,
+                        xlabel: &str,
+                        w: f64,
+                        v: &[usize]|
+             -> std::result::Result<(), Box<dyn std::error::Error>> {
                 let ymax = v.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
                 let mut c = ChartBuilder::on(area)
                     .caption(title, ("sans-serif", 20))
@@ -163,12 +219,27 @@ impl Inspection {
                     .build_cartesian_2d(0.0..w * v.len() as f64, 0.0..ymax)?;
                 c.configure_mesh().x_desc(xlabel).y_desc("clips").draw()?;
                 c.draw_series(v.iter().enumerate().map(|(i, n)| {
-                    Rectangle::new([(i as f64 * w, 0.0), ((i as f64 + 0.9) * w, *n as f64)], BLUE.mix(0.6).filled())
+                    Rectangle::new(
+                        [(i as f64 * w, 0.0), ((i as f64 + 0.9) * w, *n as f64)],
+                        BLUE.mix(0.6).filled(),
+                    )
                 }))?;
                 Ok(())
             };
-            hist(&panels[0], "azimuth of person clips", "deg (ccw from front)", THETA_BIN_DEG, &self.theta_hist)?;
-            hist(&panels[1], "distance of person clips", "m", R_BIN_M, &self.r_hist)?;
+            hist(
+                &panels[0],
+                "azimuth of person clips",
+                "deg (ccw from front)",
+                THETA_BIN_DEG,
+                &self.theta_hist,
+            )?;
+            hist(
+                &panels[1],
+                "distance of person clips",
+                "m",
+                R_BIN_M,
+                &self.r_hist,
+            )?;
             let names: Vec<&String> = self.buckets.keys().collect();
             let counts: Vec<usize> = self.buckets.values().copied().collect();
             let ymax = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
@@ -180,19 +251,31 @@ impl Inspection {
                 .build_cartesian_2d((0..names.len()).into_segmented(), 0.0..ymax)?;
             c.configure_mesh()
                 .x_label_formatter(&|x| match x {
-                    SegmentValue::CenterOf(i) => names.get(*i).map(|s| s.replace('_', " ")).unwrap_or_default(),
+                    SegmentValue::CenterOf(i) => names
+                        .get(*i)
+                        .map(|s| s.replace('_', " "))
+                        .unwrap_or_default(),
                     _ => String::new(),
                 })
                 .x_label_style(("sans-serif", 11))
                 .y_desc("clips")
                 .draw()?;
             c.draw_series(counts.iter().enumerate().map(|(i, n)| {
-                Rectangle::new([(SegmentValue::Exact(i), 0.0), (SegmentValue::Exact(i + 1), *n as f64)], GREEN.mix(0.6).filled())
+                Rectangle::new(
+                    [
+                        (SegmentValue::Exact(i), 0.0),
+                        (SegmentValue::Exact(i + 1), *n as f64),
+                    ],
+                    GREEN.mix(0.6).filled(),
+                )
             }))?;
             root.present()?;
             Ok(())
         };
-        draw().map_err(|e| GenError::Output { path: path.to_path_buf(), reason: format!("cannot draw the plot: {e}") })?;
+        draw().map_err(|e| GenError::Output {
+            path: path.to_path_buf(),
+            reason: format!("cannot draw the plot: {e}"),
+        })?;
         std::fs::rename(&tmp, path).map_err(|e| GenError::io(path, e))
     }
 }

@@ -54,20 +54,33 @@ pub fn wav_bytes_f32(channels: &[Vec<f32>], fs_hz: u32) -> Result<Vec<u8>> {
         bits_per_sample: 32,
         sample_format: hound::SampleFormat::Float,
     };
+    let err = |e: hound::Error| GenError::Invalid(format!("WAV encoder: {e}"));
+    // hound writes the header of an empty file (whatever chunks it needs for float data,
+    // ending in `data` + size); the samples are appended in bulk and the two sizes patched —
+    // hound's per-sample writer costs ~3 ns a sample, a third of the whole write path.
     let mut cursor = std::io::Cursor::new(Vec::with_capacity(n * n_ch * 4 + 80));
-    {
-        let mut w = hound::WavWriter::new(&mut cursor, spec)
-            .map_err(|e| GenError::Invalid(format!("WAV encoder: {e}")))?;
-        for i in 0..n {
-            for ch in channels {
-                w.write_sample(ch[i])
-                    .map_err(|e| GenError::Invalid(format!("WAV encoder: {e}")))?;
-            }
-        }
-        w.finalize()
-            .map_err(|e| GenError::Invalid(format!("WAV encoder: {e}")))?;
+    hound::WavWriter::new(&mut cursor, spec)
+        .map_err(err)?
+        .finalize()
+        .map_err(err)?;
+    let mut bytes = cursor.into_inner();
+    let h = bytes.len();
+    let data_bytes = n * n_ch * 4;
+    if h < 12 || &bytes[h - 8..h - 4] != b"data" || h + data_bytes > u32::MAX as usize {
+        return Err(GenError::Invalid(format!(
+            "cannot encode a WAV of {n_ch} channels × {n} frames (header {h} bytes)"
+        )));
     }
-    Ok(cursor.into_inner())
+    bytes.reserve(data_bytes);
+    for i in 0..n {
+        for ch in channels {
+            bytes.extend_from_slice(&ch[i].to_le_bytes());
+        }
+    }
+    bytes[h - 4..h].copy_from_slice(&(data_bytes as u32).to_le_bytes());
+    let riff = (bytes.len() - 8) as u32;
+    bytes[4..8].copy_from_slice(&riff.to_le_bytes());
+    Ok(bytes)
 }
 
 /// A multichannel recording read from disk, de-interleaved, as float samples in [-1, 1].
@@ -147,6 +160,28 @@ mod tests {
         let back = read_wav(&path).unwrap();
         assert_eq!(back.fs_hz, 44_100);
         assert_eq!(back.channels, chans);
+    }
+
+    #[test]
+    fn bulk_encoding_equals_houndss_sample_writer_byte_for_byte() {
+        let chans: Vec<Vec<f32>> = (0..4)
+            .map(|c| (0..1001).map(|i| (i * 7 + c) as f32 * 1e-3 - 0.5).collect())
+            .collect();
+        let spec = hound::WavSpec {
+            channels: 4,
+            sample_rate: 44_100,
+            bits_per_sample: 32,
+            sample_format: hound::SampleFormat::Float,
+        };
+        let mut cursor = std::io::Cursor::new(Vec::new());
+        let mut w = hound::WavWriter::new(&mut cursor, spec).unwrap();
+        for i in 0..1001 {
+            for ch in &chans {
+                w.write_sample(ch[i]).unwrap();
+            }
+        }
+        w.finalize().unwrap();
+        assert!(cursor.into_inner() == wav_bytes_f32(&chans, 44_100).unwrap());
     }
 
     #[test]

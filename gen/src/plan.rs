@@ -130,13 +130,21 @@ pub fn plan(cfg: &GenConfig) -> Vec<Recording> {
             for (c, &(style, robot)) in combos.iter().enumerate() {
                 for (t, len) in takes(per_combo, cfg.max_take_s).into_iter().enumerate() {
                     let participant = (c + t) % cfg.participants_per_room;
-                    push(RecordingKind::Person { style, robot }, t as u32, Some(participant), len);
+                    push(
+                        RecordingKind::Person { style, robot },
+                        t as u32,
+                        Some(participant),
+                        len,
+                    );
                 }
             }
         }
         let empty_per_state = person_s * cfg.empty_fraction / cfg.robot_states.len() as f64;
         for &robot in &cfg.robot_states {
-            for (t, len) in takes(empty_per_state, cfg.max_take_s).into_iter().enumerate() {
+            for (t, len) in takes(empty_per_state, cfg.max_take_s)
+                .into_iter()
+                .enumerate()
+            {
                 push(RecordingKind::Empty { robot }, t as u32, None, len);
             }
         }
@@ -173,8 +181,14 @@ mod tests {
     fn plan_covers_styles_states_empties_and_emptyconds() {
         let cfg = GenConfig::default();
         let p = plan(&cfg);
-        let persons = p.iter().filter(|r| matches!(r.kind, RecordingKind::Person { .. })).count();
-        let conds = p.iter().filter(|r| matches!(r.kind, RecordingKind::EmptyCond { .. })).count();
+        let persons = p
+            .iter()
+            .filter(|r| matches!(r.kind, RecordingKind::Person { .. }))
+            .count();
+        let conds = p
+            .iter()
+            .filter(|r| matches!(r.kind, RecordingKind::EmptyCond { .. }))
+            .count();
         assert!(persons >= cfg.rooms * cfg.styles.len() * cfg.robot_states.len());
         assert_eq!(conds, cfg.rooms * cfg.robot_states.len());
         let person_s: f64 = p
@@ -184,7 +198,9 @@ mod tests {
             .sum();
         assert!((person_s - cfg.rooms as f64 * cfg.minutes * 60.0).abs() < 1e-6);
         assert!(p.iter().enumerate().all(|(i, r)| r.index == i));
-        let shards: usize = (0..3).map(|s| p.iter().filter(|r| in_shard(r.index, s, 3)).count()).sum();
+        let shards: usize = (0..3)
+            .map(|s| p.iter().filter(|r| in_shard(r.index, s, 3)).count())
+            .sum();
         assert_eq!(shards, p.len());
     }
 }

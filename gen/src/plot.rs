@@ -26,7 +26,12 @@ pub struct PlotOptions {
 
 impl Default for PlotOptions {
     fn default() -> Self {
-        PlotOptions { width_px: 1000, duration_s: 30.0, arrow_every_s: 4.0, title: String::new() }
+        PlotOptions {
+            width_px: 1000,
+            duration_s: 30.0,
+            arrow_every_s: 4.0,
+            title: String::new(),
+        }
     }
 }
 
@@ -48,7 +53,12 @@ fn furniture_colour(kind: FurnitureKind) -> RGBColor {
 
 /// Draws `scene` (and `walk`, if given) from above into a PNG at `out`, writing a temporary
 /// file beside it first and renaming it, so `out` never holds half an image.
-pub fn plot_scene(out: &Path, scene: &Scene, walk: Option<&Walk>, opts: &PlotOptions) -> Result<()> {
+pub fn plot_scene(
+    out: &Path,
+    scene: &Scene,
+    walk: Option<&Walk>,
+    opts: &PlotOptions,
+) -> Result<()> {
     crate::font::register();
     let [lx, ly, lz] = scene.room.size_m;
     let header_px = 66u32;
@@ -56,8 +66,12 @@ pub fn plot_scene(out: &Path, scene: &Scene, walk: Option<&Walk>, opts: &PlotOpt
     let margin_px = 40u32;
     let width = opts.width_px.clamp(300, 4000);
     let plot_w = width - 2 * margin_px;
-    let height = header_px + legend_px + 30 + ((plot_w.saturating_sub(40) as f64) * ly / lx).round() as u32;
-    let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "plot.png".into());
+    let height =
+        header_px + legend_px + 30 + ((plot_w.saturating_sub(40) as f64) * ly / lx).round() as u32;
+    let name = out
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "plot.png".into());
     // The temporary name keeps the .png extension: the bitmap encoder picks the format by it.
     let tmp: PathBuf = out.with_file_name(format!(".{name}.partial.png"));
     if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
@@ -65,9 +79,19 @@ pub fn plot_scene(out: &Path, scene: &Scene, walk: Option<&Walk>, opts: &PlotOpt
     }
     {
         let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
-        draw(&root, scene, walk, opts, [lx, ly, lz], header_px, legend_px, margin_px)
+        draw(
+            &root,
+            scene,
+            walk,
+            opts,
+            [lx, ly, lz],
+            header_px,
+            legend_px,
+            margin_px,
+        )
+        .map_err(|e| GenError::Invalid(format!("plot {}: {e}", out.display())))?;
+        root.present()
             .map_err(|e| GenError::Invalid(format!("plot {}: {e}", out.display())))?;
-        root.present().map_err(|e| GenError::Invalid(format!("plot {}: {e}", out.display())))?;
     }
     std::fs::rename(&tmp, out).map_err(|e| GenError::io(out, e))
 }
@@ -89,13 +113,21 @@ fn draw(
     let (header, rest) = root.split_vertically(header_px);
     let (plot_area, legend) = rest.split_vertically(rest.dim_in_pixel().1 - legend_px);
     let room = &scene.room;
-    header.draw(&Text::new(opts.title.clone(), (margin_px as i32, 8), ("sans-serif", 22).into_font()))?;
+    header.draw(&Text::new(
+        opts.title.clone(),
+        (margin_px as i32, 8),
+        ("sans-serif", 22).into_font(),
+    ))?;
     let w = room.walls;
     let sub = format!(
         "room {lx:.2} x {ly:.2} x {lz:.2} m | floor {} | ceiling {} | walls x0 {}, x1 {}, y0 {}, y1 {} | mics {}",
         room.floor, room.ceiling, w[0], w[1], w[2], w[3], scene.layout.name
     );
-    header.draw(&Text::new(sub, (margin_px as i32, 40), ("sans-serif", 14).into_font()))?;
+    header.draw(&Text::new(
+        sub,
+        (margin_px as i32, 40),
+        ("sans-serif", 14).into_font(),
+    ))?;
 
     let mut chart = ChartBuilder::on(&plot_area)
         .margin_left(margin_px)
@@ -122,15 +154,29 @@ fn draw(
     )))?;
     // Furniture footprints with their kind.
     for f in &room.furniture {
-        let pts: Vec<(f64, f64)> = f.footprint().corners().iter().map(|c| (c[0], c[1])).collect();
-        chart.draw_series(std::iter::once(Polygon::new(pts.clone(), furniture_colour(f.kind).filled())))?;
+        let pts: Vec<(f64, f64)> = f
+            .footprint()
+            .corners()
+            .iter()
+            .map(|c| (c[0], c[1]))
+            .collect();
+        chart.draw_series(std::iter::once(Polygon::new(
+            pts.clone(),
+            furniture_colour(f.kind).filled(),
+        )))?;
         let mut outline = pts.clone();
         outline.push(pts[0]);
-        chart.draw_series(std::iter::once(PathElement::new(outline, BLACK.stroke_width(1))))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            outline,
+            BLACK.stroke_width(1),
+        )))?;
         chart.draw_series(std::iter::once(Text::new(
             f.kind.name().to_string(),
             (f.center_m[0], f.center_m[1]),
-            ("sans-serif", 12).into_font().color(&BLACK).pos(text_centre()),
+            ("sans-serif", 12)
+                .into_font()
+                .color(&BLACK)
+                .pos(text_centre()),
         )))?;
     }
 
@@ -140,11 +186,23 @@ fn draw(
         .map(|k| scene.robot_pose_at(opts.duration_s * k as f64 / n as f64))
         .map(|p| (p.x_m, p.y_m))
         .collect();
-    chart.draw_series(std::iter::once(PathElement::new(robot_path, ROBOT.stroke_width(2))))?;
+    chart.draw_series(std::iter::once(PathElement::new(
+        robot_path,
+        ROBOT.stroke_width(2),
+    )))?;
     let end_pose = scene.robot_pose_at(opts.duration_s);
     for (pose, alpha) in [(end_pose, 0.25), (scene.robot_pose_at(0.0), 0.6)] {
-        let pts: Vec<(f64, f64)> = scene.robot.footprint(pose).corners().iter().map(|c| (c[0], c[1])).collect();
-        chart.draw_series(std::iter::once(Polygon::new(pts, ROBOT.mix(alpha).filled())))?;
+        let pts: Vec<(f64, f64)> = scene
+            .robot
+            .footprint(pose)
+            .corners()
+            .iter()
+            .map(|c| (c[0], c[1]))
+            .collect();
+        chart.draw_series(std::iter::once(Polygon::new(
+            pts,
+            ROBOT.mix(alpha).filled(),
+        )))?;
     }
     let mut t = 0.0;
     while t <= opts.duration_s + 1e-9 {
@@ -154,8 +212,14 @@ fn draw(
     // Mics at the start pose, with their look directions.
     for m in scene.world_mics_at(0.0) {
         let (x, y) = (m.position_m[0], m.position_m[1]);
-        let tip = (x + 0.12 * m.azimuth_rad.cos(), y + 0.12 * m.azimuth_rad.sin());
-        chart.draw_series(std::iter::once(PathElement::new(vec![(x, y), tip], MIC.stroke_width(2))))?;
+        let tip = (
+            x + 0.12 * m.azimuth_rad.cos(),
+            y + 0.12 * m.azimuth_rad.sin(),
+        );
+        chart.draw_series(std::iter::once(PathElement::new(
+            vec![(x, y), tip],
+            MIC.stroke_width(2),
+        )))?;
         chart.draw_series(std::iter::once(Circle::new((x, y), 4, MIC.filled())))?;
     }
 
@@ -169,25 +233,43 @@ fn draw(
             .filter(|s| s.t_s <= end)
             .map(|s| (s.position_m[0], s.position_m[1]))
             .collect();
-        chart.draw_series(std::iter::once(PathElement::new(pts, PERSON.stroke_width(2))))?;
+        chart.draw_series(std::iter::once(PathElement::new(
+            pts,
+            PERSON.stroke_width(2),
+        )))?;
         for f in walk.footsteps_between(0.0, end) {
             let c = (f.position_m[0], f.position_m[1]);
             match f.foot {
-                Foot::Left => chart.draw_series(std::iter::once(TriangleMarker::new(c, 5, LEFT.filled())))?,
-                Foot::Right => chart.draw_series(std::iter::once(Cross::new(c, 4, RIGHT.stroke_width(2))))?,
+                Foot::Left => {
+                    chart.draw_series(std::iter::once(TriangleMarker::new(c, 5, LEFT.filled())))?
+                }
+                Foot::Right => {
+                    chart.draw_series(std::iter::once(Cross::new(c, 4, RIGHT.stroke_width(2))))?
+                }
             };
         }
         let p0 = walk.position_at(0.0);
-        chart.draw_series(std::iter::once(Circle::new((p0[0], p0[1]), 6, PERSON.filled())))?;
+        chart.draw_series(std::iter::once(Circle::new(
+            (p0[0], p0[1]),
+            6,
+            PERSON.filled(),
+        )))?;
     }
 
     // Legend (pixel coordinates).
     let y = 12;
     let font = ("sans-serif", 14).into_font();
     let mut x = margin_px as i32;
-    let mut item = |legend: &DrawingArea<BitMapBackend<'_>, Shift>, label: &str, colour: RGBColor, kind: u8| -> DrawResult<()> {
+    let mut item = |legend: &DrawingArea<BitMapBackend<'_>, Shift>,
+                    label: &str,
+                    colour: RGBColor,
+                    kind: u8|
+     -> DrawResult<()> {
         match kind {
-            0 => legend.draw(&PathElement::new(vec![(x, y + 6), (x + 24, y + 6)], colour.stroke_width(3)))?,
+            0 => legend.draw(&PathElement::new(
+                vec![(x, y + 6), (x + 24, y + 6)],
+                colour.stroke_width(3),
+            ))?,
             1 => legend.draw(&TriangleMarker::new((x + 10, y + 6), 5, colour.filled()))?,
             2 => legend.draw(&Cross::new((x + 10, y + 6), 4, colour.stroke_width(2)))?,
             _ => legend.draw(&Circle::new((x + 10, y + 6), 4, colour.filled()))?,
@@ -211,7 +293,11 @@ fn text_centre() -> plotters::style::text_anchor::Pos {
 
 /// A heading arrow of `len_m` metres from the robot's position.
 fn arrow<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
     pose: RobotPose,
     len_m: f64,
     colour: RGBColor,
@@ -222,8 +308,14 @@ where
     let (x, y, h) = (pose.x_m, pose.y_m, pose.yaw_rad);
     let tip = (x + len_m * h.cos(), y + len_m * h.sin());
     let wing = |a: f64| (tip.0 - 0.12 * (h + a).cos(), tip.1 - 0.12 * (h + a).sin());
-    chart.draw_series(std::iter::once(PathElement::new(vec![(x, y), tip], colour.stroke_width(2))))?;
-    chart.draw_series(std::iter::once(PathElement::new(vec![wing(0.5), tip, wing(-0.5)], colour.stroke_width(2))))?;
+    chart.draw_series(std::iter::once(PathElement::new(
+        vec![(x, y), tip],
+        colour.stroke_width(2),
+    )))?;
+    chart.draw_series(std::iter::once(PathElement::new(
+        vec![wing(0.5), tip, wing(-0.5)],
+        colour.stroke_width(2),
+    )))?;
     Ok(())
 }
 
@@ -240,7 +332,11 @@ mod tests {
         cfg.motion.kind = MotionKind::Dynamic;
         let scene = Scene::sample(&cfg, 2).unwrap();
         let walk = plan_walk(&scene, Style::Loud, 10.0, &WalkConfig::default(), 2, 0).unwrap();
-        let opts = PlotOptions { width_px: 400, duration_s: 10.0, ..PlotOptions::default() };
+        let opts = PlotOptions {
+            width_px: 400,
+            duration_s: 10.0,
+            ..PlotOptions::default()
+        };
         let (a, b) = (dir.join("a.png"), dir.join("b.png"));
         plot_scene(&a, &scene, Some(&walk), &opts).unwrap();
         plot_scene(&b, &scene, Some(&walk), &opts).unwrap();

@@ -20,8 +20,8 @@ use crate::seeds::{Stream, derive, rng};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
-use sneak_footsteps::{Walk, plan_walk};
 use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, Shoe};
+use sneak_footsteps::{Walk, plan_walk};
 use sneak_scenes::{MicLayout, RobotMotion, Scene};
 use sneak_sim::render::{Event, render_events};
 use sneak_sim::{Hybrid, Mic, RirOptions, RirSet, RirWorkspace, Room, Source, compute_rir_into};
@@ -114,14 +114,29 @@ impl Renderer {
     /// Checks the config and loads the layout and any recorded banks (errors name the file).
     pub fn new(cfg: &GenConfig) -> Result<Self> {
         cfg.validate()?;
-        let layout = MicLayout::load(&cfg.scene.layout, &sneak_scenes::StretchGeometry::RE1).map_err(scene_err)?;
+        let layout = MicLayout::load(&cfg.scene.layout, &sneak_scenes::StretchGeometry::RE1)
+            .map_err(scene_err)?;
         let n_mics = layout.len();
         let steps = match &cfg.sources.footstep_dir {
-            Some(dir) => FootstepSource::Bank(SampleBank::load(dir, FS_HZ as f64).map_err(scene_err)?),
-            None => FootstepSource::Synth(FootstepSynth::new(cfg.sound.clone(), FS_HZ as f64).map_err(scene_err)?),
+            Some(dir) => {
+                FootstepSource::Bank(SampleBank::load(dir, FS_HZ as f64).map_err(scene_err)?)
+            }
+            None => FootstepSource::Synth(
+                FootstepSynth::new(cfg.sound.clone(), FS_HZ as f64).map_err(scene_err)?,
+            ),
         };
-        let noise_bank = cfg.sources.noise_dir.as_ref().map(|d| NoiseBank::load(d, n_mics, FS_HZ)).transpose()?;
-        let self_noise_bank = cfg.sources.self_noise_dir.as_ref().map(|d| NoiseBank::load(d, n_mics, FS_HZ)).transpose()?;
+        let noise_bank = cfg
+            .sources
+            .noise_dir
+            .as_ref()
+            .map(|d| NoiseBank::load(d, n_mics, FS_HZ))
+            .transpose()?;
+        let self_noise_bank = cfg
+            .sources
+            .self_noise_dir
+            .as_ref()
+            .map(|d| NoiseBank::load(d, n_mics, FS_HZ))
+            .transpose()?;
         Ok(Renderer {
             cfg: cfg.clone(),
             layout,
@@ -160,7 +175,12 @@ impl Renderer {
         let mut prng = rng(seed, Stream::Participants, &[k as u64]);
         let shoes = [Shoe::HardSole, Shoe::Sneaker, Shoe::Socks];
         let participants = (0..self.cfg.participants_per_room)
-            .map(|p| (format!("p{:03}{}", k, p), shoes[prng.random_range(0..shoes.len())]))
+            .map(|p| {
+                (
+                    format!("p{:03}{}", k, p),
+                    shoes[prng.random_range(0..shoes.len())],
+                )
+            })
             .collect();
         let floor = sneak_footsteps::events::sound_floor(scene.floor_material());
         Ok(RoomContext {
@@ -180,17 +200,34 @@ impl Renderer {
     fn rir_options(&self, room: &Room, seed: u64) -> RirOptions {
         let r = &self.cfg.rir;
         // The slowest band decides how long the response must be.
-        let rt60 = sneak_sim::rt60::sabine(room, self.cfg.c_m_s).0.into_iter().fold(0.0f64, f64::max);
-        let rt60 = if rt60.is_finite() { rt60 } else { r.max_length_s };
+        let rt60 = sneak_sim::rt60::sabine(room, self.cfg.c_m_s)
+            .0
+            .into_iter()
+            .fold(0.0f64, f64::max);
+        let rt60 = if rt60.is_finite() {
+            rt60
+        } else {
+            r.max_length_s
+        };
         RirOptions {
             fs: FS_HZ as f64,
             c: self.cfg.c_m_s,
             length_s: (rt60 * r.length_rt60).clamp(r.min_length_s, r.max_length_s),
             fd_taps: r.fd_taps,
             air_absorption: r.air_absorption,
-            hybrid: Some(Hybrid { transition_s: r.transition_s, seed }),
-            high_pass: if r.high_pass { sneak_sim::HighPass::AllenBerkley } else { sneak_sim::HighPass::None },
-            random_ism: (r.random_ism_m > 0.0).then_some(sneak_sim::RandomIsm { max_displacement_m: r.random_ism_m, seed }),
+            hybrid: Some(Hybrid {
+                transition_s: r.transition_s,
+                seed,
+            }),
+            high_pass: if r.high_pass {
+                sneak_sim::HighPass::AllenBerkley
+            } else {
+                sneak_sim::HighPass::None
+            },
+            random_ism: (r.random_ism_m > 0.0).then_some(sneak_sim::RandomIsm {
+                max_displacement_m: r.random_ism_m,
+                seed,
+            }),
             ..RirOptions::default()
         }
     }
@@ -220,32 +257,60 @@ impl Renderer {
             let pidx = rec.participant.unwrap_or(0) % ctx.participants.len().max(1);
             let (pid, shoe) = ctx.participants[pidx].clone();
             let walk_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 3]);
-            let walk = plan_walk(&scene, style, rec.length_s, &cfg.walk, walk_seed, rec.index as u64).map_err(scene_err)?;
+            let walk = plan_walk(
+                &scene,
+                style,
+                rec.length_s,
+                &cfg.walk,
+                walk_seed,
+                rec.index as u64,
+            )
+            .map_err(scene_err)?;
             let tail_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 1]);
             let mut ws = RirWorkspace::new();
             let mut events = Vec::with_capacity(walk.footsteps.len());
             for (i, step) in walk.footsteps.iter().enumerate() {
-                let mut srng = crate::seeds::rng(cfg.seed, Stream::Recording, &[rec.index as u64, 2, i as u64]);
+                let mut srng = crate::seeds::rng(
+                    cfg.seed,
+                    Stream::Recording,
+                    &[rec.index as u64, 2, i as u64],
+                );
                 let signal = self.steps.step(style, ctx.floor, shoe, &mut srng);
                 let pose = scene.robot_pose_at(step.onset_s);
                 let room = scene.sim_room(pose);
                 let mics = sim_mics(&scene, step.onset_s);
                 let opts = self.rir_options(&room, tail_seed ^ i as u64);
-                let source = Source::omni([step.position_m[0], step.position_m[1], step.position_m[2].max(0.01)]);
-                let mut rirs = RirSet { fs, rirs: Vec::new() };
-                compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs).map_err(sim_err)?;
+                let source = Source::omni([
+                    step.position_m[0],
+                    step.position_m[1],
+                    step.position_m[2].max(0.01),
+                ]);
+                let mut rirs = RirSet {
+                    fs,
+                    rirs: Vec::new(),
+                };
+                compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs)
+                    .map_err(sim_err)?;
                 let onset = (step.onset_s * fs).round() as usize;
                 info.footsteps.push(StepInfo {
                     onset_s: step.onset_s,
                     position_m: step.position_m,
                     dry_peak: signal.iter().fold(0.0f32, |m, v| m.max(v.abs())),
                 });
-                events.push(Event { onset, signal, rirs });
+                events.push(Event {
+                    onset,
+                    signal,
+                    rirs,
+                });
             }
             person_audio = render_events(&events, n_mics, frames).map_err(sim_err)?;
             let p_person = mean_power(&person_audio);
             let pnr_db = cfg.noise.pnr_db.get(style).draw(&mut rng);
-            let gain = if p_person > 0.0 { (10f64.powf(pnr_db / 10.0) / p_person).sqrt() } else { 0.0 };
+            let gain = if p_person > 0.0 {
+                (10f64.powf(pnr_db / 10.0) / p_person).sqrt()
+            } else {
+                0.0
+            };
             for ch in person_audio.iter_mut() {
                 ch.iter_mut().for_each(|v| *v = (*v as f64 * gain) as f32);
             }
@@ -263,7 +328,11 @@ impl Renderer {
             }
             _ => {
                 info.noise_source = "synth".into();
-                let pos: Vec<[f64; 3]> = scene.world_mics_at(0.0).iter().map(|m| m.position_m).collect();
+                let pos: Vec<[f64; 3]> = scene
+                    .world_mics_at(0.0)
+                    .iter()
+                    .map(|m| m.position_m)
+                    .collect();
                 ctx.ambient.render(&pos, frames, fs, cfg.c_m_s, &mut rng)
             }
         };
@@ -322,11 +391,23 @@ impl Renderer {
                 }
             })
             .collect();
-        Ok(Rendered { recording: rec.clone(), audio, clips, track, info })
+        Ok(Rendered {
+            recording: rec.clone(),
+            audio,
+            clips,
+            track,
+            info,
+        })
     }
 
     /// Static: the scene's start pose. Dynamic: a fresh room-covering drive of the recording's length.
-    fn plan_motion(&self, ctx: &RoomContext, state: RobotState, length_s: f64, rng: &mut ChaCha8Rng) -> Result<RobotMotion> {
+    fn plan_motion(
+        &self,
+        ctx: &RoomContext,
+        state: RobotState,
+        length_s: f64,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<RobotMotion> {
         let start = ctx.scene.motion.start;
         match state {
             RobotState::Static => Ok(RobotMotion::stationary(start)),
@@ -334,7 +415,14 @@ impl Renderer {
                 let mut mc = self.cfg.scene.motion.clone();
                 mc.kind = sneak_scenes::MotionKind::Dynamic;
                 mc.duration_s = length_s + 1.0;
-                RobotMotion::plan_dynamic(&ctx.scene.floor_plan(), &ctx.scene.robot, start, &mc, rng).map_err(scene_err)
+                RobotMotion::plan_dynamic(
+                    &ctx.scene.floor_plan(),
+                    &ctx.scene.robot,
+                    start,
+                    &mc,
+                    rng,
+                )
+                .map_err(scene_err)
             }
         }
     }
@@ -342,16 +430,26 @@ impl Renderer {
     /// Self-noise radiated from the base: 4-s Hann blocks at 2-s hops, each through the RIR of
     /// the robot pose at its centre (the body does not occlude its own base). At 0.25 m/s the
     /// robot moves 0.5 m per hop; the direct path, which dominates, is fixed to the body anyway.
-    fn render_ego(&self, ctx: &RoomContext, scene: &Scene, frames: usize, rng: &mut ChaCha8Rng) -> Result<Vec<Vec<f32>>> {
+    fn render_ego(
+        &self,
+        ctx: &RoomContext,
+        scene: &Scene,
+        frames: usize,
+        rng: &mut ChaCha8Rng,
+    ) -> Result<Vec<Vec<f32>>> {
         let fs = FS_HZ as f64;
-        let speed: Vec<(f64, f64)> = (0..frames).map(|i| scene.robot_speed_at(i as f64 / fs)).collect();
+        let speed: Vec<(f64, f64)> = (0..frames)
+            .map(|i| scene.robot_speed_at(i as f64 / fs))
+            .collect();
         let dry = ctx.ego.render(&speed, fs, rng);
         let hop = 2 * FS_HZ as usize;
         let win = 2 * hop;
         let mut events = Vec::new();
         let mut ws = RirWorkspace::new();
         let mut start = 0usize;
-        let window: Vec<f64> = (0..win).map(|j| 0.5 - 0.5 * (std::f64::consts::TAU * j as f64 / win as f64).cos()).collect();
+        let window: Vec<f64> = (0..win)
+            .map(|j| 0.5 - 0.5 * (std::f64::consts::TAU * j as f64 / win as f64).cos())
+            .collect();
         // Blocks start at −hop so that the periodic Hann windows sum to one everywhere.
         let mut block = -(hop as i64);
         while block < frames as i64 {
@@ -371,7 +469,10 @@ impl Renderer {
             let mics = sim_mics(scene, centre_s);
             let src = Source::omni([pose.x_m, pose.y_m, EGO_SOURCE_Z_M]);
             let opts = self.rir_options(&room, start as u64);
-            let mut rirs = RirSet { fs, rirs: Vec::new() };
+            let mut rirs = RirSet {
+                fs,
+                rirs: Vec::new(),
+            };
             compute_rir_into(&mut ws, &room, &src, &mics, &opts, &mut rirs).map_err(sim_err)?;
             // Negative block starts are handled by skipping the leading half of the signal.
             let (onset, signal) = if block < 0 {
@@ -379,7 +480,11 @@ impl Renderer {
             } else {
                 (block as usize, signal)
             };
-            events.push(Event { onset, signal, rirs });
+            events.push(Event {
+                onset,
+                signal,
+                rirs,
+            });
             block += hop as i64;
             start += 1;
         }
@@ -388,11 +493,19 @@ impl Renderer {
     }
 
     /// Labels on the 4 Hz grid from the exact geometry at each clip's first sample.
-    fn label_clips(&self, rec: &Recording, scene: &Scene, walk: Option<&Walk>, info: &RecordingInfo) -> Vec<ClipInfo> {
+    fn label_clips(
+        &self,
+        rec: &Recording,
+        scene: &Scene,
+        walk: Option<&Walk>,
+        info: &RecordingInfo,
+    ) -> Vec<ClipInfo> {
         let cfg = &self.cfg;
         let robot = rec.kind.robot();
         let person = match rec.kind {
-            RecordingKind::Person { style, .. } => Some((info.participant.clone().unwrap_or_default(), style)),
+            RecordingKind::Person { style, .. } => {
+                Some((info.participant.clone().unwrap_or_default(), style))
+            }
             _ => None,
         };
         (0..rec.clip_count())
@@ -408,22 +521,52 @@ impl Renderer {
                     idx: k as u32,
                 }
                 .to_string();
-                let footsteps = info.footsteps.iter().filter(|s| s.onset_s >= t0 && s.onset_s < t0 + 1.0).count();
+                let footsteps = info
+                    .footsteps
+                    .iter()
+                    .filter(|s| s.onset_s >= t0 && s.onset_s < t0 + 1.0)
+                    .count();
                 let (label, theta, r, pxy) = match (walk, &person) {
                     (Some(w), Some((_, style))) => {
                         let p = w.position_at(t0);
                         let theta = robot_frame_azimuth(p, [pose.x_m, pose.y_m], pose.yaw_rad);
                         let r = ((p[0] - pose.x_m).powi(2) + (p[1] - pose.y_m).powi(2)).sqrt();
                         (
-                            ClipLabel { person: 1, centerpoint_x: centerpoint_x(theta), depth: r, emptycond: info.emptycond.clone(), classes: style.class_index() },
+                            ClipLabel {
+                                person: 1,
+                                centerpoint_x: centerpoint_x(theta),
+                                depth: r,
+                                emptycond: info.emptycond.clone(),
+                                classes: style.class_index(),
+                            },
                             Some(theta),
                             Some(r),
                             Some(p),
                         )
                     }
-                    _ => (ClipLabel { person: 0, centerpoint_x: -1.0, depth: -1.0, emptycond: info.emptycond.clone(), classes: 0 }, None, None, None),
+                    _ => (
+                        ClipLabel {
+                            person: 0,
+                            centerpoint_x: -1.0,
+                            depth: -1.0,
+                            emptycond: info.emptycond.clone(),
+                            classes: 0,
+                        },
+                        None,
+                        None,
+                        None,
+                    ),
                 };
-                ClipInfo { path: name, start_s: t0, label, theta_rad: theta, r_m: r, person_xy_m: pxy, robot_pose: [pose.x_m, pose.y_m, pose.yaw_rad], footsteps }
+                ClipInfo {
+                    path: name,
+                    start_s: t0,
+                    label,
+                    theta_rad: theta,
+                    r_m: r,
+                    person_xy_m: pxy,
+                    robot_pose: [pose.x_m, pose.y_m, pose.yaw_rad],
+                    footsteps,
+                }
             })
             .collect()
     }
@@ -440,7 +583,12 @@ fn sim_mics(scene: &Scene, t_s: f64) -> Vec<Mic> {
 /// Mean power per sample, averaged over channels.
 fn mean_power(chans: &[Vec<f32>]) -> f64 {
     let n: usize = chans.iter().map(Vec::len).sum();
-    chans.iter().flatten().map(|v| (*v as f64).powi(2)).sum::<f64>() / n.max(1) as f64
+    chans
+        .iter()
+        .flatten()
+        .map(|v| (*v as f64).powi(2))
+        .sum::<f64>()
+        / n.max(1) as f64
 }
 
 /// Scales to unit mean power (a silent input stays silent).
@@ -448,7 +596,10 @@ fn normalise_power(mut chans: Vec<Vec<f32>>) -> Vec<Vec<f32>> {
     let p = mean_power(&chans);
     if p > 0.0 {
         let g = 1.0 / p.sqrt();
-        chans.iter_mut().flatten().for_each(|v| *v = (*v as f64 * g) as f32);
+        chans
+            .iter_mut()
+            .flatten()
+            .for_each(|v| *v = (*v as f64 * g) as f32);
     }
     chans
 }

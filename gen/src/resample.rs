@@ -9,7 +9,12 @@ use std::path::Path;
 ///
 /// Uses rubato's synchronous FFT resampler (fixed ratio, BlackmanHarris² anti-aliasing) with
 /// its start-up delay trimmed, so sample 0 stays at t = 0. `path` names the source in errors.
-pub fn resample(channels: &[Vec<f32>], from_hz: u32, to_hz: u32, path: &Path) -> Result<Vec<Vec<f32>>> {
+pub fn resample(
+    channels: &[Vec<f32>],
+    from_hz: u32,
+    to_hz: u32,
+    path: &Path,
+) -> Result<Vec<Vec<f32>>> {
     if from_hz == to_hz {
         return Ok(channels.to_vec());
     }
@@ -22,8 +27,14 @@ pub fn resample(channels: &[Vec<f32>], from_hz: u32, to_hz: u32, path: &Path) ->
     }
     let n_ch = channels.len();
     let frames = channels.first().map_or(0, Vec::len);
-    let mut rs = Fft::<f32>::new(from_hz as usize, to_hz as usize, 1024, n_ch, FixedSync::Input)
-        .map_err(|e| bad(format!("cannot resample {from_hz} Hz to {to_hz} Hz: {e}")))?;
+    let mut rs = Fft::<f32>::new(
+        from_hz as usize,
+        to_hz as usize,
+        1024,
+        n_ch,
+        FixedSync::Input,
+    )
+    .map_err(|e| bad(format!("cannot resample {from_hz} Hz to {to_hz} Hz: {e}")))?;
     let input = SequentialSliceOfVecs::new(channels, n_ch, frames)
         .map_err(|e| bad(format!("resampler input: {e}")))?;
     let out_len = rs.process_all_needed_output_len(frames);

@@ -39,7 +39,12 @@ impl WorldMic {
 impl OccluderBox {
     /// The simulator's occluder for this box.
     pub fn to_sim(&self) -> Occluder {
-        Occluder::cuboid(self.center_m, self.half_extents_m, self.yaw_rad, Bands(self.transmission))
+        Occluder::cuboid(
+            self.center_m,
+            self.half_extents_m,
+            self.yaw_rad,
+            Bands(self.transmission),
+        )
     }
 }
 
@@ -48,8 +53,14 @@ impl RoomSpec {
     pub fn to_sim(&self) -> Room {
         Room {
             size: self.size_m,
-            walls: self.surface_absorption().map(|a| Absorption::Bands(Bands(a))),
-            occluders: self.furniture.iter().map(|f| f.occluder().to_sim()).collect(),
+            walls: self
+                .surface_absorption()
+                .map(|a| Absorption::Bands(Bands(a))),
+            occluders: self
+                .furniture
+                .iter()
+                .map(|f| f.occluder().to_sim())
+                .collect(),
         }
     }
 }
@@ -58,7 +69,8 @@ impl Scene {
     /// The simulator's room with furniture and the robot's body (at `pose`) as occluders.
     pub fn sim_room(&self, pose: RobotPose) -> Room {
         let mut room = self.room.to_sim();
-        room.occluders.extend(self.robot_occluders(pose).iter().map(OccluderBox::to_sim));
+        room.occluders
+            .extend(self.robot_occluders(pose).iter().map(OccluderBox::to_sim));
         room
     }
 
@@ -69,7 +81,11 @@ impl Scene {
 
     /// The simulator's mics at robot pose `pose`, in channel order, jitter applied.
     pub fn sim_mics(&self, pose: RobotPose) -> Vec<Mic> {
-        self.layout.world_mics(pose, &self.mic_perturbation).iter().map(WorldMic::to_sim).collect()
+        self.layout
+            .world_mics(pose, &self.mic_perturbation)
+            .iter()
+            .map(WorldMic::to_sim)
+            .collect()
     }
 
     /// The simulator's mics at the robot's pose at `t_s` seconds.

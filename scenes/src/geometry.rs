@@ -43,8 +43,12 @@ impl Rect2 {
     pub fn corners(&self) -> [[f64; 2]; 4] {
         let (s, c) = self.yaw_rad.sin_cos();
         let [hx, hy] = self.half_m;
-        [[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]]
-            .map(|[x, y]| [self.center_m[0] + c * x - s * y, self.center_m[1] + s * x + c * y])
+        [[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]].map(|[x, y]| {
+            [
+                self.center_m[0] + c * x - s * y,
+                self.center_m[1] + s * x + c * y,
+            ]
+        })
     }
 
     /// Distance from a floor point to this rectangle (0 inside), metres.
@@ -67,7 +71,9 @@ impl Rect2 {
     pub fn distance_to_rect_m(&self, other: &Rect2) -> f64 {
         let (p1, s1) = self.parry();
         let (p2, s2) = other.parry();
-        query::distance(&p1, &s1, &p2, &s2).map(|d| d.distance as f64).unwrap_or(0.0)
+        query::distance(&p1, &s1, &p2, &s2)
+            .map(|d| d.distance as f64)
+            .unwrap_or(0.0)
     }
 
     /// Distance between a disc (a person seen from above) and this rectangle, metres.
@@ -118,7 +124,10 @@ impl FloorPlan {
     /// Whether a disc of radius `clearance_m` centred at `p` is free.
     pub fn point_free(&self, p: [f64; 2], clearance_m: f64) -> bool {
         self.wall_distance_m(p) >= clearance_m
-            && self.obstacles.iter().all(|o| o.distance_to_point_m(p) >= clearance_m)
+            && self
+                .obstacles
+                .iter()
+                .all(|o| o.distance_to_point_m(p) >= clearance_m)
     }
 
     /// Whether a disc of radius `clearance_m` swept from `a` to `b` is free.
@@ -127,7 +136,10 @@ impl FloorPlan {
     pub fn segment_free(&self, a: [f64; 2], b: [f64; 2], clearance_m: f64) -> bool {
         self.wall_distance_m(a) >= clearance_m
             && self.wall_distance_m(b) >= clearance_m
-            && self.obstacles.iter().all(|o| o.distance_to_segment_m(a, b) >= clearance_m)
+            && self
+                .obstacles
+                .iter()
+                .all(|o| o.distance_to_segment_m(a, b) >= clearance_m)
     }
 
     /// Cell centres of a `cell_m` grid whose disc of radius `clearance_m` is free.
@@ -154,14 +166,24 @@ mod tests {
 
     #[test]
     fn rect_queries_match_hand_geometry() {
-        let r = Rect2 { center_m: [2.0, 2.0], half_m: [0.5, 0.25], yaw_rad: 0.0 };
+        let r = Rect2 {
+            center_m: [2.0, 2.0],
+            half_m: [0.5, 0.25],
+            yaw_rad: 0.0,
+        };
         assert!((r.distance_to_point_m([3.0, 2.0]) - 0.5).abs() < 1e-5);
         assert_eq!(r.distance_to_point_m([2.0, 2.0]), 0.0);
         assert!((r.distance_to_segment_m([0.0, 3.0], [4.0, 3.0]) - 0.75).abs() < 1e-5);
-        let rot = Rect2 { yaw_rad: std::f64::consts::FRAC_PI_2, ..r };
+        let rot = Rect2 {
+            yaw_rad: std::f64::consts::FRAC_PI_2,
+            ..r
+        };
         assert!((rot.distance_to_point_m([3.0, 2.0]) - 0.75).abs() < 1e-5);
         assert!((r.distance_to_disc_m([4.0, 2.0], 0.5) - 1.0).abs() < 1e-5);
-        let plan = FloorPlan { size_m: [4.0, 4.0], obstacles: vec![r] };
+        let plan = FloorPlan {
+            size_m: [4.0, 4.0],
+            obstacles: vec![r],
+        };
         assert!(plan.point_free([0.5, 0.5], 0.3));
         assert!(!plan.point_free([0.1, 0.5], 0.3));
         assert!(!plan.segment_free([0.5, 2.0], [3.5, 2.0], 0.1));

@@ -159,8 +159,10 @@ impl MicLayout {
 
     /// Reads, parses and validates a layout file.
     pub fn from_file(path: &Path, robot: &StretchGeometry) -> Result<MicLayout> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| SceneError::ReadLayout { path: path.to_path_buf(), source })?;
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::ReadLayout {
+            path: path.to_path_buf(),
+            source,
+        })?;
         MicLayout::from_toml_str(&text, &path.display().to_string(), robot)
     }
 
@@ -181,23 +183,55 @@ impl MicLayout {
 
     /// The layout as TOML.
     pub fn to_toml_string(&self) -> Result<String> {
-        toml::to_string_pretty(self)
-            .map_err(|e| SceneError::Serialise { what: "mic layout", message: e.to_string() })
+        toml::to_string_pretty(self).map_err(|e| SceneError::Serialise {
+            what: "mic layout",
+            message: e.to_string(),
+        })
     }
 
     /// Checks every number and that no mic lies inside the robot's body.
     pub fn validate(&self, source_name: &str, robot: &StretchGeometry) -> Result<()> {
         if self.mics.is_empty() {
-            return Err(SceneError::EmptyLayout { source_name: source_name.to_string() });
+            return Err(SceneError::EmptyLayout {
+                source_name: source_name.to_string(),
+            });
         }
         for (index, mic) in self.mics.iter().enumerate() {
             let ctx = format!("mic layout {source_name}, mic {index}");
             for v in mic.position_m {
-                check_range(&ctx, "position_m", v, -2.0, 3.0, "finite, within 2 m of the robot")?;
+                check_range(
+                    &ctx,
+                    "position_m",
+                    v,
+                    -2.0,
+                    3.0,
+                    "finite, within 2 m of the robot",
+                )?;
             }
-            check_range(&ctx, "position_m[2]", mic.position_m[2], 0.0, 3.0, "0..3 m above floor")?;
-            check_range(&ctx, "look_azimuth_deg", mic.look_azimuth_deg, -360.0, 360.0, "-360..360")?;
-            check_range(&ctx, "look_elevation_deg", mic.look_elevation_deg, -90.0, 90.0, "-90..90")?;
+            check_range(
+                &ctx,
+                "position_m[2]",
+                mic.position_m[2],
+                0.0,
+                3.0,
+                "0..3 m above floor",
+            )?;
+            check_range(
+                &ctx,
+                "look_azimuth_deg",
+                mic.look_azimuth_deg,
+                -360.0,
+                360.0,
+                "-360..360",
+            )?;
+            check_range(
+                &ctx,
+                "look_elevation_deg",
+                mic.look_elevation_deg,
+                -90.0,
+                90.0,
+                "-90..90",
+            )?;
             if let Some(part) = robot.part_containing(mic.position_m) {
                 return Err(SceneError::MicInsideRobot {
                     source_name: source_name.to_string(),
@@ -230,7 +264,11 @@ impl MicLayout {
                 let dp = jitter.position_jitter_m.get(i).copied().unwrap_or([0.0; 3]);
                 let dl = jitter.look_jitter_rad.get(i).copied().unwrap_or([0.0; 2]);
                 let g_db = jitter.gains_db.get(i).copied().unwrap_or(0.0);
-                let p = [m.position_m[0] + dp[0], m.position_m[1] + dp[1], m.position_m[2] + dp[2]];
+                let p = [
+                    m.position_m[0] + dp[0],
+                    m.position_m[1] + dp[1],
+                    m.position_m[2] + dp[2],
+                ];
                 WorldMic {
                     position_m: pose.to_world(p),
                     pattern: m.pattern,
@@ -263,8 +301,9 @@ mod tests {
         for name in MicLayout::preset_names() {
             let l = MicLayout::preset(name).unwrap();
             assert_eq!(l.name, name);
-            let back = MicLayout::from_toml_str(&l.to_toml_string().unwrap(), "rt", &StretchGeometry::RE1)
-                .unwrap();
+            let back =
+                MicLayout::from_toml_str(&l.to_toml_string().unwrap(), "rt", &StretchGeometry::RE1)
+                    .unwrap();
             assert_eq!(back, l);
         }
         assert_eq!(MicLayout::preset("stretch4").unwrap().len(), 4);
@@ -277,7 +316,12 @@ mod tests {
         let text = "name = \"bad\"\n[[mics]]\nposition_m = [0.3, 0.0, 1.0]\npattern = \"omni\"\nlook_azimuth_deg = 0.0\n\
                     [[mics]]\nposition_m = [0.0, 0.0, 0.1]\npattern = \"cardioid\"\nlook_azimuth_deg = 0.0\n";
         match MicLayout::from_toml_str(text, "bad.toml", &StretchGeometry::RE1) {
-            Err(SceneError::MicInsideRobot { index: 1, part: "base", source_name, .. }) => {
+            Err(SceneError::MicInsideRobot {
+                index: 1,
+                part: "base",
+                source_name,
+                ..
+            }) => {
                 assert_eq!(source_name, "bad.toml")
             }
             other => panic!("{other:?}"),
@@ -296,11 +340,20 @@ mod tests {
     #[test]
     fn world_mics_follow_the_robot() {
         let l = MicLayout::preset("stretch4").unwrap();
-        let pose = RobotPose { x_m: 2.0, y_m: 1.0, yaw_rad: std::f64::consts::FRAC_PI_2 };
+        let pose = RobotPose {
+            x_m: 2.0,
+            y_m: 1.0,
+            yaw_rad: std::f64::consts::FRAC_PI_2,
+        };
         let w = l.world_mics(pose, &MicPerturbation::default());
         // Front-left mic (0.12, 0.12) turns to (-0.12, 0.12) around (2, 1).
-        assert!((w[0].position_m[0] - 1.88).abs() < 1e-12 && (w[0].position_m[1] - 1.12).abs() < 1e-12);
-        assert!((w[0].azimuth_rad - (std::f64::consts::FRAC_PI_2 + std::f64::consts::FRAC_PI_4)).abs() < 1e-12);
+        assert!(
+            (w[0].position_m[0] - 1.88).abs() < 1e-12 && (w[0].position_m[1] - 1.12).abs() < 1e-12
+        );
+        assert!(
+            (w[0].azimuth_rad - (std::f64::consts::FRAC_PI_2 + std::f64::consts::FRAC_PI_4)).abs()
+                < 1e-12
+        );
         assert_eq!(w[0].gain, 1.0);
     }
 }

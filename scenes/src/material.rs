@@ -254,7 +254,10 @@ impl Material {
 
     /// All materials that suit `surface`, in table order.
     pub fn for_surface(surface: Surface) -> Vec<Material> {
-        Material::ALL.into_iter().filter(|m| m.suits(surface)).collect()
+        Material::ALL
+            .into_iter()
+            .filter(|m| m.suits(surface))
+            .collect()
     }
 
     /// The coarse floor class a footstep synthesiser cares about.
@@ -322,7 +325,10 @@ mod tests {
     #[test]
     fn table_is_physical_and_names_round_trip() {
         for m in Material::ALL {
-            assert!(m.absorption().iter().all(|a| (0.0..=1.0).contains(a)), "{m}");
+            assert!(
+                m.absorption().iter().all(|a| (0.0..=1.0).contains(a)),
+                "{m}"
+            );
             assert_eq!(m.name().parse::<Material>().unwrap(), m);
             let json = serde_json::to_string(&m).unwrap();
             assert_eq!(json, format!("\"{}\"", m.name()));

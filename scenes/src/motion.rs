@@ -90,10 +90,24 @@ impl MotionConfig {
         let c = "scene config, motion";
         check_range(c, "duration_s", self.duration_s, 0.0, 1.0e6, "0..1e6 s")?;
         check_range(c, "speed_m_s", self.speed_m_s, 0.01, 2.0, "0.01..2 m/s")?;
-        check_range(c, "turn_rate_rad_s", self.turn_rate_rad_s, 0.01, 3.0, "0.01..3 rad/s")?;
+        check_range(
+            c,
+            "turn_rate_rad_s",
+            self.turn_rate_rad_s,
+            0.01,
+            3.0,
+            "0.01..3 rad/s",
+        )?;
         check_range(c, "clearance_m", self.clearance_m, 0.0, 2.0, "0..2 m")?;
         crate::error::check_span(c, "leg_m", self.leg_m, 0.05, 50.0, "ordered, 0.05..50 m")?;
-        check_range(c, "coverage_cell_m", self.coverage_cell_m, 0.1, 5.0, "0.1..5 m")
+        check_range(
+            c,
+            "coverage_cell_m",
+            self.coverage_cell_m,
+            0.1,
+            5.0,
+            "0.1..5 m",
+        )
     }
 
     /// Clearance the robot's centre needs from walls and obstacle footprints, metres.
@@ -131,7 +145,11 @@ pub struct RobotMotion {
 impl RobotMotion {
     /// A robot that stands at `pose`.
     pub fn stationary(pose: RobotPose) -> RobotMotion {
-        RobotMotion { kind: MotionKind::Static, start: pose, legs: Vec::new() }
+        RobotMotion {
+            kind: MotionKind::Static,
+            start: pose,
+            legs: Vec::new(),
+        }
     }
 
     /// Plans `cfg.duration_s` of driving from `start` through free space, visiting the
@@ -146,7 +164,10 @@ impl RobotMotion {
         cfg.validate()?;
         let clear = cfg.centre_clearance_m(robot);
         if !plan.point_free([start.x_m, start.y_m], clear) {
-            return Err(SceneError::RobotPoseBlocked { pose: start, clearance_m: clear });
+            return Err(SceneError::RobotPoseBlocked {
+                pose: start,
+                clearance_m: clear,
+            });
         }
         let cell = cfg.coverage_cell_m;
         let cells = plan.free_cells(cell, clear);
@@ -190,20 +211,40 @@ impl RobotMotion {
             let dyaw = wrap_pi(heading - pose.yaw_rad);
             if dyaw.abs() > 1e-9 {
                 let t1 = t + dyaw.abs() / cfg.turn_rate_rad_s;
-                let to = RobotPose { yaw_rad: pose.yaw_rad + dyaw, ..pose };
-                legs.push(MotionLeg { t0_s: t, t1_s: t1, from: pose, to });
+                let to = RobotPose {
+                    yaw_rad: pose.yaw_rad + dyaw,
+                    ..pose
+                };
+                legs.push(MotionLeg {
+                    t0_s: t,
+                    t1_s: t1,
+                    from: pose,
+                    to,
+                });
                 pose = to;
                 t = t1;
             }
             let len = (target[0] - pose.x_m).hypot(target[1] - pose.y_m);
             let t1 = t + len / cfg.speed_m_s;
-            let to = RobotPose { x_m: target[0], y_m: target[1], yaw_rad: pose.yaw_rad };
-            legs.push(MotionLeg { t0_s: t, t1_s: t1, from: pose, to });
+            let to = RobotPose {
+                x_m: target[0],
+                y_m: target[1],
+                yaw_rad: pose.yaw_rad,
+            };
+            legs.push(MotionLeg {
+                t0_s: t,
+                t1_s: t1,
+                from: pose,
+                to,
+            });
             // Mark every coverage cell the leg passes through as visited.
             let steps = (len / (cell * 0.5)).ceil().max(1.0) as usize;
             for s in 0..=steps {
                 let f = s as f64 / steps as f64;
-                let p = [pose.x_m + f * (to.x_m - pose.x_m), pose.y_m + f * (to.y_m - pose.y_m)];
+                let p = [
+                    pose.x_m + f * (to.x_m - pose.x_m),
+                    pose.y_m + f * (to.y_m - pose.y_m),
+                ];
                 if let Some((k, _)) = cells.iter().enumerate().find(|(_, c)| {
                     (c[0] - p[0]).abs() <= cell / 2.0 && (c[1] - p[1]).abs() <= cell / 2.0
                 }) {
@@ -213,7 +254,11 @@ impl RobotMotion {
             pose = to;
             t = t1;
         }
-        Ok(RobotMotion { kind: MotionKind::Dynamic, start, legs })
+        Ok(RobotMotion {
+            kind: MotionKind::Dynamic,
+            start,
+            legs,
+        })
     }
 
     /// The leg active at `t_s`, if any.

@@ -28,7 +28,11 @@ impl RobotPose {
     /// Maps a point from the robot frame to the world frame (metres).
     pub fn to_world(&self, p: [f64; 3]) -> [f64; 3] {
         let (s, c) = self.yaw_rad.sin_cos();
-        [self.x_m + c * p[0] - s * p[1], self.y_m + s * p[0] + c * p[1], p[2]]
+        [
+            self.x_m + c * p[0] - s * p[1],
+            self.y_m + s * p[0] + c * p[1],
+            p[2],
+        ]
     }
 
     /// Maps a world point into the robot frame (metres).
@@ -161,13 +165,21 @@ mod tests {
 
     #[test]
     fn frames_round_trip_and_azimuth_is_ccw_from_forward() {
-        let pose = RobotPose { x_m: 1.0, y_m: 2.0, yaw_rad: 0.7 };
+        let pose = RobotPose {
+            x_m: 1.0,
+            y_m: 2.0,
+            yaw_rad: 0.7,
+        };
         let p = [0.3, -0.2, 0.5];
         let back = pose.to_robot(pose.to_world(p));
         for k in 0..3 {
             assert!((back[k] - p[k]).abs() < 1e-12);
         }
-        let straight = RobotPose { x_m: 0.0, y_m: 0.0, yaw_rad: std::f64::consts::FRAC_PI_2 };
+        let straight = RobotPose {
+            x_m: 0.0,
+            y_m: 0.0,
+            yaw_rad: std::f64::consts::FRAC_PI_2,
+        };
         // Robot faces +y; a point at -x is on its left: +90°.
         assert!((straight.azimuth_of([-1.0, 0.0]) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     }

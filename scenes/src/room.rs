@@ -44,7 +44,10 @@ impl FurnitureKind {
 
     /// Whether it is usually placed with its back against a wall.
     pub fn against_wall(self) -> bool {
-        matches!(self, FurnitureKind::Shelf | FurnitureKind::Sofa | FurnitureKind::Bed)
+        matches!(
+            self,
+            FurnitureKind::Shelf | FurnitureKind::Sofa | FurnitureKind::Bed
+        )
     }
 
     /// Fraction of sound energy passing through the occluding part, per octave band
@@ -174,7 +177,14 @@ impl RoomSpec {
             for v in f.size_m {
                 check_range(&ctx, "size_m", v, 0.05, 20.0, "0.05..20 m")?;
             }
-            check_range(&ctx, "size_m[2]", f.size_m[2], 0.05, self.size_m[2], "below the ceiling")?;
+            check_range(
+                &ctx,
+                "size_m[2]",
+                f.size_m[2],
+                0.05,
+                self.size_m[2],
+                "below the ceiling",
+            )?;
             check_range(&ctx, "yaw_rad", f.yaw_rad, -100.0, 100.0, "finite")?;
             let inside = f.footprint().corners().iter().all(|c| {
                 (0.0..=self.size_m[0]).contains(&c[0]) && (0.0..=self.size_m[1]).contains(&c[1])

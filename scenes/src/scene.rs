@@ -88,9 +88,30 @@ impl SceneConfig {
     /// Checks every range and list.
     pub fn validate(&self) -> Result<()> {
         let c = "scene config";
-        check_span(c, "length_m", self.length_m, 1.5, 100.0, "ordered, 1.5..100 m")?;
-        check_span(c, "width_m", self.width_m, 1.5, 100.0, "ordered, 1.5..100 m")?;
-        check_span(c, "height_m", self.height_m, 1.5, 30.0, "ordered, 1.5..30 m")?;
+        check_span(
+            c,
+            "length_m",
+            self.length_m,
+            1.5,
+            100.0,
+            "ordered, 1.5..100 m",
+        )?;
+        check_span(
+            c,
+            "width_m",
+            self.width_m,
+            1.5,
+            100.0,
+            "ordered, 1.5..100 m",
+        )?;
+        check_span(
+            c,
+            "height_m",
+            self.height_m,
+            1.5,
+            30.0,
+            "ordered, 1.5..30 m",
+        )?;
         for (field, list) in [
             ("floor_materials", &self.floor_materials),
             ("wall_materials", &self.wall_materials),
@@ -122,9 +143,30 @@ impl SceneConfig {
             });
         }
         check_range(c, "mic_gain_db", self.mic_gain_db, 0.0, 20.0, "0..20 dB")?;
-        check_range(c, "mic_position_jitter_m", self.mic_position_jitter_m, 0.0, 0.05, "0..0.05 m")?;
-        check_range(c, "mic_look_jitter_deg", self.mic_look_jitter_deg, 0.0, 45.0, "0..45 deg")?;
-        check_range(c, "person_clearance_m", self.person_clearance_m, 0.05, 1.0, "0.05..1 m")?;
+        check_range(
+            c,
+            "mic_position_jitter_m",
+            self.mic_position_jitter_m,
+            0.0,
+            0.05,
+            "0..0.05 m",
+        )?;
+        check_range(
+            c,
+            "mic_look_jitter_deg",
+            self.mic_look_jitter_deg,
+            0.0,
+            45.0,
+            "0..45 deg",
+        )?;
+        check_range(
+            c,
+            "person_clearance_m",
+            self.person_clearance_m,
+            0.05,
+            1.0,
+            "0.05..1 m",
+        )?;
         self.motion.validate()
     }
 }
@@ -160,7 +202,8 @@ impl Scene {
             uniform(&mut rng, cfg.width_m),
             uniform(&mut rng, cfg.height_m),
         ];
-        let pick = |rng: &mut rand_chacha::ChaCha8Rng, l: &[Material]| l[rng.random_range(0..l.len())];
+        let pick =
+            |rng: &mut rand_chacha::ChaCha8Rng, l: &[Material]| l[rng.random_range(0..l.len())];
         let floor = pick(&mut rng, &cfg.floor_materials);
         let ceiling = pick(&mut rng, &cfg.ceiling_materials);
         let walls = [0; 4].map(|_| pick(&mut rng, &cfg.wall_materials));
@@ -171,7 +214,13 @@ impl Scene {
                 furniture.push(f);
             }
         }
-        let mut room = RoomSpec { size_m, floor, ceiling, walls, furniture };
+        let mut room = RoomSpec {
+            size_m,
+            floor,
+            ceiling,
+            walls,
+            furniture,
+        };
 
         // Robot start: a uniformly drawn spot of the robot's free space. If the furniture
         // leaves none (or no room for a person), drop furniture until it does.
@@ -183,9 +232,20 @@ impl Scene {
             let person_ok = !plan.free_cells(0.5, cfg.person_clearance_m).is_empty();
             if !cells.is_empty() && person_ok {
                 let c = cells[rng.random_range(0..cells.len())];
-                let p = [c[0] + (rng.random::<f64>() - 0.5) * 0.2, c[1] + (rng.random::<f64>() - 0.5) * 0.2];
-                let p = if plan.point_free(p, robot_clear) { p } else { c };
-                break RobotPose { x_m: p[0], y_m: p[1], yaw_rad: uniform(&mut rng, [-PI, PI]) };
+                let p = [
+                    c[0] + (rng.random::<f64>() - 0.5) * 0.2,
+                    c[1] + (rng.random::<f64>() - 0.5) * 0.2,
+                ];
+                let p = if plan.point_free(p, robot_clear) {
+                    p
+                } else {
+                    c
+                };
+                break RobotPose {
+                    x_m: p[0],
+                    y_m: p[1],
+                    yaw_rad: uniform(&mut rng, [-PI, PI]),
+                };
             }
             if room.furniture.pop().is_none() {
                 return Err(SceneError::NoFreeSpace {
@@ -210,8 +270,12 @@ impl Scene {
         let a = cfg.mic_look_jitter_deg.to_radians();
         let mic_perturbation = MicPerturbation {
             gains_db: (0..n).map(|_| uniform(&mut rng, [-g, g])).collect(),
-            position_jitter_m: (0..n).map(|_| [0; 3].map(|_| uniform(&mut rng, [-j, j]))).collect(),
-            look_jitter_rad: (0..n).map(|_| [0; 2].map(|_| uniform(&mut rng, [-a, a]))).collect(),
+            position_jitter_m: (0..n)
+                .map(|_| [0; 3].map(|_| uniform(&mut rng, [-j, j])))
+                .collect(),
+            look_jitter_rad: (0..n)
+                .map(|_| [0; 2].map(|_| uniform(&mut rng, [-a, a])))
+                .collect(),
         };
         Ok(Scene {
             room,
@@ -227,8 +291,16 @@ impl Scene {
     /// both have somewhere to stand.
     pub fn validate(&self) -> Result<()> {
         self.room.validate()?;
-        self.layout.validate(&format!("scene layout {}", self.layout.name), &self.robot)?;
-        check_range("scene", "person_clearance_m", self.person_clearance_m, 0.05, 1.0, "0.05..1 m")?;
+        self.layout
+            .validate(&format!("scene layout {}", self.layout.name), &self.robot)?;
+        check_range(
+            "scene",
+            "person_clearance_m",
+            self.person_clearance_m,
+            0.05,
+            1.0,
+            "0.05..1 m",
+        )?;
         let plan = self.floor_plan();
         if plan.free_cells(0.1, self.person_clearance_m).is_empty() {
             return Err(SceneError::NoFreeSpace {
@@ -249,7 +321,10 @@ impl Scene {
                     clearance_m: need,
                 });
             }
-            return Err(SceneError::RobotPoseBlocked { pose: start, clearance_m: need });
+            return Err(SceneError::RobotPoseBlocked {
+                pose: start,
+                clearance_m: need,
+            });
         }
         Ok(())
     }
@@ -276,7 +351,8 @@ impl Scene {
 
     /// The mics in the world at the robot's pose at `t_s`, jitter applied, channel order.
     pub fn world_mics_at(&self, t_s: f64) -> Vec<WorldMic> {
-        self.layout.world_mics(self.robot_pose_at(t_s), &self.mic_perturbation)
+        self.layout
+            .world_mics(self.robot_pose_at(t_s), &self.mic_perturbation)
     }
 
     /// The robot's body boxes in the world at `pose`, as sound occluders.
@@ -295,21 +371,30 @@ impl Scene {
 
     /// Every occluder at robot pose `pose`: furniture first, then the robot's body.
     pub fn occluders(&self, pose: RobotPose) -> Vec<OccluderBox> {
-        let mut out: Vec<OccluderBox> = self.room.furniture.iter().map(Furniture::occluder).collect();
+        let mut out: Vec<OccluderBox> = self
+            .room
+            .furniture
+            .iter()
+            .map(Furniture::occluder)
+            .collect();
         out.extend(self.robot_occluders(pose));
         out
     }
 
     /// The scene as pretty TOML.
     pub fn to_toml_string(&self) -> Result<String> {
-        toml::to_string_pretty(self)
-            .map_err(|e| SceneError::Serialise { what: "scene", message: e.to_string() })
+        toml::to_string_pretty(self).map_err(|e| SceneError::Serialise {
+            what: "scene",
+            message: e.to_string(),
+        })
     }
 
     /// The scene as pretty JSON.
     pub fn to_json_string(&self) -> Result<String> {
-        serde_json::to_string_pretty(self)
-            .map_err(|e| SceneError::Serialise { what: "scene", message: e.to_string() })
+        serde_json::to_string_pretty(self).map_err(|e| SceneError::Serialise {
+            what: "scene",
+            message: e.to_string(),
+        })
     }
 
     /// Parses and validates a scene from TOML.
@@ -362,21 +447,44 @@ fn sample_furniture<R: rand::Rng>(
             let (hx, hy) = (size_m[0] / 2.0, size_m[1] / 2.0);
             let (center_m, yaw_rad) = match wall {
                 0 => ([gap + hy, uniform(rng, [hx, room_m[1] - hx])], -FRAC_PI_2),
-                1 => ([room_m[0] - gap - hy, uniform(rng, [hx, room_m[1] - hx])], FRAC_PI_2),
+                1 => (
+                    [room_m[0] - gap - hy, uniform(rng, [hx, room_m[1] - hx])],
+                    FRAC_PI_2,
+                ),
                 2 => ([uniform(rng, [hx, room_m[0] - hx]), gap + hy], 0.0),
-                _ => ([uniform(rng, [hx, room_m[0] - hx]), room_m[1] - gap - hy], PI),
+                _ => (
+                    [uniform(rng, [hx, room_m[0] - hx]), room_m[1] - gap - hy],
+                    PI,
+                ),
             };
-            Furniture { kind, center_m, size_m, yaw_rad }
+            Furniture {
+                kind,
+                center_m,
+                size_m,
+                yaw_rad,
+            }
         } else {
-            let yaw_rad = if rng.random::<bool>() { 0.0 } else { FRAC_PI_2 } + uniform(rng, [-0.2, 0.2]);
-            let center_m = [uniform(rng, [0.0, room_m[0]]), uniform(rng, [0.0, room_m[1]])];
-            Furniture { kind, center_m, size_m, yaw_rad }
+            let yaw_rad =
+                if rng.random::<bool>() { 0.0 } else { FRAC_PI_2 } + uniform(rng, [-0.2, 0.2]);
+            let center_m = [
+                uniform(rng, [0.0, room_m[0]]),
+                uniform(rng, [0.0, room_m[1]]),
+            ];
+            Furniture {
+                kind,
+                center_m,
+                size_m,
+                yaw_rad,
+            }
         };
         let fp = f.footprint();
-        let inside = fp.corners().iter().all(|c| {
-            c[0] >= 0.0 && c[0] <= room_m[0] && c[1] >= 0.0 && c[1] <= room_m[1]
-        });
-        let apart = existing.iter().all(|o| o.footprint().distance_to_rect_m(&fp) > 0.05);
+        let inside = fp
+            .corners()
+            .iter()
+            .all(|c| c[0] >= 0.0 && c[0] <= room_m[0] && c[1] >= 0.0 && c[1] <= room_m[1]);
+        let apart = existing
+            .iter()
+            .all(|o| o.footprint().distance_to_rect_m(&fp) > 0.05);
         if inside && apart {
             return Some(f);
         }

@@ -2,7 +2,8 @@
 //! staying in free space, over many seeds.
 
 use sneak_scenes::{
-    Furniture, FurnitureKind, MicLayout, MotionKind, Scene, SceneConfig, SceneError, StretchGeometry,
+    Furniture, FurnitureKind, MicLayout, MotionKind, Scene, SceneConfig, SceneError,
+    StretchGeometry,
 };
 
 fn dynamic_cfg() -> SceneConfig {
@@ -19,13 +20,28 @@ fn same_seed_same_scene_and_serialisation_round_trips() {
         let a = Scene::sample(&cfg, seed).unwrap();
         let b = Scene::sample(&cfg, seed).unwrap();
         assert_eq!(a, b);
-        assert_eq!(format!("{a:?}"), format!("{b:?}"), "bit-identical debug output");
+        assert_eq!(
+            format!("{a:?}"),
+            format!("{b:?}"),
+            "bit-identical debug output"
+        );
         let toml = a.to_toml_string().unwrap();
-        assert_eq!(Scene::from_toml_str(&toml, "rt.toml").unwrap(), a, "TOML round trip, seed {seed}");
+        assert_eq!(
+            Scene::from_toml_str(&toml, "rt.toml").unwrap(),
+            a,
+            "TOML round trip, seed {seed}"
+        );
         let json = a.to_json_string().unwrap();
-        assert_eq!(Scene::from_json_str(&json, "rt.json").unwrap(), a, "JSON round trip, seed {seed}");
+        assert_eq!(
+            Scene::from_json_str(&json, "rt.json").unwrap(),
+            a,
+            "JSON round trip, seed {seed}"
+        );
     }
-    assert_ne!(Scene::sample(&cfg, 1).unwrap(), Scene::sample(&cfg, 2).unwrap());
+    assert_ne!(
+        Scene::sample(&cfg, 1).unwrap(),
+        Scene::sample(&cfg, 2).unwrap()
+    );
 }
 
 #[test]
@@ -37,12 +53,16 @@ fn config_round_trips_and_rejects_unknown_fields() {
         SceneConfig::from_toml_str("room_size = 3\n", "cfg.toml"),
         Err(SceneError::Parse { .. })
     ));
-    let partial = SceneConfig::from_toml_str("length_m = [4.0, 5.0]\n[motion]\nkind = \"dynamic\"\n", "p")
-        .unwrap();
+    let partial =
+        SceneConfig::from_toml_str("length_m = [4.0, 5.0]\n[motion]\nkind = \"dynamic\"\n", "p")
+            .unwrap();
     assert_eq!(partial.motion.kind, MotionKind::Dynamic);
     assert!(matches!(
         SceneConfig::from_toml_str("length_m = [5.0, 4.0]\n", "bad.toml"),
-        Err(SceneError::InvalidValue { field: "length_m", .. })
+        Err(SceneError::InvalidValue {
+            field: "length_m",
+            ..
+        })
     ));
 }
 
@@ -52,11 +72,25 @@ fn furniture_filling_the_room_is_no_free_space() {
     let [lx, ly, _] = scene.room.size_m;
     // Two overlapping beds that cover the floor wall to wall.
     scene.room.furniture = vec![
-        Furniture { kind: FurnitureKind::Bed, center_m: [lx / 2.0, ly / 2.0], size_m: [lx, ly, 0.5], yaw_rad: 0.0 },
-        Furniture { kind: FurnitureKind::Sofa, center_m: [lx / 2.0, ly / 2.0], size_m: [lx / 2.0, ly / 2.0, 0.8], yaw_rad: 0.0 },
+        Furniture {
+            kind: FurnitureKind::Bed,
+            center_m: [lx / 2.0, ly / 2.0],
+            size_m: [lx, ly, 0.5],
+            yaw_rad: 0.0,
+        },
+        Furniture {
+            kind: FurnitureKind::Sofa,
+            center_m: [lx / 2.0, ly / 2.0],
+            size_m: [lx / 2.0, ly / 2.0, 0.8],
+            yaw_rad: 0.0,
+        },
     ];
     match scene.validate() {
-        Err(SceneError::NoFreeSpace { who: "person", furniture: 2, .. }) => {}
+        Err(SceneError::NoFreeSpace {
+            who: "person",
+            furniture: 2,
+            ..
+        }) => {}
         other => panic!("{other:?}"),
     }
     let msg = scene.validate().unwrap_err().to_string();
@@ -93,15 +127,27 @@ fn dynamic_robot_stays_in_free_space_over_1000_seeds() {
             let fp = scene.robot.footprint(pose);
             let tol = 1e-4;
             for c in fp.corners() {
-                assert!(plan.wall_distance_m(c) >= cfg.motion.clearance_m - tol, "seed {seed} t {t}: wall");
+                assert!(
+                    plan.wall_distance_m(c) >= cfg.motion.clearance_m - tol,
+                    "seed {seed} t {t}: wall"
+                );
             }
             for (i, f) in scene.room.furniture.iter().enumerate() {
                 let d = f.footprint().distance_to_rect_m(&fp);
-                assert!(d >= cfg.motion.clearance_m - tol, "seed {seed} t {t}: furniture {i} at {d} m");
+                assert!(
+                    d >= cfg.motion.clearance_m - tol,
+                    "seed {seed} t {t}: furniture {i} at {d} m"
+                );
             }
             let (v, w) = scene.robot_speed_at(t);
-            assert!(v == 0.0 || (v - cfg.motion.speed_m_s).abs() < 1e-9, "seed {seed}: v {v}");
-            assert!(w == 0.0 || (w.abs() - cfg.motion.turn_rate_rad_s).abs() < 1e-9, "seed {seed}: w {w}");
+            assert!(
+                v == 0.0 || (v - cfg.motion.speed_m_s).abs() < 1e-9,
+                "seed {seed}: v {v}"
+            );
+            assert!(
+                w == 0.0 || (w.abs() - cfg.motion.turn_rate_rad_s).abs() < 1e-9,
+                "seed {seed}: w {w}"
+            );
             assert!(v == 0.0 || w == 0.0, "drive or turn, not both");
             t += 0.1;
         }
@@ -114,17 +160,39 @@ fn a_user_layout_file_replaces_presets_and_errors_name_the_file() {
     let dir = std::env::temp_dir().join(format!("sneak-scenes-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let good = dir.join("my.toml");
-    std::fs::write(&good, MicLayout::preset_toml("front2").unwrap().replace("front2", "mine")).unwrap();
+    std::fs::write(
+        &good,
+        MicLayout::preset_toml("front2")
+            .unwrap()
+            .replace("front2", "mine"),
+    )
+    .unwrap();
     let l = MicLayout::load(good.to_str().unwrap(), &StretchGeometry::RE1).unwrap();
     assert_eq!((l.name.as_str(), l.len()), ("mine", 2));
-    let cfg = SceneConfig { layout: good.display().to_string(), ..SceneConfig::default() };
+    let cfg = SceneConfig {
+        layout: good.display().to_string(),
+        ..SceneConfig::default()
+    };
     assert_eq!(Scene::sample(&cfg, 5).unwrap().layout, l);
 
     let bad = dir.join("inside.toml");
     std::fs::write(&bad, "name = \"x\"\n[[mics]]\nposition_m = [-0.05, 0.09, 0.5]\npattern = \"omni\"\nlook_azimuth_deg = 0\n").unwrap();
     let err = MicLayout::load(bad.to_str().unwrap(), &StretchGeometry::RE1).unwrap_err();
-    assert!(matches!(err, SceneError::MicInsideRobot { index: 0, part: "mast", .. }), "{err:?}");
+    assert!(
+        matches!(
+            err,
+            SceneError::MicInsideRobot {
+                index: 0,
+                part: "mast",
+                ..
+            }
+        ),
+        "{err:?}"
+    );
     let msg = err.to_string();
-    assert!(msg.contains("inside.toml") && msg.contains("mic 0") && msg.contains("mast"), "{msg}");
+    assert!(
+        msg.contains("inside.toml") && msg.contains("mic 0") && msg.contains("mast"),
+        "{msg}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

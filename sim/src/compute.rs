@@ -27,7 +27,7 @@ use crate::room::Room;
 use crate::slab::{Ctx, MicCtx, render_slab};
 use crate::source::Source;
 use rayon::prelude::*;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 /// Slabs for the broadband (1-lane) render.
 const SLABS_SCALAR: usize = 8;
@@ -325,9 +325,9 @@ pub fn compute_rir_into(
         let moments = match &ws.decay {
             Some((k, m)) if *k == key => m.clone(),
             _ => {
-                let m = Arc::new(DecayMoments::new(
-                    room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands,
-                ));
+                let m = shared_decay(&key, || {
+                    DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands)
+                });
                 ws.decay = Some((key, m.clone()));
                 m
             }
@@ -415,6 +415,29 @@ pub fn compute_rir_into(
         }
     }
     Ok(())
+}
+
+/// A process-wide cache of the last few decay models (a pure function of `key`), so that
+/// workspaces of different threads or recordings in one room share one computation.
+fn shared_decay(key: &[u64], build: impl FnOnce() -> DecayMoments) -> Arc<DecayMoments> {
+    type Cache = Vec<(Vec<u64>, Arc<DecayMoments>)>;
+    static CACHE: Mutex<Cache> = Mutex::new(Vec::new());
+    let hit = CACHE
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .iter()
+        .find(|(k, _)| k == key)
+        .map(|(_, m)| m.clone());
+    if let Some(m) = hit {
+        return m;
+    }
+    let m = Arc::new(build());
+    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+    if cache.len() >= 32 {
+        cache.remove(0);
+    }
+    cache.push((key.to_vec(), m.clone()));
+    m
 }
 
 fn mean_position(mics: &[Mic]) -> [f64; 3] {

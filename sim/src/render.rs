@@ -5,8 +5,34 @@ use crate::rir::RirSet;
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
-use std::collections::HashMap;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
+
+/// A forward and an inverse real-FFT plan of one length.
+pub type RealFftPlans = (Arc<dyn RealToComplex<f32>>, Arc<dyn ComplexToReal<f32>>);
+
+/// The real-FFT plans of length `n`, planned once per process and shared by all threads
+/// (planning computes ~n twiddle factors, as costly as a few transforms).
+pub fn real_fft_plans(n: usize) -> RealFftPlans {
+    static CACHE: Mutex<Vec<(usize, RealFftPlans)>> = Mutex::new(Vec::new());
+    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, p)) = cache.iter().find(|(len, _)| *len == n) {
+        return p.clone();
+    }
+    let mut planner = RealFftPlanner::<f32>::new();
+    let p: RealFftPlans = (planner.plan_fft_forward(n), planner.plan_fft_inverse(n));
+    cache.push((n, p.clone()));
+    p
+}
+
+/// Smallest `2^a · {1, 3, 5}` ≥ n: a length on rustfft's fast radix-2/3/5 paths.
+pub fn fast_fft_len(n: usize) -> usize {
+    let p = n.next_power_of_two();
+    [p, p / 4 * 3, p / 8 * 5]
+        .into_iter()
+        .filter(|&m| m >= n)
+        .min()
+        .unwrap_or(p)
+}
 
 /// Linear convolution `signal * rir` (length `signal.len() + rir.len() − 1`) by real FFT.
 pub fn fft_convolve(signal: &[f32], rir: &[f32]) -> Vec<f32> {
@@ -16,28 +42,23 @@ pub fn fft_convolve(signal: &[f32], rir: &[f32]) -> Vec<f32> {
     out
 }
 
-/// Convolution with cached FFT plans and scratch buffers (one per thread).
+/// FFT convolution with reusable buffers (keep one per thread); plans are shared.
 #[derive(Default)]
 pub struct Convolver {
-    planner: RealFftPlanner<f32>,
-    plans: HashMap<usize, (Arc<dyn RealToComplex<f32>>, Arc<dyn ComplexToReal<f32>>)>,
-    a: Vec<f32>,
-    b: Vec<f32>,
-    sa: Vec<Complex<f32>>,
-    sb: Vec<Complex<f32>>,
+    time: Vec<f32>,
+    spec: Vec<Complex<f32>>,
+    signal_spec: Vec<Complex<f32>>,
     scratch: Vec<Complex<f32>>,
 }
 
 impl std::fmt::Debug for Convolver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Convolver")
-            .field("plans", &self.plans.len())
-            .finish()
+        f.debug_struct("Convolver").finish_non_exhaustive()
     }
 }
 
 impl Convolver {
-    /// A convolver with no plans yet.
+    /// A convolver with empty buffers.
     pub fn new() -> Self {
         Self::default()
     }
@@ -48,59 +69,67 @@ impl Convolver {
         if signal.is_empty() || rir.is_empty() {
             return;
         }
-        let len = signal.len() + rir.len() - 1;
-        // Power-of-two-times-small-prime sizes keep rustfft on its fast radix paths.
-        let nfft = fast_len(len);
-        let planner = &mut self.planner;
-        let (fwd, inv) = self
-            .plans
-            .entry(nfft)
-            .or_insert_with(|| {
-                (
-                    planner.plan_fft_forward(nfft),
-                    planner.plan_fft_inverse(nfft),
-                )
-            })
-            .clone();
-        let bins = nfft / 2 + 1;
-        self.a.clear();
-        self.a.extend_from_slice(signal);
-        self.a.resize(nfft, 0.0);
-        self.b.clear();
-        self.b.extend_from_slice(rir);
-        self.b.resize(nfft, 0.0);
-        self.sa.resize(bins, Complex::default());
-        self.sb.resize(bins, Complex::default());
+        let nfft = fast_fft_len(signal.len() + rir.len() - 1);
+        let mut spec = std::mem::take(&mut self.signal_spec);
+        self.spectrum(signal, nfft, &mut spec);
+        self.convolve_spectrum(&spec, nfft, signal.len(), rir, out);
+        self.signal_spec = spec;
+    }
+
+    /// The `nfft`-point spectrum of `x` zero-padded, scaled by 1/nfft (ready for
+    /// [`Convolver::convolve_spectrum`]).
+    pub fn spectrum(&mut self, x: &[f32], nfft: usize, spec: &mut Vec<Complex<f32>>) {
+        let (fwd, _) = real_fft_plans(nfft);
+        self.time.clear();
+        self.time.extend_from_slice(&x[..x.len().min(nfft)]);
+        self.time.resize(nfft, 0.0);
+        spec.resize(nfft / 2 + 1, Complex::default());
+        self.scratch
+            .resize(fwd.get_scratch_len(), Complex::default());
+        // Lengths match the plan, so the transform cannot fail.
+        let _ = fwd.process_with_scratch(&mut self.time, spec, &mut self.scratch);
+        let scale = 1.0 / nfft as f32;
+        spec.iter_mut().for_each(|c| *c *= scale);
+    }
+
+    /// Writes `signal * rir` into `out` given the signal's scaled spectrum `signal_spec` at
+    /// `nfft` ≥ `signal_len + rir.len() − 1` points: one forward and one inverse transform.
+    pub fn convolve_spectrum(
+        &mut self,
+        signal_spec: &[Complex<f32>],
+        nfft: usize,
+        signal_len: usize,
+        rir: &[f32],
+        out: &mut Vec<f32>,
+    ) {
+        out.clear();
+        if signal_len == 0 || rir.is_empty() {
+            return;
+        }
+        let len = (signal_len + rir.len() - 1).min(nfft);
+        let (fwd, inv) = real_fft_plans(nfft);
+        self.time.clear();
+        self.time.extend_from_slice(&rir[..rir.len().min(nfft)]);
+        self.time.resize(nfft, 0.0);
+        self.spec.resize(nfft / 2 + 1, Complex::default());
         self.scratch.resize(
             fwd.get_scratch_len().max(inv.get_scratch_len()),
             Complex::default(),
         );
-        let _ = fwd.process_with_scratch(&mut self.a, &mut self.sa, &mut self.scratch);
-        let _ = fwd.process_with_scratch(&mut self.b, &mut self.sb, &mut self.scratch);
-        let scale = 1.0 / nfft as f32;
-        for (x, y) in self.sa.iter_mut().zip(&self.sb) {
-            *x = *x * *y * scale;
+        let _ = fwd.process_with_scratch(&mut self.time, &mut self.spec, &mut self.scratch);
+        for (x, y) in self.spec.iter_mut().zip(signal_spec) {
+            *x *= *y;
         }
         // realfft wants exactly real DC (and Nyquist) bins; rounding leaves ~1e-8 there.
-        self.sa[0].im = 0.0;
+        self.spec[0].im = 0.0;
         if nfft % 2 == 0 {
-            if let Some(l) = self.sa.last_mut() {
+            if let Some(l) = self.spec.last_mut() {
                 l.im = 0.0;
             }
         }
-        let _ = inv.process_with_scratch(&mut self.sa, &mut self.a, &mut self.scratch);
-        out.extend_from_slice(&self.a[..len]);
+        let _ = inv.process_with_scratch(&mut self.spec, &mut self.time, &mut self.scratch);
+        out.extend_from_slice(&self.time[..len]);
     }
-}
-
-/// Smallest `2^a · {1, 3, 5}` ≥ n.
-fn fast_len(n: usize) -> usize {
-    let p = n.next_power_of_two();
-    [p, p / 4 * 3, p / 8 * 5]
-        .into_iter()
-        .filter(|&m| m >= n)
-        .min()
-        .unwrap_or(p)
 }
 
 /// A dry sound starting at sample `onset` of the output, heard through its own RIR set.
@@ -116,8 +145,11 @@ pub struct Event {
 
 /// Renders `events` into `n_channels` buffers of `n_samples`: channel k is the sum over
 /// events of `signal * rirs[k]`, placed at `onset` (overlap-add, truncated at the end).
-/// Channels are computed in parallel, each summing its events in input order, so the result
-/// does not depend on the thread count.
+///
+/// Each event's dry spectrum is computed once and shared by its channels (two transforms
+/// per channel instead of three). Spectra are computed in parallel over events, then
+/// channels in parallel, each summing its events in input order, so the result does not
+/// depend on the thread count.
 pub fn render_events(
     events: &[Event],
     n_channels: usize,
@@ -132,17 +164,34 @@ pub fn render_events(
             });
         }
     }
+    let spectra: Vec<Option<(usize, Vec<Complex<f32>>)>> = events
+        .par_iter()
+        .map_init(Convolver::new, |conv, e| {
+            let rir_len = e.rirs.rirs.iter().map(|r| r.samples.len()).max()?;
+            if e.onset >= n_samples || e.signal.is_empty() || rir_len == 0 {
+                return None;
+            }
+            let nfft = fast_fft_len(e.signal.len() + rir_len - 1);
+            let mut spec = Vec::new();
+            conv.spectrum(&e.signal, nfft, &mut spec);
+            Some((nfft, spec))
+        })
+        .collect();
     Ok((0..n_channels)
         .into_par_iter()
         .map_init(
             || (Convolver::new(), Vec::new()),
             |(conv, tmp), k| {
                 let mut out = vec![0.0f32; n_samples];
-                for e in events {
-                    if e.onset >= n_samples {
-                        continue;
-                    }
-                    conv.convolve(&e.signal, &e.rirs.rirs[k].samples, tmp);
+                for (e, s) in events.iter().zip(&spectra) {
+                    let Some((nfft, spec)) = s else { continue };
+                    conv.convolve_spectrum(
+                        spec,
+                        *nfft,
+                        e.signal.len(),
+                        &e.rirs.rirs[k].samples,
+                        tmp,
+                    );
                     for (o, v) in out[e.onset..].iter_mut().zip(tmp.iter()) {
                         *o += *v;
                     }

@@ -21,14 +21,21 @@ pub fn tiny_config(seed: u64) -> GenConfig {
 /// Every regular file under `dir` (relative path → bytes), for byte-exact comparisons.
 pub fn read_tree(dir: &Path) -> BTreeMap<String, Vec<u8>> {
     fn walk(base: &Path, dir: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
-        let mut entries: Vec<_> = std::fs::read_dir(dir).expect("readable dir").flatten().collect();
+        let mut entries: Vec<_> = std::fs::read_dir(dir)
+            .expect("readable dir")
+            .flatten()
+            .collect();
         entries.sort_by_key(|e| e.path());
         for e in entries {
             let p = e.path();
             if p.is_dir() {
                 walk(base, &p, out);
             } else {
-                let rel = p.strip_prefix(base).expect("under base").to_string_lossy().into_owned();
+                let rel = p
+                    .strip_prefix(base)
+                    .expect("under base")
+                    .to_string_lossy()
+                    .into_owned();
                 out.insert(rel, std::fs::read(&p).expect("readable file"));
             }
         }
@@ -45,11 +52,28 @@ pub fn assert_same_tree(a: &Path, b: &Path) {
     let ka: Vec<&String> = ta.keys().collect();
     let kb: Vec<&String> = tb.keys().collect();
     if ka != kb {
-        let only_a: Vec<_> = ka.iter().filter(|k| !tb.contains_key(**k)).take(5).collect();
-        let only_b: Vec<_> = kb.iter().filter(|k| !ta.contains_key(**k)).take(5).collect();
-        panic!("file lists differ: only in {}: {only_a:?}; only in {}: {only_b:?}", a.display(), b.display());
+        let only_a: Vec<_> = ka
+            .iter()
+            .filter(|k| !tb.contains_key(**k))
+            .take(5)
+            .collect();
+        let only_b: Vec<_> = kb
+            .iter()
+            .filter(|k| !ta.contains_key(**k))
+            .take(5)
+            .collect();
+        panic!(
+            "file lists differ: only in {}: {only_a:?}; only in {}: {only_b:?}",
+            a.display(),
+            b.display()
+        );
     }
     for (k, v) in &ta {
-        assert!(v == &tb[k], "{k} differs between {} and {}", a.display(), b.display());
+        assert!(
+            v == &tb[k],
+            "{k} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
     }
 }

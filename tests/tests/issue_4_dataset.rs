@@ -6,7 +6,13 @@ use sneak_tests::{assert_same_tree, tiny_config};
 use std::path::{Path, PathBuf};
 
 fn opts(out: &Path) -> GenerateOptions {
-    GenerateOptions { out: out.to_path_buf(), shard: 0, num_shards: 1, resume: false, progress: false }
+    GenerateOptions {
+        out: out.to_path_buf(),
+        shard: 0,
+        num_shards: 1,
+        resume: false,
+        progress: false,
+    }
 }
 
 fn gen_with_threads(cfg: &sneak_gen::config::GenConfig, out: &Path, threads: usize) {
@@ -31,7 +37,17 @@ fn layout_labels_and_bit_identical_reruns() {
     // data.csv: exactly the original columns.
     let mut rdr = csv::Reader::from_path(one.join("data.csv")).unwrap();
     let headers: Vec<String> = rdr.headers().unwrap().iter().map(String::from).collect();
-    assert_eq!(headers, ["path", "person", "centerpoint_x", "depth", "emptycond", "classes"]);
+    assert_eq!(
+        headers,
+        [
+            "path",
+            "person",
+            "centerpoint_x",
+            "depth",
+            "emptycond",
+            "classes"
+        ]
+    );
     let rows: Vec<csv::StringRecord> = rdr.records().map(Result::unwrap).collect();
     assert!(rows.len() > 50, "only {} clips", rows.len());
     let mut people = 0;
@@ -45,11 +61,19 @@ fn layout_labels_and_bit_identical_reruns() {
         // Every clip: 4 channels, 44.1 kHz, 44100 float32 frames.
         let r = hound::WavReader::open(one.join(path).join("audio.wav")).unwrap();
         let spec = r.spec();
-        assert_eq!((spec.channels, spec.sample_rate, spec.bits_per_sample), (4, 44_100, 32), "{path}");
+        assert_eq!(
+            (spec.channels, spec.sample_rate, spec.bits_per_sample),
+            (4, 44_100, 32),
+            "{path}"
+        );
         assert_eq!(spec.sample_format, hound::SampleFormat::Float);
         assert_eq!(r.duration(), 44_100, "{path}");
         // Background profile exists for every row.
-        assert!(one.join("empty").join(format!("{}.wav", &row[4])).is_file(), "{}", &row[4]);
+        assert!(
+            one.join("empty").join(format!("{}.wav", &row[4])).is_file(),
+            "{}",
+            &row[4]
+        );
     }
     assert!(people > 0 && people < rows.len());
 
@@ -57,8 +81,16 @@ fn layout_labels_and_bit_identical_reruns() {
     let mut meta = csv::Reader::from_path(one.join("meta").join("clips.csv")).unwrap();
     let h = meta.headers().unwrap().clone();
     let col = |n: &str| h.iter().position(|x| x == n).unwrap();
-    let (cp, px, py, rx, ry, ryaw) = (col("path"), col("person_x_m"), col("person_y_m"), col("robot_x_m"), col("robot_y_m"), col("robot_yaw_rad"));
-    let by_path: std::collections::HashMap<String, csv::StringRecord> = rows.iter().map(|r| (r[0].to_string(), r.clone())).collect();
+    let (cp, px, py, rx, ry, ryaw) = (
+        col("path"),
+        col("person_x_m"),
+        col("person_y_m"),
+        col("robot_x_m"),
+        col("robot_y_m"),
+        col("robot_yaw_rad"),
+    );
+    let by_path: std::collections::HashMap<String, csv::StringRecord> =
+        rows.iter().map(|r| (r[0].to_string(), r.clone())).collect();
     let mut checked = 0;
     for m in meta.records().map(Result::unwrap) {
         let row = &by_path[&m[cp]];
@@ -82,7 +114,10 @@ fn layout_labels_and_bit_identical_reruns() {
 
     // The empty dataset folder: empty_aug.csv lists >= 22 s recordings that exist.
     let mut aug = csv::Reader::from_path(one.join("empty").join("empty_aug.csv")).unwrap();
-    assert_eq!(aug.headers().unwrap().iter().collect::<Vec<_>>(), ["path", "length"]);
+    assert_eq!(
+        aug.headers().unwrap().iter().collect::<Vec<_>>(),
+        ["path", "length"]
+    );
     for r in aug.records().map(Result::unwrap) {
         assert!(r[1].parse::<f64>().unwrap() >= 22.0);
         assert!(one.join("empty").join(&r[0]).is_file());
@@ -97,9 +132,16 @@ fn two_shards_merged_equal_one_run() {
     generate(&cfg, &opts(&whole)).unwrap();
     let shards: Vec<PathBuf> = (0..2).map(|i| tmp.path().join(format!("s{i}"))).collect();
     for (i, dir) in shards.iter().enumerate() {
-        let o = GenerateOptions { shard: i, num_shards: 2, ..opts(dir) };
+        let o = GenerateOptions {
+            shard: i,
+            num_shards: 2,
+            ..opts(dir)
+        };
         let s = generate(&cfg, &o).unwrap();
-        assert!(s.manifest.is_none(), "a shard alone is not a finished dataset");
+        assert!(
+            s.manifest.is_none(),
+            "a shard alone is not a finished dataset"
+        );
         assert!(!dir.join("data.csv").exists());
     }
     let merged = tmp.path().join("merged");
@@ -120,19 +162,31 @@ fn a_killed_run_resumed_equals_an_uninterrupted_one() {
     generate(&cfg, &opts(&killed)).unwrap();
     std::fs::remove_file(killed.join("manifest.json")).unwrap();
     std::fs::remove_file(killed.join("data.csv")).unwrap();
-    let mut markers: Vec<_> = std::fs::read_dir(killed.join("meta/recordings")).unwrap().flatten().map(|e| e.path()).collect();
+    let mut markers: Vec<_> = std::fs::read_dir(killed.join("meta/recordings"))
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .collect();
     markers.sort();
     for m in &markers[markers.len() / 2..] {
         std::fs::remove_file(m).unwrap();
     }
-    let some_clip = std::fs::read_dir(&killed).unwrap().flatten().map(|e| e.path()).find(|p| p.join("audio.wav").is_file()).unwrap();
+    let some_clip = std::fs::read_dir(&killed)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .find(|p| p.join("audio.wav").is_file())
+        .unwrap();
     std::fs::write(some_clip.join(".audio.wav.partial"), b"half a file").unwrap();
 
     // Without --resume the folder is refused, and nothing is touched.
     let err = generate(&cfg, &opts(&killed)).unwrap_err().to_string();
     assert!(err.contains("--resume"), "{err}");
     assert!(!killed.join("manifest.json").exists());
-    let o = GenerateOptions { resume: true, ..opts(&killed) };
+    let o = GenerateOptions {
+        resume: true,
+        ..opts(&killed)
+    };
     let s = generate(&cfg, &o).unwrap();
     assert!(s.skipped > 0 && s.rendered > 0);
     assert_same_tree(&whole, &killed);

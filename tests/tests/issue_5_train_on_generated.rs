@@ -13,8 +13,24 @@ fn small_model_beats_chance_on_a_held_out_generated_room() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("synth");
     // The `tiny` preset with 3 rooms and 1.5 min of walking per room: 1260 clips.
-    let gen_cfg = GenConfig { rooms: 3, minutes: 1.5, empty_fraction: 0.25, emptycond_s: 23.0, ..GenConfig::default() };
-    generate(&gen_cfg, &GenerateOptions { out: data.clone(), shard: 0, num_shards: 1, resume: false, progress: false }).unwrap();
+    let gen_cfg = GenConfig {
+        rooms: 3,
+        minutes: 1.5,
+        empty_fraction: 0.25,
+        emptycond_s: 23.0,
+        ..GenConfig::default()
+    };
+    generate(
+        &gen_cfg,
+        &GenerateOptions {
+            out: data.clone(),
+            shard: 0,
+            num_shards: 1,
+            resume: false,
+            progress: false,
+        },
+    )
+    .unwrap();
 
     let mut cfg = ExperimentConfig::default();
     cfg.data.data_dir = data;
@@ -28,9 +44,19 @@ fn small_model_beats_chance_on_a_held_out_generated_room() {
     cfg.optim.epochs = 6;
     cfg.optim.eval_every_epoch = false;
     cfg.out = tmp.path().join("run");
-    let s = training::train(&cfg, &TrainOptions { quiet: true, ..Default::default() }).unwrap();
+    let s = training::train(
+        &cfg,
+        &TrainOptions {
+            quiet: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
     let r = s.test.expect("test report");
     eprintln!("{}", r.to_markdown());
     let mae = r.overall.mae_deg.unwrap();
-    assert!(mae < 70.0, "held-out MAE {mae:.1}° is not clearly below the 90° of chance");
+    assert!(
+        mae < 70.0,
+        "held-out MAE {mae:.1}° is not clearly below the 90° of chance"
+    );
 }

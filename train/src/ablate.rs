@@ -57,15 +57,36 @@ pub struct Budget {
 impl Budget {
     /// A few minutes on 2 CPU cores: 3 rooms × 0.4 min, 3 epochs, batch 8.
     pub fn tiny() -> Budget {
-        Budget { rooms: 3, minutes: 0.4, epochs: 3, steps: None, batch: 8, lr: 1e-3 }
+        Budget {
+            rooms: 3,
+            minutes: 0.4,
+            epochs: 3,
+            steps: None,
+            batch: 8,
+            lr: 1e-3,
+        }
     }
     /// Tens of minutes on 2 cores: 4 rooms × 1 min, 8 epochs.
     pub fn small() -> Budget {
-        Budget { rooms: 4, minutes: 1.0, epochs: 8, steps: None, batch: 8, lr: 1e-3 }
+        Budget {
+            rooms: 4,
+            minutes: 1.0,
+            epochs: 8,
+            steps: None,
+            batch: 8,
+            lr: 1e-3,
+        }
     }
     /// Hours on a CPU, minutes on a GPU: 8 rooms × 4 min, 20 epochs, batch 16.
     pub fn medium() -> Budget {
-        Budget { rooms: 8, minutes: 4.0, epochs: 20, steps: None, batch: 16, lr: 1e-3 }
+        Budget {
+            rooms: 8,
+            minutes: 4.0,
+            epochs: 20,
+            steps: None,
+            batch: 16,
+            lr: 1e-3,
+        }
     }
 
     /// Parses `PRESET[,key=value…]` or `key=value[,…]` (over `tiny`). Presets: `tiny`, `small`,
@@ -73,13 +94,24 @@ impl Budget {
     /// `batch`, `lr`. Example: `small,epochs=4,steps=20`.
     pub fn parse(s: &str) -> Result<Budget> {
         let mut b = Budget::tiny();
-        for (i, part) in s.split(',').map(str::trim).filter(|p| !p.is_empty()).enumerate() {
+        for (i, part) in s
+            .split(',')
+            .map(str::trim)
+            .filter(|p| !p.is_empty())
+            .enumerate()
+        {
             let Some((k, v)) = part.split_once('=') else {
                 b = match part {
                     "tiny" if i == 0 => Budget::tiny(),
                     "small" if i == 0 => Budget::small(),
                     "medium" if i == 0 => Budget::medium(),
-                    _ => return Err(Error::invalid("--budget", part, "use a preset (tiny, small, medium) first, then key=value (rooms, minutes, epochs, steps, batch, lr)")),
+                    _ => {
+                        return Err(Error::invalid(
+                            "--budget",
+                            part,
+                            "use a preset (tiny, small, medium) first, then key=value (rooms, minutes, epochs, steps, batch, lr)",
+                        ));
+                    }
                 };
                 continue;
             };
@@ -87,12 +119,26 @@ impl Budget {
             let bad = |why: &str| Error::invalid(&format!("--budget {k}"), v, why);
             match k {
                 "rooms" => b.rooms = v.parse().map_err(|_| bad("must be an integer >= 2"))?,
-                "minutes" => b.minutes = v.parse().map_err(|_| bad("must be a number of minutes"))?,
+                "minutes" => {
+                    b.minutes = v.parse().map_err(|_| bad("must be a number of minutes"))?
+                }
                 "epochs" => b.epochs = v.parse().map_err(|_| bad("must be an integer >= 1"))?,
-                "steps" => b.steps = if v == "all" { None } else { Some(v.parse().map_err(|_| bad("must be an integer or `all`"))?) },
+                "steps" => {
+                    b.steps = if v == "all" {
+                        None
+                    } else {
+                        Some(v.parse().map_err(|_| bad("must be an integer or `all`"))?)
+                    }
+                }
                 "batch" => b.batch = v.parse().map_err(|_| bad("must be an integer >= 1"))?,
                 "lr" => b.lr = v.parse().map_err(|_| bad("must be a number"))?,
-                _ => return Err(Error::invalid("--budget", k, "unknown key: use rooms, minutes, epochs, steps, batch, lr")),
+                _ => {
+                    return Err(Error::invalid(
+                        "--budget",
+                        k,
+                        "unknown key: use rooms, minutes, epochs, steps, batch, lr",
+                    ));
+                }
             }
         }
         b.validate()?;
@@ -102,13 +148,28 @@ impl Budget {
     /// Checks the ranges.
     pub fn validate(&self) -> Result<()> {
         if self.rooms < 2 {
-            return Err(Error::invalid("budget.rooms", self.rooms, "needs at least 2 rooms (train + held out)"));
+            return Err(Error::invalid(
+                "budget.rooms",
+                self.rooms,
+                "needs at least 2 rooms (train + held out)",
+            ));
         }
         if !(self.minutes.is_finite() && self.minutes > 0.0) {
-            return Err(Error::invalid("budget.minutes", self.minutes, "must be positive"));
+            return Err(Error::invalid(
+                "budget.minutes",
+                self.minutes,
+                "must be positive",
+            ));
         }
         if self.epochs == 0 || self.batch == 0 || self.steps == Some(0) {
-            return Err(Error::invalid("budget", format!("epochs {} batch {} steps {:?}", self.epochs, self.batch, self.steps), "must be >= 1"));
+            return Err(Error::invalid(
+                "budget",
+                format!(
+                    "epochs {} batch {} steps {:?}",
+                    self.epochs, self.batch, self.steps
+                ),
+                "must be >= 1",
+            ));
         }
         Ok(())
     }
@@ -172,18 +233,32 @@ pub struct Variant {
 pub fn layout_label(layout: &str) -> String {
     let p = Path::new(layout);
     let base = if p.is_file() || layout.ends_with(".toml") {
-        p.file_stem().map_or(layout.to_string(), |s| s.to_string_lossy().to_string())
+        p.file_stem()
+            .map_or(layout.to_string(), |s| s.to_string_lossy().to_string())
     } else {
         layout.to_string()
     };
-    base.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '-' }).collect()
+    base.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '-'
+            }
+        })
+        .collect()
 }
 
 /// The rows of a run: one per layout (both switches on), then one per factor on the first layout.
 pub fn variants(layouts: &[String], factors: &[Factor]) -> Vec<Variant> {
     let mut v: Vec<Variant> = layouts
         .iter()
-        .map(|l| Variant { name: layout_label(l), layout: l.clone(), background_sub: true, empty_aug: true })
+        .map(|l| Variant {
+            name: layout_label(l),
+            layout: l.clone(),
+            background_sub: true,
+            empty_aug: true,
+        })
         .collect();
     if let Some(first) = layouts.first() {
         for f in factors {
@@ -310,11 +385,30 @@ impl PairCheck {
 pub fn check_paired(a: &Path, b: &Path) -> Result<PairCheck> {
     let read = |d: &Path| -> Result<(Vec<String>, Vec<Vec<String>>)> {
         let p = d.join("meta").join("clips.csv");
-        let mut r = csv::Reader::from_path(&p).map_err(|source| Error::Csv { path: p.clone(), source })?;
-        let h = r.headers().map_err(|source| Error::Csv { path: p.clone(), source })?.iter().map(String::from).collect();
+        let mut r = csv::Reader::from_path(&p).map_err(|source| Error::Csv {
+            path: p.clone(),
+            source,
+        })?;
+        let h = r
+            .headers()
+            .map_err(|source| Error::Csv {
+                path: p.clone(),
+                source,
+            })?
+            .iter()
+            .map(String::from)
+            .collect();
         let mut rows = Vec::new();
         for rec in r.records() {
-            rows.push(rec.map_err(|source| Error::Csv { path: p.clone(), source })?.iter().map(String::from).collect());
+            rows.push(
+                rec.map_err(|source| Error::Csv {
+                    path: p.clone(),
+                    source,
+                })?
+                .iter()
+                .map(String::from)
+                .collect(),
+            );
         }
         Ok((h, rows))
     };
@@ -335,14 +429,18 @@ pub fn check_paired(a: &Path, b: &Path) -> Result<PairCheck> {
             diff.push(col.clone());
         }
     }
-    Ok(PairCheck { clips: ra.len(), differing_columns: diff })
+    Ok(PairCheck {
+        clips: ra.len(),
+        differing_columns: diff,
+    })
 }
 
 /// Generates (or reuses) the dataset of `cfg` in `dir`. A folder holding a finished dataset of
 /// the same config is reused; one of another config is replaced (it lives under ablate's `out`).
 /// Returns whether anything was rendered (false = reused).
 pub fn generate_dataset(cfg: &GenConfig, dir: &Path, progress: bool) -> Result<bool> {
-    let text = toml::to_string_pretty(cfg).map_err(|e| Error::invalid("generator config", "", &e.to_string()))?;
+    let text = toml::to_string_pretty(cfg)
+        .map_err(|e| Error::invalid("generator config", "", &e.to_string()))?;
     let stored = std::fs::read_to_string(dir.join("meta").join("config.toml")).ok();
     if stored.as_deref() == Some(text.as_str()) && dir.join("manifest.json").is_file() {
         return Ok(false);
@@ -350,8 +448,15 @@ pub fn generate_dataset(cfg: &GenConfig, dir: &Path, progress: bool) -> Result<b
     if dir.exists() && stored.as_deref() != Some(text.as_str()) {
         std::fs::remove_dir_all(dir).map_err(Error::io(dir))?;
     }
-    let opts = GenerateOptions { out: dir.to_path_buf(), shard: 0, num_shards: 1, resume: true, progress };
-    generate(cfg, &opts).map_err(|e| Error::invalid("sneak-gen generate", dir.display(), &e.to_string()))?;
+    let opts = GenerateOptions {
+        out: dir.to_path_buf(),
+        shard: 0,
+        num_shards: 1,
+        resume: true,
+        progress,
+    };
+    generate(cfg, &opts)
+        .map_err(|e| Error::invalid("sneak-gen generate", dir.display(), &e.to_string()))?;
     Ok(true)
 }
 
@@ -405,7 +510,12 @@ pub struct AblationReport {
 }
 
 fn baselines_for(cfg: &ExperimentConfig, mics: usize) -> Result<Vec<EvalReport>> {
-    let d = DataConfig { data_dir: cfg.data.data_dir.clone(), test_rooms: cfg.data.test_rooms.clone(), subsample: cfg.data.subsample, ..Default::default() };
+    let d = DataConfig {
+        data_dir: cfg.data.data_dir.clone(),
+        test_rooms: cfg.data.test_rooms.clone(),
+        subsample: cfg.data.subsample,
+        ..Default::default()
+    };
     let mut rs = crate::baselines::run(&d, cfg.optim.seed)?;
     if mics < 2 {
         rs.retain(|r| r.name.starts_with("Uniform"));
@@ -414,7 +524,9 @@ fn baselines_for(cfg: &ExperimentConfig, mics: usize) -> Result<Vec<EvalReport>>
 }
 
 fn run_is_current(c: &ExperimentConfig) -> bool {
-    let Ok(old) = ExperimentConfig::load(&c.out.join("config.json")) else { return false };
+    let Ok(old) = ExperimentConfig::load(&c.out.join("config.json")) else {
+        return false;
+    };
     old == *c && c.out.join("summary.json").is_file() && c.out.join("model.bpk").is_file()
 }
 
@@ -428,10 +540,17 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
     let mut names: Vec<&str> = vs.iter().map(|v| v.name.as_str()).collect();
     names.sort();
     if names.windows(2).any(|w| w[0] == w[1]) {
-        return Err(Error::invalid("--layouts", cfg.layouts.join(","), "two rows get the same name; give each layout once"));
+        return Err(Error::invalid(
+            "--layouts",
+            cfg.layouts.join(","),
+            "two rows get the same name; give each layout once",
+        ));
     }
     std::fs::create_dir_all(&cfg.out).map_err(Error::io(&cfg.out))?;
-    let mut datasets: BTreeMap<String, (PathBuf, usize, Option<PairCheck>, Option<Vec<EvalReport>>)> = BTreeMap::new();
+    let mut datasets: BTreeMap<
+        String,
+        (PathBuf, usize, Option<PairCheck>, Option<Vec<EvalReport>>),
+    > = BTreeMap::new();
     let mut first_dir: Option<PathBuf> = None;
     let mut rows = Vec::new();
     for v in &vs {
@@ -442,7 +561,12 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
             let generated = generate_dataset(&cfg.gen_config(&v.layout), &dir, !cfg.quiet)?;
             if !cfg.quiet {
                 match generated {
-                    true => eprintln!("ablate: generated {} ({}) in {:.1} s", dir.display(), v.layout, t.elapsed().as_secs_f64()),
+                    true => eprintln!(
+                        "ablate: generated {} ({}) in {:.1} s",
+                        dir.display(),
+                        v.layout,
+                        t.elapsed().as_secs_f64()
+                    ),
                     false => eprintln!("ablate: reusing {} ({})", dir.display(), v.layout),
                 }
             }
@@ -465,11 +589,31 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
             std::fs::remove_dir_all(&c.out).map_err(Error::io(&c.out))?;
         }
         if !cfg.quiet {
-            eprintln!("ablate: {} {} (back-sub {}, empty aug {})", if current { "reusing" } else { "training" }, v.name, v.background_sub, v.empty_aug);
+            eprintln!(
+                "ablate: {} {} (back-sub {}, empty aug {})",
+                if current { "reusing" } else { "training" },
+                v.name,
+                v.background_sub,
+                v.empty_aug
+            );
         }
-        let s = training::train(&c, &TrainOptions { resume: current, quiet: cfg.quiet, ..Default::default() })?;
-        let train_s = if current { 0.0 } else { t.elapsed().as_secs_f64() };
-        let mut model = s.test.clone().ok_or_else(|| Error::Empty(format!("row {}: the held-out split is empty", v.name)))?;
+        let s = training::train(
+            &c,
+            &TrainOptions {
+                resume: current,
+                quiet: cfg.quiet,
+                ..Default::default()
+            },
+        )?;
+        let train_s = if current {
+            0.0
+        } else {
+            t.elapsed().as_secs_f64()
+        };
+        let mut model = s
+            .test
+            .clone()
+            .ok_or_else(|| Error::Empty(format!("row {}: the held-out split is empty", v.name)))?;
         model.name = v.name.clone();
         let baselines = if cfg.baselines {
             let entry = datasets.get_mut(&label).expect("inserted above");
@@ -519,10 +663,18 @@ pub fn write_outputs(out: &Path, report: &AblationReport) -> Result<()> {
 }
 
 /// The baselines' column names, in [`crate::baselines::run`]'s order.
-pub const BASELINES: [&str; 4] = ["Uniform 360°", "Constant front (oracle pair)", "GCC-PHAT (oracle pair)", "SRP-PHAT (all mics)"];
+pub const BASELINES: [&str; 4] = [
+    "Uniform 360°",
+    "Constant front (oracle pair)",
+    "GCC-PHAT (oracle pair)",
+    "SRP-PHAT (all mics)",
+];
 
 fn baseline_mae(row: &AblationRow, name: &str) -> Option<f64> {
-    row.baselines.iter().find(|r| r.name == name).and_then(|r| r.overall.mae_deg)
+    row.baselines
+        .iter()
+        .find(|r| r.name == name)
+        .and_then(|r| r.overall.mae_deg)
 }
 
 /// The summary table (one line per row: per-bucket MAE, near/far and presence accuracy, and the
@@ -543,7 +695,14 @@ pub fn to_markdown(r: &AblationReport) -> String {
     s += "MAE in degrees (person clips of the held-out room), accuracies in %. Baseline columns: overall MAE of the classical baselines on the same clips (– = needs ≥ 2 mics).\n\n";
     s += "| row | layout | mics | back-sub | empty aug | Quiet Sta. | Quiet Dyn. | Normal Sta. | Normal Dyn. | Loud Sta. | Loud Dyn. | **MAE °** | near/far % | presence % | Uniform | Const. front | GCC-PHAT | SRP-PHAT | train / test clips | paired |\n";
     s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    let cols = ["sneaky_static", "sneaky_dynamic", "normal_static", "normal_dynamic", "loud_static", "loud_dynamic"];
+    let cols = [
+        "sneaky_static",
+        "sneaky_dynamic",
+        "normal_static",
+        "normal_dynamic",
+        "loud_static",
+        "loud_dynamic",
+    ];
     for row in &r.rows {
         let m = &row.model;
         s += &format!(
@@ -551,13 +710,22 @@ pub fn to_markdown(r: &AblationReport) -> String {
             row.variant.name,
             row.variant.layout,
             row.mics,
-            if row.variant.background_sub { "on" } else { "off" },
+            if row.variant.background_sub {
+                "on"
+            } else {
+                "off"
+            },
             if row.variant.empty_aug { "on" } else { "off" }
         );
         for c in cols {
             s += &format!(" {} |", f(m.buckets.get(c).and_then(|b| b.mae_deg), 1.0));
         }
-        s += &format!(" **{}** | {} | {} |", f(m.overall.mae_deg, 1.0), f(m.overall.near_far_acc, 100.0), f(m.overall.presence_acc, 100.0));
+        s += &format!(
+            " **{}** | {} | {} |",
+            f(m.overall.mae_deg, 1.0),
+            f(m.overall.near_far_acc, 100.0),
+            f(m.overall.presence_acc, 100.0)
+        );
         for b in BASELINES {
             s += &format!(" {} |", f(baseline_mae(row, b), 1.0));
         }
@@ -572,7 +740,11 @@ pub fn to_markdown(r: &AblationReport) -> String {
     for row in &r.rows {
         let mut reps = vec![row.model.clone()];
         reps.extend(row.baselines.iter().cloned());
-        s += &format!("### {}\n\n{}\n", row.variant.name, eval::table_markdown(&reps));
+        s += &format!(
+            "### {}\n\n{}\n",
+            row.variant.name,
+            eval::table_markdown(&reps)
+        );
     }
     s
 }
@@ -582,7 +754,10 @@ pub fn to_markdown(r: &AblationReport) -> String {
 /// generator's embedded font, so the PNG looks the same everywhere.
 pub fn write_chart(path: &Path, r: &AblationReport) -> Result<()> {
     sneak_gen::font::register();
-    let err = |e: String| Error::Plot { path: path.into(), msg: e };
+    let err = |e: String| Error::Plot {
+        path: path.into(),
+        msg: e,
+    };
     let n = r.rows.len().max(1);
     let w = (180 * n as u32 + 160).max(640);
     let series: [(&str, RGBColor); 4] = [
@@ -597,12 +772,23 @@ pub fn write_chart(path: &Path, r: &AblationReport) -> Result<()> {
             _ => baseline_mae(row, series[k].0),
         }
     };
-    let ymax = r.rows.iter().flat_map(|row| (0..4).filter_map(move |k| value(row, k))).fold(100.0f64, f64::max) * 1.1;
+    let ymax = r
+        .rows
+        .iter()
+        .flat_map(|row| (0..4).filter_map(move |k| value(row, k)))
+        .fold(100.0f64, f64::max)
+        * 1.1;
     {
         let root = BitMapBackend::new(path, (w, 480)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("Overall MAE on the held-out room ({})", r.test_rooms.join(", ")), ("sans-serif", 20))
+            .caption(
+                format!(
+                    "Overall MAE on the held-out room ({})",
+                    r.test_rooms.join(", ")
+                ),
+                ("sans-serif", 20),
+            )
             .margin(16)
             .x_label_area_size(40)
             .y_label_area_size(50)
@@ -631,10 +817,17 @@ pub fn write_chart(path: &Path, r: &AblationReport) -> Result<()> {
                 .draw_series(bars)
                 .map_err(|e| err(e.to_string()))?
                 .label(*name)
-                .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled()));
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled())
+                });
         }
         chart
-            .draw_series(DashedLineSeries::new(vec![(0.0, 90.0), (n as f64, 90.0)], 6, 4, BLACK.mix(0.5).stroke_width(1)))
+            .draw_series(DashedLineSeries::new(
+                vec![(0.0, 90.0), (n as f64, 90.0)],
+                6,
+                4,
+                BLACK.mix(0.5).stroke_width(1),
+            ))
             .map_err(|e| err(e.to_string()))?
             .label("uniform guess (90°)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK.mix(0.5)));
@@ -648,9 +841,23 @@ pub fn write_chart(path: &Path, r: &AblationReport) -> Result<()> {
             .map_err(|e| err(e.to_string()))?;
         for (i, row) in r.rows.iter().enumerate() {
             let (px, py) = chart.backend_coord(&(i as f64 + 0.5, 0.0));
-            let label = format!("{} ({} mic{})", row.variant.name, row.mics, if row.mics == 1 { "" } else { "s" });
-            root.draw(&Text::new(label, (px, py + 8), ("sans-serif", 13).into_font().color(&BLACK).pos(plotters::style::text_anchor::Pos::new(plotters::style::text_anchor::HPos::Center, plotters::style::text_anchor::VPos::Top))))
-                .map_err(|e| err(e.to_string()))?;
+            let label = format!(
+                "{} ({} mic{})",
+                row.variant.name,
+                row.mics,
+                if row.mics == 1 { "" } else { "s" }
+            );
+            root.draw(&Text::new(
+                label,
+                (px, py + 8),
+                ("sans-serif", 13).into_font().color(&BLACK).pos(
+                    plotters::style::text_anchor::Pos::new(
+                        plotters::style::text_anchor::HPos::Center,
+                        plotters::style::text_anchor::VPos::Top,
+                    ),
+                ),
+            ))
+            .map_err(|e| err(e.to_string()))?;
         }
         root.present().map_err(|e| err(e.to_string()))?;
     }
@@ -675,9 +882,20 @@ mod tests {
 
     #[test]
     fn variants_add_factor_rows_on_the_first_layout() {
-        let v = variants(&["stretch4".into(), "front2".into()], &[Factor::NoBackSub, Factor::NoAug]);
+        let v = variants(
+            &["stretch4".into(), "front2".into()],
+            &[Factor::NoBackSub, Factor::NoAug],
+        );
         let names: Vec<&str> = v.iter().map(|v| v.name.as_str()).collect();
-        assert_eq!(names, ["stretch4", "front2", "stretch4-no-backsub", "stretch4-no-aug"]);
+        assert_eq!(
+            names,
+            [
+                "stretch4",
+                "front2",
+                "stretch4-no-backsub",
+                "stretch4-no-aug"
+            ]
+        );
         assert!(!v[2].background_sub && v[2].empty_aug);
         assert!(v[3].background_sub && !v[3].empty_aug);
         assert_eq!(layout_label("my arrays/ring 6.toml"), "ring-6");

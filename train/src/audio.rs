@@ -50,7 +50,10 @@ impl Audio {
                 v
             })
             .collect();
-        Audio { channels, sample_rate: self.sample_rate }
+        Audio {
+            channels,
+            sample_rate: self.sample_rate,
+        }
     }
 }
 
@@ -76,7 +79,10 @@ pub fn normalize_rms(channels: &mut [Vec<f32>]) {
 }
 
 fn wav_err(path: &Path) -> impl FnOnce(hound::Error) -> Error + '_ {
-    move |source| Error::Wav { path: path.to_path_buf(), source }
+    move |source| Error::Wav {
+        path: path.to_path_buf(),
+        source,
+    }
 }
 
 /// Header facts of a WAV file: (channels, sample rate, frames).
@@ -93,11 +99,17 @@ pub fn read_wav_range(path: &Path, start: usize, frames: Option<usize>) -> Resul
     let nch = spec.channels as usize;
     let total = r.duration() as usize;
     if nch == 0 {
-        return Err(Error::WavShape { path: path.into(), what: "0 channels".into() });
+        return Err(Error::WavShape {
+            path: path.into(),
+            what: "0 channels".into(),
+        });
     }
     let start = start.min(total);
     let n = frames.unwrap_or(total - start).min(total - start);
-    r.seek(start as u32).map_err(|e| Error::Io { path: path.into(), source: e })?;
+    r.seek(start as u32).map_err(|e| Error::Io {
+        path: path.into(),
+        source: e,
+    })?;
     let mut channels = vec![Vec::with_capacity(n); nch];
     let count = n * nch;
     match spec.sample_format {
@@ -113,7 +125,10 @@ pub fn read_wav_range(path: &Path, start: usize, frames: Option<usize>) -> Resul
             }
         }
     }
-    Ok(Audio { channels, sample_rate: spec.sample_rate })
+    Ok(Audio {
+        channels,
+        sample_rate: spec.sample_rate,
+    })
 }
 
 /// Reads a whole WAV file.
@@ -155,7 +170,10 @@ mod tests {
     fn wav_round_trip_and_range() {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("a.wav");
-        let a = Audio { channels: vec![(0..50).map(|i| i as f32).collect(), vec![-1.0; 50]], sample_rate: 44100 };
+        let a = Audio {
+            channels: vec![(0..50).map(|i| i as f32).collect(), vec![-1.0; 50]],
+            sample_rate: 44100,
+        };
         write_wav(&p, &a).unwrap();
         assert_eq!(read_wav(&p).unwrap(), a);
         let r = read_wav_range(&p, 10, Some(5)).unwrap();

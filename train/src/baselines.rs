@@ -50,7 +50,9 @@ fn xy(l: &Layout, i: usize) -> (f64, f64) {
 /// The oracle's candidate pairs (see the module doc).
 pub fn oracle_candidates(l: &Layout) -> Vec<PairCandidate> {
     let m = l.mics.len();
-    let (cx, cy) = (0..m).map(|i| xy(l, i)).fold((0.0, 0.0), |s, p| (s.0 + p.0 / m as f64, s.1 + p.1 / m as f64));
+    let (cx, cy) = (0..m).map(|i| xy(l, i)).fold((0.0, 0.0), |s, p| {
+        (s.0 + p.0 / m as f64, s.1 + p.1 / m as f64)
+    });
     let normals = |a: usize, b: usize| -> Vec<f64> {
         let (ax, ay) = xy(l, a);
         let (bx, by) = xy(l, b);
@@ -65,15 +67,27 @@ pub fn oracle_candidates(l: &Layout) -> Vec<PairCandidate> {
         let (bx, by) = xy(l, b);
         let (mx, my) = ((ax + bx) / 2.0 - cx, (ay + by) / 2.0 - cy);
         let ns = normals(a, b);
-        if (ns[0].cos() * mx + ns[0].sin() * my) >= (ns[1].cos() * mx + ns[1].sin() * my) { ns[0] } else { ns[1] }
+        if (ns[0].cos() * mx + ns[0].sin() * my) >= (ns[1].cos() * mx + ns[1].sin() * my) {
+            ns[0]
+        } else {
+            ns[1]
+        }
     };
     if m >= 4 {
         let mut idx: Vec<usize> = (0..m).collect();
         idx.sort_by(|&i, &j| xy(l, j).0.total_cmp(&xy(l, i).0));
         let (f, k) = ((idx[0], idx[1]), (idx[m - 1], idx[m - 2]));
         vec![
-            PairCandidate { a: f.0, b: f.1, facing: outward(f.0, f.1) },
-            PairCandidate { a: k.0, b: k.1, facing: outward(k.0, k.1) },
+            PairCandidate {
+                a: f.0,
+                b: f.1,
+                facing: outward(f.0, f.1),
+            },
+            PairCandidate {
+                a: k.0,
+                b: k.1,
+                facing: outward(k.0, k.1),
+            },
         ]
     } else {
         let mut v = Vec::new();
@@ -91,8 +105,15 @@ pub fn oracle_candidates(l: &Layout) -> Vec<PairCandidate> {
 /// The candidate facing the true azimuth.
 pub fn oracle_pick(c: &[PairCandidate], theta: f64) -> PairCandidate {
     *c.iter()
-        .min_by(|x, y| crate::loss::wrap_deg(x.facing, theta).total_cmp(&crate::loss::wrap_deg(y.facing, theta)))
-        .unwrap_or(&PairCandidate { a: 0, b: 0, facing: 0.0 })
+        .min_by(|x, y| {
+            crate::loss::wrap_deg(x.facing, theta)
+                .total_cmp(&crate::loss::wrap_deg(y.facing, theta))
+        })
+        .unwrap_or(&PairCandidate {
+            a: 0,
+            b: 0,
+            facing: 0.0,
+        })
 }
 
 /// PHAT-weighted cross-correlations of a clip, computed once per clip.
@@ -131,7 +152,11 @@ impl Phat {
             .map(|(x, y)| {
                 let c = x * y.conj();
                 let m = c.norm();
-                if m > 1e-12 { c / m } else { Complex::new(0.0, 0.0) }
+                if m > 1e-12 {
+                    c / m
+                } else {
+                    Complex::new(0.0, 0.0)
+                }
             })
             .collect();
         r[0].im = 0.0;
@@ -140,7 +165,9 @@ impl Phat {
         }
         let mut out = ifft.make_output_vec();
         let _ = ifft.process(&mut r, &mut out);
-        (0..=2 * max_lag).map(|i| out[(i + self.n - max_lag) % self.n]).collect()
+        (0..=2 * max_lag)
+            .map(|i| out[(i + self.n - max_lag) % self.n])
+            .collect()
     }
 }
 
@@ -175,7 +202,9 @@ pub fn gcc_phat(phat: &Phat, l: &Layout, c: PairCandidate) -> f64 {
     let tau = k / fs;
     let (vx, vy) = ((c.facing + PI / 2.0).cos(), (c.facing + PI / 2.0).sin());
     let s = vx * ux + vy * uy;
-    let alpha = (s * SPEED_OF_SOUND * tau / d.max(1e-12)).clamp(-1.0, 1.0).asin();
+    let alpha = (s * SPEED_OF_SOUND * tau / d.max(1e-12))
+        .clamp(-1.0, 1.0)
+        .asin();
     (c.facing + alpha).rem_euclid(2.0 * PI)
 }
 
@@ -205,7 +234,8 @@ pub fn srp_phat(phat: &Phat, l: &Layout) -> f64 {
             let mut p = 0.0;
             for (dv, ml, r) in &pairs {
                 // τ_ab = t_a − t_b = e·(p_b − p_a)/c.
-                let k = (e[0] * dv[0] + e[1] * dv[1] + e[2] * dv[2]) / SPEED_OF_SOUND * fs + *ml as f64;
+                let k =
+                    (e[0] * dv[0] + e[1] * dv[1] + e[2] * dv[2]) / SPEED_OF_SOUND * fs + *ml as f64;
                 let i = k.floor().clamp(0.0, (r.len() - 2) as f64) as usize;
                 let f = (k - i as f64).clamp(0.0, 1.0);
                 p += r[i] as f64 * (1.0 - f) + r[i + 1] as f64 * f;
@@ -225,7 +255,11 @@ pub fn run(cfg: &DataConfig, seed: u64) -> Result<Vec<EvalReport>> {
     let rows = data::read_csv(&cfg.data_dir, cfg.depth_threshold)?;
     let (_, test) = data::split(rows, cfg)?;
     if test.clips.is_empty() {
-        return Err(Error::invalid("test_room", cfg.test_rooms.join(","), "the test split is empty"));
+        return Err(Error::invalid(
+            "test_room",
+            cfg.test_rooms.join(","),
+            "the test split is empty",
+        ));
     }
     let (layout, lpath) = Layout::find(&cfg.data_dir, cfg.layout.as_deref())?.ok_or_else(|| {
         Error::Empty(format!(
@@ -235,13 +269,21 @@ pub fn run(cfg: &DataConfig, seed: u64) -> Result<Vec<EvalReport>> {
     })?;
     let mics = data::dataset_mics(&cfg.data_dir, &test.clips)?;
     if layout.mics.len() != mics {
-        return Err(Error::Config { path: lpath, msg: format!("{} mics, the WAVs have {mics} channels", layout.mics.len()) });
+        return Err(Error::Config {
+            path: lpath,
+            msg: format!("{} mics, the WAVs have {mics} channels", layout.mics.len()),
+        });
     }
     run_on(cfg, &test.clips, &layout, seed)
 }
 
 /// Runs the baselines on given clips with a given layout.
-pub fn run_on(cfg: &DataConfig, clips: &[Clip], layout: &Layout, seed: u64) -> Result<Vec<EvalReport>> {
+pub fn run_on(
+    cfg: &DataConfig,
+    clips: &[Clip],
+    layout: &Layout,
+    seed: u64,
+) -> Result<Vec<EvalReport>> {
     let cands = oracle_candidates(layout);
     let per: Vec<[Prediction; 4]> = clips
         .par_iter()
@@ -249,15 +291,34 @@ pub fn run_on(cfg: &DataConfig, clips: &[Clip], layout: &Layout, seed: u64) -> R
         .map(|(i, c)| {
             let a = data::read_clip(&cfg.data_dir, &c.path)?;
             let phat = Phat::new(&a.channels);
-            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+            let mut rng =
+                ChaCha8Rng::seed_from_u64(seed ^ (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
             let coin = |r: &mut ChaCha8Rng| if r.random::<bool>() { 1.0 } else { -1.0 };
-            let uni = Prediction { theta: rng.random::<f64>() * 2.0 * PI, far_logit: Some(coin(&mut rng)), presence_logit: Some(coin(&mut rng)) };
+            let uni = Prediction {
+                theta: rng.random::<f64>() * 2.0 * PI,
+                far_logit: Some(coin(&mut rng)),
+                presence_logit: Some(coin(&mut rng)),
+            };
             let pick = oracle_pick(&cands, c.theta as f64);
-            let none = |theta: f64| Prediction { theta, far_logit: None, presence_logit: None };
-            Ok([uni, none(pick.facing.rem_euclid(2.0 * PI)), none(gcc_phat(&phat, layout, pick)), none(srp_phat(&phat, layout))])
+            let none = |theta: f64| Prediction {
+                theta,
+                far_logit: None,
+                presence_logit: None,
+            };
+            Ok([
+                uni,
+                none(pick.facing.rem_euclid(2.0 * PI)),
+                none(gcc_phat(&phat, layout, pick)),
+                none(srp_phat(&phat, layout)),
+            ])
         })
         .collect::<Result<Vec<_>>>()?;
-    let names = ["Uniform 360°", "Constant front (oracle pair)", "GCC-PHAT (oracle pair)", "SRP-PHAT (all mics)"];
+    let names = [
+        "Uniform 360°",
+        "Constant front (oracle pair)",
+        "GCC-PHAT (oracle pair)",
+        "SRP-PHAT (all mics)",
+    ];
     Ok((0..4)
         .map(|k| {
             let preds: Vec<Prediction> = per.iter().map(|p| p[k]).collect();
@@ -279,7 +340,9 @@ mod tests {
         l.mics
             .iter()
             .map(|m| {
-                let t = -(theta.cos() * m.position[0] + theta.sin() * m.position[1]) / SPEED_OF_SOUND * fs;
+                let t = -(theta.cos() * m.position[0] + theta.sin() * m.position[1])
+                    / SPEED_OF_SOUND
+                    * fs;
                 (0..n)
                     .map(|i| {
                         let x = i as f64 + 100.0 - t;
@@ -297,14 +360,25 @@ mod tests {
         let l = Layout::square4(0.1, 1.0);
         let cands = oracle_candidates(&l);
         assert_eq!(cands.len(), 2);
-        assert!(crate::loss::wrap_deg(cands[0].facing, 0.0) < 1e-6, "{cands:?}");
+        assert!(
+            crate::loss::wrap_deg(cands[0].facing, 0.0) < 1e-6,
+            "{cands:?}"
+        );
         for deg in [20.0f64, 100.0, 200.0, 300.0] {
             let th = deg.to_radians();
             let phat = Phat::new(&plane_wave(&l, th));
             let srp = srp_phat(&phat, &l);
-            assert!(crate::loss::wrap_deg(srp, th) < 4.0, "{deg}: srp {}", srp.to_degrees());
+            assert!(
+                crate::loss::wrap_deg(srp, th) < 4.0,
+                "{deg}: srp {}",
+                srp.to_degrees()
+            );
             let g = gcc_phat(&phat, &l, oracle_pick(&cands, th));
-            assert!(crate::loss::wrap_deg(g, th) < 12.0, "{deg}: gcc {}", g.to_degrees());
+            assert!(
+                crate::loss::wrap_deg(g, th) < 12.0,
+                "{deg}: gcc {}",
+                g.to_degrees()
+            );
         }
     }
 }

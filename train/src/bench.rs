@@ -48,12 +48,21 @@ fn median(mut v: Vec<f64>) -> f64 {
 pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result<BenchResult> {
     let fk = FeatureKind::Paper;
     let shape = FeatureShape::new(mics, fk, CLIP_SAMPLES);
-    let spec = NetSpec { model: ModelConfig { kind, ..Default::default() }, mics, in_channels: fk.channels() };
+    let spec = NetSpec {
+        model: ModelConfig {
+            kind,
+            ..Default::default()
+        },
+        mics,
+        in_channels: fk.channels(),
+    };
     let device = Device::flex().autodiff();
     device.seed(0);
     let mut net = spec.init(&device);
     let params = crate::model::trainable_params(&net);
-    let mut optim = AdamConfig::new().with_weight_decay(Some(WeightDecayConfig::new(1e-3))).init();
+    let mut optim = AdamConfig::new()
+        .with_weight_decay(Some(WeightDecayConfig::new(1e-3)))
+        .init();
     let dims = |b: usize| [b, mics, shape.channels, shape.bins, shape.frames];
     let cfg = LossConfig::default();
     let mut times = Vec::new();
@@ -82,13 +91,23 @@ pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result
         let x = Tensor::<5>::random(dims(1), Distribution::Normal(0.0, 1.0), &plain);
         let t0 = Instant::now();
         let o = inet.forward(x.clone(), x);
-        let _: Vec<f32> = o.presence.into_data().try_to_vec::<f32>().unwrap_or_default();
+        let _: Vec<f32> = o
+            .presence
+            .into_data()
+            .try_to_vec::<f32>()
+            .unwrap_or_default();
         if i > 0 {
             it.push(t0.elapsed().as_secs_f64());
         }
     }
     let infer = median(it);
-    let audio: Vec<Vec<f32>> = (0..mics).map(|m| (0..CLIP_SAMPLES).map(|i| ((i * (m + 3)) % 97) as f32 / 97.0 - 0.5).collect()).collect();
+    let audio: Vec<Vec<f32>> = (0..mics)
+        .map(|m| {
+            (0..CLIP_SAMPLES)
+                .map(|i| ((i * (m + 3)) % 97) as f32 / 97.0 - 0.5)
+                .collect()
+        })
+        .collect();
     let mut stft = Stft::new();
     let t0 = Instant::now();
     for _ in 0..5 {

@@ -9,8 +9,7 @@ use std::path::PathBuf;
 
 /// Arguments of `sneak-train ablate`.
 #[derive(clap::Args)]
-#[command(
-    long_about = "Mic-layout ablation on paired synthetic datasets.\n\n\
+#[command(long_about = "Mic-layout ablation on paired synthetic datasets.\n\n\
 For each layout, sneak-gen renders a dataset from one generator config that differs only in \
 scene.layout (same rooms, walks, footsteps and noise draws; checked from meta/clips.csv). The \
 same model is trained with the same budget on each, evaluated on the held-out synthetic room, \
@@ -19,11 +18,15 @@ without the learned background subtraction (backsub) or the empty-room augmentat
 Writes OUT/ablation.md, OUT/ablation.json and OUT/ablation.png; datasets in OUT/data/<layout>/ \
 and runs in OUT/runs/<row>/ are reused by a rerun with the same settings.\n\n\
 Example (the paper's 1/2/4-mic and component ablation, a few minutes on 2 cores):\n  \
-sneak-train ablate --layouts mono,front2,stretch4 --factors backsub,aug --budget tiny --out runs/ablate"
-)]
+sneak-train ablate --layouts mono,front2,stretch4 --factors backsub,aug --budget tiny --out runs/ablate")]
 pub struct AblateArgs {
     /// Layouts, comma-separated: sneak-gen presets (stretch4, front2, mono, tetra4, line4, circle8, …) or layout TOML files.
-    #[arg(long, value_delimiter = ',', default_value = "stretch4,front2,mono", value_name = "NAME|FILE,…")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "stretch4,front2,mono",
+        value_name = "NAME|FILE,…"
+    )]
     layouts: Vec<String>,
     /// Extra rows on the first layout: backsub (learned background subtraction off), aug (empty-room augmentation off).
     #[arg(long, value_delimiter = ',', value_name = "backsub,aug")]
@@ -63,16 +66,25 @@ pub struct AblateArgs {
 /// Runs `ablate`.
 pub fn run(a: AblateArgs) -> Result<()> {
     let budget = Budget::parse(&a.budget)?;
-    let layouts: Vec<&str> = a.layouts.iter().map(String::as_str).filter(|s| !s.trim().is_empty()).collect();
+    let layouts: Vec<&str> = a
+        .layouts
+        .iter()
+        .map(String::as_str)
+        .filter(|s| !s.trim().is_empty())
+        .collect();
     let mut cfg = AblateConfig::new(a.out.clone(), &layouts, budget);
     cfg.factors = a
         .factors
         .iter()
         .filter(|s| !s.trim().is_empty())
-        .map(|s| Factor::parse(s).with_context(|| format!("unknown --factors entry {s:?}: use backsub, aug")))
+        .map(|s| {
+            Factor::parse(s)
+                .with_context(|| format!("unknown --factors entry {s:?}: use backsub, aug"))
+        })
         .collect::<Result<_>>()?;
     if let Some(p) = &a.gen_config {
-        cfg.generator = sneak_gen::config::GenConfig::load(p).with_context(|| format!("reading {}", p.display()))?;
+        cfg.generator = sneak_gen::config::GenConfig::load(p)
+            .with_context(|| format!("reading {}", p.display()))?;
     }
     if let Some(s) = a.seed {
         cfg.generator.seed = s;

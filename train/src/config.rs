@@ -67,7 +67,9 @@ impl Default for DataConfig {
 impl DataConfig {
     /// The empty-room folder: `empty_dir` or `<data_dir>/empty`.
     pub fn empty_dir(&self) -> PathBuf {
-        self.empty_dir.clone().unwrap_or_else(|| self.data_dir.join("empty"))
+        self.empty_dir
+            .clone()
+            .unwrap_or_else(|| self.data_dir.join("empty"))
     }
 }
 
@@ -81,7 +83,9 @@ pub struct FeatureConfig {
 
 impl Default for FeatureConfig {
     fn default() -> Self {
-        FeatureConfig { kind: FeatureKind::Paper }
+        FeatureConfig {
+            kind: FeatureKind::Paper,
+        }
     }
 }
 
@@ -102,7 +106,12 @@ pub struct LossConfig {
 
 impl Default for LossConfig {
     fn default() -> Self {
-        LossConfig { reg_w: 1e-3, depth_w: 0.5, cls_w: 1.5, cls_pos_weight: None }
+        LossConfig {
+            reg_w: 1e-3,
+            depth_w: 0.5,
+            cls_w: 1.5,
+            cls_pos_weight: None,
+        }
     }
 }
 
@@ -185,10 +194,15 @@ impl ExperimentConfig {
     pub fn load(path: &Path) -> Result<Self> {
         let text = std::fs::read_to_string(path).map_err(Error::io(path))?;
         if path.extension().is_some_and(|e| e == "json") {
-            serde_json::from_str(&text)
-                .map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })
+            serde_json::from_str(&text).map_err(|e| Error::Config {
+                path: path.into(),
+                msg: e.to_string(),
+            })
         } else {
-            toml::from_str(&text).map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })
+            toml::from_str(&text).map_err(|e| Error::Config {
+                path: path.into(),
+                msg: e.to_string(),
+            })
         }
     }
 
@@ -202,26 +216,54 @@ impl ExperimentConfig {
     pub fn validate(&self) -> Result<()> {
         let d = &self.data;
         if d.subsample == 0 {
-            return Err(Error::invalid("data.subsample", d.subsample, "must be >= 1"));
+            return Err(Error::invalid(
+                "data.subsample",
+                d.subsample,
+                "must be >= 1",
+            ));
         }
         if d.subsample_empty == 0 {
-            return Err(Error::invalid("data.subsample_empty", d.subsample_empty, "must be >= 1"));
+            return Err(Error::invalid(
+                "data.subsample_empty",
+                d.subsample_empty,
+                "must be >= 1",
+            ));
         }
         if !(0.0..=1.0).contains(&d.empty_aug_prob) {
-            return Err(Error::invalid("data.empty_aug_prob", d.empty_aug_prob, "must be in [0, 1]"));
+            return Err(Error::invalid(
+                "data.empty_aug_prob",
+                d.empty_aug_prob,
+                "must be in [0, 1]",
+            ));
         }
         if !(0.0..=1.0).contains(&d.empty_w) {
-            return Err(Error::invalid("data.empty_w", d.empty_w, "must be in [0, 1]"));
+            return Err(Error::invalid(
+                "data.empty_w",
+                d.empty_w,
+                "must be in [0, 1]",
+            ));
         }
         let o = &self.optim;
         if o.batch_size == 0 {
-            return Err(Error::invalid("optim.batch_size", o.batch_size, "must be >= 1"));
+            return Err(Error::invalid(
+                "optim.batch_size",
+                o.batch_size,
+                "must be >= 1",
+            ));
         }
         if o.test_batch_size == 0 {
-            return Err(Error::invalid("optim.test_batch_size", o.test_batch_size, "must be >= 1"));
+            return Err(Error::invalid(
+                "optim.test_batch_size",
+                o.test_batch_size,
+                "must be >= 1",
+            ));
         }
         if !(o.lr > 0.0 && o.lr.is_finite()) {
-            return Err(Error::invalid("optim.lr", o.lr, "must be a positive number"));
+            return Err(Error::invalid(
+                "optim.lr",
+                o.lr,
+                "must be a positive number",
+            ));
         }
         Ok(())
     }

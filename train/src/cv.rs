@@ -8,11 +8,24 @@ use crate::eval::{self, EvalReport};
 use crate::training::{self, TrainOptions};
 
 /// Runs one fold per room (or per room of `rooms` when non-empty) and averages.
-pub fn cross_validate(cfg: &ExperimentConfig, rooms: &[String], opts: &TrainOptions) -> Result<EvalReport> {
-    let all = data::rooms(&data::read_csv(&cfg.data.data_dir, cfg.data.depth_threshold)?);
-    let rooms: Vec<String> = if rooms.is_empty() { all } else { rooms.to_vec() };
+pub fn cross_validate(
+    cfg: &ExperimentConfig,
+    rooms: &[String],
+    opts: &TrainOptions,
+) -> Result<EvalReport> {
+    let all = data::rooms(&data::read_csv(
+        &cfg.data.data_dir,
+        cfg.data.depth_threshold,
+    )?);
+    let rooms: Vec<String> = if rooms.is_empty() {
+        all
+    } else {
+        rooms.to_vec()
+    };
     if rooms.len() < 2 && cfg.data.test_rooms.is_empty() {
-        return Err(Error::Empty("cross-validation needs at least 2 rooms".into()));
+        return Err(Error::Empty(
+            "cross-validation needs at least 2 rooms".into(),
+        ));
     }
     let mut reports = Vec::new();
     for room in &rooms {
@@ -30,13 +43,20 @@ pub fn cross_validate(cfg: &ExperimentConfig, rooms: &[String], opts: &TrainOpti
     }
     let avg = EvalReport::average("cv mean", &reports);
     std::fs::create_dir_all(&cfg.out).map_err(Error::io(&cfg.out))?;
-    let mut md = eval::table_markdown(&reports.iter().cloned().chain(std::iter::once(avg.clone())).collect::<Vec<_>>());
+    let mut md = eval::table_markdown(
+        &reports
+            .iter()
+            .cloned()
+            .chain(std::iter::once(avg.clone()))
+            .collect::<Vec<_>>(),
+    );
     md += "\n";
     md += &avg.to_markdown();
     let p = cfg.out.join("cv.md");
     std::fs::write(&p, md).map_err(Error::io(&p))?;
     let p = cfg.out.join("cv.json");
-    let j = serde_json::to_string_pretty(&(reports, &avg)).map_err(|e| Error::Numeric(e.to_string()))?;
+    let j = serde_json::to_string_pretty(&(reports, &avg))
+        .map_err(|e| Error::Numeric(e.to_string()))?;
     std::fs::write(&p, j).map_err(Error::io(&p))?;
     Ok(avg)
 }

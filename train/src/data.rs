@@ -86,7 +86,15 @@ pub struct PathMeta {
 impl PathMeta {
     /// The evaluation bucket: `{move}_{robot}` or `empty_{robot}`.
     pub fn bucket(&self) -> String {
-        format!("{}_{}", self.movement.as_str(), if self.robot_static { "static" } else { "dynamic" })
+        format!(
+            "{}_{}",
+            self.movement.as_str(),
+            if self.robot_static {
+                "static"
+            } else {
+                "dynamic"
+            }
+        )
     }
 }
 
@@ -96,7 +104,9 @@ pub fn parse_path(path: &str) -> std::result::Result<PathMeta, String> {
     let robot = |s: &str| match s {
         "static" => Ok(true),
         "dynamic" => Ok(false),
-        o => Err(format!("robot field {o:?} is neither `static` nor `dynamic`")),
+        o => Err(format!(
+            "robot field {o:?} is neither `static` nor `dynamic`"
+        )),
     };
     match f.len() {
         7 => {
@@ -105,7 +115,11 @@ pub fn parse_path(path: &str) -> std::result::Result<PathMeta, String> {
                 "sneaky" => Movement::Sneaky,
                 "normal" => Movement::Normal,
                 "loud" => Movement::Loud,
-                o => return Err(format!("movement field {o:?} is not still|sneaky|normal|loud")),
+                o => {
+                    return Err(format!(
+                        "movement field {o:?} is not still|sneaky|normal|loud"
+                    ));
+                }
             };
             Ok(PathMeta {
                 date: f[0].into(),
@@ -119,7 +133,10 @@ pub fn parse_path(path: &str) -> std::result::Result<PathMeta, String> {
         }
         6 => {
             if f[2] != "empty" {
-                return Err(format!("6-field path must have `empty` as 3rd field, found {:?}", f[2]));
+                return Err(format!(
+                    "6-field path must have `empty` as 3rd field, found {:?}",
+                    f[2]
+                ));
             }
             Ok(PathMeta {
                 date: f[0].into(),
@@ -131,7 +148,9 @@ pub fn parse_path(path: &str) -> std::result::Result<PathMeta, String> {
                 idx: f[5].into(),
             })
         }
-        n => Err(format!("expected 7 (person) or 6 (empty) `_`-separated fields, found {n}")),
+        n => Err(format!(
+            "expected 7 (person) or 6 (empty) `_`-separated fields, found {n}"
+        )),
     }
 }
 
@@ -161,28 +180,56 @@ pub struct Clip {
 /// Reads `DIR/data.csv`.
 pub fn read_csv(data_dir: &Path, depth_threshold: f32) -> Result<Vec<Clip>> {
     let path = data_dir.join("data.csv");
-    let mut rdr = csv::Reader::from_path(&path).map_err(|source| Error::Csv { path: path.clone(), source })?;
-    let headers = rdr.headers().map_err(|source| Error::Csv { path: path.clone(), source })?.clone();
-    let col = |name: &str| -> Result<usize> {
-        headers.iter().position(|h| h.trim() == name).ok_or_else(|| Error::Field {
+    let mut rdr = csv::Reader::from_path(&path).map_err(|source| Error::Csv {
+        path: path.clone(),
+        source,
+    })?;
+    let headers = rdr
+        .headers()
+        .map_err(|source| Error::Csv {
             path: path.clone(),
-            row: 0,
-            field: name.into(),
-            value: String::new(),
-            why: "column missing from the header".into(),
-        })
+            source,
+        })?
+        .clone();
+    let col = |name: &str| -> Result<usize> {
+        headers
+            .iter()
+            .position(|h| h.trim() == name)
+            .ok_or_else(|| Error::Field {
+                path: path.clone(),
+                row: 0,
+                field: name.into(),
+                value: String::new(),
+                why: "column missing from the header".into(),
+            })
     };
-    let (cp, cperson, cx, cd, ce) = (col("path")?, col("person")?, col("centerpoint_x")?, col("depth")?, col("emptycond")?);
+    let (cp, cperson, cx, cd, ce) = (
+        col("path")?,
+        col("person")?,
+        col("centerpoint_x")?,
+        col("depth")?,
+        col("emptycond")?,
+    );
     let cc = col("classes").ok();
     let mut out = Vec::new();
     for (r, rec) in rdr.records().enumerate() {
         let row = r + 1;
-        let rec = rec.map_err(|source| Error::Csv { path: path.clone(), source })?;
+        let rec = rec.map_err(|source| Error::Csv {
+            path: path.clone(),
+            source,
+        })?;
         let get = |c: usize| rec.get(c).unwrap_or("").trim().to_string();
-        let bad = |field: &str, value: String, why: String| Error::Field { path: path.clone(), row, field: field.into(), value, why };
+        let bad = |field: &str, value: String, why: String| Error::Field {
+            path: path.clone(),
+            row,
+            field: field.into(),
+            value,
+            why,
+        };
         let num = |c: usize, field: &str| -> Result<f32> {
             let v = get(c);
-            v.parse::<f32>().map_err(|e| bad(field, v.clone(), e.to_string()))
+            v.parse::<f32>()
+                .map_err(|e| bad(field, v.clone(), e.to_string()))
         };
         let p = get(cp);
         let meta = parse_path(&p).map_err(|why| bad("path", p.clone(), why))?;
@@ -191,15 +238,43 @@ pub fn read_csv(data_dir: &Path, depth_threshold: f32) -> Result<Vec<Clip>> {
             v if v == 1.0 => true,
             v => return Err(bad("person", v.to_string(), "must be 0 or 1".into())),
         };
-        let x = if person { num(cx, "centerpoint_x")? } else { num(cx, "centerpoint_x").unwrap_or(1800.0) };
-        let depth = if person { num(cd, "depth")? } else { num(cd, "depth").unwrap_or(-1.0) };
+        let x = if person {
+            num(cx, "centerpoint_x")?
+        } else {
+            num(cx, "centerpoint_x").unwrap_or(1800.0)
+        };
+        let depth = if person {
+            num(cd, "depth")?
+        } else {
+            num(cd, "depth").unwrap_or(-1.0)
+        };
         let class = match cc {
             Some(c) if !get(c).is_empty() => num(c, "classes")?,
             _ => 0.0,
         };
-        let theta = if person { (2.0 * std::f32::consts::PI * x / PANO_WIDTH).rem_euclid(2.0 * std::f32::consts::PI) } else { 0.0 };
-        let far = if !person || depth < 0.0 { -1.0 } else if depth >= depth_threshold { 1.0 } else { 0.0 };
-        out.push(Clip { path: p, meta, person, theta, centerpoint_x: x, depth, far, emptycond: get(ce), class });
+        let theta = if person {
+            (2.0 * std::f32::consts::PI * x / PANO_WIDTH).rem_euclid(2.0 * std::f32::consts::PI)
+        } else {
+            0.0
+        };
+        let far = if !person || depth < 0.0 {
+            -1.0
+        } else if depth >= depth_threshold {
+            1.0
+        } else {
+            0.0
+        };
+        out.push(Clip {
+            path: p,
+            meta,
+            person,
+            theta,
+            centerpoint_x: x,
+            depth,
+            far,
+            emptycond: get(ce),
+            class,
+        });
     }
     if out.is_empty() {
         return Err(Error::Empty(format!("{}: no data rows", path.display())));
@@ -226,10 +301,19 @@ pub struct SplitSide {
 
 /// Subsamples and filters one side, in the original's order.
 pub fn prepare_side(rows: Vec<Clip>, cfg: &DataConfig) -> SplitSide {
-    let (persons, empties): (Vec<Clip>, Vec<Clip>) = rows.into_iter().partition(|c| c.meta.movement != Movement::Empty);
+    let (persons, empties): (Vec<Clip>, Vec<Clip>) = rows
+        .into_iter()
+        .partition(|c| c.meta.movement != Movement::Empty);
     let persons: Vec<Clip> = persons.into_iter().step_by(cfg.subsample.max(1)).collect();
-    let empties: Vec<Clip> = empties.into_iter().step_by(cfg.subsample_empty.max(1)).collect();
-    let pos_weight = if persons.is_empty() { 1.0 } else { empties.len() as f32 / persons.len() as f32 };
+    let empties: Vec<Clip> = empties
+        .into_iter()
+        .step_by(cfg.subsample_empty.max(1))
+        .collect();
+    let pos_weight = if persons.is_empty() {
+        1.0
+    } else {
+        empties.len() as f32 / persons.len() as f32
+    };
     let mut clips = persons;
     clips.extend(empties);
     if cfg.drop_still {
@@ -243,10 +327,16 @@ pub fn split(rows: Vec<Clip>, cfg: &DataConfig) -> Result<(SplitSide, SplitSide)
     let all = rooms(&rows);
     for r in &cfg.test_rooms {
         if !all.contains(r) {
-            return Err(Error::invalid("test_room", r, &format!("not a room of the dataset (rooms: {})", all.join(", "))));
+            return Err(Error::invalid(
+                "test_room",
+                r,
+                &format!("not a room of the dataset (rooms: {})", all.join(", ")),
+            ));
         }
     }
-    let (test, train): (Vec<Clip>, Vec<Clip>) = rows.into_iter().partition(|c| cfg.test_rooms.contains(&c.meta.room));
+    let (test, train): (Vec<Clip>, Vec<Clip>) = rows
+        .into_iter()
+        .partition(|c| cfg.test_rooms.contains(&c.meta.room));
     Ok((prepare_side(train, cfg), prepare_side(test, cfg)))
 }
 
@@ -255,7 +345,10 @@ pub fn read_clip(data_dir: &Path, clip_path: &str) -> Result<Audio> {
     let p = data_dir.join(clip_path).join("audio.wav");
     let a = audio::read_wav_range(&p, 0, Some(CLIP_SAMPLES))?;
     if a.sample_rate != SAMPLE_RATE {
-        return Err(Error::WavShape { path: p, what: format!("sample rate {} Hz, expected {SAMPLE_RATE}", a.sample_rate) });
+        return Err(Error::WavShape {
+            path: p,
+            what: format!("sample rate {} Hz, expected {SAMPLE_RATE}", a.sample_rate),
+        });
     }
     Ok(a.window(0, CLIP_SAMPLES))
 }
@@ -272,7 +365,13 @@ pub fn profile_of_recording(a: &Audio, n_chunks: usize, kind: FeatureKind) -> Ve
     let n = n_chunks.max(1);
     let chunks: Vec<Vec<f32>> = (0..n)
         .into_par_iter()
-        .map_init(Stft::new, |stft, i| features::features_of(kind, &a.window(i * CLIP_SAMPLES, CLIP_SAMPLES).channels, stft))
+        .map_init(Stft::new, |stft, i| {
+            features::features_of(
+                kind,
+                &a.window(i * CLIP_SAMPLES, CLIP_SAMPLES).channels,
+                stft,
+            )
+        })
         .collect();
     let mut acc = vec![0.0; chunks[0].len()];
     for c in &chunks {
@@ -296,21 +395,47 @@ impl AugBank {
         if !path.is_file() {
             return Ok(None);
         }
-        let mut rdr = csv::Reader::from_path(&path).map_err(|source| Error::Csv { path: path.clone(), source })?;
+        let mut rdr = csv::Reader::from_path(&path).map_err(|source| Error::Csv {
+            path: path.clone(),
+            source,
+        })?;
         let mut files = Vec::new();
         for (r, rec) in rdr.deserialize::<HashMap<String, String>>().enumerate() {
-            let rec = rec.map_err(|source| Error::Csv { path: path.clone(), source })?;
-            let bad = |f: &str, v: &str, why: &str| Error::Field { path: path.clone(), row: r + 1, field: f.into(), value: v.into(), why: why.into() };
-            let p = rec.get("path").ok_or_else(|| bad("path", "", "column missing"))?;
-            let l = rec.get("length").ok_or_else(|| bad("length", "", "column missing"))?;
-            let len: f64 = l.trim().parse().map_err(|_| bad("length", l, "not a number"))?;
+            let rec = rec.map_err(|source| Error::Csv {
+                path: path.clone(),
+                source,
+            })?;
+            let bad = |f: &str, v: &str, why: &str| Error::Field {
+                path: path.clone(),
+                row: r + 1,
+                field: f.into(),
+                value: v.into(),
+                why: why.into(),
+            };
+            let p = rec
+                .get("path")
+                .ok_or_else(|| bad("path", "", "column missing"))?;
+            let l = rec
+                .get("length")
+                .ok_or_else(|| bad("length", "", "column missing"))?;
+            let len: f64 = l
+                .trim()
+                .parse()
+                .map_err(|_| bad("length", l, "not a number"))?;
             if len < 23.0 {
-                return Err(bad("length", l, "augmentation files need >= 23 s (20 s profile + a clip + 1 s)"));
+                return Err(bad(
+                    "length",
+                    l,
+                    "augmentation files need >= 23 s (20 s profile + a clip + 1 s)",
+                ));
             }
             let wav = empty_dir.join(p.trim());
             let (ch, _, _) = audio::wav_info(&wav)?;
             if ch != mics {
-                return Err(Error::WavShape { path: wav, what: format!("{ch} channels, the dataset has {mics}") });
+                return Err(Error::WavShape {
+                    path: wav,
+                    what: format!("{ch} channels, the dataset has {mics}"),
+                });
             }
             files.push((wav, len.floor() as usize));
         }
@@ -363,14 +488,22 @@ pub struct Item {
 
 /// Number of mics of a dataset: the channel count of the first clip's WAV.
 pub fn dataset_mics(data_dir: &Path, clips: &[Clip]) -> Result<usize> {
-    let c = clips.first().ok_or_else(|| Error::Empty("no clips".into()))?;
+    let c = clips
+        .first()
+        .ok_or_else(|| Error::Empty("no clips".into()))?;
     let p = data_dir.join(&c.path).join("audio.wav");
     Ok(audio::wav_info(&p)?.0)
 }
 
 impl ClipSet {
     /// Prepares `clips` (one split side). `augment` loads `empty_aug.csv` when `cfg.empty_aug`.
-    pub fn new(cfg: &DataConfig, clips: Vec<Clip>, kind: FeatureKind, mics: usize, augment: bool) -> Result<ClipSet> {
+    pub fn new(
+        cfg: &DataConfig,
+        clips: Vec<Clip>,
+        kind: FeatureKind,
+        mics: usize,
+        augment: bool,
+    ) -> Result<ClipSet> {
         let shape = FeatureShape::new(mics, kind, CLIP_SAMPLES);
         let empty_dir = cfg.empty_dir();
         let mut keys: Vec<String> = clips.iter().map(|c| c.emptycond.clone()).collect();
@@ -385,15 +518,26 @@ impl ClipSet {
                 let p = empty_dir.join(format!("{key}.wav"));
                 let a = audio::read_wav(&p)?;
                 if a.n_channels() != mics {
-                    return Err(Error::WavShape { path: p, what: format!("{} channels, the dataset has {mics}", a.n_channels()) });
+                    return Err(Error::WavShape {
+                        path: p,
+                        what: format!("{} channels, the dataset has {mics}", a.n_channels()),
+                    });
                 }
                 let n = a.len() / CLIP_SAMPLES;
                 if n == 0 {
-                    return Err(Error::WavShape { path: p, what: "shorter than 1 s".into() });
+                    return Err(Error::WavShape {
+                        path: p,
+                        what: "shorter than 1 s".into(),
+                    });
                 }
                 profile_of_recording(&a, n, kind)
             } else {
-                let chosen: Vec<&str> = sorted_paths.iter().filter(|p| !key.is_empty() && p.contains(key.as_str())).take(n_clips).copied().collect();
+                let chosen: Vec<&str> = sorted_paths
+                    .iter()
+                    .filter(|p| !key.is_empty() && p.contains(key.as_str()))
+                    .take(n_clips)
+                    .copied()
+                    .collect();
                 if chosen.is_empty() {
                     return Err(Error::Empty(format!(
                         "emptycond key {key:?}: no `emptycond` in the name and no clip of this split contains it, so no background profile"
@@ -401,7 +545,13 @@ impl ClipSet {
                 }
                 let maps = chosen
                     .par_iter()
-                    .map_init(Stft::new, |stft, p| Ok(features::features_of(kind, &read_clip(&cfg.data_dir, p)?.channels, stft)))
+                    .map_init(Stft::new, |stft, p| {
+                        Ok(features::features_of(
+                            kind,
+                            &read_clip(&cfg.data_dir, p)?.channels,
+                            stft,
+                        ))
+                    })
                     .collect::<Result<Vec<_>>>()?;
                 let mut acc = vec![0.0; shape.len()];
                 for m in &maps {
@@ -414,7 +564,10 @@ impl ClipSet {
         let aug = if augment && cfg.empty_aug && cfg.empty_aug_prob > 0.0 {
             let b = AugBank::load(&empty_dir, kind, mics)?;
             if b.is_none() {
-                eprintln!("note: {} has no empty_aug.csv; empty-room augmentation is off", empty_dir.display());
+                eprintln!(
+                    "note: {} has no empty_aug.csv; empty-room augmentation is off",
+                    empty_dir.display()
+                );
             }
             b.map(Arc::new)
         } else {
@@ -446,21 +599,30 @@ impl ClipSet {
     /// n_empty / n_person of these clips.
     pub fn empty_person_ratio(&self) -> f32 {
         let p = self.clips.iter().filter(|c| c.person).count();
-        if p == 0 { 1.0 } else { (self.clips.len() - p) as f32 / p as f32 }
+        if p == 0 {
+            1.0
+        } else {
+            (self.clips.len() - p) as f32 / p as f32
+        }
     }
 
     /// Prepares clip `i`. `aug_seed` (training) draws the augmentation decision and the
     /// empty excerpt from a ChaCha8 stream seeded by it, so results do not depend on threads.
     pub fn item(&self, i: usize, aug_seed: Option<u64>, stft: &mut Stft) -> Result<Item> {
         let clip = &self.clips[i];
-        let room_profile = self.profiles.get(&clip.emptycond).cloned().ok_or_else(|| Error::Empty(format!("no profile for key {:?}", clip.emptycond)))?;
+        let room_profile = self
+            .profiles
+            .get(&clip.emptycond)
+            .cloned()
+            .ok_or_else(|| Error::Empty(format!("no profile for key {:?}", clip.emptycond)))?;
         if let (Some(seed), Some(bank)) = (aug_seed, self.aug.as_ref()) {
             let mut rng = ChaCha8Rng::seed_from_u64(seed);
             if rng.random::<f32>() < self.aug_prob {
                 let j = rng.random_range(0..bank.files.len());
                 let (path, len) = &bank.files[j];
                 let s = rng.random_range(20..len.saturating_sub(2).max(21));
-                let mut e = audio::read_wav_range(path, s * CLIP_SAMPLES, Some(CLIP_SAMPLES))?.window(0, CLIP_SAMPLES);
+                let mut e = audio::read_wav_range(path, s * CLIP_SAMPLES, Some(CLIP_SAMPLES))?
+                    .window(0, CLIP_SAMPLES);
                 let mut a = read_clip(&self.data_dir, &clip.path)?;
                 audio::normalize_rms(&mut a.channels);
                 audio::normalize_rms(&mut e.channels);
@@ -472,28 +634,57 @@ impl ClipSet {
                 }
                 let spec = features::features_of(self.kind, &a.channels, stft);
                 let bp = &bank.profiles[j];
-                let profile: Vec<f32> = room_profile.iter().zip(bp.iter()).map(|(r, b)| (1.0 - w) * r + w * b).collect();
-                return Ok(Item { spec: Arc::new(spec), profile: Arc::new(profile), index: i });
+                let profile: Vec<f32> = room_profile
+                    .iter()
+                    .zip(bp.iter())
+                    .map(|(r, b)| (1.0 - w) * r + w * b)
+                    .collect();
+                return Ok(Item {
+                    spec: Arc::new(spec),
+                    profile: Arc::new(profile),
+                    index: i,
+                });
             }
         }
-        if let Some(s) = self.cache.lock().map_err(|_| Error::Numeric("cache poisoned".into()))?.0.get(&i) {
-            return Ok(Item { spec: s.clone(), profile: room_profile, index: i });
+        if let Some(s) = self
+            .cache
+            .lock()
+            .map_err(|_| Error::Numeric("cache poisoned".into()))?
+            .0
+            .get(&i)
+        {
+            return Ok(Item {
+                spec: s.clone(),
+                profile: room_profile,
+                index: i,
+            });
         }
         let a = read_clip(&self.data_dir, &clip.path)?;
         if a.n_channels() != self.shape.mics {
             return Err(Error::WavShape {
                 path: self.data_dir.join(&clip.path).join("audio.wav"),
-                what: format!("{} channels, the dataset has {}", a.n_channels(), self.shape.mics),
+                what: format!(
+                    "{} channels, the dataset has {}",
+                    a.n_channels(),
+                    self.shape.mics
+                ),
             });
         }
         let spec = Arc::new(features::features_of(self.kind, &a.channels, stft));
-        let mut g = self.cache.lock().map_err(|_| Error::Numeric("cache poisoned".into()))?;
+        let mut g = self
+            .cache
+            .lock()
+            .map_err(|_| Error::Numeric("cache poisoned".into()))?;
         let bytes = spec.len() * 4;
         if g.1 + bytes <= self.cache_budget {
             g.1 += bytes;
             g.0.insert(i, spec.clone());
         }
-        Ok(Item { spec, profile: room_profile, index: i })
+        Ok(Item {
+            spec,
+            profile: room_profile,
+            index: i,
+        })
     }
 
     /// Bucket counts, for reports.
@@ -532,7 +723,9 @@ pub fn make_batch(set: &ClipSet, idx: &[usize], aug_seeds: Option<&[u64]>) -> Re
     let items: Vec<Item> = idx
         .par_iter()
         .enumerate()
-        .map_init(Stft::new, |stft, (k, &i)| set.item(i, aug_seeds.map(|s| s[k]), stft))
+        .map_init(Stft::new, |stft, (k, &i)| {
+            set.item(i, aug_seeds.map(|s| s[k]), stft)
+        })
         .collect::<Result<Vec<_>>>()?;
     let n = set.shape.len();
     let mut spec = Vec::with_capacity(n * idx.len());
@@ -548,7 +741,10 @@ pub fn make_batch(set: &ClipSet, idx: &[usize], aug_seeds: Option<&[u64]>) -> Re
         spec,
         profile,
         theta: idx.iter().map(|&i| c(i).theta).collect(),
-        person: idx.iter().map(|&i| if c(i).person { 1.0 } else { 0.0 }).collect(),
+        person: idx
+            .iter()
+            .map(|&i| if c(i).person { 1.0 } else { 0.0 })
+            .collect(),
         far: idx.iter().map(|&i| c(i).far).collect(),
         index: idx.to_vec(),
     })
@@ -558,7 +754,8 @@ pub fn make_batch(set: &ClipSet, idx: &[usize], aug_seeds: Option<&[u64]>) -> Re
 pub fn epoch_order(n: usize, seed: u64, epoch: usize, shuffle: bool) -> Vec<usize> {
     let mut v: Vec<usize> = (0..n).collect();
     if shuffle {
-        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (epoch as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let mut rng =
+            ChaCha8Rng::seed_from_u64(seed ^ (epoch as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
         for i in (1..n).rev() {
             let j = rng.random_range(0..=i);
             v.swap(i, j);
@@ -569,7 +766,9 @@ pub fn epoch_order(n: usize, seed: u64, epoch: usize, shuffle: bool) -> Vec<usiz
 
 /// Per-item augmentation seed: a mix of (seed, epoch, clip index).
 pub fn aug_seed(seed: u64, epoch: usize, index: usize) -> u64 {
-    let mut x = seed ^ 0xD1B5_4A32_D192_ED03u64.wrapping_mul(epoch as u64 + 1) ^ (index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    let mut x = seed
+        ^ 0xD1B5_4A32_D192_ED03u64.wrapping_mul(epoch as u64 + 1)
+        ^ (index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     x ^= x >> 31;
     x = x.wrapping_mul(0xBF58_476D_1CE4_E5B9);
     x ^ (x >> 29)
@@ -595,7 +794,8 @@ impl Loader {
         augment: Option<(u64, usize)>,
         max_batches: Option<usize>,
     ) -> Loader {
-        let mut chunks: Vec<Vec<usize>> = order.chunks(batch.max(1)).map(<[usize]>::to_vec).collect();
+        let mut chunks: Vec<Vec<usize>> =
+            order.chunks(batch.max(1)).map(<[usize]>::to_vec).collect();
         if drop_last && chunks.last().is_some_and(|c| c.len() < batch) {
             chunks.pop();
         }
@@ -606,14 +806,19 @@ impl Loader {
         let (tx, rx) = std::sync::mpsc::sync_channel(2);
         let handle = std::thread::spawn(move || {
             for idx in chunks {
-                let seeds: Option<Vec<u64>> = augment.map(|(s, e)| idx.iter().map(|&i| aug_seed(s, e, i)).collect());
+                let seeds: Option<Vec<u64>> =
+                    augment.map(|(s, e)| idx.iter().map(|&i| aug_seed(s, e, i)).collect());
                 let b = make_batch(&set, &idx, seeds.as_deref());
                 if tx.send(b).is_err() {
                     return;
                 }
             }
         });
-        Loader { rx: Some(rx), handle: Some(handle), n_batches }
+        Loader {
+            rx: Some(rx),
+            handle: Some(handle),
+            n_batches,
+        }
     }
 }
 

@@ -105,6 +105,10 @@ impl Error {
     }
     /// An [`Error::Invalid`] for a setting.
     pub fn invalid(field: &str, value: impl std::fmt::Display, why: &str) -> Error {
-        Error::Invalid { field: field.to_string(), value: value.to_string(), why: why.to_string() }
+        Error::Invalid {
+            field: field.to_string(),
+            value: value.to_string(),
+            why: why.to_string(),
+        }
     }
 }

@@ -66,7 +66,10 @@ pub struct EvalReport {
 }
 
 fn metrics(items: &[(&Clip, &Prediction)]) -> BucketMetrics {
-    let mut m = BucketMetrics { n: items.len(), ..Default::default() };
+    let mut m = BucketMetrics {
+        n: items.len(),
+        ..Default::default()
+    };
     let (mut sd, mut spx) = (0.0, 0.0);
     let (mut nd_ok, mut pres_ok, mut npres) = (0usize, 0usize, 0usize);
     let (mut tp, mut fp, mut fneg) = (0usize, 0usize, 0usize);
@@ -117,7 +120,12 @@ fn metrics(items: &[(&Clip, &Prediction)]) -> BucketMetrics {
 
 impl EvalReport {
     /// Builds the report from clips and their predictions (same order).
-    pub fn from_predictions(name: &str, test_rooms: &[String], clips: &[Clip], preds: &[Prediction]) -> EvalReport {
+    pub fn from_predictions(
+        name: &str,
+        test_rooms: &[String],
+        clips: &[Clip],
+        preds: &[Prediction],
+    ) -> EvalReport {
         let pairs: Vec<(&Clip, &Prediction)> = clips.iter().zip(preds).collect();
         let mut by: BTreeMap<String, Vec<(&Clip, &Prediction)>> = BTreeMap::new();
         for &(c, p) in &pairs {
@@ -190,12 +198,23 @@ impl EvalReport {
             out.presence_f1 = w(&|m| (m.presence_f1, m.n));
             out
         }
-        let mut keys: Vec<String> = reports.iter().flat_map(|r| r.buckets.keys().cloned()).collect();
+        let mut keys: Vec<String> = reports
+            .iter()
+            .flat_map(|r| r.buckets.keys().cloned())
+            .collect();
         keys.sort();
         keys.dedup();
         let buckets = keys
             .iter()
-            .map(|k| (k.clone(), avg(&reports.iter().filter_map(|r| r.buckets.get(k)).collect::<Vec<_>>())))
+            .map(|k| {
+                (
+                    k.clone(),
+                    avg(&reports
+                        .iter()
+                        .filter_map(|r| r.buckets.get(k))
+                        .collect::<Vec<_>>()),
+                )
+            })
             .collect();
         EvalReport {
             name: name.into(),
@@ -210,7 +229,14 @@ impl EvalReport {
 /// The paper's Table I layout, one row per report: MAE ° per action × robot state, plus overall
 /// MAE, near/far accuracy and presence accuracy / F1.
 pub fn table_markdown(reports: &[EvalReport]) -> String {
-    let cols = ["sneaky_static", "sneaky_dynamic", "normal_static", "normal_dynamic", "loud_static", "loud_dynamic"];
+    let cols = [
+        "sneaky_static",
+        "sneaky_dynamic",
+        "normal_static",
+        "normal_dynamic",
+        "loud_static",
+        "loud_dynamic",
+    ];
     let mut s = String::from(
         "| model | Quiet Sta. | Quiet Dyn. | Normal Sta. | Normal Dyn. | Loud Sta. | Loud Dyn. | overall MAE ° | near/far % | presence % | presence F1 % |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
@@ -238,12 +264,17 @@ pub fn batch_tensors(b: &mut crate::data::HostBatch, device: &Device) -> (Tensor
     let dims = [b.b, s.mics, s.channels, s.bins, s.frames];
     (
         Tensor::from_data(TensorData::new(std::mem::take(&mut b.spec), dims), device),
-        Tensor::from_data(TensorData::new(std::mem::take(&mut b.profile), dims), device),
+        Tensor::from_data(
+            TensorData::new(std::mem::take(&mut b.profile), dims),
+            device,
+        ),
     )
 }
 
 fn to_vec(t: Tensor<1>) -> Result<Vec<f32>> {
-    t.into_data().try_to_vec::<f32>().map_err(|e| Error::Numeric(format!("{e:?}")))
+    t.into_data()
+        .try_to_vec::<f32>()
+        .map_err(|e| Error::Numeric(format!("{e:?}")))
 }
 
 /// Runs a (validation-mode) network over a set; returns predictions in set order and the mean
@@ -265,7 +296,14 @@ pub fn predict_set(
         let (x, e) = batch_tensors(&mut hb, device);
         let out = net.forward(x, e);
         let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), device);
-        let l = loss::losses(&out, t(&hb.theta), t(&hb.person), t(&hb.far), loss_cfg, pos_weight);
+        let l = loss::losses(
+            &out,
+            t(&hb.theta),
+            t(&hb.person),
+            t(&hb.far),
+            loss_cfg,
+            pos_weight,
+        );
         lsum += l.total.into_scalar::<f32>() as f64;
         nb += 1;
         let theta = to_vec(out.sin.atan2(out.cos))?;
@@ -295,7 +333,15 @@ pub fn evaluate_net(
     loss_cfg: &crate::config::LossConfig,
     pos_weight: f32,
 ) -> Result<EvalReport> {
-    let (preds, l) = predict_set(net, set.clone(), batch, drop_last, device, loss_cfg, pos_weight)?;
+    let (preds, l) = predict_set(
+        net,
+        set.clone(),
+        batch,
+        drop_last,
+        device,
+        loss_cfg,
+        pos_weight,
+    )?;
     let clips = &set.clips[..preds.len()];
     let mut r = EvalReport::from_predictions(name, test_rooms, clips, &preds);
     r.loss = Some(l);
@@ -304,7 +350,12 @@ pub fn evaluate_net(
 
 /// Evaluates a saved run on `data` (its `data_dir` and `test_rooms`): rebuilds the network from
 /// the run's `net.json`, loads `model.bpk` (or the last checkpoint) and reports on the test split.
-pub fn evaluate(run: &std::path::Path, data: &crate::config::DataConfig, batch: usize, drop_last: bool) -> Result<EvalReport> {
+pub fn evaluate(
+    run: &std::path::Path,
+    data: &crate::config::DataConfig,
+    batch: usize,
+    drop_last: bool,
+) -> Result<EvalReport> {
     let device = crate::backend::device();
     let loaded = crate::training::load_run(run, &device)?;
     let mut dcfg = loaded.config.data.clone();
@@ -312,14 +363,36 @@ pub fn evaluate(run: &std::path::Path, data: &crate::config::DataConfig, batch: 
     dcfg.empty_dir = data.empty_dir.clone();
     dcfg.test_rooms = data.test_rooms.clone();
     if dcfg.test_rooms.is_empty() {
-        return Err(Error::invalid("test_room", "", "give at least one room to evaluate on"));
+        return Err(Error::invalid(
+            "test_room",
+            "",
+            "give at least one room to evaluate on",
+        ));
     }
     let rows = crate::data::read_csv(&dcfg.data_dir, dcfg.depth_threshold)?;
     let (_, test) = crate::data::split(rows, &dcfg)?;
     if test.clips.is_empty() {
         return Err(Error::Empty("the test split is empty".into()));
     }
-    let set = Arc::new(ClipSet::new(&dcfg, test.clips, loaded.config.features.kind, loaded.spec.mics, false)?);
-    let name = run.file_name().map_or("run".into(), |s| s.to_string_lossy().to_string());
-    evaluate_net(&name, &loaded.net.valid(), set, &dcfg.test_rooms, batch, drop_last, &device, &loaded.config.loss, loaded.pos_weight)
+    let set = Arc::new(ClipSet::new(
+        &dcfg,
+        test.clips,
+        loaded.config.features.kind,
+        loaded.spec.mics,
+        false,
+    )?);
+    let name = run
+        .file_name()
+        .map_or("run".into(), |s| s.to_string_lossy().to_string());
+    evaluate_net(
+        &name,
+        &loaded.net.valid(),
+        set,
+        &dcfg.test_rooms,
+        batch,
+        drop_last,
+        &device,
+        &loaded.config.loss,
+        loaded.pos_weight,
+    )
 }

@@ -80,7 +80,12 @@ pub struct FeatureShape {
 impl FeatureShape {
     /// For `mics` mics, `kind` features and clips of `samples` samples.
     pub fn new(mics: usize, kind: FeatureKind, samples: usize) -> Self {
-        FeatureShape { mics, channels: kind.channels(), bins: N_BINS, frames: n_frames(samples) }
+        FeatureShape {
+            mics,
+            channels: kind.channels(),
+            bins: N_BINS,
+            frames: n_frames(samples),
+        }
     }
     /// Total floats.
     pub fn len(&self) -> usize {
@@ -113,12 +118,20 @@ impl Stft {
         let fft = RealFftPlanner::<f32>::new().plan_fft_forward(N_FFT);
         // scipy.signal.get_window("hann", 512, fftbins=True): periodic.
         let window = (0..N_FFT)
-            .map(|n| (0.5 - 0.5 * (2.0 * std::f64::consts::PI * n as f64 / N_FFT as f64).cos()) as f32)
+            .map(|n| {
+                (0.5 - 0.5 * (2.0 * std::f64::consts::PI * n as f64 / N_FFT as f64).cos()) as f32
+            })
             .collect();
         let inbuf = fft.make_input_vec();
         let outbuf = fft.make_output_vec();
         let scratch = fft.make_scratch_vec();
-        Stft { fft, window, inbuf, outbuf, scratch }
+        Stft {
+            fft,
+            window,
+            inbuf,
+            outbuf,
+            scratch,
+        }
     }
 
     /// STFT of `x`: (re, im), each `[bin][frame]` row-major, 257 × (1 + len/128).
@@ -131,11 +144,17 @@ impl Stft {
             let start = (f * HOP) as isize - half;
             for k in 0..N_FFT {
                 let i = start + k as isize;
-                let v = if i >= 0 && (i as usize) < x.len() { x[i as usize] } else { 0.0 };
+                let v = if i >= 0 && (i as usize) < x.len() {
+                    x[i as usize]
+                } else {
+                    0.0
+                };
                 self.inbuf[k] = v * self.window[k];
             }
             // Lengths are the planner's own, so this cannot fail.
-            let _ = self.fft.process_with_scratch(&mut self.inbuf, &mut self.outbuf, &mut self.scratch);
+            let _ =
+                self.fft
+                    .process_with_scratch(&mut self.inbuf, &mut self.outbuf, &mut self.scratch);
             for (b, c) in self.outbuf.iter().enumerate() {
                 re[b * t + f] = c.re;
                 im[b * t + f] = c.im;
@@ -227,7 +246,10 @@ mod tests {
         assert_eq!((s.channels, s.bins, s.frames), (2, 257, 345));
         assert_eq!(f.len(), 4 * 2 * 257 * 345);
         let s3 = FeatureShape::new(4, FeatureKind::LogmagIpd, 44100);
-        assert_eq!(features_of(FeatureKind::LogmagIpd, &x, &mut Stft::new()).len(), s3.len());
+        assert_eq!(
+            features_of(FeatureKind::LogmagIpd, &x, &mut Stft::new()).len(),
+            s3.len()
+        );
     }
 
     /// Hand-checked: a constant signal. A periodic Hann window of N sums to N/2 and its DFT is
@@ -253,8 +275,9 @@ mod tests {
     /// normalisation to 0.02, A = 0.02·√2, so Im X[64] = −128·0.028284 = −3.6204.
     #[test]
     fn sine_imaginary_part_hand_checked() {
-        let x: Vec<f32> =
-            (0..44100).map(|n| (2.0 * std::f64::consts::PI * 64.0 * n as f64 / 512.0).sin() as f32).collect();
+        let x: Vec<f32> = (0..44100)
+            .map(|n| (2.0 * std::f64::consts::PI * 64.0 * n as f64 / 512.0).sin() as f32)
+            .collect();
         let s = FeatureShape::new(1, FeatureKind::Paper, 44100);
         let f = features_of(FeatureKind::Paper, &[x], &mut Stft::new());
         let im = at(&f, s, 0, 1, 64, 150);
@@ -265,7 +288,9 @@ mod tests {
 
     #[test]
     fn logmag_keeps_inter_mic_level() {
-        let a: Vec<f32> = (0..44100).map(|n| ((n * 7919) % 1000) as f32 / 1000.0 - 0.5).collect();
+        let a: Vec<f32> = (0..44100)
+            .map(|n| ((n * 7919) % 1000) as f32 / 1000.0 - 0.5)
+            .collect();
         let b: Vec<f32> = a.iter().map(|v| v * 0.5).collect();
         let s = FeatureShape::new(2, FeatureKind::LogmagIpd, 44100);
         let f = features_of(FeatureKind::LogmagIpd, &[a, b], &mut Stft::new());

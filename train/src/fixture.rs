@@ -55,10 +55,19 @@ impl Default for FixtureConfig {
 }
 
 fn noise(rng: &mut ChaCha8Rng, n: usize, amp: f32) -> Vec<f32> {
-    (0..n).map(|_| (rng.random::<f32>() * 2.0 - 1.0) * amp).collect()
+    (0..n)
+        .map(|_| (rng.random::<f32>() * 2.0 - 1.0) * amp)
+        .collect()
 }
 
-fn background(rng: &mut ChaCha8Rng, room: usize, dynamic: bool, mics: usize, n: usize, offset: usize) -> Vec<Vec<f32>> {
+fn background(
+    rng: &mut ChaCha8Rng,
+    room: usize,
+    dynamic: bool,
+    mics: usize,
+    n: usize,
+    offset: usize,
+) -> Vec<Vec<f32>> {
     let f0 = 90.0 + 37.0 * room as f64;
     let hum: Vec<f32> = (0..n)
         .map(|i| {
@@ -68,7 +77,11 @@ fn background(rng: &mut ChaCha8Rng, room: usize, dynamic: bool, mics: usize, n: 
                 + 0.001 * (2.0 * std::f64::consts::PI * 3.0 * f0 * t).sin()) as f32
         })
         .collect();
-    let motor = if dynamic { noise(rng, n, 0.003) } else { vec![0.0; n] };
+    let motor = if dynamic {
+        noise(rng, n, 0.003)
+    } else {
+        vec![0.0; n]
+    };
     (0..mics)
         .map(|_| {
             let s = noise(rng, n, 0.002);
@@ -78,7 +91,14 @@ fn background(rng: &mut ChaCha8Rng, room: usize, dynamic: bool, mics: usize, n: 
 }
 
 /// Renders one person clip's footsteps at (θ, r) into `chans` (added).
-fn add_steps(rng: &mut ChaCha8Rng, chans: &mut [Vec<f32>], layout: &Layout, theta: f64, r: f64, loudness: f32) {
+fn add_steps(
+    rng: &mut ChaCha8Rng,
+    chans: &mut [Vec<f32>],
+    layout: &Layout,
+    theta: f64,
+    r: f64,
+    loudness: f32,
+) {
     let src = [r * theta.cos(), r * theta.sin(), 0.0];
     let n = chans[0].len();
     let steps = rng.random_range(2..=4);
@@ -90,7 +110,8 @@ fn add_steps(rng: &mut ChaCha8Rng, chans: &mut [Vec<f32>], layout: &Layout, thet
             .collect();
         for (m, ch) in chans.iter_mut().enumerate() {
             let p = layout.mics[m].position;
-            let d = ((src[0] - p[0]).powi(2) + (src[1] - p[1]).powi(2) + (src[2] - p[2]).powi(2)).sqrt();
+            let d = ((src[0] - p[0]).powi(2) + (src[1] - p[1]).powi(2) + (src[2] - p[2]).powi(2))
+                .sqrt();
             let delay = d / SPEED_OF_SOUND * SAMPLE_RATE as f64;
             let (hx, hy) = (p[0], p[1]);
             let hn = (hx * hx + hy * hy).sqrt().max(1e-9);
@@ -118,18 +139,31 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
     let mk = |p: &Path| std::fs::create_dir_all(p).map_err(Error::io(p));
     mk(&dir.join("meta"))?;
     mk(&dir.join("empty"))?;
-    cfg.layout.save_json(&dir.join("meta").join("layout.json"))?;
+    cfg.layout
+        .save_json(&dir.join("meta").join("layout.json"))?;
     let mut csv = String::from("path,person,centerpoint_x,depth,emptycond,classes\n");
     let mut rows = 0;
     let date = "20240101";
     for (ri, room) in cfg.rooms.iter().enumerate() {
-        let key = if ri % 2 == 0 { format!("{room}_emptycond") } else { format!("{date}_{room}_empty") };
+        let key = if ri % 2 == 0 {
+            format!("{room}_emptycond")
+        } else {
+            format!("{date}_{room}_empty")
+        };
         if ri % 2 == 0 {
             let n = 22 * CLIP_SAMPLES;
-            let a = Audio { channels: background(&mut rng, ri, false, mics, n, 0), sample_rate: SAMPLE_RATE };
+            let a = Audio {
+                channels: background(&mut rng, ri, false, mics, n, 0),
+                sample_rate: SAMPLE_RATE,
+            };
             audio::write_wav(&dir.join("empty").join(format!("{key}.wav")), &a)?;
         }
-        let clip = |rng: &mut ChaCha8Rng, name: String, person: Option<(f64, f64, f32, f32)>, dynamic: bool, csv: &mut String| -> Result<()> {
+        let clip = |rng: &mut ChaCha8Rng,
+                    name: String,
+                    person: Option<(f64, f64, f32, f32)>,
+                    dynamic: bool,
+                    csv: &mut String|
+         -> Result<()> {
             let off = rng.random_range(0..SAMPLE_RATE as usize);
             let mut ch = background(rng, ri, dynamic, mics, CLIP_SAMPLES, off);
             let (pf, x, depth, class) = match person {
@@ -141,18 +175,39 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
             };
             let p = dir.join(&name);
             std::fs::create_dir_all(&p).map_err(Error::io(&p))?;
-            audio::write_wav(&p.join("audio.wav"), &Audio { channels: ch, sample_rate: SAMPLE_RATE })?;
+            audio::write_wav(
+                &p.join("audio.wav"),
+                &Audio {
+                    channels: ch,
+                    sample_rate: SAMPLE_RATE,
+                },
+            )?;
             let _ = writeln!(csv, "{name},{pf},{x:.3},{depth:.3},{key},{class}");
             Ok(())
         };
         for (robot, dynamic) in [("static", false), ("dynamic", true)] {
-            for (mv, loud, class) in [("still", 0.3f32, 1.0f32), ("sneaky", 0.25, 2.0), ("normal", 0.5, 3.0), ("loud", 1.0, 4.0)] {
-                let count = if mv == "still" { cfg.still_per_robot } else { cfg.per_bucket };
+            for (mv, loud, class) in [
+                ("still", 0.3f32, 1.0f32),
+                ("sneaky", 0.25, 2.0),
+                ("normal", 0.5, 3.0),
+                ("loud", 1.0, 4.0),
+            ] {
+                let count = if mv == "still" {
+                    cfg.still_per_robot
+                } else {
+                    cfg.per_bucket
+                };
                 for i in 0..count {
                     let theta = rng.random::<f64>() * 2.0 * std::f64::consts::PI;
                     let r = rng.random_range(0.7..3.0);
                     let name = format!("{date}_{room}_p1_{mv}_{robot}_1_{i:04}");
-                    clip(&mut rng, name, Some((theta, r, loud, class)), dynamic, &mut csv)?;
+                    clip(
+                        &mut rng,
+                        name,
+                        Some((theta, r, loud, class)),
+                        dynamic,
+                        &mut csv,
+                    )?;
                     rows += 1;
                 }
             }
@@ -175,7 +230,13 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
             }
         }
         let name = format!("aug_{k}.wav");
-        audio::write_wav(&dir.join("empty").join(&name), &Audio { channels: ch, sample_rate: SAMPLE_RATE })?;
+        audio::write_wav(
+            &dir.join("empty").join(&name),
+            &Audio {
+                channels: ch,
+                sample_rate: SAMPLE_RATE,
+            },
+        )?;
         let _ = writeln!(aug, "{name},24.0");
     }
     let p = dir.join("empty").join("empty_aug.csv");

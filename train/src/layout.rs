@@ -37,12 +37,21 @@ impl Layout {
     pub fn load(path: &Path) -> Result<Layout> {
         let text = std::fs::read_to_string(path).map_err(Error::io(path))?;
         let l: Layout = if path.extension().is_some_and(|e| e == "toml") {
-            toml::from_str(&text).map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })?
+            toml::from_str(&text).map_err(|e| Error::Config {
+                path: path.into(),
+                msg: e.to_string(),
+            })?
         } else {
-            serde_json::from_str(&text).map_err(|e| Error::Config { path: path.into(), msg: e.to_string() })?
+            serde_json::from_str(&text).map_err(|e| Error::Config {
+                path: path.into(),
+                msg: e.to_string(),
+            })?
         };
         if l.mics.is_empty() {
-            return Err(Error::Config { path: path.into(), msg: "`mics` is empty".into() });
+            return Err(Error::Config {
+                path: path.into(),
+                msg: "`mics` is empty".into(),
+            });
         }
         Ok(l)
     }
@@ -72,6 +81,9 @@ impl Layout {
     /// back-left, back-right), the shape of a Stretch-mounted 4-mic array.
     pub fn square4(h: f64, z: f64) -> Layout {
         let p = [[h, h, z], [h, -h, z], [-h, h, z], [-h, -h, z]];
-        Layout { name: Some(format!("square4-{h}")), mics: p.iter().map(|&position| Mic { position }).collect() }
+        Layout {
+            name: Some(format!("square4-{h}")),
+            mics: p.iter().map(|&position| Mic { position }).collect(),
+        }
     }
 }

@@ -32,15 +32,15 @@ pub mod layout;
 pub mod model;
 
 pub use error::{Error, Result};
-pub mod eval;
-pub mod loss;
-pub mod plot;
-pub mod training;
-pub mod fixture;
+#[cfg(feature = "ablate")]
+pub mod ablate;
 pub mod baselines;
 pub mod bench;
 pub mod cv;
+pub mod eval;
 pub mod finetune;
+pub mod fixture;
+pub mod loss;
+pub mod plot;
 pub mod predict;
-#[cfg(feature = "ablate")]
-pub mod ablate;
+pub mod training;

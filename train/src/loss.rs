@@ -47,7 +47,14 @@ pub fn bce_with_logits(x: Tensor<1>, y: Tensor<1>, pos_weight: f32) -> Tensor<1>
 }
 
 /// The original's total loss for a batch. `person`: 0/1; `far`: 1/0/−1 (masked).
-pub fn losses(out: &Output, theta: Tensor<1>, person: Tensor<1>, far: Tensor<1>, cfg: &LossConfig, pos_weight: f32) -> Losses {
+pub fn losses(
+    out: &Output,
+    theta: Tensor<1>,
+    person: Tensor<1>,
+    far: Tensor<1>,
+    cfg: &LossConfig,
+    pos_weight: f32,
+) -> Losses {
     let n_person = person.clone().sum();
     let d = wrap_distance(out.sin.clone(), out.cos.clone(), theta).mul_scalar(PX_PER_RAD);
     let angle_px = (d * person.clone()).sum() / n_person.add_scalar(1e-8);
@@ -55,8 +62,15 @@ pub fn losses(out: &Output, theta: Tensor<1>, person: Tensor<1>, far: Tensor<1>,
     let n_valid = valid.clone().sum().clamp_min(1.0);
     let far_l = (bce_with_logits(out.far.clone(), far.clamp_min(0.0), 1.0) * valid).sum() / n_valid;
     let pres = bce_with_logits(out.presence.clone(), person, pos_weight).mean();
-    let total = angle_px.clone().mul_scalar(cfg.reg_w) + far_l.clone().mul_scalar(cfg.depth_w) + pres.clone().mul_scalar(cfg.cls_w);
-    Losses { total, angle_px, far: far_l, presence: pres }
+    let total = angle_px.clone().mul_scalar(cfg.reg_w)
+        + far_l.clone().mul_scalar(cfg.depth_w)
+        + pres.clone().mul_scalar(cfg.cls_w);
+    Losses {
+        total,
+        angle_px,
+        far: far_l,
+        presence: pres,
+    }
 }
 
 /// Exact wrap-around distance in degrees, host side.
@@ -77,9 +91,17 @@ mod tests {
     #[test]
     fn wrap_around_at_0_and_360() {
         // Prediction 359°, truth 1°: 2°, not 358°. Prediction 1°, truth 359°: 2°.
-        let p = [359f32.to_radians(), 1f32.to_radians(), 180f32.to_radians(), 0.0];
+        let p = [
+            359f32.to_radians(),
+            1f32.to_radians(),
+            180f32.to_radians(),
+            0.0,
+        ];
         let th = t(&[1f32.to_radians(), 359f32.to_radians(), 0.0, 0.0]);
-        let d: Vec<f32> = wrap_distance(t(&p.map(f32::sin)), t(&p.map(f32::cos)), th).into_data().try_to_vec::<f32>().unwrap();
+        let d: Vec<f32> = wrap_distance(t(&p.map(f32::sin)), t(&p.map(f32::cos)), th)
+            .into_data()
+            .try_to_vec::<f32>()
+            .unwrap();
         let deg: Vec<f32> = d.iter().map(|x| x.to_degrees()).collect();
         assert!((deg[0] - 2.0).abs() < 1e-3, "{deg:?}");
         assert!((deg[1] - 2.0).abs() < 1e-3, "{deg:?}");
@@ -93,9 +115,16 @@ mod tests {
     fn bce_matches_the_closed_form() {
         let x = t(&[0.0, 2.0, -3.0]);
         let y = t(&[1.0, 0.0, 1.0]);
-        let v: Vec<f32> = bce_with_logits(x, y, 2.0).into_data().try_to_vec::<f32>().unwrap();
+        let v: Vec<f32> = bce_with_logits(x, y, 2.0)
+            .into_data()
+            .try_to_vec::<f32>()
+            .unwrap();
         let sig = |x: f32| 1.0 / (1.0 + (-x).exp());
-        let want = [-2.0 * sig(0.0).ln(), -(1.0 - sig(2.0)).ln(), -2.0 * sig(-3.0).ln()];
+        let want = [
+            -2.0 * sig(0.0).ln(),
+            -(1.0 - sig(2.0)).ln(),
+            -2.0 * sig(-3.0).ln(),
+        ];
         for (a, b) in v.iter().zip(want) {
             assert!((a - b).abs() < 1e-5, "{v:?}");
         }
@@ -103,9 +132,21 @@ mod tests {
 
     #[test]
     fn angle_loss_ignores_empty_clips_and_is_in_pixels() {
-        let o = Output { sin: t(&[0.0, 0.0]), cos: t(&[1.0, -1.0]), far: t(&[0.0, 0.0]), presence: t(&[0.0, 0.0]) };
+        let o = Output {
+            sin: t(&[0.0, 0.0]),
+            cos: t(&[1.0, -1.0]),
+            far: t(&[0.0, 0.0]),
+            presence: t(&[0.0, 0.0]),
+        };
         // Clip 0: person, truth 90° → error 90° = 360 px. Clip 1: empty (ignored).
-        let l = losses(&o, t(&[PI / 2.0, 0.0]), t(&[1.0, 0.0]), t(&[-1.0, -1.0]), &LossConfig::default(), 1.0);
+        let l = losses(
+            &o,
+            t(&[PI / 2.0, 0.0]),
+            t(&[1.0, 0.0]),
+            t(&[-1.0, -1.0]),
+            &LossConfig::default(),
+            1.0,
+        );
         let a: f32 = l.angle_px.into_scalar();
         assert!((a - 360.0).abs() < 1e-2, "{a}");
         let f: f32 = l.far.into_scalar();

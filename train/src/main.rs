@@ -179,7 +179,8 @@ fn parse_model(s: &str) -> std::result::Result<ModelKind, String> {
     ModelKind::parse(s).ok_or_else(|| format!("unknown model {s:?}: use paper or small"))
 }
 fn parse_features(s: &str) -> std::result::Result<FeatureKind, String> {
-    FeatureKind::parse(s).ok_or_else(|| format!("unknown feature set {s:?}: use paper or logmag-ipd"))
+    FeatureKind::parse(s)
+        .ok_or_else(|| format!("unknown feature set {s:?}: use paper or logmag-ipd"))
 }
 
 /// Training flags; each overrides the TOML config (--config), whose defaults are the paper's.
@@ -292,7 +293,11 @@ impl TrainArgs {
         Ok(c)
     }
     fn opts(&self) -> TrainOptions {
-        TrainOptions { resume: self.resume, quiet: self.quiet, ..Default::default() }
+        TrainOptions {
+            resume: self.resume,
+            quiet: self.quiet,
+            ..Default::default()
+        }
     }
 }
 
@@ -318,7 +323,11 @@ fn run(cli: Cli) -> Result<()> {
             let c = a.config()?;
             print_summary(&training::train(&c, &a.opts())?);
         }
-        Cmd::Finetune { init, freeze_encoder, train } => {
+        Cmd::Finetune {
+            init,
+            freeze_encoder,
+            train,
+        } => {
             let mut c = train.config()?;
             if train.lr.is_none() {
                 let src = ExperimentConfig::load(&init.join("config.json"))
@@ -328,7 +337,12 @@ fn run(cli: Cli) -> Result<()> {
             if train.epochs.is_none() {
                 c.optim.epochs = finetune::EPOCHS;
             }
-            print_summary(&finetune::finetune(&c, &init, freeze_encoder, train.resume)?);
+            print_summary(&finetune::finetune(
+                &c,
+                &init,
+                freeze_encoder,
+                train.resume,
+            )?);
         }
         Cmd::Cv { rooms, train } => {
             let c = train.config()?;
@@ -336,43 +350,107 @@ fn run(cli: Cli) -> Result<()> {
             println!("{}", avg.to_markdown());
             println!("written: {}", c.out.join("cv.md").display());
         }
-        Cmd::Eval { run, data, empty_dir, test_rooms, json, batch, drop_last } => {
-            let d = sneak_train::config::DataConfig { data_dir: data, empty_dir, test_rooms, ..Default::default() };
+        Cmd::Eval {
+            run,
+            data,
+            empty_dir,
+            test_rooms,
+            json,
+            batch,
+            drop_last,
+        } => {
+            let d = sneak_train::config::DataConfig {
+                data_dir: data,
+                empty_dir,
+                test_rooms,
+                ..Default::default()
+            };
             let r = eval::evaluate(&run, &d, batch, drop_last)?;
             println!("{}", eval::table_markdown(std::slice::from_ref(&r)));
             println!("{}", r.to_markdown());
             if let Some(p) = json {
-                std::fs::write(&p, serde_json::to_string_pretty(&r)?).with_context(|| format!("writing {}", p.display()))?;
+                std::fs::write(&p, serde_json::to_string_pretty(&r)?)
+                    .with_context(|| format!("writing {}", p.display()))?;
             }
         }
-        Cmd::Baselines { data, test_rooms, layout, subsample, json, seed } => {
-            let d = sneak_train::config::DataConfig { data_dir: data, test_rooms, layout, subsample, ..Default::default() };
+        Cmd::Baselines {
+            data,
+            test_rooms,
+            layout,
+            subsample,
+            json,
+            seed,
+        } => {
+            let d = sneak_train::config::DataConfig {
+                data_dir: data,
+                test_rooms,
+                layout,
+                subsample,
+                ..Default::default()
+            };
             let rs = baselines::run(&d, seed)?;
             println!("{}", eval::table_markdown(&rs));
             if let Some(p) = json {
-                std::fs::write(&p, serde_json::to_string_pretty(&rs)?).with_context(|| format!("writing {}", p.display()))?;
+                std::fs::write(&p, serde_json::to_string_pretty(&rs)?)
+                    .with_context(|| format!("writing {}", p.display()))?;
             }
         }
-        Cmd::Predict { run, audio, hop, empty, repeat, json } => {
+        Cmd::Predict {
+            run,
+            audio,
+            hop,
+            empty,
+            repeat,
+            json,
+        } => {
             if !(hop > 0.0) {
                 bail!("--hop must be positive, got {hop}");
             }
-            let r = predict::predict_file(&run, &audio, &predict::PredictOptions { hop_s: hop, empty, repeat, ..Default::default() })?;
+            let r = predict::predict_file(
+                &run,
+                &audio,
+                &predict::PredictOptions {
+                    hop_s: hop,
+                    empty,
+                    repeat,
+                    ..Default::default()
+                },
+            )?;
             if json {
                 println!("{}", serde_json::to_string_pretty(&r)?);
             } else {
                 println!("start_s\ttheta_deg\tp_far\tp_present");
                 for w in &r.windows {
-                    println!("{:.2}\t{:.1}\t{:.3}\t{:.3}", w.start_s, w.theta_deg, w.far_prob, w.presence_prob);
+                    println!(
+                        "{:.2}\t{:.1}\t{:.3}\t{:.3}",
+                        w.start_s, w.theta_deg, w.far_prob, w.presence_prob
+                    );
                 }
-                eprintln!("{} windows × {repeat}: {:.2} windows/s", r.windows.len(), r.windows_per_s);
+                eprintln!(
+                    "{} windows × {repeat}: {:.2} windows/s",
+                    r.windows.len(),
+                    r.windows_per_s
+                );
             }
         }
-        Cmd::Info { model, mics, features, no_backsub } => {
+        Cmd::Info {
+            model,
+            mics,
+            features,
+            no_backsub,
+        } => {
             if mics == 0 {
                 bail!("--mics must be at least 1");
             }
-            let spec = NetSpec { model: ModelConfig { kind: model, background_sub: !no_backsub, ..Default::default() }, mics, in_channels: features.channels() };
+            let spec = NetSpec {
+                model: ModelConfig {
+                    kind: model,
+                    background_sub: !no_backsub,
+                    ..Default::default()
+                },
+                mics,
+                in_channels: features.channels(),
+            };
             let net = spec.init(&burn::tensor::Device::flex());
             use burn::module::Module;
             println!("{net}");
@@ -380,30 +458,60 @@ fn run(cli: Cli) -> Result<()> {
             for (name, n) in net.parts() {
                 println!("  {name:<40} {n:>10}");
             }
-            println!("total learnable parameters: {}", sneak_train::model::trainable_params(&net));
-            println!("(burn's num_params, which also counts BatchNorm running statistics: {})", net.num_params());
+            println!(
+                "total learnable parameters: {}",
+                sneak_train::model::trainable_params(&net)
+            );
+            println!(
+                "(burn's num_params, which also counts BatchNorm running statistics: {})",
+                net.num_params()
+            );
         }
-        Cmd::Bench { model, mics, batch, steps, json } => {
+        Cmd::Bench {
+            model,
+            mics,
+            batch,
+            steps,
+            json,
+        } => {
             if mics == 0 || batch == 0 {
                 bail!("--mics and --batch must be at least 1");
             }
             let r = bench::bench(model, mics, batch, steps)?;
             println!(
                 "{:?} model, {} mics, {} params, batch {}, {} threads: train step median {:.3} s = {:.2} samples/s; inference batch 1: {:.1} ms = {:.2} windows/s; features {:.1} ms/clip",
-                r.model, r.mics, r.params, r.batch, r.threads, r.train_step_s, r.train_samples_per_s, r.infer_ms, r.infer_windows_per_s, r.features_ms
+                r.model,
+                r.mics,
+                r.params,
+                r.batch,
+                r.threads,
+                r.train_step_s,
+                r.train_samples_per_s,
+                r.infer_ms,
+                r.infer_windows_per_s,
+                r.features_ms
             );
             if let Some(p) = json {
-                std::fs::write(&p, serde_json::to_string_pretty(&r)?).with_context(|| format!("writing {}", p.display()))?;
+                std::fs::write(&p, serde_json::to_string_pretty(&r)?)
+                    .with_context(|| format!("writing {}", p.display()))?;
             }
         }
         #[cfg(feature = "ablate")]
         Cmd::Ablate(a) => cmd_ablate::run(a)?,
-        Cmd::Fixture { out, rooms, per_bucket, empty_per_robot, seed } => {
+        Cmd::Fixture {
+            out,
+            rooms,
+            per_bucket,
+            empty_per_robot,
+            seed,
+        } => {
             if rooms == 0 {
                 bail!("--rooms must be at least 1");
             }
             let c = fixture::FixtureConfig {
-                rooms: (0..rooms).map(|i| format!("room-{}", (b'a' + (i % 26) as u8) as char)).collect(),
+                rooms: (0..rooms)
+                    .map(|i| format!("room-{}", (b'a' + (i % 26) as u8) as char))
+                    .collect(),
                 per_bucket,
                 empty_per_robot,
                 seed,

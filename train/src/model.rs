@@ -99,8 +99,18 @@ impl NetSpec {
     /// Builds the network on `device`.
     pub fn init(&self, device: &Device) -> Net {
         match self.model.kind {
-            ModelKind::Paper => Net::Paper(PaperNet::new(&self.model, self.mics, self.in_channels, device)),
-            ModelKind::Small => Net::Small(SmallNet::new(&self.model, self.mics, self.in_channels, device)),
+            ModelKind::Paper => Net::Paper(PaperNet::new(
+                &self.model,
+                self.mics,
+                self.in_channels,
+                device,
+            )),
+            ModelKind::Small => Net::Small(SmallNet::new(
+                &self.model,
+                self.mics,
+                self.in_channels,
+                device,
+            )),
         }
     }
 }
@@ -121,11 +131,19 @@ pub struct Output {
 fn split_heads(o: Tensor<2>) -> Output {
     let [b, _] = o.dims();
     let col = |i: usize| o.clone().narrow(1, i, 1).reshape([b]);
-    Output { sin: col(0).clamp(-1.0, 1.0), cos: col(1).clamp(-1.0, 1.0), far: col(2), presence: col(3) }
+    Output {
+        sin: col(0).clamp(-1.0, 1.0),
+        cos: col(1).clamp(-1.0, 1.0),
+        far: col(2),
+        presence: col(3),
+    }
 }
 
 fn resize(x: Tensor<4>, h: usize, w: usize) -> Tensor<4> {
-    interpolate(x, InterpolateOptions::new(InterpolateMode::Bilinear).with_output_size([h, w]))
+    interpolate(
+        x,
+        InterpolateOptions::new(InterpolateMode::Bilinear).with_output_size([h, w]),
+    )
 }
 
 /// Either network.
@@ -156,7 +174,12 @@ impl Net {
             }
             Net::Small(mut n) => {
                 let k = n.blocks.len().saturating_sub(2);
-                n.blocks = n.blocks.into_iter().enumerate().map(|(i, b)| if i < k { b.freeze() } else { b }).collect();
+                n.blocks = n
+                    .blocks
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, b)| if i < k { b.freeze() } else { b })
+                    .collect();
                 Net::Small(n)
             }
         }
@@ -166,17 +189,29 @@ impl Net {
     pub fn parts(&self) -> Vec<(&'static str, usize)> {
         match self {
             Net::Paper(n) => vec![
-                ("encoder (4 × unet_conv, shared)", trainable_params(&n.encoder)),
+                (
+                    "encoder (4 × unet_conv, shared)",
+                    trainable_params(&n.encoder),
+                ),
                 ("bot_aud1 (1×1, shared)", trainable_params(&n.bot_aud1)),
                 ("bot_multiaud (1×1)", trainable_params(&n.bot_multiaud)),
                 ("aspp", trainable_params(&n.aspp)),
                 ("bot_aspp (1×1)", trainable_params(&n.bot_aspp)),
                 ("final (3×3)", trainable_params(&n.final_conv)),
-                ("heads (sin, cos, near/far, presence)", trainable_params(&n.heads)),
-                ("learned back-sub CNN + linear", n.backsub.as_ref().map_or(0, |b| trainable_params(b))),
+                (
+                    "heads (sin, cos, near/far, presence)",
+                    trainable_params(&n.heads),
+                ),
+                (
+                    "learned back-sub CNN + linear",
+                    n.backsub.as_ref().map_or(0, |b| trainable_params(b)),
+                ),
             ],
             Net::Small(n) => vec![
-                ("back-sub weights (per mic)", n.bs_w.as_ref().map_or(0, |p| trainable_params(p))),
+                (
+                    "back-sub weights (per mic)",
+                    n.bs_w.as_ref().map_or(0, |p| trainable_params(p)),
+                ),
                 ("conv blocks", trainable_params(&n.blocks)),
                 ("fc1", trainable_params(&n.fc1)),
                 ("heads", trainable_params(&n.fc2)),
@@ -284,7 +319,10 @@ fn conv1x1(i: usize, o: usize, init: Option<Initializer>, device: &Device) -> Co
 
 fn kaiming_normal() -> Initializer {
     // torch.nn.init.kaiming_normal_ defaults: a = 0, fan_in, gain √2.
-    Initializer::KaimingNormal { gain: std::f64::consts::SQRT_2, fan_out_only: false }
+    Initializer::KaimingNormal {
+        gain: std::f64::consts::SQRT_2,
+        fan_out_only: false,
+    }
 }
 
 impl PaperNet {
@@ -301,13 +339,19 @@ impl PaperNet {
         let ch = [cin, 64, 128, 256, 512];
         PaperNet {
             backsub,
-            encoder: (0..4).map(|i| ConvBn::new(ch[i], ch[i + 1], 4, 2, 1, device)).collect(),
+            encoder: (0..4)
+                .map(|i| ConvBn::new(ch[i], ch[i + 1], 4, 2, 1, device))
+                .collect(),
             bot_aud1: conv1x1(512, nc, Some(kaiming_normal()), device),
             bot_multiaud: conv1x1(fused, fused, Some(kaiming_normal()), device),
             aspp: Aspp {
                 pool: ConvBnRelu::new(fused, r, 1, 1, device),
                 one: ConvBnRelu::new(fused, r, 1, 1, device),
-                dilated: cfg.dilations.iter().map(|&d| ConvBnRelu::new(fused, r, 3, d, device)).collect(),
+                dilated: cfg
+                    .dilations
+                    .iter()
+                    .map(|&d| ConvBnRelu::new(fused, r, 3, d, device))
+                    .collect(),
             },
             bot_aspp: conv1x1(r * (2 + cfg.dilations.len()), 256, None, device),
             final_conv: Conv2dConfig::new([256, 1], [3, 3])
@@ -327,7 +371,11 @@ impl PaperNet {
             let e = profile.reshape([b * m, c, f, t]);
             let z = relu(bs.c2.forward(bs.c1.forward(e.clone())));
             let z = resize(z, 60, 80).reshape([b * m, 60 * 80]);
-            let w = bs.lin.forward(z).clamp(-0.01, 1.0).reshape([b * m, 1, 1, 1]);
+            let w = bs
+                .lin
+                .forward(z)
+                .clamp(-0.01, 1.0)
+                .reshape([b * m, 1, 1, 1]);
             x = x - e * w;
         }
         for blk in &self.encoder {
@@ -360,7 +408,16 @@ impl SmallNet {
         let mut chans = vec![mics * cin];
         chans.extend(cfg.small_widths.iter().copied());
         let blocks: Vec<ConvBn> = (0..cfg.small_widths.len())
-            .map(|i| ConvBn::new(chans[i], chans[i + 1], 3, if i == 0 { 1 } else { 2 }, 1, device))
+            .map(|i| {
+                ConvBn::new(
+                    chans[i],
+                    chans[i + 1],
+                    3,
+                    if i == 0 { 1 } else { 2 },
+                    1,
+                    device,
+                )
+            })
             .collect();
         // Frequency after 4× pooling: 64, then halved (ceil) by each stride-2 block.
         let mut fq = 64usize;
@@ -369,7 +426,9 @@ impl SmallNet {
         }
         let last = *chans.last().unwrap_or(&1);
         SmallNet {
-            bs_w: cfg.background_sub.then(|| Param::from_tensor(Tensor::full([mics], 0.5, device))),
+            bs_w: cfg
+                .background_sub
+                .then(|| Param::from_tensor(Tensor::full([mics], 0.5, device))),
             pool: AvgPool2dConfig::new([4, 4]).with_strides([4, 4]).init(),
             blocks,
             fc1: LinearConfig::new(2 * last * fq, 64).init(device),
@@ -387,7 +446,12 @@ impl SmallNet {
             let e = self.pool.forward(profile.reshape([b, m * c, f, t]));
             let [_, _, fp, tp] = e.dims();
             let w = w.val().clamp(-0.01, 1.0).reshape([1, m, 1, 1, 1]);
-            x = (x.reshape([b, m, c, fp, tp]) - e.reshape([b, m, c, fp, tp]) * w).reshape([b, m * c, fp, tp]);
+            x = (x.reshape([b, m, c, fp, tp]) - e.reshape([b, m, c, fp, tp]) * w).reshape([
+                b,
+                m * c,
+                fp,
+                tp,
+            ]);
         }
         for blk in &self.blocks {
             x = blk.forward(x);
@@ -421,7 +485,10 @@ pub fn trainable_params<M: Module>(m: &M) -> usize {
             }
         }
     }
-    let mut v = V { stack: Vec::new(), n: 0 };
+    let mut v = V {
+        stack: Vec::new(),
+        n: 0,
+    };
     m.visit(&mut v);
     v.n
 }
@@ -432,7 +499,14 @@ mod tests {
     use crate::features::FeatureKind;
 
     fn spec(kind: ModelKind, mics: usize) -> NetSpec {
-        NetSpec { model: ModelConfig { kind, ..Default::default() }, mics, in_channels: FeatureKind::Paper.channels() }
+        NetSpec {
+            model: ModelConfig {
+                kind,
+                ..Default::default()
+            },
+            mics,
+            in_channels: FeatureKind::Paper.channels(),
+        }
     }
 
     #[test]
@@ -459,7 +533,11 @@ mod tests {
         let d = Device::flex();
         for (kind, m, b) in [(ModelKind::Small, 3, 2), (ModelKind::Paper, 2, 1)] {
             let net = spec(kind, m).init(&d).valid();
-            let x = Tensor::<5>::random([b, m, 2, 257, 345], burn::tensor::Distribution::Normal(0.0, 1.0), &d);
+            let x = Tensor::<5>::random(
+                [b, m, 2, 257, 345],
+                burn::tensor::Distribution::Normal(0.0, 1.0),
+                &d,
+            );
             let o = net.forward(x.clone(), x);
             assert_eq!(o.sin.dims(), [b]);
             assert_eq!(o.presence.dims(), [b]);

@@ -51,9 +51,15 @@ pub struct EpochRow {
 
 /// Writes `metrics.csv`.
 pub fn write_csv(path: &Path, rows: &[EpochRow]) -> Result<()> {
-    let mut w = csv::Writer::from_path(path).map_err(|source| Error::Csv { path: path.into(), source })?;
+    let mut w = csv::Writer::from_path(path).map_err(|source| Error::Csv {
+        path: path.into(),
+        source,
+    })?;
     for r in rows {
-        w.serialize(r).map_err(|source| Error::Csv { path: path.into(), source })?;
+        w.serialize(r).map_err(|source| Error::Csv {
+            path: path.into(),
+            source,
+        })?;
     }
     w.flush().map_err(Error::io(path))
 }
@@ -62,7 +68,10 @@ pub fn write_csv(path: &Path, rows: &[EpochRow]) -> Result<()> {
 /// drawn (no font dependency): blue = train loss, red = test loss, green = test MAE (°, right
 /// panel); the CSV carries the numbers.
 pub fn write_png(path: &Path, rows: &[EpochRow]) -> Result<()> {
-    let err = |e: String| Error::Plot { path: path.into(), msg: e };
+    let err = |e: String| Error::Plot {
+        path: path.into(),
+        msg: e,
+    };
     if rows.is_empty() {
         return Ok(());
     }
@@ -71,16 +80,42 @@ pub fn write_png(path: &Path, rows: &[EpochRow]) -> Result<()> {
     let (l, r) = root.split_horizontally(480);
     let xmax = rows.last().map_or(1, |r| r.epoch).max(2) as f64;
     let fin = |v: f64| v.is_finite();
-    let lmax = rows.iter().flat_map(|r| [r.train_loss, r.test_loss]).filter(|v| fin(*v)).fold(1e-6, f64::max) * 1.1;
-    let mut c = ChartBuilder::on(&l).margin(20).build_cartesian_2d(1.0..xmax, 0.0..lmax).map_err(|e| err(e.to_string()))?;
+    let lmax = rows
+        .iter()
+        .flat_map(|r| [r.train_loss, r.test_loss])
+        .filter(|v| fin(*v))
+        .fold(1e-6, f64::max)
+        * 1.1;
+    let mut c = ChartBuilder::on(&l)
+        .margin(20)
+        .build_cartesian_2d(1.0..xmax, 0.0..lmax)
+        .map_err(|e| err(e.to_string()))?;
     let line = |f: &dyn Fn(&EpochRow) -> f64| -> Vec<(f64, f64)> {
-        rows.iter().map(|r| (r.epoch as f64, f(r))).filter(|p| p.1.is_finite()).collect()
+        rows.iter()
+            .map(|r| (r.epoch as f64, f(r)))
+            .filter(|p| p.1.is_finite())
+            .collect()
     };
-    c.draw_series(LineSeries::new(line(&|r| r.train_loss), &BLUE)).map_err(|e| err(e.to_string()))?;
-    c.draw_series(LineSeries::new(line(&|r| r.test_loss), &RED)).map_err(|e| err(e.to_string()))?;
-    let mmax = rows.iter().map(|r| r.test_mae_deg).filter(|v| fin(*v)).fold(90.0, f64::max) * 1.1;
-    let mut c2 = ChartBuilder::on(&r).margin(20).build_cartesian_2d(1.0..xmax, 0.0..mmax).map_err(|e| err(e.to_string()))?;
-    c2.draw_series(LineSeries::new(line(&|r| r.test_mae_deg), &GREEN)).map_err(|e| err(e.to_string()))?;
-    c2.draw_series(LineSeries::new(vec![(1.0, 90.0), (xmax, 90.0)], &BLACK.mix(0.3))).map_err(|e| err(e.to_string()))?;
+    c.draw_series(LineSeries::new(line(&|r| r.train_loss), &BLUE))
+        .map_err(|e| err(e.to_string()))?;
+    c.draw_series(LineSeries::new(line(&|r| r.test_loss), &RED))
+        .map_err(|e| err(e.to_string()))?;
+    let mmax = rows
+        .iter()
+        .map(|r| r.test_mae_deg)
+        .filter(|v| fin(*v))
+        .fold(90.0, f64::max)
+        * 1.1;
+    let mut c2 = ChartBuilder::on(&r)
+        .margin(20)
+        .build_cartesian_2d(1.0..xmax, 0.0..mmax)
+        .map_err(|e| err(e.to_string()))?;
+    c2.draw_series(LineSeries::new(line(&|r| r.test_mae_deg), &GREEN))
+        .map_err(|e| err(e.to_string()))?;
+    c2.draw_series(LineSeries::new(
+        vec![(1.0, 90.0), (xmax, 90.0)],
+        &BLACK.mix(0.3),
+    ))
+    .map_err(|e| err(e.to_string()))?;
     root.present().map_err(|e| err(e.to_string()))
 }

@@ -31,7 +31,12 @@ pub struct PredictOptions {
 
 impl Default for PredictOptions {
     fn default() -> Self {
-        PredictOptions { hop_s: 0.25, empty: None, batch: 8, repeat: 1 }
+        PredictOptions {
+            hop_s: 0.25,
+            empty: None,
+            batch: 8,
+            repeat: 1,
+        }
     }
 }
 
@@ -69,20 +74,38 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
     let kind = loaded.config.features.kind;
     let a = audio::read_wav(wav)?;
     if a.n_channels() != loaded.spec.mics {
-        return Err(Error::WavShape { path: wav.into(), what: format!("{} channels, the run was trained on {} mics", a.n_channels(), loaded.spec.mics) });
+        return Err(Error::WavShape {
+            path: wav.into(),
+            what: format!(
+                "{} channels, the run was trained on {} mics",
+                a.n_channels(),
+                loaded.spec.mics
+            ),
+        });
     }
     let profile = match &opts.empty {
         Some(p) => {
             let e = audio::read_wav(p)?;
             if e.n_channels() != a.n_channels() {
-                return Err(Error::WavShape { path: p.clone(), what: format!("{} channels, the recording has {}", e.n_channels(), a.n_channels()) });
+                return Err(Error::WavShape {
+                    path: p.clone(),
+                    what: format!(
+                        "{} channels, the recording has {}",
+                        e.n_channels(),
+                        a.n_channels()
+                    ),
+                });
             }
             profile_of_recording(&e, (e.len() / CLIP_SAMPLES).max(1), kind)
         }
         None => profile_of_recording(&a, (a.len() / CLIP_SAMPLES).clamp(1, 20), kind),
     };
     let hop = ((opts.hop_s * a.sample_rate as f64).round() as usize).max(1);
-    let n_win = if a.len() <= CLIP_SAMPLES { 1 } else { 1 + (a.len() - CLIP_SAMPLES) / hop };
+    let n_win = if a.len() <= CLIP_SAMPLES {
+        1
+    } else {
+        1 + (a.len() - CLIP_SAMPLES) / hop
+    };
     let shape = FeatureShape::new(a.n_channels(), kind, CLIP_SAMPLES);
     let dims = |b: usize| [b, shape.mics, shape.channels, shape.bins, shape.frames];
     let t0 = Instant::now();
@@ -93,7 +116,9 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
             let idx: Vec<usize> = (start..(start + opts.batch.max(1)).min(n_win)).collect();
             let feats: Vec<Vec<f32>> = idx
                 .par_iter()
-                .map_init(Stft::new, |s, &w| features::features_of(kind, &a.window(w * hop, CLIP_SAMPLES).channels, s))
+                .map_init(Stft::new, |s, &w| {
+                    features::features_of(kind, &a.window(w * hop, CLIP_SAMPLES).channels, s)
+                })
                 .collect();
             let b = idx.len();
             let spec: Vec<f32> = feats.concat();
@@ -101,7 +126,11 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
             let x = Tensor::<5>::from_data(TensorData::new(spec, dims(b)), &device);
             let e = Tensor::<5>::from_data(TensorData::new(prof, dims(b)), &device);
             let o = net.forward(x, e);
-            let v = |t: Tensor<1>| t.into_data().try_to_vec::<f32>().map_err(|e| Error::Numeric(format!("{e:?}")));
+            let v = |t: Tensor<1>| {
+                t.into_data()
+                    .try_to_vec::<f32>()
+                    .map_err(|e| Error::Numeric(format!("{e:?}")))
+            };
             let th = v(o.sin.atan2(o.cos))?;
             let far = v(o.far)?;
             let pr = v(o.presence)?;
@@ -116,5 +145,8 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
         }
     }
     let secs = t0.elapsed().as_secs_f64();
-    Ok(PredictResult { windows_per_s: (n_win * opts.repeat.max(1)) as f64 / secs, windows })
+    Ok(PredictResult {
+        windows_per_s: (n_win * opts.repeat.max(1)) as f64 / secs,
+        windows,
+    })
 }

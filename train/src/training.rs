@@ -104,7 +104,10 @@ pub struct LoadedRun {
 
 fn read_json<T: serde::de::DeserializeOwned>(p: &Path) -> Result<T> {
     let s = std::fs::read_to_string(p).map_err(Error::io(p))?;
-    serde_json::from_str(&s).map_err(|e| Error::Config { path: p.into(), msg: e.to_string() })
+    serde_json::from_str(&s).map_err(|e| Error::Config {
+        path: p.into(),
+        msg: e.to_string(),
+    })
 }
 
 fn write_json<T: Serialize>(p: &Path, v: &T) -> Result<()> {
@@ -116,13 +119,22 @@ fn write_json<T: Serialize>(p: &Path, v: &T) -> Result<()> {
 
 fn save_net(net: &Net, p: &Path) -> Result<()> {
     let tmp = p.with_extension("bpk.tmp");
-    net.clone().into_record().save(&tmp).map_err(|e| Error::Record { path: tmp.clone(), msg: format!("{e:?}") })?;
+    net.clone()
+        .into_record()
+        .save(&tmp)
+        .map_err(|e| Error::Record {
+            path: tmp.clone(),
+            msg: format!("{e:?}"),
+        })?;
     std::fs::rename(&tmp, p).map_err(Error::io(p))
 }
 
 /// Loads weights into `net` from a `.bpk` record.
 pub fn load_weights(net: Net, p: &Path) -> Result<Net> {
-    net.try_load_file(p).map_err(|e| Error::Record { path: p.into(), msg: format!("{e:?}") })
+    net.try_load_file(p).map_err(|e| Error::Record {
+        path: p.into(),
+        msg: format!("{e:?}"),
+    })
 }
 
 /// Loads a run: `config.json`, `net.json`, and `model.bpk` (else `checkpoint/model.bpk`).
@@ -134,7 +146,12 @@ pub fn load_run(dir: &Path, device: &Device) -> Result<LoadedRun> {
         w = dir.join("checkpoint").join("model.bpk");
     }
     let net = load_weights(meta.spec.init(device), &w)?;
-    Ok(LoadedRun { config, spec: meta.spec, net, pos_weight: meta.pos_weight })
+    Ok(LoadedRun {
+        config,
+        spec: meta.spec,
+        net,
+        pos_weight: meta.pos_weight,
+    })
 }
 
 /// Trains on the config's data with the paper's schedule: [`train`] with default options.
@@ -153,7 +170,9 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     let all_rooms = data::rooms(&rows);
     let (train_side, test_side) = data::split(rows, &cfg.data)?;
     if train_side.clips.is_empty() {
-        return Err(Error::Empty("the training split is empty (every room is held out?)".into()));
+        return Err(Error::Empty(
+            "the training split is empty (every room is held out?)".into(),
+        ));
     }
     let mics = data::dataset_mics(&cfg.data.data_dir, &train_side.clips)?;
     let kind = cfg.features.kind;
@@ -162,10 +181,20 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     let test_set = if test_side.clips.is_empty() {
         None
     } else {
-        Some(Arc::new(ClipSet::new(&cfg.data, test_side.clips, kind, mics, false)?))
+        Some(Arc::new(ClipSet::new(
+            &cfg.data,
+            test_side.clips,
+            kind,
+            mics,
+            false,
+        )?))
     };
 
-    let spec = NetSpec { model: cfg.model.clone(), mics, in_channels: kind.channels() };
+    let spec = NetSpec {
+        model: cfg.model.clone(),
+        mics,
+        in_channels: kind.channels(),
+    };
     let device = crate::backend::train_device();
     device.seed(cfg.optim.seed);
     let mut net = spec.init(&device);
@@ -175,7 +204,14 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             return Err(Error::invalid(
                 "finetune.init",
                 init.display(),
-                &format!("its network ({:?}, {} mics, {} ch) differs from this one ({:?}, {mics} mics, {} ch)", meta.spec.model.kind, meta.spec.mics, meta.spec.in_channels, spec.model.kind, spec.in_channels),
+                &format!(
+                    "its network ({:?}, {} mics, {} ch) differs from this one ({:?}, {mics} mics, {} ch)",
+                    meta.spec.model.kind,
+                    meta.spec.mics,
+                    meta.spec.in_channels,
+                    spec.model.kind,
+                    spec.in_channels
+                ),
             ));
         }
         let mut w = init.join("model.bpk");
@@ -186,7 +222,11 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     }
     let mut optim = AdamConfig::new()
         .with_weight_decay(Some(WeightDecayConfig::new(cfg.optim.weight_decay)))
-        .with_grad_clipping(cfg.optim.grad_clip.map(burn::optim::grad_clipping::GradientClippingConfig::Norm))
+        .with_grad_clipping(
+            cfg.optim
+                .grad_clip
+                .map(burn::optim::grad_clipping::GradientClippingConfig::Norm),
+        )
         .init();
     let mut state = State::default();
     let state_path = ckpt.join("state.json");
@@ -194,7 +234,10 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         state = read_json(&state_path)?;
         net = load_weights(net, &ckpt.join("model.bpk"))?;
         let op = ckpt.join("optim.bpk");
-        optim = optim.load(&op).map_err(|e| Error::Record { path: op.clone(), msg: format!("{e:?}") })?;
+        optim = optim.load(&op).map_err(|e| Error::Record {
+            path: op.clone(),
+            msg: format!("{e:?}"),
+        })?;
     }
     if opts.freeze_encoder {
         net = net.freeze_encoder();
@@ -205,7 +248,11 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         spec: spec.clone(),
         features: kind,
         pos_weight,
-        train_rooms: all_rooms.iter().filter(|r| !test_rooms.contains(r)).cloned().collect(),
+        train_rooms: all_rooms
+            .iter()
+            .filter(|r| !test_rooms.contains(r))
+            .cloned()
+            .collect(),
         test_rooms: test_rooms.clone(),
     };
     write_json(&out.join("net.json"), &meta)?;
@@ -216,7 +263,14 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     for epoch in state.epochs_done..o.epochs {
         let order = data::epoch_order(train_set.len(), o.seed, epoch, true);
         let augment = train_set.aug.is_some().then_some((o.seed, epoch));
-        let loader = Loader::new(train_set.clone(), order, o.batch_size, true, augment, o.max_steps_per_epoch);
+        let loader = Loader::new(
+            train_set.clone(),
+            order,
+            o.batch_size,
+            true,
+            augment,
+            o.max_steps_per_epoch,
+        );
         let n_batches = loader.n_batches;
         if n_batches == 0 {
             return Err(Error::Empty(format!(
@@ -225,15 +279,22 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
                 o.batch_size
             )));
         }
-        let bar = if tty { indicatif::ProgressBar::new(n_batches as u64) } else { indicatif::ProgressBar::hidden() };
+        let bar = if tty {
+            indicatif::ProgressBar::new(n_batches as u64)
+        } else {
+            indicatif::ProgressBar::hidden()
+        };
         bar.set_style(
-            indicatif::ProgressStyle::with_template("epoch {prefix} [{bar:30}] {pos}/{len} {msg} ETA {eta}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-                .progress_chars("=> "),
+            indicatif::ProgressStyle::with_template(
+                "epoch {prefix} [{bar:30}] {pos}/{len} {msg} ETA {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
         );
         bar.set_prefix(format!("{}/{}", epoch + 1, o.epochs));
         let t0 = Instant::now();
-        let (mut s_tot, mut s_ang, mut s_far, mut s_pres, mut n) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
+        let (mut s_tot, mut s_ang, mut s_far, mut s_pres, mut n) =
+            (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
         let mut wait = 0.0f64;
         let mut tw = Instant::now();
         for hb in loader {
@@ -242,10 +303,21 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             let (x, e) = eval::batch_tensors(&mut hb, &device);
             let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), &device);
             let out_t = net.forward(x, e);
-            let l = loss::losses(&out_t, t(&hb.theta), t(&hb.person), t(&hb.far), &cfg.loss, pos_weight);
+            let l = loss::losses(
+                &out_t,
+                t(&hb.theta),
+                t(&hb.person),
+                t(&hb.far),
+                &cfg.loss,
+                pos_weight,
+            );
             let total: f32 = l.total.clone().into_scalar();
             if !total.is_finite() {
-                return Err(Error::Numeric(format!("loss is {total} at epoch {} step {}", epoch + 1, state.steps + 1)));
+                return Err(Error::Numeric(format!(
+                    "loss is {total} at epoch {} step {}",
+                    epoch + 1,
+                    state.steps + 1
+                )));
             }
             s_tot += total as f64;
             s_ang += l.angle_px.clone().into_scalar::<f32>() as f64;
@@ -255,7 +327,11 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             let grads = GradientsParams::from_grads(l.total.backward(), &net);
             net = optim.step(o.lr, net, grads);
             state.steps += 1;
-            bar.set_message(format!("loss {:.4} (angle {:.0} px)", s_tot / n as f64, s_ang / n as f64));
+            bar.set_message(format!(
+                "loss {:.4} (angle {:.0} px)",
+                s_tot / n as f64,
+                s_ang / n as f64
+            ));
             bar.inc(1);
             tw = Instant::now();
         }
@@ -278,7 +354,17 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         let last_epoch = epoch + 1 == o.epochs;
         if let Some(ts) = &test_set {
             if o.eval_every_epoch || last_epoch {
-                let r = eval::evaluate_net("epoch", &net.valid(), ts.clone(), &test_rooms, o.test_batch_size, false, &eval_device, &cfg.loss, pos_weight)?;
+                let r = eval::evaluate_net(
+                    "epoch",
+                    &net.valid(),
+                    ts.clone(),
+                    &test_rooms,
+                    o.test_batch_size,
+                    false,
+                    &eval_device,
+                    &cfg.loss,
+                    pos_weight,
+                )?;
                 row.test_loss = r.loss.unwrap_or(f64::NAN);
                 row.test_mae_deg = r.overall.mae_deg.unwrap_or(f64::NAN);
                 row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
@@ -303,7 +389,10 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         save_net(&net, &ckpt.join("model.bpk"))?;
         let op = ckpt.join("optim.bpk");
         let tmp = ckpt.join("optim.bpk.tmp");
-        optim.save(&tmp).map_err(|e| Error::Record { path: tmp.clone(), msg: format!("{e:?}") })?;
+        optim.save(&tmp).map_err(|e| Error::Record {
+            path: tmp.clone(),
+            msg: format!("{e:?}"),
+        })?;
         std::fs::rename(&tmp, &op).map_err(Error::io(&op))?;
         write_json(&state_path, &state)?;
         plot::write_csv(&out.join("metrics.csv"), &state.history)?;
@@ -312,10 +401,23 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     save_net(&net, &out.join("model.bpk"))?;
     let test = match &test_set {
         Some(ts) => {
-            let name = out.file_name().map_or("run".into(), |s| s.to_string_lossy().to_string());
-            let r = eval::evaluate_net(&name, &net.valid(), ts.clone(), &test_rooms, o.test_batch_size, false, &eval_device, &cfg.loss, pos_weight)?;
+            let name = out
+                .file_name()
+                .map_or("run".into(), |s| s.to_string_lossy().to_string());
+            let r = eval::evaluate_net(
+                &name,
+                &net.valid(),
+                ts.clone(),
+                &test_rooms,
+                o.test_batch_size,
+                false,
+                &eval_device,
+                &cfg.loss,
+                pos_weight,
+            )?;
             write_json(&out.join("eval.json"), &r)?;
-            std::fs::write(out.join("eval.md"), r.to_markdown()).map_err(Error::io(out.join("eval.md")))?;
+            std::fs::write(out.join("eval.md"), r.to_markdown())
+                .map_err(Error::io(out.join("eval.md")))?;
             Some(r)
         }
         None => None,

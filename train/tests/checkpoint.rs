@@ -8,7 +8,14 @@ use sneak_train::training::load_weights;
 #[test]
 fn record_round_trip_gives_identical_outputs() {
     let d = Device::flex();
-    let spec = NetSpec { model: ModelConfig { kind: ModelKind::Small, ..Default::default() }, mics: 2, in_channels: 2 };
+    let spec = NetSpec {
+        model: ModelConfig {
+            kind: ModelKind::Small,
+            ..Default::default()
+        },
+        mics: 2,
+        in_channels: 2,
+    };
     d.seed(1);
     let a = spec.init(&d);
     let dir = tempfile::tempdir().unwrap();
@@ -23,6 +30,9 @@ fn record_round_trip_gives_identical_outputs() {
     let vb: Vec<f32> = ob.presence.into_data().try_to_vec::<f32>().unwrap();
     assert_eq!(va, vb);
     // A missing file is an error naming it, not a panic.
-    let e = load_weights(spec.init(&d), &dir.path().join("none.bpk")).err().unwrap().to_string();
+    let e = load_weights(spec.init(&d), &dir.path().join("none.bpk"))
+        .err()
+        .unwrap()
+        .to_string();
     assert!(e.contains("none.bpk"), "{e}");
 }

@@ -13,17 +13,31 @@ use sneak_train::training::{self, TrainOptions};
 use std::path::PathBuf;
 
 fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
-    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
+    std::env::var(k)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(d)
 }
 
 #[test]
 fn small_model_learns_direction_on_held_out_room() {
     let tmp = tempfile::tempdir().unwrap();
     let (data, room) = match std::env::var("SNEAK_TRAIN_E2E_DATA") {
-        Ok(d) => (PathBuf::from(d), std::env::var("SNEAK_TRAIN_E2E_TEST_ROOM").expect("set SNEAK_TRAIN_E2E_TEST_ROOM too")),
+        Ok(d) => (
+            PathBuf::from(d),
+            std::env::var("SNEAK_TRAIN_E2E_TEST_ROOM").expect("set SNEAK_TRAIN_E2E_TEST_ROOM too"),
+        ),
         Err(_) => {
             let d = tmp.path().join("data");
-            write_fixture(&d, &FixtureConfig { per_bucket: 8, empty_per_robot: 4, ..Default::default() }).unwrap();
+            write_fixture(
+                &d,
+                &FixtureConfig {
+                    per_bucket: 8,
+                    empty_per_robot: 4,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
             (d, "room-c".to_string())
         }
     };
@@ -39,14 +53,24 @@ fn small_model_learns_direction_on_held_out_room() {
     cfg.optim.epochs = env("SNEAK_TRAIN_E2E_EPOCHS", 20);
     cfg.optim.eval_every_epoch = false;
     cfg.out = tmp.path().join("run");
-    let opts = TrainOptions { quiet: false, ..Default::default() };
+    let opts = TrainOptions {
+        quiet: false,
+        ..Default::default()
+    };
     // Train half, "kill", resume for the rest.
     let full = cfg.optim.epochs;
     cfg.optim.epochs = full / 2;
     let first = training::train(&cfg, &opts).unwrap();
     assert_eq!(first.epochs, full / 2);
     cfg.optim.epochs = full;
-    let s = training::train(&cfg, &TrainOptions { resume: true, ..opts }).unwrap();
+    let s = training::train(
+        &cfg,
+        &TrainOptions {
+            resume: true,
+            ..opts
+        },
+    )
+    .unwrap();
     assert_eq!(s.epochs, full);
     assert_eq!(s.steps, 2 * first.steps);
     let r = s.test.expect("test report");
@@ -63,12 +87,21 @@ fn small_model_learns_direction_on_held_out_room() {
     let a = sneak_train::data::read_clip(&cfg.data.data_dir, &rows[0].path).unwrap();
     let b = sneak_train::data::read_clip(&cfg.data.data_dir, &rows[1].path).unwrap();
     let two = sneak_train::audio::Audio {
-        channels: a.channels.iter().zip(&b.channels).map(|(x, y)| [x.as_slice(), y.as_slice()].concat()).collect(),
+        channels: a
+            .channels
+            .iter()
+            .zip(&b.channels)
+            .map(|(x, y)| [x.as_slice(), y.as_slice()].concat())
+            .collect(),
         sample_rate: 44100,
     };
     let wav = tmp.path().join("two.wav");
     sneak_train::audio::write_wav(&wav, &two).unwrap();
     let p = sneak_train::predict::predict_file(&cfg.out, &wav, &Default::default()).unwrap();
     assert_eq!(p.windows.len(), 5);
-    assert!(p.windows.iter().all(|w| (0.0..360.0).contains(&w.theta_deg) && (0.0..=1.0).contains(&w.presence_prob)));
+    assert!(
+        p.windows
+            .iter()
+            .all(|w| (0.0..360.0).contains(&w.theta_deg) && (0.0..=1.0).contains(&w.presence_prob))
+    );
 }

@@ -7,9 +7,18 @@ use sneak_train::fixture::{FixtureConfig, write_fixture};
 
 fn fixture() -> (tempfile::TempDir, DataConfig) {
     let dir = tempfile::tempdir().unwrap();
-    let cfg = FixtureConfig { per_bucket: 4, still_per_robot: 2, empty_per_robot: 3, ..Default::default() };
+    let cfg = FixtureConfig {
+        per_bucket: 4,
+        still_per_robot: 2,
+        empty_per_robot: 3,
+        ..Default::default()
+    };
     write_fixture(dir.path(), &cfg).unwrap();
-    let d = DataConfig { data_dir: dir.path().to_path_buf(), test_rooms: vec!["room-b".into()], ..Default::default() };
+    let d = DataConfig {
+        data_dir: dir.path().to_path_buf(),
+        test_rooms: vec!["room-b".into()],
+        ..Default::default()
+    };
     (dir, d)
 }
 
@@ -25,8 +34,16 @@ fn split_subsample_and_still_semantics() {
     assert!(train.clips.iter().all(|c| c.meta.room != "room-b"));
     // Test side: 28 person rows (incl. 4 still) → every 2nd = 14; 6 empties kept; pos_weight
     // = 6 / 14 computed before the stills are dropped.
-    assert!((test.pos_weight - 6.0 / 14.0).abs() < 1e-6, "{}", test.pos_weight);
-    assert!(test.clips.iter().all(|c| c.meta.movement != Movement::Still));
+    assert!(
+        (test.pos_weight - 6.0 / 14.0).abs() < 1e-6,
+        "{}",
+        test.pos_weight
+    );
+    assert!(
+        test.clips
+            .iter()
+            .all(|c| c.meta.movement != Movement::Still)
+    );
     let persons: Vec<_> = test.clips.iter().filter(|c| c.person).collect();
     let expected: Vec<String> = rows
         .iter()
@@ -35,17 +52,26 @@ fn split_subsample_and_still_semantics() {
         .filter(|c| c.meta.movement != Movement::Still)
         .map(|c| c.path.clone())
         .collect();
-    assert_eq!(persons.iter().map(|c| c.path.clone()).collect::<Vec<_>>(), expected);
+    assert_eq!(
+        persons.iter().map(|c| c.path.clone()).collect::<Vec<_>>(),
+        expected
+    );
     // Persons first, then empties.
     let first_empty = test.clips.iter().position(|c| !c.person).unwrap();
     assert!(test.clips[first_empty..].iter().all(|c| !c.person));
     assert_eq!(test.clips.len() - first_empty, 6);
     // Keeping stills.
-    let keep = DataConfig { drop_still: false, ..cfg.clone() };
+    let keep = DataConfig {
+        drop_still: false,
+        ..cfg.clone()
+    };
     let (_, t2) = data::split(rows.clone(), &keep).unwrap();
     assert!(t2.clips.iter().any(|c| c.meta.movement == Movement::Still));
     // Unknown room is an error naming it.
-    let bad = DataConfig { test_rooms: vec!["nowhere".into()], ..cfg };
+    let bad = DataConfig {
+        test_rooms: vec!["nowhere".into()],
+        ..cfg
+    };
     let e = data::split(rows, &bad).unwrap_err().to_string();
     assert!(e.contains("nowhere"), "{e}");
 }
@@ -68,7 +94,10 @@ fn labels_profiles_and_augmentation() {
     assert!(set.profiles.contains_key("room-a_emptycond"));
     assert!(set.profiles.contains_key("room-c_emptycond"));
     let tset = ClipSet::new(&cfg, test.clips, FeatureKind::Paper, mics, false).unwrap();
-    assert_eq!(tset.profiles.keys().collect::<Vec<_>>(), vec!["20240101_room-b_empty"]);
+    assert_eq!(
+        tset.profiles.keys().collect::<Vec<_>>(),
+        vec!["20240101_room-b_empty"]
+    );
     assert!(tset.aug.is_none());
     assert!(set.aug.is_some());
     let before = set.profiles["room-a_emptycond"].clone();
@@ -100,8 +129,15 @@ fn bad_csv_values_name_row_and_column() {
     )
     .unwrap();
     let e = data::read_csv(dir.path(), 1.7).unwrap_err().to_string();
-    assert!(e.contains("row 1") && e.contains("centerpoint_x") && e.contains("abc"), "{e}");
-    std::fs::write(dir.path().join("data.csv"), "path,person,centerpoint_x,depth,emptycond\nx_y,1,1,1,k\n").unwrap();
+    assert!(
+        e.contains("row 1") && e.contains("centerpoint_x") && e.contains("abc"),
+        "{e}"
+    );
+    std::fs::write(
+        dir.path().join("data.csv"),
+        "path,person,centerpoint_x,depth,emptycond\nx_y,1,1,1,k\n",
+    )
+    .unwrap();
     let e = data::read_csv(dir.path(), 1.7).unwrap_err().to_string();
     assert!(e.contains("path") && e.contains("x_y"), "{e}");
 }

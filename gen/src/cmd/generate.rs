@@ -53,7 +53,11 @@ pub struct Args {
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Config file (TOML; `sneak-gen init` writes the commented default).
-    #[arg(long, value_name = "FILE", long_help = "Config file (TOML). Keys it leaves out take the preset's values; unknown keys are errors. `sneak-gen init` writes the commented default.")]
+    #[arg(
+        long,
+        value_name = "FILE",
+        long_help = "Config file (TOML). Keys it leaves out take the preset's values; unknown keys are errors. `sneak-gen init` writes the commented default."
+    )]
     pub config: Option<PathBuf>,
     /// Starting point when no --config is given.
     #[arg(long, value_enum, default_value = "default", conflicts_with = "config")]
@@ -62,7 +66,11 @@ pub struct Args {
     #[arg(long, value_name = "N")]
     pub rooms: Option<usize>,
     /// Minutes of person recordings per room (overrides the config).
-    #[arg(long, value_name = "M", long_help = "Minutes of person recordings per room, spread evenly over the styles and both robot states. Empty-room recordings come on top (config key empty_fraction).")]
+    #[arg(
+        long,
+        value_name = "M",
+        long_help = "Minutes of person recordings per room, spread evenly over the styles and both robot states. Empty-room recordings come on top (config key empty_fraction)."
+    )]
     pub minutes: Option<f64>,
     /// Master seed (overrides the config).
     #[arg(long, value_name = "SEED")]
@@ -71,10 +79,18 @@ pub struct Args {
     #[arg(long, value_name = "NAME|FILE")]
     pub layout: Option<String>,
     /// Folder of recorded multichannel empty-room WAVs to use instead of synthesised noise.
-    #[arg(long, value_name = "DIR", long_help = "Folder of recorded multichannel empty-room WAVs (any rate: resampled to 44.1 kHz; channel count must equal the layout's mic count). Replaces the synthesised room noise.")]
+    #[arg(
+        long,
+        value_name = "DIR",
+        long_help = "Folder of recorded multichannel empty-room WAVs (any rate: resampled to 44.1 kHz; channel count must equal the layout's mic count). Replaces the synthesised room noise."
+    )]
     pub noise_dir: Option<PathBuf>,
     /// Folder of recorded robot-driving WAVs to use as self-noise.
-    #[arg(long, value_name = "DIR", long_help = "Folder of recorded multichannel WAVs of the robot driving in an empty room (e.g. the dataset's empty dynamic recordings). Mixed in when the robot drives, instead of the synthesised self-noise.")]
+    #[arg(
+        long,
+        value_name = "DIR",
+        long_help = "Folder of recorded multichannel WAVs of the robot driving in an empty room (e.g. the dataset's empty dynamic recordings). Mixed in when the robot drives, instead of the synthesised self-noise."
+    )]
     pub self_noise_dir: Option<PathBuf>,
     /// Folder of mono footstep WAVs to use instead of synthesised steps.
     #[arg(long, value_name = "DIR")]
@@ -83,7 +99,11 @@ pub struct Args {
     #[arg(long, value_name = "I")]
     pub shard: Option<usize>,
     /// Number of shards [default: $SLURM_ARRAY_TASK_COUNT or 1].
-    #[arg(long, value_name = "N", long_help = "Number of shards. Shard I renders recordings I, I+N, I+2N, ... into its own folder; `sneak-gen merge` joins the folders into the dataset an unsharded run writes, byte for byte. Defaults from SLURM_ARRAY_TASK_COUNT, else 1.")]
+    #[arg(
+        long,
+        value_name = "N",
+        long_help = "Number of shards. Shard I renders recordings I, I+N, I+2N, ... into its own folder; `sneak-gen merge` joins the folders into the dataset an unsharded run writes, byte for byte. Defaults from SLURM_ARRAY_TASK_COUNT, else 1."
+    )]
     pub num_shards: Option<usize>,
     /// Finish a killed run in OUT (same config); the result equals an uninterrupted run.
     #[arg(long)]
@@ -98,7 +118,9 @@ pub struct Args {
 
 fn env_usize(name: &str) -> anyhow::Result<Option<usize>> {
     match std::env::var(name) {
-        Ok(v) => Ok(Some(v.trim().parse().with_context(|| format!("environment variable {name}={v:?} is not a non-negative integer"))?)),
+        Ok(v) => Ok(Some(v.trim().parse().with_context(|| {
+            format!("environment variable {name}={v:?} is not a non-negative integer")
+        })?)),
         Err(_) => Ok(None),
     }
 }
@@ -139,11 +161,15 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let cfg = effective_config(&a)?;
     let shard = match a.shard {
         Some(s) => s,
-        None => env_usize("SLURM_ARRAY_TASK_ID")?.or(env_usize("JOB_COMPLETION_INDEX")?).unwrap_or(0),
+        None => env_usize("SLURM_ARRAY_TASK_ID")?
+            .or(env_usize("JOB_COMPLETION_INDEX")?)
+            .unwrap_or(0),
     };
     let num_shards = match a.num_shards {
         Some(n) => n,
-        None => env_usize("SLURM_ARRAY_TASK_COUNT")?.unwrap_or(if shard > 0 { shard + 1 } else { 1 }),
+        None => {
+            env_usize("SLURM_ARRAY_TASK_COUNT")?.unwrap_or(if shard > 0 { shard + 1 } else { 1 })
+        }
     };
     let opts = GenerateOptions {
         out: a.out.clone(),
@@ -172,7 +198,13 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     );
     match summary.manifest {
         Some(m) => {
-            println!("{}: {} clips, {} emptycond recordings, dataset sha256 {}", a.out.display(), m.clips, m.emptycond, m.dataset_sha256);
+            println!(
+                "{}: {} clips, {} emptycond recordings, dataset sha256 {}",
+                a.out.display(),
+                m.clips,
+                m.emptycond,
+                m.dataset_sha256
+            );
             for (bucket, n) in &m.buckets {
                 println!("  {bucket:16} {n:6} clips");
             }

@@ -6,7 +6,9 @@ use std::path::PathBuf;
 
 /// Arguments of `sneak-gen init`.
 #[derive(clap::Args, Debug)]
-#[command(long_about = "Write the commented default config (every key with its default value and unit) to FILE, or print it with `-`. Edit it and pass it to `generate --config`.")]
+#[command(
+    long_about = "Write the commented default config (every key with its default value and unit) to FILE, or print it with `-`. Edit it and pass it to `generate --config`."
+)]
 pub struct Args {
     /// Where to write it (`-` prints to stdout).
     #[arg(default_value = "sneak.toml", value_name = "FILE")]

@@ -5,9 +5,11 @@ use std::path::PathBuf;
 
 /// Arguments of `sneak-gen inspect`.
 #[derive(clap::Args, Debug)]
-#[command(long_about = "Summarise a dataset folder in the Robot Kidnapper layout (ours or the recorded one): \
+#[command(
+    long_about = "Summarise a dataset folder in the Robot Kidnapper layout (ours or the recorded one): \
 clips per bucket and room, azimuth and distance histograms of the person clips, and — for sneak-gen \
-datasets — the person-to-noise ratios per style. Prints text and writes a PNG.")]
+datasets — the person-to-noise ratios per style. Prints text and writes a PNG."
+)]
 pub struct Args {
     /// The dataset folder (holding data.csv).
     #[arg(value_name = "DIR")]
@@ -23,7 +25,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     print!("{ins}");
     let png = a.png.unwrap_or_else(|| {
         let meta = a.dir.join("meta");
-        if meta.is_dir() { meta.join("inspect.png") } else { PathBuf::from("inspect.png") }
+        if meta.is_dir() {
+            meta.join("inspect.png")
+        } else {
+            PathBuf::from("inspect.png")
+        }
     });
     ins.plot(&png)?;
     println!("wrote {}", png.display());

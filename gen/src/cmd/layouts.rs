@@ -42,14 +42,22 @@ fn render(args: Args) -> anyhow::Result<String> {
         }
         return Ok(out);
     }
-    let mut layouts: Vec<MicLayout> =
-        MicLayout::preset_names().into_iter().map(MicLayout::preset).collect::<Result<_, _>>()?;
+    let mut layouts: Vec<MicLayout> = MicLayout::preset_names()
+        .into_iter()
+        .map(MicLayout::preset)
+        .collect::<Result<_, _>>()?;
     for f in &args.files {
         layouts.push(MicLayout::load(f, &robot)?);
     }
     for (i, l) in layouts.iter().enumerate() {
         let default = if i == 0 { " (default)" } else { "" };
-        writeln!(out, "{}{default}: {} mic(s) - {}", l.name, l.len(), l.description)?;
+        writeln!(
+            out,
+            "{}{default}: {} mic(s) - {}",
+            l.name,
+            l.len(),
+            l.description
+        )?;
         for (k, m) in l.mics.iter().enumerate() {
             let [x, y, z] = m.position_m;
             writeln!(

@@ -5,8 +5,10 @@ use std::path::PathBuf;
 
 /// Arguments of `sneak-gen merge`.
 #[derive(clap::Args, Debug)]
-#[command(long_about = "Join the folders written by `generate --shard I --num-shards N` (same config) into OUT. \
-The result is byte-identical to an unsharded run. Files are hard-linked where possible, else copied; the shards are left as they are.")]
+#[command(
+    long_about = "Join the folders written by `generate --shard I --num-shards N` (same config) into OUT. \
+The result is byte-identical to an unsharded run. Files are hard-linked where possible, else copied; the shards are left as they are."
+)]
 pub struct Args {
     /// The merged dataset folder (created; may already hold some of the recordings).
     #[arg(long, value_name = "DIR")]
@@ -19,6 +21,12 @@ pub struct Args {
 /// Runs the subcommand.
 pub fn run(a: Args) -> anyhow::Result<()> {
     let m = merge(&a.out, &a.shards)?;
-    println!("{}: {} recordings, {} clips, dataset sha256 {}", a.out.display(), m.recordings, m.clips, m.dataset_sha256);
+    println!(
+        "{}: {} recordings, {} clips, dataset sha256 {}",
+        a.out.display(),
+        m.recordings,
+        m.clips,
+        m.dataset_sha256
+    );
     Ok(())
 }

@@ -57,7 +57,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     );
     let mut cfg = match &args.scene_config {
         Some(path) => {
-            let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
             SceneConfig::from_toml_str(&text, &path.display().to_string())?
         }
         None => SceneConfig::default(),
@@ -66,8 +67,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     cfg.motion.kind = args.robot;
     cfg.motion.duration_s = args.duration_s + 1.0;
     let scene = Scene::sample(&cfg, args.seed).context("sampling the scene")?;
-    let walk = plan_walk(&scene, args.style, args.duration_s, &WalkConfig::default(), args.seed, 0)
-        .context("planning the walk")?;
+    let walk = plan_walk(
+        &scene,
+        args.style,
+        args.duration_s,
+        &WalkConfig::default(),
+        args.seed,
+        0,
+    )
+    .context("planning the walk")?;
     let opts = PlotOptions {
         width_px: args.width,
         duration_s: args.duration_s,

@@ -3,7 +3,7 @@
 //! The case file is parsed here (sneak-sim stays free of file formats and CLI); unknown keys
 //! are an error, and every error names the file and the key.
 
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result, bail};
 use serde::Deserialize;
 use sneak_sim::prelude::*;
 use sneak_sim::rt60;
@@ -63,12 +63,24 @@ workspace, and print the median and minimum wall time per set in ms. Threads: RA
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<()> {
     let case = Case::load(&args.config)?;
-    let (room, source, mics, opts) = case.build().with_context(|| format!("in {}", args.config.display()))?;
+    let (room, source, mics, opts) = case
+        .build()
+        .with_context(|| format!("in {}", args.config.display()))?;
     let mut ws = RirWorkspace::new();
-    let mut set = RirSet { fs: opts.fs, rirs: Vec::new() };
-    compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut set).with_context(|| format!("in {}", args.config.display()))?;
+    let mut set = RirSet {
+        fs: opts.fs,
+        rirs: Vec::new(),
+    };
+    compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut set)
+        .with_context(|| format!("in {}", args.config.display()))?;
     write_wav(&args.out, &set)?;
-    println!("wrote {} ({} mics, {} samples at {} Hz)", args.out.display(), set.n_channels(), set.len(), opts.fs);
+    println!(
+        "wrote {} ({} mics, {} samples at {} Hz)",
+        args.out.display(),
+        set.n_channels(),
+        set.len(),
+        opts.fs
+    );
     for (m, rir) in set.rirs.iter().enumerate() {
         let d = rt60::measure(&rir.samples, rir.fs);
         println!(
@@ -107,16 +119,24 @@ fn write_wav(path: &Path, set: &RirSet) -> Result<()> {
     if set.fs.fract() != 0.0 || set.fs < 1.0 || set.fs > u32::MAX as f64 {
         bail!("fs = {} Hz: a WAV needs a whole number of Hz", set.fs);
     }
-    let spec = hound::WavSpec { channels: set.n_channels() as u16, sample_rate: set.fs as u32, bits_per_sample: 32, sample_format: hound::SampleFormat::Float };
+    let spec = hound::WavSpec {
+        channels: set.n_channels() as u16,
+        sample_rate: set.fs as u32,
+        bits_per_sample: 32,
+        sample_format: hound::SampleFormat::Float,
+    };
     let tmp = path.with_extension("wav.tmp");
-    let mut w = hound::WavWriter::create(&tmp, spec).with_context(|| format!("creating {}", tmp.display()))?;
+    let mut w = hound::WavWriter::create(&tmp, spec)
+        .with_context(|| format!("creating {}", tmp.display()))?;
     for i in 0..set.len() {
         for r in &set.rirs {
             w.write_sample(r.samples[i])?;
         }
     }
-    w.finalize().with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))?;
+    w.finalize()
+        .with_context(|| format!("writing {}", tmp.display()))?;
+    std::fs::rename(&tmp, path)
+        .with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))?;
     Ok(())
 }
 
@@ -272,14 +292,17 @@ fn pattern(key: &str, name: Option<&str>, p: Option<f64>) -> Result<Directivity>
             "supercardioid" => Directivity::SUPERCARDIOID,
             "hypercardioid" => Directivity::HYPERCARDIOID,
             "figure8" => Directivity::FIGURE8,
-            other => bail!("{key}.pattern = {other:?}: expected omni, subcardioid, cardioid, supercardioid, hypercardioid or figure8"),
+            other => bail!(
+                "{key}.pattern = {other:?}: expected omni, subcardioid, cardioid, supercardioid, hypercardioid or figure8"
+            ),
         },
     })
 }
 
 impl Case {
     fn load(path: &Path) -> Result<Case> {
-        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
         Case::parse(&text).with_context(|| format!("in {}", path.display()))
     }
 
@@ -291,7 +314,12 @@ impl Case {
         let walls = match (&self.room.absorption, self.room.rt60) {
             (Some(_), Some(_)) => bail!("room: give either `absorption` or `rt60`, not both"),
             (None, None) => bail!("room: missing `absorption` or `rt60`"),
-            (None, Some(t)) => [Absorption::Scalar(rt60::absorption_for_rt60_sabine(self.room.size, t, self.c).context("room.rt60")?); 6],
+            (None, Some(t)) => {
+                [Absorption::Scalar(
+                    rt60::absorption_for_rt60_sabine(self.room.size, t, self.c)
+                        .context("room.rt60")?,
+                ); 6]
+            }
             (Some(AbsorptionCase::Scalar(a)), None) => [Absorption::Scalar(*a); 6],
             (Some(AbsorptionCase::Walls(a)), None) => a.map(Absorption::Scalar),
             (Some(AbsorptionCase::Bands(b)), None) => [Absorption::Bands(Bands(*b)); 6],
@@ -308,7 +336,11 @@ impl Case {
                 Occluder::cuboid(o.center, o.half_extents, o.yaw_deg.to_radians(), t)
             })
             .collect();
-        let room = Room { size: self.room.size, walls, occluders };
+        let room = Room {
+            size: self.room.size,
+            walls,
+            occluders,
+        };
         let source = Source {
             position: self.source.position,
             directivity: match (&self.source.pattern, self.source.p, self.source.look) {
@@ -354,8 +386,14 @@ impl Case {
             },
             fd_taps: self.fd_taps,
             air_absorption: self.air_absorption,
-            random_ism: self.random_ism.as_ref().map(|r| RandomIsm { max_displacement_m: r.max_displacement_m, seed: r.seed }),
-            hybrid: self.hybrid.as_ref().map(|h| Hybrid { transition_s: h.transition_s, seed: h.seed }),
+            random_ism: self.random_ism.as_ref().map(|r| RandomIsm {
+                max_displacement_m: r.max_displacement_m,
+                seed: r.seed,
+            }),
+            hybrid: self.hybrid.as_ref().map(|h| Hybrid {
+                transition_s: h.transition_s,
+                seed: h.seed,
+            }),
             frequency_dependent: self.frequency_dependent,
         };
         sneak_sim::validate(&room, &source, &mics, &opts)?;
@@ -391,24 +429,37 @@ mod tests {
 
     #[test]
     fn bad_values_name_the_key() {
-        let case = Case::parse(&ANCHOR.replace("pattern = \"cardioid\"", "pattern = \"shotgun\"")).unwrap();
+        let case = Case::parse(&ANCHOR.replace("pattern = \"cardioid\"", "pattern = \"shotgun\""))
+            .unwrap();
         let e = case.build().unwrap_err();
         assert!(format!("{e:#}").contains("mic[0].pattern"), "{e:#}");
-        let case = Case::parse(&ANCHOR.replace("position = [3.1, 2.6, 1.0]", "position = [3.1, 9.6, 1.0]")).unwrap();
+        let case = Case::parse(
+            &ANCHOR.replace("position = [3.1, 2.6, 1.0]", "position = [3.1, 9.6, 1.0]"),
+        )
+        .unwrap();
         let e = case.build().unwrap_err();
         assert!(format!("{e:#}").contains("mics[0].position"), "{e:#}");
     }
 
     #[test]
     fn per_band_and_per_wall_absorption() {
-        let walls = ANCHOR.replace("rt60 = 0.5", "absorption = [0.12, 0.35, 0.08, 0.2, 0.05, 0.6]");
+        let walls = ANCHOR.replace(
+            "rt60 = 0.5",
+            "absorption = [0.12, 0.35, 0.08, 0.2, 0.05, 0.6]",
+        );
         let (room, ..) = Case::parse(&walls).unwrap().build().unwrap();
         assert_eq!(room.walls[5], Absorption::Scalar(0.6));
-        let bands = ANCHOR.replace("rt60 = 0.5", "absorption = [0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.35]");
+        let bands = ANCHOR.replace(
+            "rt60 = 0.5",
+            "absorption = [0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.35]",
+        );
         let (room, ..) = Case::parse(&bands).unwrap().build().unwrap();
         assert!(room.is_frequency_dependent());
         let row = "[0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.35]";
-        let table = ANCHOR.replace("rt60 = 0.5", &format!("absorption = [{row}, {row}, {row}, {row}, {row}, {row}]"));
+        let table = ANCHOR.replace(
+            "rt60 = 0.5",
+            &format!("absorption = [{row}, {row}, {row}, {row}, {row}, {row}]"),
+        );
         assert!(Case::parse(&table).unwrap().build().is_ok());
     }
 
@@ -419,7 +470,12 @@ mod tests {
         let case = dir.join("case.toml");
         std::fs::write(&case, ANCHOR.replace("length_s = 0.5", "length_s = 0.05")).unwrap();
         let out = dir.join("rir.wav");
-        run(Args { config: case, out: out.clone(), repeat: 2 }).unwrap();
+        run(Args {
+            config: case,
+            out: out.clone(),
+            repeat: 2,
+        })
+        .unwrap();
         let r = hound::WavReader::open(&out).unwrap();
         assert_eq!(r.spec().channels, 4);
         assert_eq!(r.spec().sample_format, hound::SampleFormat::Float);

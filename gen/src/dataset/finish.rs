@@ -81,7 +81,12 @@ pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifes
         }
         if let RecordingKind::EmptyCond { .. } = m.recording.kind {
             n_cond += 1;
-            let _ = writeln!(aug, "{}.wav,{}", m.info.emptycond, m.emptycond_length_s.unwrap_or(0.0));
+            let _ = writeln!(
+                aug,
+                "{}.wav,{}",
+                m.info.emptycond,
+                m.emptycond_length_s.unwrap_or(0.0)
+            );
             continue;
         }
         let bucket = match m.recording.kind {
@@ -147,7 +152,8 @@ pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifes
         dataset_sha256: sha256_hex(all.as_bytes()),
         files,
     };
-    let json = serde_json::to_vec_pretty(&manifest).map_err(|e| GenError::Invalid(e.to_string()))?;
+    let json =
+        serde_json::to_vec_pretty(&manifest).map_err(|e| GenError::Invalid(e.to_string()))?;
     write_atomic(&out.join("manifest.json"), &json)?;
     Ok(manifest)
 }

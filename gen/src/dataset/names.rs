@@ -71,11 +71,7 @@ impl fmt::Display for ClipName {
 
 /// Checks a name field for the characters the layout forbids; `field` names it in the error.
 pub fn check_name_field(field: &str, value: &str) -> crate::Result<()> {
-    if value.is_empty()
-        || !value
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '-')
-    {
+    if value.is_empty() || !value.chars().all(|c| c.is_ascii_alphanumeric() || c == '-') {
         return Err(crate::GenError::field(
             field,
             format!("{value:?}"),

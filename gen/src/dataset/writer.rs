@@ -64,7 +64,8 @@ pub fn write_recording(out: &Path, fs_hz: u32, r: &Rendered) -> Result<u64> {
                         r.audio[0].len()
                     )));
                 }
-                let chans: Vec<Vec<f32>> = r.audio.iter().map(|ch| ch[start..end].to_vec()).collect();
+                let chans: Vec<Vec<f32>> =
+                    r.audio.iter().map(|ch| ch[start..end].to_vec()).collect();
                 let bytes = wav_bytes_f32(&chans, fs_hz)?;
                 let rel = format!("{}/audio.wav", clip.path);
                 write_atomic(&out.join(&rel), &bytes)?;
@@ -86,7 +87,11 @@ pub fn write_recording(out: &Path, fs_hz: u32, r: &Rendered) -> Result<u64> {
                     az -= 360.0;
                 }
                 let dist = ((xy[0] - x).powi(2) + (xy[1] - y).powi(2)).sqrt();
-                let _ = writeln!(dcase, "{frame},{},0,{az:.2},0.00,{dist:.3}", style.class_index());
+                let _ = writeln!(
+                    dcase,
+                    "{frame},{},0,{az:.2},0.00,{dist:.3}",
+                    style.class_index()
+                );
             }
         }
     }

@@ -13,7 +13,6 @@
 use crate::range::Span;
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, StandardNormal};
-use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 use serde::{Deserialize, Serialize};
 
@@ -48,8 +47,11 @@ impl Default for AmbientConfig {
 impl AmbientConfig {
     /// Checks every range; errors name the field under `prefix`.
     pub fn validate(&self, prefix: &str) -> crate::Result<()> {
-        self.tilt_db_per_octave
-            .validate_within(&format!("{prefix}.tilt_db_per_octave"), -12.0, 12.0)?;
+        self.tilt_db_per_octave.validate_within(
+            &format!("{prefix}.tilt_db_per_octave"),
+            -12.0,
+            12.0,
+        )?;
         self.hvac_bump_db
             .validate_within(&format!("{prefix}.hvac_bump_db"), -40.0, 40.0)?;
         self.hvac_centre_hz
@@ -128,43 +130,54 @@ impl AmbientNoise {
         if m == 0 || frames == 0 {
             return vec![Vec::new(); m];
         }
-        let n = frames.next_power_of_two().max(2);
+        // Any 2^a·{1,3,5} length is a fast FFT; a power of two could nearly double the work.
+        let n = sneak_sim::render::fast_fft_len(frames.max(2));
         let bins = n / 2 + 1;
         let df = fs_hz / n as f64;
-        let mut spectra = vec![vec![Complex::new(0.0f64, 0.0); bins]; m];
+        let mut spectra = vec![vec![Complex::new(0.0f32, 0.0); bins]; m];
         let mut chol = vec![0.0f64; m * m];
-        let mut next_band = 0usize;
+        let mut lf = vec![0.0f32; m * m];
         let band_bins = ((COHERENCE_BAND_HZ / df).round() as usize).max(1);
-        let mut z = vec![Complex::new(0.0f64, 0.0); m];
+        let mut z = vec![Complex::new(0.0f32, 0.0); m];
+        // Above 1 kHz the spectrum changes by < 0.1 dB per 10 Hz: it is evaluated at the band
+        // edges and interpolated; below, where the high-pass and HVAC bump are, every bin.
+        let exact_below = (1000.0 / df) as usize;
+        let (mut band_start, mut a0, mut da) = (0usize, 0.0f64, 0.0f64);
         for k in 1..bins - 1 {
-            if k >= next_band {
+            if k == 1 || k >= band_start + band_bins {
+                band_start = k;
                 let f = (k + band_bins / 2) as f64 * df;
                 coherence_cholesky(positions_m, f, c, &mut chol);
-                next_band = k + band_bins;
+                lf.iter_mut().zip(&chol).for_each(|(o, v)| *o = *v as f32);
+                a0 = self.amplitude(k as f64 * df);
+                da = (self.amplitude((k + band_bins) as f64 * df) - a0) / band_bins as f64;
             }
-            let a = self.amplitude(k as f64 * df);
+            let a = if k < exact_below {
+                self.amplitude(k as f64 * df)
+            } else {
+                a0 + da * (k - band_start) as f64
+            } as f32;
             for zi in z.iter_mut() {
-                let re: f64 = StandardNormal.sample(rng);
-                let im: f64 = StandardNormal.sample(rng);
-                *zi = Complex::new(re, im);
+                let re: f32 = StandardNormal.sample(rng);
+                let im: f32 = StandardNormal.sample(rng);
+                *zi = Complex::new(re * a, im * a);
             }
             for i in 0..m {
-                let mut acc = Complex::new(0.0, 0.0);
+                let mut acc = Complex::new(0.0f32, 0.0);
                 for j in 0..=i {
-                    acc += z[j] * chol[i * m + j];
+                    acc += z[j] * lf[i * m + j];
                 }
-                spectra[i][k] = acc * a;
+                spectra[i][k] = acc;
             }
         }
-        let mut planner = RealFftPlanner::<f64>::new();
-        let ifft = planner.plan_fft_inverse(n);
+        let (_, ifft) = sneak_sim::render::real_fft_plans(n);
+        let mut scratch = vec![Complex::new(0.0f32, 0.0); ifft.get_scratch_len()];
+        let mut time = vec![0.0f32; n];
         let mut out: Vec<Vec<f64>> = Vec::with_capacity(m);
         for spec in spectra.iter_mut() {
-            let mut time = vec![0.0f64; n];
-            // The DC and Nyquist bins are zero, so process cannot fail on them.
-            let _ = ifft.process(spec, &mut time);
-            time.truncate(frames);
-            out.push(time);
+            // The DC and Nyquist bins are zero, so the transform cannot fail on them.
+            let _ = ifft.process_with_scratch(spec, &mut time, &mut scratch);
+            out.push(time[..frames].iter().map(|&v| v as f64).collect());
         }
         // Normalise the broadband part, then add coherent hum at its relative level.
         let rms = rms_all(&out);
@@ -256,6 +269,7 @@ mod tests {
     use super::*;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
+    use realfft::RealFftPlanner;
 
     /// Magnitude-squared coherence of two channels in a band, by Welch averaging.
     fn band_coherence(a: &[f32], b: &[f32], fs: f64, lo: f64, hi: f64) -> f64 {

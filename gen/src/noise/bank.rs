@@ -56,7 +56,11 @@ impl NoiseBank {
                 });
             }
             recordings.push(resample(&audio.channels, audio.fs_hz, fs_hz, &p)?);
-            names.push(p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default());
+            names.push(
+                p.file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default(),
+            );
         }
         Ok(NoiseBank {
             dir: dir.to_path_buf(),
@@ -72,10 +76,19 @@ impl NoiseBank {
 
     /// `frames` samples per channel from recording `index` starting at a random offset,
     /// looping over the file when it is shorter than asked. Also returns the start offset.
-    pub fn segment<R: Rng + ?Sized>(&self, index: usize, frames: usize, rng: &mut R) -> (Vec<Vec<f32>>, usize) {
+    pub fn segment<R: Rng + ?Sized>(
+        &self,
+        index: usize,
+        frames: usize,
+        rng: &mut R,
+    ) -> (Vec<Vec<f32>>, usize) {
         let rec = &self.recordings[index];
         let len = rec[0].len();
-        let start = if len > frames { rng.random_range(0..len - frames) } else { 0 };
+        let start = if len > frames {
+            rng.random_range(0..len - frames)
+        } else {
+            0
+        };
         let chans = rec
             .iter()
             .map(|ch| (0..frames).map(|i| ch[(start + i) % len]).collect())
@@ -92,14 +105,28 @@ mod tests {
     #[test]
     fn errors_name_the_folder_or_file() {
         let dir = tempfile::tempdir().unwrap();
-        let err = NoiseBank::load(dir.path(), 4, 44_100).unwrap_err().to_string();
+        let err = NoiseBank::load(dir.path(), 4, 44_100)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("no .wav files"), "{err}");
         let stereo = vec![vec![0.1f32; 44_100]; 2];
-        write_atomic(&dir.path().join("hall.wav"), &wav_bytes_f32(&stereo, 48_000).unwrap()).unwrap();
-        let err = NoiseBank::load(dir.path(), 4, 44_100).unwrap_err().to_string();
-        assert!(err.contains("hall.wav") && err.contains("2 channels"), "{err}");
+        write_atomic(
+            &dir.path().join("hall.wav"),
+            &wav_bytes_f32(&stereo, 48_000).unwrap(),
+        )
+        .unwrap();
+        let err = NoiseBank::load(dir.path(), 4, 44_100)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("hall.wav") && err.contains("2 channels"),
+            "{err}"
+        );
         let bank = NoiseBank::load(dir.path(), 2, 44_100).unwrap();
         let n = bank.recordings[0][0].len();
-        assert!((40_516..=40_518).contains(&n), "{n} frames after 48 -> 44.1 kHz");
+        assert!(
+            (40_516..=40_518).contains(&n),
+            "{n} frames after 48 -> 44.1 kHz"
+        );
     }
 }

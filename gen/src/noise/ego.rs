@@ -68,9 +68,12 @@ impl EgoConfig {
                 ));
             }
         }
-        self.whine_db.validate_within(&format!("{prefix}.whine_db"), -60.0, 40.0)?;
-        self.clicks_per_m.validate_within(&format!("{prefix}.clicks_per_m"), 0.0, 100.0)?;
-        self.click_db.validate_within(&format!("{prefix}.click_db"), -60.0, 40.0)
+        self.whine_db
+            .validate_within(&format!("{prefix}.whine_db"), -60.0, 40.0)?;
+        self.clicks_per_m
+            .validate_within(&format!("{prefix}.clicks_per_m"), 0.0, 100.0)?;
+        self.click_db
+            .validate_within(&format!("{prefix}.click_db"), -60.0, 40.0)
     }
 }
 
@@ -116,11 +119,22 @@ impl EgoNoise {
     /// Renders the self-noise for a speed profile: `speed[i] = (|v| m/s, |ω| rad/s)` at sample i.
     ///
     /// Allocates the output (same length as `speed`).
-    pub fn render<R: Rng + ?Sized>(&self, speed: &[(f64, f64)], fs_hz: f64, rng: &mut R) -> Vec<f32> {
+    pub fn render<R: Rng + ?Sized>(
+        &self,
+        speed: &[(f64, f64)],
+        fs_hz: f64,
+        rng: &mut R,
+    ) -> Vec<f32> {
         let mut out = vec![0.0f64; speed.len()];
         let whine_amp = 10f64.powf(self.whine_db / 20.0);
         let click_amp = 10f64.powf(self.click_db / 20.0);
-        let norm_h: f64 = self.harmonics.iter().map(|h| h * h).sum::<f64>().sqrt().max(1e-9);
+        let norm_h: f64 = self
+            .harmonics
+            .iter()
+            .map(|h| h * h)
+            .sum::<f64>()
+            .sqrt()
+            .max(1e-9);
         // One-pole low-pass at 1.5 kHz for the rolling noise.
         let a = (-std::f64::consts::TAU * 1500.0 / fs_hz).exp();
         let (mut lp, mut phase, mut click_env, mut travelled_m) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
@@ -187,7 +201,9 @@ mod tests {
         let fs = 44_100.0;
         let parked = ego.render(&vec![(0.0, 0.0); 4410], fs, &mut rng);
         assert!(parked.iter().all(|v| *v == 0.0));
-        let rms = |x: &[f32]| (x.iter().map(|v| (*v as f64).powi(2)).sum::<f64>() / x.len() as f64).sqrt();
+        let rms = |x: &[f32]| {
+            (x.iter().map(|v| (*v as f64).powi(2)).sum::<f64>() / x.len() as f64).sqrt()
+        };
         let slow = rms(&ego.render(&vec![(0.1, 0.0); 44_100], fs, &mut rng));
         let fast = rms(&ego.render(&vec![(0.25, 0.0); 44_100], fs, &mut rng));
         assert!(fast > 1.8 * slow, "slow {slow} fast {fast}");

@@ -28,6 +28,17 @@ const MIN_LEN: usize = 1 << 17;
 /// function of (fs, length, mic) and may be cached and shared.
 const BANK_SEED: u64 = 0x7a11_5eed_0000_0001;
 
+/// 0, 1, …, 63 (see [`TailNoise::add_enveloped`]).
+const RAMP: [f32; 64] = {
+    let mut r = [0.0f32; 64];
+    let mut i = 0;
+    while i < 64 {
+        r[i] = i as f32;
+        i += 1;
+    }
+    r
+};
+
 /// One mic's noise bank: unit-variance white noise and its seven octave-band parts.
 #[derive(Debug)]
 pub struct TailNoise {
@@ -160,11 +171,13 @@ impl TailNoise {
             let start = (offset + j0) % len;
             let first = chunk.len().min(len - start);
             let (a, b) = chunk.split_at_mut(first);
-            for (t, (o, v)) in a.iter_mut().zip(&seq[start..]).enumerate() {
-                *o += v * (s0 + d * t as f32);
+            // `RAMP[t] = t` as a table keeps the loop free of int→float conversions, so it
+            // vectorises.
+            for ((o, v), t) in a.iter_mut().zip(&seq[start..]).zip(&RAMP) {
+                *o += v * (s0 + d * t);
             }
-            for (t, (o, v)) in b.iter_mut().zip(seq).enumerate() {
-                *o += v * (s0 + d * (t + first) as f32);
+            for ((o, v), t) in b.iter_mut().zip(seq).zip(&RAMP[first..]) {
+                *o += v * (s0 + d * t);
             }
         }
     }
