@@ -427,9 +427,10 @@ impl Renderer {
         }
     }
 
-    /// Self-noise radiated from the base: 4-s Hann blocks at 2-s hops, each through the RIR of
-    /// the robot pose at its centre (the body does not occlude its own base). At 0.25 m/s the
-    /// robot moves 0.5 m per hop; the direct path, which dominates, is fixed to the body anyway.
+    /// Self-noise radiated from the base: 2-s blocks, each through the RIR of the robot pose
+    /// at its centre (the body does not occlude its own base), joined by 0.1-s sin²/cos²
+    /// crossfades (the weights of neighbouring blocks sum to one). At 0.25 m/s the robot
+    /// moves 0.5 m per block; the direct path, which dominates, is fixed to the body anyway.
     fn render_ego(
         &self,
         ctx: &RoomContext,
@@ -443,50 +444,52 @@ impl Renderer {
             .collect();
         let dry = ctx.ego.render(&speed, fs, rng);
         let hop = 2 * FS_HZ as usize;
-        let win = 2 * hop;
-        let mut events = Vec::new();
+        let fade = FS_HZ as usize / 10;
+        let n_blocks = frames.div_ceil(hop).max(1);
+        // Weight of a fade that starts at `t0`: 0 before, sin² ramp over `fade`, 1 after.
+        let ramp = |t: usize, t0: usize| {
+            let x = (t as f64 - t0 as f64 + 0.5) / fade as f64;
+            (std::f64::consts::FRAC_PI_2 * x.clamp(0.0, 1.0))
+                .sin()
+                .powi(2)
+        };
+        let mut events = Vec::with_capacity(n_blocks);
         let mut ws = RirWorkspace::new();
-        let mut start = 0usize;
-        let window: Vec<f64> = (0..win)
-            .map(|j| 0.5 - 0.5 * (std::f64::consts::TAU * j as f64 / win as f64).cos())
-            .collect();
-        // Blocks start at −hop so that the periodic Hann windows sum to one everywhere.
-        let mut block = -(hop as i64);
-        while block < frames as i64 {
-            let centre_s = (block as f64 + hop as f64) / fs;
-            let pose = scene.robot_pose_at(centre_s.clamp(0.0, frames as f64 / fs));
-            let signal: Vec<f32> = (0..win)
-                .map(|j| {
-                    let idx = block + j as i64;
-                    if idx < 0 || idx as usize >= frames {
-                        0.0
+        for k in 0..n_blocks {
+            // Block k owns [k·hop, (k+1)·hop); fades straddle the boundaries.
+            let lo = (k * hop).saturating_sub(fade / 2);
+            let hi = ((k + 1) * hop + fade / 2).min(frames);
+            let signal: Vec<f32> = (lo..hi)
+                .map(|t| {
+                    let up = if k == 0 {
+                        1.0
                     } else {
-                        (dry[idx as usize] as f64 * window[j]) as f32
-                    }
+                        ramp(t, k * hop - fade / 2)
+                    };
+                    let down = if k + 1 == n_blocks {
+                        1.0
+                    } else {
+                        1.0 - ramp(t, (k + 1) * hop - fade / 2)
+                    };
+                    (dry[t] as f64 * up * down) as f32
                 })
                 .collect();
+            let centre_s = ((lo + hi) as f64 / 2.0) / fs;
+            let pose = scene.robot_pose_at(centre_s);
             let room = scene.room.to_sim(); // the body does not occlude its own base
             let mics = sim_mics(scene, centre_s);
             let src = Source::omni([pose.x_m, pose.y_m, EGO_SOURCE_Z_M]);
-            let opts = self.rir_options(&room, start as u64);
+            let opts = self.rir_options(&room, k as u64);
             let mut rirs = RirSet {
                 fs,
                 rirs: Vec::new(),
             };
             compute_rir_into(&mut ws, &room, &src, &mics, &opts, &mut rirs).map_err(sim_err)?;
-            // Negative block starts are handled by skipping the leading half of the signal.
-            let (onset, signal) = if block < 0 {
-                (0usize, signal[(-block) as usize..].to_vec())
-            } else {
-                (block as usize, signal)
-            };
             events.push(Event {
-                onset,
+                onset: lo,
                 signal,
                 rirs,
             });
-            block += hop as i64;
-            start += 1;
         }
         let wet = render_events(&events, self.n_mics(), frames).map_err(sim_err)?;
         Ok(normalise_power(wet))

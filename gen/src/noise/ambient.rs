@@ -197,10 +197,12 @@ impl AmbientNoise {
 }
 
 /// Mains hum: the fundamental and three decaying harmonics, coherent on every mic, with
-/// about unit RMS. Each harmonic is a rotating phasor (one complex multiply per sample)
-/// rather than a `sin` call per sample.
+/// about unit RMS. Each harmonic is `Im(z_b · e^{iωj})`: a phasor `z_b` per 256-sample block
+/// times a table of in-block rotations, so the inner loop has no `sin` call and no
+/// sample-to-sample dependency.
 fn hum_signal(f0_hz: f64, phase0: f64, frames: usize, fs_hz: f64) -> Vec<f64> {
     const WEIGHTS: [f64; 4] = [1.0, 0.5, 0.3, 0.15];
+    const BLOCK: usize = 256;
     let norm = WEIGHTS.iter().map(|w| w * w).sum::<f64>().sqrt();
     let mut out = vec![0.0f64; frames];
     for (h, w) in WEIGHTS.iter().enumerate() {
@@ -208,12 +210,23 @@ fn hum_signal(f0_hz: f64, phase0: f64, frames: usize, fs_hz: f64) -> Vec<f64> {
         if k * f0_hz >= 0.45 * fs_hz {
             break;
         }
-        let step = Complex::from_polar(1.0, std::f64::consts::TAU * k * f0_hz / fs_hz);
+        let omega = std::f64::consts::TAU * k * f0_hz / fs_hz;
+        let (tre, tim): (Vec<f64>, Vec<f64>) = (0..BLOCK)
+            .map(|j| {
+                let (s, c) = (omega * j as f64).sin_cos();
+                (c, s)
+            })
+            .unzip();
+        let step = Complex::from_polar(1.0, omega * BLOCK as f64);
         let mut z = Complex::from_polar(1.0, phase0 * k);
-        for (i, v) in out.iter_mut().enumerate() {
-            *v += w / norm * z.im;
+        let amp = w / norm;
+        for (b, chunk) in out.chunks_mut(BLOCK).enumerate() {
+            let (zr, zi) = (amp * z.re, amp * z.im);
+            for ((v, c), s) in chunk.iter_mut().zip(&tre).zip(&tim) {
+                *v += zr * s + zi * c;
+            }
             z *= step;
-            if i % 4096 == 4095 {
+            if b % 16 == 15 {
                 z /= z.norm(); // keep the phasor on the unit circle
             }
         }

@@ -137,9 +137,13 @@ impl EgoNoise {
             .max(1e-9);
         // One-pole low-pass at 1.5 kHz for the rolling noise.
         let a = (-std::f64::consts::TAU * 1500.0 / fs_hz).exp();
-        let (mut lp, mut phase, mut click_env, mut travelled_m) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+        let (mut lp, mut click_env, mut travelled_m) = (0.0f64, 0.0f64, 0.0f64);
+        // The motor phase as a unit phasor, advanced by a rotation that is recomputed only
+        // when the wheel speed changes (it is piecewise constant but for the ramps).
+        let (mut z, mut rot, mut last_wheel) = ((1.0f64, 0.0f64), (1.0f64, 0.0f64), f64::NAN);
         let mut next_click_m = self.next_click(rng);
         let click_decay = (-1.0 / (0.002 * fs_hz)).exp();
+        let whine_scale = whine_amp * std::f64::consts::SQRT_2 / norm_h;
         for (i, &(v, w)) in speed.iter().enumerate() {
             let wheel = (v.abs() + w.abs() * self.half_track_m) / self.wheel_radius_m;
             let drive = wheel * self.wheel_radius_m / self.reference_speed_m_s; // ≈ speed / ref
@@ -149,9 +153,18 @@ impl EgoNoise {
             // rolling part has unit RMS at the reference speed.
             let rolling = lp / ((1.0 - a) / (1.0 + a)).sqrt() * drive;
             let f0 = self.pole_pairs * wheel / std::f64::consts::TAU;
-            phase = (phase + std::f64::consts::TAU * f0 / fs_hz) % std::f64::consts::TAU;
+            if wheel != last_wheel {
+                let (s, c) = (std::f64::consts::TAU * f0 / fs_hz).sin_cos();
+                rot = (c, s);
+                last_wheel = wheel;
+            }
+            z = (z.0 * rot.0 - z.1 * rot.1, z.0 * rot.1 + z.1 * rot.0);
+            if i % 4096 == 4095 {
+                let r = z.0.hypot(z.1); // keep the phasor on the unit circle
+                z = (z.0 / r, z.1 / r);
+            }
             // sin(h·φ) for all harmonics from one sin/cos pair (Chebyshev recurrence).
-            let (s1, c1) = phase.sin_cos();
+            let (s1, c1) = (z.1, z.0);
             let (mut sh, mut ch) = (s1, c1);
             let mut whine = 0.0;
             for (h, amp) in self.harmonics.iter().enumerate() {
@@ -161,16 +174,22 @@ impl EgoNoise {
                 whine += amp * sh;
                 (sh, ch) = (sh * c1 + ch * s1, ch * c1 - sh * s1);
             }
-            whine *= whine_amp * std::f64::consts::SQRT_2 / norm_h * drive.min(1.5);
+            whine *= whine_scale * drive.min(1.5);
             travelled_m += (v.abs() + w.abs() * self.half_track_m) / fs_hz;
             if travelled_m >= next_click_m {
                 travelled_m = 0.0;
                 next_click_m = self.next_click(rng);
                 click_env = click_amp * rng.random_range(0.5..1.0);
             }
-            let n: f64 = StandardNormal.sample(rng);
-            let click = click_env * n;
-            click_env *= click_decay;
+            // A click rings for ~2 ms; after 40 ms it is below 1e-8 of its peak and ends.
+            let click = if click_env > 1e-8 * click_amp {
+                let n: f64 = StandardNormal.sample(rng);
+                let c = click_env * n;
+                click_env *= click_decay;
+                c
+            } else {
+                0.0
+            };
             out[i] = rolling + whine + click;
         }
         let whine_rms2 = whine_amp * whine_amp;
