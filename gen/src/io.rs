@@ -25,12 +25,19 @@ pub fn partial_name(path: &Path) -> PathBuf {
 ///
 /// Creates the parent folder if needed. Errors name the path.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    write_atomic_parts(path, &[bytes])
+}
+
+/// [`write_atomic`] of the concatenation of `parts` (no copy into one buffer).
+pub fn write_atomic_parts(path: &Path, parts: &[&[u8]]) -> Result<()> {
     if let Some(parent) = path.parent() {
         fs::create_dir_all(parent).map_err(|e| GenError::io(parent, e))?;
     }
     let tmp = partial_name(path);
     let mut f = fs::File::create(&tmp).map_err(|e| GenError::io(&tmp, e))?;
-    f.write_all(bytes).map_err(|e| GenError::io(&tmp, e))?;
+    for part in parts {
+        f.write_all(part).map_err(|e| GenError::io(&tmp, e))?;
+    }
     drop(f);
     fs::rename(&tmp, path).map_err(|e| GenError::io(path, e))
 }
@@ -42,11 +49,24 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 pub fn wav_bytes_f32(channels: &[Vec<f32>], fs_hz: u32) -> Result<Vec<u8>> {
     let n_ch = channels.len();
     let n = channels.first().map_or(0, Vec::len);
-    if n_ch == 0 || n_ch > u16::MAX as usize || channels.iter().any(|c| c.len() != n) {
+    if n_ch == 0 || channels.iter().any(|c| c.len() != n) {
         return Err(GenError::Invalid(format!(
             "cannot encode a WAV of {n_ch} channels with lengths {:?}",
             channels.iter().map(Vec::len).collect::<Vec<_>>()
         )));
+    }
+    let mut bytes = wav_header_f32(n_ch, n, fs_hz)?;
+    bytes.extend_from_slice(&interleave_f32_le(channels));
+    Ok(bytes)
+}
+
+/// The header of a 32-bit float WAV of `n_ch` channels × `frames` frames: the bytes
+/// `hound` writes before the samples. (hound writes an empty file's header — whatever
+/// chunks float data needs, ending in `data` + size — and the two sizes are patched; its
+/// per-sample writer costs ~3 ns a sample, a third of the dataset's write path.)
+pub fn wav_header_f32(n_ch: usize, frames: usize, fs_hz: u32) -> Result<Vec<u8>> {
+    if n_ch == 0 || n_ch > u16::MAX as usize {
+        return Err(GenError::Invalid(format!("cannot encode a WAV of {n_ch} channels")));
     }
     let spec = hound::WavSpec {
         channels: n_ch as u16,
@@ -55,32 +75,37 @@ pub fn wav_bytes_f32(channels: &[Vec<f32>], fs_hz: u32) -> Result<Vec<u8>> {
         sample_format: hound::SampleFormat::Float,
     };
     let err = |e: hound::Error| GenError::Invalid(format!("WAV encoder: {e}"));
-    // hound writes the header of an empty file (whatever chunks it needs for float data,
-    // ending in `data` + size); the samples are appended in bulk and the two sizes patched —
-    // hound's per-sample writer costs ~3 ns a sample, a third of the whole write path.
-    let mut cursor = std::io::Cursor::new(Vec::with_capacity(n * n_ch * 4 + 80));
+    let mut cursor = std::io::Cursor::new(Vec::with_capacity(80));
     hound::WavWriter::new(&mut cursor, spec)
         .map_err(err)?
         .finalize()
         .map_err(err)?;
-    let mut bytes = cursor.into_inner();
-    let h = bytes.len();
-    let data_bytes = n * n_ch * 4;
-    if h < 12 || &bytes[h - 8..h - 4] != b"data" || h + data_bytes > u32::MAX as usize {
+    let mut h = cursor.into_inner();
+    let len = h.len();
+    let data_bytes = frames * n_ch * 4;
+    if len < 12 || &h[len - 8..len - 4] != b"data" || len + data_bytes > u32::MAX as usize {
         return Err(GenError::Invalid(format!(
-            "cannot encode a WAV of {n_ch} channels × {n} frames (header {h} bytes)"
+            "cannot encode a WAV of {n_ch} channels × {frames} frames (header {len} bytes)"
         )));
     }
-    bytes.reserve(data_bytes);
-    for i in 0..n {
-        for ch in channels {
-            bytes.extend_from_slice(&ch[i].to_le_bytes());
+    h[len - 4..].copy_from_slice(&(data_bytes as u32).to_le_bytes());
+    let riff = (len + data_bytes - 8) as u32;
+    h[4..8].copy_from_slice(&riff.to_le_bytes());
+    Ok(h)
+}
+
+/// Interleaves equal-length channels as little-endian f32 bytes (frame-major), the data
+/// chunk of a float WAV. A frame range `a..b` of the result is `[a·4·n_ch, b·4·n_ch)`.
+pub fn interleave_f32_le(channels: &[Vec<f32>]) -> Vec<u8> {
+    let n_ch = channels.len();
+    let n = channels.iter().map(Vec::len).min().unwrap_or(0);
+    let mut out = vec![0u8; n * n_ch * 4];
+    for (i, frame) in out.chunks_exact_mut(n_ch * 4).enumerate() {
+        for (ch, b) in channels.iter().zip(frame.chunks_exact_mut(4)) {
+            b.copy_from_slice(&ch[i].to_le_bytes());
         }
     }
-    bytes[h - 4..h].copy_from_slice(&(data_bytes as u32).to_le_bytes());
-    let riff = (bytes.len() - 8) as u32;
-    bytes[4..8].copy_from_slice(&riff.to_le_bytes());
-    Ok(bytes)
+    out
 }
 
 /// A multichannel recording read from disk, de-interleaved, as float samples in [-1, 1].

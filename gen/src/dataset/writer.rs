@@ -9,7 +9,7 @@
 
 use crate::dataset::record::{Marker, Rendered};
 use crate::error::{GenError, Result};
-use crate::io::{wav_bytes_f32, write_atomic};
+use crate::io::{interleave_f32_le, wav_bytes_f32, wav_header_f32, write_atomic, write_atomic_parts};
 use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind};
 use sha2::{Digest, Sha256};
 use std::fmt::Write as _;
@@ -17,7 +17,10 @@ use std::path::Path;
 
 /// Lowercase hex SHA-256 of `bytes`.
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    let digest = Sha256::digest(bytes);
+    hex(&Sha256::digest(bytes))
+}
+
+fn hex(digest: &[u8]) -> String {
     let mut s = String::with_capacity(64);
     for b in digest.iter() {
         let _ = write!(s, "{b:02x}");
@@ -54,23 +57,29 @@ pub fn write_recording(out: &Path, fs_hz: u32, r: &Rendered) -> Result<u64> {
             emptycond_length_s = Some(r.audio[0].len() as f64 / fs_hz as f64);
         }
         _ => {
+            // Clips overlap 4×: interleave the recording once and write each clip as the
+            // shared header plus its slice of the interleaved bytes.
+            let frames = r.audio.iter().map(Vec::len).min().unwrap_or(0);
+            let n_ch = r.audio.len();
+            let data = interleave_f32_le(&r.audio);
+            let header = wav_header_f32(n_ch, clip_len, fs_hz)?;
             for (k, clip) in r.clips.iter().enumerate() {
                 let start = k * hop;
                 let end = start + clip_len;
-                if r.audio.iter().any(|ch| ch.len() < end) {
+                if frames < end {
                     return Err(GenError::Invalid(format!(
-                        "recording {} is {} samples long; clip {k} needs {end}",
+                        "recording {} is {frames} samples long; clip {k} needs {end}",
                         r.recording.index,
-                        r.audio[0].len()
                     )));
                 }
-                let chans: Vec<Vec<f32>> =
-                    r.audio.iter().map(|ch| ch[start..end].to_vec()).collect();
-                let bytes = wav_bytes_f32(&chans, fs_hz)?;
+                let slice = &data[start * n_ch * 4..end * n_ch * 4];
                 let rel = format!("{}/audio.wav", clip.path);
-                write_atomic(&out.join(&rel), &bytes)?;
-                bytes_written += bytes.len() as u64;
-                files.push((rel, sha256_hex(&bytes)));
+                write_atomic_parts(&out.join(&rel), &[&header, slice])?;
+                bytes_written += (header.len() + slice.len()) as u64;
+                let mut h = Sha256::new();
+                h.update(&header);
+                h.update(slice);
+                files.push((rel, hex(&h.finalize())));
             }
         }
     }
