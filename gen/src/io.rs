@@ -36,7 +36,12 @@ pub fn write_atomic_parts(path: &Path, parts: &[&[u8]]) -> Result<()> {
     let tmp = partial_name(path);
     let mut f = fs::File::create(&tmp).map_err(|e| GenError::io(&tmp, e))?;
     for part in parts {
-        f.write_all(part).map_err(|e| GenError::io(&tmp, e))?;
+        if let Err(e) = f.write_all(part) {
+            // A full disk or a size limit: leave no partial file behind.
+            drop(f);
+            let _ = fs::remove_file(&tmp);
+            return Err(GenError::io(path, e));
+        }
     }
     drop(f);
     fs::rename(&tmp, path).map_err(|e| GenError::io(path, e))

@@ -127,3 +127,69 @@ fn a_non_empty_foreign_folder_is_refused() {
         b"precious"
     );
 }
+
+/// All files under `dir`, relative, sorted.
+fn files_under(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                out.push(p.strip_prefix(dir).unwrap().to_string_lossy().into_owned());
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+fn manifest_hash(out: &Path) -> String {
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    m["dataset_sha256"].as_str().unwrap().to_owned()
+}
+
+/// A disk that fills up part-way, simulated portably with a file-size limit (RLIMIT_FSIZE,
+/// with SIGXFSZ ignored so that writes fail with EFBIG as they fail with ENOSPC on a full
+/// disk): 1-s clips (0.7 MB) fit, the 23-s background recordings (4 MB) do not. The run
+/// must fail naming the file, leave no partial file and no manifest, and `--resume` with
+/// space again must finish the same dataset as an undisturbed run.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_full_disk_part_way_names_the_file_and_resume_finishes_the_same_dataset() {
+    let tmp = tempfile::tempdir().unwrap();
+    let clean = tmp.path().join("clean");
+    let out = tmp.path().join("out");
+    let args = |o: &Path| -> Vec<String> {
+        ["generate", "--preset", "tiny", "--rooms", "1", "--threads", "1", "--out", o.to_str().unwrap(), "-q"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
+    };
+    let (ok, err) = sneak_gen(&args(&clean).iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(ok, "{err}");
+    // `ulimit -f 2000` is 1 MB (512-byte blocks, dash) or 2 MB (1 KiB blocks, bash).
+    let limited = Command::new("/bin/sh")
+        .arg("-c")
+        .arg("trap '' XFSZ; ulimit -f 2000 && exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_sneak-gen"))
+        .args(args(&out))
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&limited.stderr);
+    assert!(!limited.status.success(), "the limited run must fail");
+    assert!(err.contains(out.to_str().unwrap()) && err.contains(".wav"), "{err}");
+    let left = files_under(&out);
+    assert!(left.iter().all(|f| !f.contains("partial")), "partial files left: {left:?}");
+    assert!(!out.join("manifest.json").exists(), "a failed run must not look finished");
+    assert!(left.iter().any(|f| f.ends_with("audio.wav")), "clips written before the disk filled: {left:?}");
+    let mut resume = args(&out);
+    resume.push("--resume".into());
+    let (ok, err) = sneak_gen(&resume.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(ok, "{err}");
+    assert_eq!(manifest_hash(&out), manifest_hash(&clean));
+    assert_eq!(files_under(&out), files_under(&clean));
+}

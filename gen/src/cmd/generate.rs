@@ -179,14 +179,29 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         progress: !a.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr()),
     };
     let run = || generate(&cfg, &opts);
-    let summary = match a.threads {
+    let result = match a.threads {
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()
             .context("cannot start the worker threads")?
-            .install(run)?,
-        None => run()?,
+            .install(run),
+        None => run(),
     };
+    let summary = result.map_err(|e| {
+        // A write failed part-way (full disk, quota, permissions): say what state OUT is in.
+        let unfinished = matches!(e, sneak_gen::GenError::Io { .. })
+            && a.out.is_dir()
+            && !a.out.join("manifest.json").exists();
+        let e = anyhow::Error::new(e);
+        if unfinished {
+            e.context(format!(
+                "{} is unfinished (no manifest.json; completed recordings are kept): fix the cause and rerun with --resume",
+                a.out.display()
+            ))
+        } else {
+            e
+        }
+    })?;
     println!(
         "rendered {} recordings ({} already complete), {:.1} s of audio in {:.1} s: {:.0}x real time, {:.1} MB written",
         summary.rendered,
