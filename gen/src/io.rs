@@ -71,7 +71,9 @@ pub fn wav_bytes_f32(channels: &[Vec<f32>], fs_hz: u32) -> Result<Vec<u8>> {
 /// per-sample writer costs ~3 ns a sample, a third of the dataset's write path.)
 pub fn wav_header_f32(n_ch: usize, frames: usize, fs_hz: u32) -> Result<Vec<u8>> {
     if n_ch == 0 || n_ch > u16::MAX as usize {
-        return Err(GenError::Invalid(format!("cannot encode a WAV of {n_ch} channels")));
+        return Err(GenError::Invalid(format!(
+            "cannot encode a WAV of {n_ch} channels"
+        )));
     }
     let spec = hound::WavSpec {
         channels: n_ch as u16,

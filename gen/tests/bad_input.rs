@@ -164,10 +164,21 @@ fn a_full_disk_part_way_names_the_file_and_resume_finishes_the_same_dataset() {
     let clean = tmp.path().join("clean");
     let out = tmp.path().join("out");
     let args = |o: &Path| -> Vec<String> {
-        ["generate", "--preset", "tiny", "--rooms", "1", "--threads", "1", "--out", o.to_str().unwrap(), "-q"]
-            .iter()
-            .map(|s| s.to_string())
-            .collect()
+        [
+            "generate",
+            "--preset",
+            "tiny",
+            "--rooms",
+            "1",
+            "--threads",
+            "1",
+            "--out",
+            o.to_str().unwrap(),
+            "-q",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
     };
     let (ok, err) = sneak_gen(&args(&clean).iter().map(String::as_str).collect::<Vec<_>>());
     assert!(ok, "{err}");
@@ -181,11 +192,23 @@ fn a_full_disk_part_way_names_the_file_and_resume_finishes_the_same_dataset() {
         .expect("runs");
     let err = String::from_utf8_lossy(&limited.stderr);
     assert!(!limited.status.success(), "the limited run must fail");
-    assert!(err.contains(out.to_str().unwrap()) && err.contains(".wav"), "{err}");
+    assert!(
+        err.contains(out.to_str().unwrap()) && err.contains(".wav"),
+        "{err}"
+    );
     let left = files_under(&out);
-    assert!(left.iter().all(|f| !f.contains("partial")), "partial files left: {left:?}");
-    assert!(!out.join("manifest.json").exists(), "a failed run must not look finished");
-    assert!(left.iter().any(|f| f.ends_with("audio.wav")), "clips written before the disk filled: {left:?}");
+    assert!(
+        left.iter().all(|f| !f.contains("partial")),
+        "partial files left: {left:?}"
+    );
+    assert!(
+        !out.join("manifest.json").exists(),
+        "a failed run must not look finished"
+    );
+    assert!(
+        left.iter().any(|f| f.ends_with("audio.wav")),
+        "clips written before the disk filled: {left:?}"
+    );
     let mut resume = args(&out);
     resume.push("--resume".into());
     let (ok, err) = sneak_gen(&resume.iter().map(String::as_str).collect::<Vec<_>>());

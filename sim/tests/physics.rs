@@ -445,6 +445,17 @@ fn per_band_hybrid_tail_matches_the_full_ism_in_every_octave() {
         },
     )
     .unwrap();
+    // Before the transition the images are the same, and so is the crossover's output.
+    for (a, b) in full.rirs.iter().zip(&hy.rirs) {
+        // (10 ms short of it: the zero-phase band filters ring ahead of later images.)
+        let k = 2205 - 441;
+        let pre = rel_l2(
+            &b.samples[..k],
+            &a.samples[..k].iter().map(|&v| v as f64).collect::<Vec<_>>(),
+        );
+        println!("early part rel. L2 {pre:.2e}");
+        assert!(pre < 1e-3, "{pre}");
+    }
     // Late part only (after the transition), pooled over the mics.
     let late = |x: &[f32]| x[2646..22050].to_vec();
     for f in [250.0, 500.0, 1000.0, 2000.0, 4000.0, 8000.0] {

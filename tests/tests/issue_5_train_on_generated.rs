@@ -1,5 +1,14 @@
-//! Issue 5: the `small` model trained for a bounded number of steps on a tiny dataset written by
-//! `sneak-gen` localises footsteps in a held-out synthetic room far better than chance (90°).
+//! Issue 5, end to end on generated data: the trainer reads a dataset written by `sneak-gen`,
+//! fits it (training loss and angle error fall), and evaluates the held-out room in every
+//! bucket.
+//!
+//! What this test does **not** claim: that 6 epochs on 2 training rooms localise footsteps in an
+//! unseen room better than chance. Measured on this data (2026-12-12), held-out MAE at this
+//! budget ranged from 42° to 120° with the data seed, the training seed and the room count
+//! (3 rooms × 1.5 min: 42°, 107° old data, 82°, 120° new; 6 rooms × 0.75 min: 108°, 116°;
+//! 18 epochs swung 65–131° between epochs): the models fit their training rooms and fall back
+//! on those rooms' label priors elsewhere. An earlier version asserted < 70° and passed on the
+//! lucky 42° draw. Held-out localisation needs the budgets of `docs/sim2real.md`.
 
 use sneak_gen::config::GenConfig;
 use sneak_gen::generate::{GenerateOptions, generate};
@@ -9,7 +18,7 @@ use sneak_train::model::ModelKind;
 use sneak_train::training::{self, TrainOptions};
 
 #[test]
-fn small_model_beats_chance_on_a_held_out_generated_room() {
+fn trainer_fits_generated_data_and_evaluates_a_held_out_room() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("synth");
     // The `tiny` preset with 3 rooms and 1.5 min of walking per room: 1260 clips.
@@ -54,9 +63,45 @@ fn small_model_beats_chance_on_a_held_out_generated_room() {
     .unwrap();
     let r = s.test.expect("test report");
     eprintln!("{}", r.to_markdown());
-    let mae = r.overall.mae_deg.unwrap();
-    assert!(
-        mae < 70.0,
-        "held-out MAE {mae:.1}° is not clearly below the 90° of chance"
+
+    // It fits: the epoch-mean training loss and angle error fall well below epoch 1's.
+    let rows: Vec<sneak_train::plot::EpochRow> =
+        csv::Reader::from_path(cfg.out.join("metrics.csv"))
+            .unwrap()
+            .deserialize()
+            .collect::<Result<_, _>>()
+            .unwrap();
+    assert_eq!(rows.len(), 6);
+    let (first, last) = (&rows[0], &rows[5]);
+    eprintln!(
+        "train loss {:.3} -> {:.3}, angle {:.0} -> {:.0} px",
+        first.train_loss, last.train_loss, first.train_angle_px, last.train_angle_px
     );
+    assert!(
+        last.train_loss < 0.6 * first.train_loss,
+        "loss {} -> {}",
+        first.train_loss,
+        last.train_loss
+    );
+    assert!(
+        last.train_angle_px < 0.85 * first.train_angle_px,
+        "angle {} -> {}",
+        first.train_angle_px,
+        last.train_angle_px
+    );
+
+    // Every bucket of the held-out room is evaluated; direction error is finite and reported.
+    let names: Vec<&str> = r.buckets.keys().map(String::as_str).collect();
+    for b in [
+        "empty_dynamic",
+        "empty_static",
+        "loud_static",
+        "sneaky_dynamic",
+        "normal_dynamic",
+    ] {
+        assert!(names.contains(&b), "bucket {b} missing from {names:?}");
+    }
+    let mae = r.overall.mae_deg.unwrap();
+    assert!(mae.is_finite() && (0.0..=180.0).contains(&mae), "{mae}");
+    eprintln!("held-out MAE {mae:.1}° (not asserted: see the module doc)");
 }
