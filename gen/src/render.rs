@@ -348,7 +348,13 @@ impl Renderer {
                 }
                 _ => {
                     info.self_noise_source = Some("synth".into());
-                    self.render_ego(ctx, &scene, frames, &mut rng)?
+                    self.render_ego(
+                        ctx,
+                        &scene,
+                        frames,
+                        derive(cfg.seed, Stream::Recording, &[rec.index as u64, 4]),
+                        &mut rng,
+                    )?
                 }
             };
             for (m, e) in mix.iter_mut().zip(&ego) {
@@ -431,11 +437,13 @@ impl Renderer {
     /// at its centre (the body does not occlude its own base), joined by 0.1-s sin²/cos²
     /// crossfades (the weights of neighbouring blocks sum to one). At 0.25 m/s the robot
     /// moves 0.5 m per block; the direct path, which dominates, is fixed to the body anyway.
+    /// `tail_seed` seeds the blocks' diffuse tails (block k uses `tail_seed ^ k`).
     fn render_ego(
         &self,
         ctx: &RoomContext,
         scene: &Scene,
         frames: usize,
+        tail_seed: u64,
         rng: &mut ChaCha8Rng,
     ) -> Result<Vec<Vec<f32>>> {
         let fs = FS_HZ as f64;
@@ -479,7 +487,8 @@ impl Renderer {
             let room = scene.room.to_sim(); // the body does not occlude its own base
             let mics = sim_mics(scene, centre_s);
             let src = Source::omni([pose.x_m, pose.y_m, EGO_SOURCE_Z_M]);
-            let opts = self.rir_options(&room, k as u64);
+            // Each block's tail (and random-ISM) seed is its own: recording stream, block index.
+            let opts = self.rir_options(&room, tail_seed ^ k as u64);
             let mut rirs = RirSet {
                 fs,
                 rirs: Vec::new(),

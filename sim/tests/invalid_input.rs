@@ -215,3 +215,27 @@ proptest! {
         }
     }
 }
+
+/// Regression (found by `never_panics_on_random_input`): an absurd speed of sound with an order
+/// limit gave an image radius whose per-axis image count overflowed.
+#[test]
+fn absurd_speed_of_sound_with_an_order_limit_does_not_overflow() {
+    let room = Room::shoebox([6.78, 6.05, 2.9], 0.0);
+    let opts = RirOptions {
+        fs: 8000.0,
+        c: 1.8878702846874886e213,
+        length_s: 0.01,
+        fd_taps: 2,
+        max_order: Some(0),
+        ..RirOptions::default()
+    };
+    let r = compute_rir(
+        &room,
+        &Source::omni([1.0, 1.0, 1.0]),
+        &[Mic::omni([2.0, 2.0, 1.0])],
+        &opts,
+    );
+    if let Ok(set) = r {
+        assert!(set.rirs[0].samples.iter().all(|v| v.is_finite()));
+    }
+}

@@ -37,7 +37,9 @@ pub fn axis_images(
     out: &mut Vec<AxisImage>,
 ) {
     out.clear();
-    let m_max = (((radius + center.abs() + s.abs()) / (2.0 * l)).ceil() as i64 + 1)
+    // Saturating: an absurd radius (e.g. c = 1e213 m/s with an order limit) must not overflow.
+    let m_max = (((radius + center.abs() + s.abs()) / (2.0 * l)).ceil() as i64)
+        .saturating_add(1)
         .min(max_order as i64 / 2 + 1);
     for m in -m_max..=m_max {
         for q in 0..2u8 {
