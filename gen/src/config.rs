@@ -169,9 +169,9 @@ pub struct NoiseConfig {
     pub ego: EgoConfig,
 }
 
-/// One range per walking style.
+/// One range per walking style (a style left out of a config file keeps its default).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct StyleSpans {
     /// Standing, shifting weight.
     pub still: Span,
@@ -181,6 +181,18 @@ pub struct StyleSpans {
     pub normal: Span,
     /// Loud walking.
     pub loud: Span,
+}
+
+impl Default for StyleSpans {
+    /// The default person-to-noise ratios (dB).
+    fn default() -> Self {
+        StyleSpans {
+            still: Span::new(-15.0, 0.0),
+            sneaky: Span::new(-10.0, 5.0),
+            normal: Span::new(0.0, 15.0),
+            loud: Span::new(5.0, 20.0),
+        }
+    }
 }
 
 impl StyleSpans {
@@ -211,12 +223,7 @@ pub struct SourcesConfig {
 impl Default for NoiseConfig {
     fn default() -> Self {
         NoiseConfig {
-            pnr_db: StyleSpans {
-                still: Span::new(-15.0, 0.0),
-                sneaky: Span::new(-10.0, 5.0),
-                normal: Span::new(0.0, 15.0),
-                loud: Span::new(5.0, 20.0),
-            },
+            pnr_db: StyleSpans::default(),
             ego_db: Span::new(-6.0, 6.0),
             sensor_db: -40.0,
             ambient: AmbientConfig::default(),
