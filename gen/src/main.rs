@@ -36,7 +36,18 @@ enum Command {
     Layouts(cmd::layouts::Args),
 }
 
+/// Rust ignores SIGPIPE, so `println!` into a closed pipe (`sneak-… | head`) panics. Restore the
+/// default action: the process ends quietly, as Unix tools do.
+fn restore_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: called first in `main`, before any other thread exists; SIG_DFL is a valid action.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() -> ExitCode {
+    restore_sigpipe();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Generate(a) => cmd::generate::run(a),
