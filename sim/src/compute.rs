@@ -53,9 +53,6 @@ pub struct RirWorkspace {
     air_key: Option<[u64; 3]>,
     crossover: Option<Crossover>,
     kernel: Option<Arc<FdKernel>>,
-    /// The last hybrid-tail decay model and the inputs it was computed from: it depends on the
-    /// room and options only, so a generator rendering many sources in one room reuses it.
-    decay: Option<(Vec<u64>, Arc<DecayMoments>)>,
 }
 
 impl RirWorkspace {
@@ -322,16 +319,9 @@ pub fn compute_rir_into(
             .map(|v| v.to_bits())
             .chain([wstart as u64, n as u64, bands as u64])
             .collect();
-        let moments = match &ws.decay {
-            Some((k, m)) if *k == key => m.clone(),
-            _ => {
-                let m = shared_decay(&key, || {
-                    DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands)
-                });
-                ws.decay = Some((key, m.clone()));
-                m
-            }
-        };
+        let moments = shared_decay(&key, || {
+            DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands)
+        });
         (moments, h.seed, start)
     });
     let src_gain = source
@@ -417,8 +407,9 @@ pub fn compute_rir_into(
     Ok(())
 }
 
-/// A process-wide cache of the last few decay models (a pure function of `key`), so that
-/// workspaces of different threads or recordings in one room share one computation.
+/// A process-wide cache of the last few hybrid-tail decay models (a pure function of `key`:
+/// room and options only), so every source rendered in one room, on any thread or workspace,
+/// shares one computation. Built outside the lock: models of different rooms build in parallel.
 fn shared_decay(key: &[u64], build: impl FnOnce() -> DecayMoments) -> Arc<DecayMoments> {
     type Cache = Vec<(Vec<u64>, Arc<DecayMoments>)>;
     static CACHE: Mutex<Cache> = Mutex::new(Vec::new());

@@ -1,6 +1,7 @@
 //! Shared helpers for the end-to-end tests: small configs and folder comparisons.
 
 use sneak_gen::config::GenConfig;
+use sneak_gen::generate::GenerateOptions;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -15,6 +16,17 @@ pub fn tiny_config(seed: u64) -> GenConfig {
         emptycond_s: 23.0,
         participants_per_room: 1,
         ..GenConfig::default()
+    }
+}
+
+/// Options for one unsharded, fresh, quiet run into `out`.
+pub fn opts(out: &Path) -> GenerateOptions {
+    GenerateOptions {
+        out: out.to_path_buf(),
+        shard: 0,
+        num_shards: 1,
+        resume: false,
+        progress: false,
     }
 }
 

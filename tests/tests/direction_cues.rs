@@ -10,7 +10,7 @@
 //! reverberant rooms the same baseline scores 59–87° (docs/train.md).
 
 use sneak_gen::config::GenConfig;
-use sneak_gen::generate::{GenerateOptions, generate};
+use sneak_gen::generate::generate;
 use sneak_train::baselines;
 use sneak_train::config::DataConfig;
 use std::path::Path;
@@ -37,17 +37,7 @@ fn srp_phat_recovers_the_labelled_azimuth_in_absorbing_generated_rooms() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("synth");
     let cfg = GenConfig::from_toml_str(CONFIG, Path::new("direction_cues.toml")).unwrap();
-    generate(
-        &cfg,
-        &GenerateOptions {
-            out: data.clone(),
-            shard: 0,
-            num_shards: 1,
-            resume: false,
-            progress: false,
-        },
-    )
-    .unwrap();
+    generate(&cfg, &sneak_tests::opts(&data)).unwrap();
     let d = DataConfig {
         data_dir: data,
         test_rooms: vec![cfg.room_name(1)],

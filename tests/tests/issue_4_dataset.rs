@@ -2,18 +2,8 @@
 //! geometry, and it is the same bytes at 1 and 2 threads, sharded and merged, or killed and resumed.
 
 use sneak_gen::generate::{GenerateOptions, generate, merge};
-use sneak_tests::{assert_same_tree, tiny_config};
+use sneak_tests::{assert_same_tree, opts, tiny_config};
 use std::path::{Path, PathBuf};
-
-fn opts(out: &Path) -> GenerateOptions {
-    GenerateOptions {
-        out: out.to_path_buf(),
-        shard: 0,
-        num_shards: 1,
-        resume: false,
-        progress: false,
-    }
-}
 
 fn gen_with_threads(cfg: &sneak_gen::config::GenConfig, out: &Path, threads: usize) {
     rayon::ThreadPoolBuilder::new()

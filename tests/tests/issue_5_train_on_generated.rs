@@ -11,7 +11,7 @@
 //! lucky 42° draw. Held-out localisation needs the budgets of `docs/sim2real.md`.
 
 use sneak_gen::config::GenConfig;
-use sneak_gen::generate::{GenerateOptions, generate};
+use sneak_gen::generate::generate;
 use sneak_train::config::ExperimentConfig;
 use sneak_train::features::FeatureKind;
 use sneak_train::model::ModelKind;
@@ -29,17 +29,7 @@ fn trainer_fits_generated_data_and_evaluates_a_held_out_room() {
         emptycond_s: 23.0,
         ..GenConfig::default()
     };
-    generate(
-        &gen_cfg,
-        &GenerateOptions {
-            out: data.clone(),
-            shard: 0,
-            num_shards: 1,
-            resume: false,
-            progress: false,
-        },
-    )
-    .unwrap();
+    generate(&gen_cfg, &sneak_tests::opts(&data)).unwrap();
 
     let mut cfg = ExperimentConfig::default();
     cfg.data.data_dir = data;

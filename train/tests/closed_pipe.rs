@@ -15,13 +15,8 @@ fn printing_into_a_closed_pipe_does_not_panic() {
     use std::os::unix::process::ExitStatusExt;
     assert_eq!(
         out.status.signal(),
-        Some(libc_sigpipe()),
+        Some(libc::SIGPIPE),
         "{:?} {err}",
         out.status
     );
-}
-
-/// SIGPIPE is 13 on Linux and the BSDs/macOS.
-fn libc_sigpipe() -> i32 {
-    13
 }

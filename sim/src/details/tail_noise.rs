@@ -105,25 +105,15 @@ impl TailNoise {
     pub fn shared(fs: f64, n: usize, mic: usize) -> Arc<TailNoise> {
         static CACHE: Mutex<Vec<Arc<TailNoise>>> = Mutex::new(Vec::new());
         let len = Self::len_for(n);
-        let found = {
-            let cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-            cache
-                .iter()
-                .find(|t| t.fs == fs && t.len() == len && t.mic == mic)
-                .cloned()
-        };
-        if let Some(t) = found {
-            return t;
-        }
-        // Built outside the lock so mics build in parallel; a duplicate build is identical.
-        let t = Arc::new(TailNoise::new(fs, len, mic));
         let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(old) = cache
+        if let Some(t) = cache
             .iter()
-            .find(|o| o.fs == fs && o.len() == len && o.mic == mic)
+            .find(|t| t.fs == fs && t.len() == len && t.mic == mic)
         {
-            return old.clone();
+            return t.clone();
         }
+        // Built under the lock: once per mic per process.
+        let t = Arc::new(TailNoise::new(fs, len, mic));
         cache.push(t.clone());
         t
     }
