@@ -10,6 +10,11 @@ use crate::robot::{RobotPose, StretchGeometry};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// Lowest accepted mic height (m above the floor). Footstep sources sound 1 cm above the
+/// floor and `sneak_sim` refuses a source closer than 1 cm to a mic
+/// (`sneak_sim::MIN_SOURCE_MIC_DISTANCE_M`): from 3 cm up no step can land on a mic.
+pub const MIN_MIC_HEIGHT_M: f64 = 0.03;
+
 /// First-order polar pattern of a mic, as in `sneak_sim::Directivity`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -189,7 +194,8 @@ impl MicLayout {
         })
     }
 
-    /// Checks every number and that no mic lies inside the robot's body.
+    /// Checks every number, that no mic lies inside the robot's body, and that no mic is
+    /// low enough for a footstep to land on it (see [`MIN_MIC_HEIGHT_M`]).
     pub fn validate(&self, source_name: &str, robot: &StretchGeometry) -> Result<()> {
         if self.mics.is_empty() {
             return Err(SceneError::EmptyLayout {
@@ -212,9 +218,9 @@ impl MicLayout {
                 &ctx,
                 "position_m[2]",
                 mic.position_m[2],
-                0.0,
+                MIN_MIC_HEIGHT_M,
                 3.0,
-                "0..3 m above floor",
+                "0.03..3 m above floor (footsteps sound 1 cm above it)",
             )?;
             check_range(
                 &ctx,
@@ -309,6 +315,18 @@ mod tests {
         assert_eq!(MicLayout::preset("stretch4").unwrap().len(), 4);
         assert_eq!(MicLayout::preset("circle8").unwrap().len(), 8);
         assert_eq!(MicLayout::preset("mono").unwrap().len(), 1);
+    }
+
+    #[test]
+    fn a_mic_where_a_footstep_could_land_is_refused() {
+        // 1 m in front of the robot, 1 cm above the floor: a foot could step on it.
+        let text = "name = \"floor\"\n[[mics]]\nposition_m = [1.0, 0.0, 0.01]\npattern = \"omni\"\nlook_azimuth_deg = 0.0\n";
+        let e = MicLayout::from_toml_str(text, "floor.toml", &StretchGeometry::RE1).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.contains("floor.toml") && msg.contains("position_m[2]") && msg.contains("0.01"),
+            "{msg}"
+        );
     }
 
     #[test]

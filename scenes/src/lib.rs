@@ -40,7 +40,7 @@ pub mod seed;
 
 pub use error::{Result, SceneError};
 pub use geometry::{FloorPlan, Rect2};
-pub use layout::{MicLayout, MicPerturbation, MicSpec, Pattern, WorldMic};
+pub use layout::{MIN_MIC_HEIGHT_M, MicLayout, MicPerturbation, MicSpec, Pattern, WorldMic};
 pub use material::{BAND_CENTRES_HZ, FloorClass, Material, Surface};
 pub use motion::{MotionConfig, MotionKind, MotionLeg, RobotMotion};
 pub use robot::{BodyPart, RobotPose, StretchGeometry};

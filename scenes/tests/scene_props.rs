@@ -4,8 +4,24 @@
 use proptest::prelude::*;
 use sneak_scenes::{MotionKind, Scene, SceneConfig};
 
+/// CI settings: a fixed seed (`PROPTEST_RNG_SEED` overrides it), 256 cases unless
+/// `PROPTEST_CASES` is set, failing cases saved beside this file (commit them: they replay first).
+fn ci_config() -> ProptestConfig {
+    let mut c = ProptestConfig::default();
+    if matches!(c.rng_seed, proptest::test_runner::RngSeed::Random) {
+        c.rng_seed = proptest::test_runner::RngSeed::Fixed(20_261_216);
+    }
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        c.cases = 256;
+    }
+    c.failure_persistence = Some(Box::new(
+        proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"),
+    ));
+    c
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(ci_config())]
 
     #[test]
     fn sampled_scenes_are_valid_and_round_trip(seed in any::<u64>(), dynamic in any::<bool>(), t_s in 0.0f64..40.0) {

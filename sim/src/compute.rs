@@ -13,6 +13,7 @@
 //! bit-identical for any rayon thread count.
 
 use crate::band::{AIR_ATTENUATION_20C, Bands, N_BANDS};
+use crate::cost::{MAX_MEMORY_BYTES, RirCost, dist, mean_position};
 use crate::details::crossover::Crossover;
 use crate::details::fdelay::FdKernel;
 use crate::details::hpf;
@@ -36,8 +37,9 @@ const SLABS_BANDS: usize = 4;
 /// Samples of crossover output kept past the last image in hybrid mode (46 ms at 44.1 kHz):
 /// the zero-phase band filters ring for ≈ ±20 ms.
 const CROSSOVER_RING: usize = 2048;
-/// Largest accepted number of image–mic pairs per call.
-pub const MAX_IMAGE_MIC_PAIRS: f64 = 2.0e9;
+/// Smallest accepted source–mic distance (m): 1 cm, about a capsule's size. Closer, the
+/// point source's 1/r amplitude diverges and a mic's pattern has no meaning.
+pub const MIN_SOURCE_MIC_DISTANCE_M: f64 = 0.01;
 
 /// Reusable scratch space for [`compute_rir_into`]: image lists, per-slab buffers, the
 /// kernel table and the crossover plans. Keep one per thread in hot loops.
@@ -110,7 +112,8 @@ pub fn compute_rir_batch(jobs: &[RirJob<'_>], opts: &RirOptions) -> Result<Vec<R
         .collect()
 }
 
-/// Validates every input; the first problem found is returned.
+/// Validates every input, then checks the estimated work against `opts.work_budget`; the
+/// first problem found is returned.
 pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -> Result<()> {
     opts.validate()?;
     room.validate()?;
@@ -119,6 +122,44 @@ pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -
     for (i, m) in mics.iter().enumerate() {
         m.validate(&format!("mics[{i}]"))?;
         room.check_point(&format!("mics[{i}].position"), m.position)?;
+        let d = dist(m.position, source.position);
+        if d < MIN_SOURCE_MIC_DISTANCE_M {
+            return Err(SimError::SourceAtMic {
+                source_position: source.position,
+                mic: i,
+                mic_position: m.position,
+                distance_m: d,
+                min_m: MIN_SOURCE_MIC_DISTANCE_M,
+            });
+        }
+    }
+    let cost = RirCost::estimate(room, source, mics, opts);
+    if !(cost.work <= opts.work_budget) {
+        return Err(SimError::TooLarge {
+            field: format!(
+                "estimated work ({:.3e} images x {} mics x {} taps x {} lanes + {} samples; \
+                 from opts.length_s, opts.fs, opts.c, room.size, mics)",
+                cost.images,
+                mics.len(),
+                cost.fd_taps,
+                cost.lanes,
+                cost.samples
+            ),
+            value: cost.work,
+            limit: opts.work_budget,
+        });
+    }
+    if !(cost.memory_bytes <= MAX_MEMORY_BYTES) {
+        return Err(SimError::TooLarge {
+            field: format!(
+                "estimated memory in bytes ({} mics x {} samples x {} lanes; from opts.length_s, opts.fs, mics)",
+                mics.len(),
+                cost.samples,
+                cost.lanes
+            ),
+            value: cost.memory_bytes,
+            limit: MAX_MEMORY_BYTES,
+        });
     }
     Ok(())
 }
@@ -162,19 +203,14 @@ pub fn compute_rir_into(
         .map(|r| (r.max_displacement_m, r.seed))
         .filter(|r| r.0 > 0.0);
     let radius = r_max + spread + jitter.map_or(0.0, |j| j.0 * 3f64.sqrt()) + 1e-9;
+    // The slab partition only needs a rough size (the volume ratio; the work budget was
+    // checked in `validate` with a rigorous bound). Kept as is: it fixes the summation order.
     let mut est =
         4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
     if let Some(o) = opts.max_order {
         // Images of order ≤ N: 1 + 2N(2N² + 3N + 4)/3 (the L1 "diamond").
         let o = o as f64;
         est = est.min((1.0 + 2.0 * o * (2.0 * o * o + 3.0 * o + 4.0) / 3.0) * mics.len() as f64);
-    }
-    if est > MAX_IMAGE_MIC_PAIRS {
-        return Err(SimError::TooLarge {
-            field: "image-mic pairs (opts.length_s, room.size, mics)".into(),
-            value: est,
-            limit: MAX_IMAGE_MIC_PAIRS,
-        });
     }
 
     if ws.kernel.as_ref().is_none_or(|k| k.taps != opts.fd_taps) {
@@ -429,19 +465,4 @@ fn shared_decay(key: &[u64], build: impl FnOnce() -> DecayMoments) -> Arc<DecayM
     }
     cache.push((key.to_vec(), m.clone()));
     m
-}
-
-fn mean_position(mics: &[Mic]) -> [f64; 3] {
-    let mut c = [0.0; 3];
-    for m in mics {
-        for a in 0..3 {
-            c[a] += m.position[a];
-        }
-    }
-    let k = mics.len().max(1) as f64;
-    c.map(|v| v / k)
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }

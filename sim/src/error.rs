@@ -36,6 +36,24 @@ pub enum SimError {
         /// Index of the occluder in `Room::occluders`.
         occluder: usize,
     },
+    /// The source is closer to a mic than [`crate::MIN_SOURCE_MIC_DISTANCE_M`]: the point
+    /// source's 1/r law diverges and the direct path would land on sample 0.
+    #[error(
+        "source.position = {source_position:?} m is {distance_m:.3e} m from mics[{mic}].position = {mic_position:?} m; \
+         a source must be at least {min_m} m from every mic"
+    )]
+    SourceAtMic {
+        /// The source position (m).
+        source_position: [f64; 3],
+        /// Index of the mic.
+        mic: usize,
+        /// The mic position (m).
+        mic_position: [f64; 3],
+        /// Their distance (m).
+        distance_m: f64,
+        /// The smallest accepted distance (m).
+        min_m: f64,
+    },
     /// A request that would need an unreasonable amount of memory or work.
     #[error("{field} = {value} exceeds the limit {limit}")]
     TooLarge {

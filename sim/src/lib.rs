@@ -29,6 +29,7 @@
 
 mod band;
 mod compute;
+mod cost;
 pub mod details;
 mod error;
 mod mic;
@@ -43,15 +44,16 @@ mod source;
 
 pub use band::{AIR_ATTENUATION_20C, Absorption, Bands, N_BANDS, OCTAVE_BANDS_HZ};
 pub use compute::{
-    MAX_IMAGE_MIC_PAIRS, RirJob, RirWorkspace, compute_rir, compute_rir_batch, compute_rir_into,
-    validate,
+    MIN_SOURCE_MIC_DISTANCE_M, RirJob, RirWorkspace, compute_rir, compute_rir_batch,
+    compute_rir_into, validate,
 };
+pub use cost::{DEFAULT_WORK_BUDGET, MAX_MEMORY_BYTES, RirCost};
 pub use error::{Result, SimError};
-pub use mic::{Directivity, Mic, look_vector};
+pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};
 pub use occluder::Occluder;
 pub use options::{Convention, HighPass, Hybrid, MAX_SAMPLES, RandomIsm, RirOptions};
 pub use rir::{Rir, RirSet};
-pub use room::{Room, WALL_NAMES};
+pub use room::{MAX_ROOM_SIZE_M, MIN_ROOM_SIZE_M, Room, WALL_NAMES};
 pub use source::Source;
 
 /// The everyday vocabulary: `use sneak_sim::prelude::*;`.
@@ -59,7 +61,7 @@ pub mod prelude {
     pub use crate::render::{Convolver, Event, fft_convolve, render_events};
     pub use crate::{
         Absorption, Bands, Convention, Directivity, HighPass, Hybrid, Mic, OCTAVE_BANDS_HZ,
-        Occluder, RandomIsm, Rir, RirJob, RirOptions, RirSet, RirWorkspace, Room, SimError, Source,
-        compute_rir, compute_rir_batch, compute_rir_into,
+        Occluder, RandomIsm, Rir, RirCost, RirJob, RirOptions, RirSet, RirWorkspace, Room,
+        SimError, Source, compute_rir, compute_rir_batch, compute_rir_into,
     };
 }

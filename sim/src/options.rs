@@ -65,7 +65,7 @@ pub struct Hybrid {
 }
 
 /// Settings of [`crate::compute_rir`]. `Default` is 44.1 kHz, 343 m/s, 0.5 s, no order
-/// limit, rir-generator convention, no high-pass, 81 taps.
+/// limit, rir-generator convention, no high-pass, 81 taps, the default work budget.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RirOptions {
     /// Sample rate (Hz).
@@ -94,6 +94,12 @@ pub struct RirOptions {
     /// Force the per-band render even when every wall is broadband. It is used
     /// automatically whenever a wall or occluder has per-band values or air absorption is on.
     pub frequency_dependent: bool,
+    /// Largest accepted estimated work ([`crate::RirCost::work`], kernel-tap × band-lane
+    /// operations) for one call; a larger request is refused with
+    /// [`crate::SimError::TooLarge`] before any work. Default
+    /// [`crate::DEFAULT_WORK_BUDGET`] (a few minutes on two cores); raise it for very
+    /// long full-ISM RIRs, lower it to cap the cost of untrusted input.
+    pub work_budget: f64,
 }
 
 impl Default for RirOptions {
@@ -110,6 +116,7 @@ impl Default for RirOptions {
             random_ism: None,
             hybrid: None,
             frequency_dependent: false,
+            work_budget: crate::cost::DEFAULT_WORK_BUDGET,
         }
     }
 }
@@ -146,6 +153,7 @@ impl RirOptions {
         positive("opts.fs", self.fs)?;
         positive("opts.c", self.c)?;
         positive("opts.length_s", self.length_s)?;
+        positive("opts.work_budget", self.work_budget)?;
         let n = self.length_s * self.fs;
         if n > MAX_SAMPLES {
             return Err(SimError::TooLarge {

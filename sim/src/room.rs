@@ -14,6 +14,13 @@ pub const WALL_NAMES: [&str; 6] = [
     "z=Lz (ceiling)",
 ];
 
+/// Smallest accepted room dimension (m). Below it a box is not a room: the first reflections
+/// arrive within 0.3 ms of the direct sound, and subnormal sizes make the image count and the
+/// diffuse tail's 1/V level overflow.
+pub const MIN_ROOM_SIZE_M: f64 = 0.1;
+/// Largest accepted room dimension (m).
+pub const MAX_ROOM_SIZE_M: f64 = 1.0e4;
+
 /// An axis-aligned shoebox room `[0, Lx] × [0, Ly] × [0, Lz]` (m).
 ///
 /// The walls are the planes x = 0, x = Lx, y = 0, y = Ly, z = 0 (floor) and z = Lz
@@ -23,7 +30,7 @@ pub const WALL_NAMES: [&str; 6] = [
 /// (see [`Occluder`]).
 #[derive(Debug, Clone)]
 pub struct Room {
-    /// Size `[Lx, Ly, Lz]` (m), each positive and finite.
+    /// Size `[Lx, Ly, Lz]` (m), each in `[MIN_ROOM_SIZE_M, MAX_ROOM_SIZE_M]`.
     pub size: [f64; 3],
     /// Energy absorption of the walls x=0, x=Lx, y=0, y=Ly, z=0 (floor), z=Lz (ceiling).
     pub walls: [Absorption; 6],
@@ -76,11 +83,18 @@ impl Room {
     pub fn validate(&self) -> Result<()> {
         for (i, &l) in self.size.iter().enumerate() {
             positive(format!("room.size[{i}]"), l)?;
-            if l > 1.0e4 {
+            if l < MIN_ROOM_SIZE_M {
+                return Err(SimError::InvalidField {
+                    field: format!("room.size[{i}]"),
+                    value: l,
+                    reason: "must be at least MIN_ROOM_SIZE_M = 0.1 m",
+                });
+            }
+            if l > MAX_ROOM_SIZE_M {
                 return Err(SimError::TooLarge {
                     field: format!("room.size[{i}]"),
                     value: l,
-                    limit: 1.0e4,
+                    limit: MAX_ROOM_SIZE_M,
                 });
             }
         }

@@ -4,6 +4,7 @@ mod common;
 use common::*;
 use proptest::prelude::*;
 use sneak_sim::prelude::*;
+use sneak_sim::{DEFAULT_WORK_BUDGET, RirCost};
 
 fn field_of(e: &SimError) -> String {
     match e {
@@ -12,6 +13,7 @@ fn field_of(e: &SimError) -> String {
         | SimError::InsideOccluder { field, .. }
         | SimError::TooLarge { field, .. }
         | SimError::Mismatch { field, .. } => field.clone(),
+        SimError::SourceAtMic { mic, .. } => format!("source.position, mics[{mic}].position"),
         _ => String::new(),
     }
 }
@@ -81,14 +83,131 @@ fn each_bad_field_is_named() {
     ));
     assert!(matches!(
         compute_rir(
-            &Room::shoebox([0.01, 0.01, 0.01], 0.0),
-            &Source::omni([0.005; 3]),
-            &[Mic::omni([0.004; 3])],
+            &Room::shoebox([0.1, 0.1, 0.1], 0.0),
+            &Source::omni([0.05; 3]),
+            &[Mic::omni([0.02; 3])],
             &RirOptions { length_s: 2.0, ..o }
         ),
         Err(SimError::TooLarge { .. })
     ));
 }
+
+#[test]
+fn a_source_on_a_mic_is_refused_naming_both() {
+    let mics = cardioid_mics();
+    let o = RirOptions {
+        length_s: 0.05,
+        ..Default::default()
+    };
+    for (src, mic) in [(MICS[0], 0), ([2.9, 2.4, 1.005], 2)] {
+        let e = compute_rir(&room(), &Source::omni(src), &mics, &o).unwrap_err();
+        assert_eq!(
+            field_of(&e),
+            format!("source.position, mics[{mic}].position"),
+            "{e}"
+        );
+        let msg = e.to_string();
+        assert!(
+            msg.contains("source.position") && msg.contains(&format!("mics[{mic}]")),
+            "{msg}"
+        );
+    }
+    // 1.1 cm away is accepted and the direct path is not on sample 0.
+    let set = compute_rir(&room(), &Source::omni([3.111, 2.6, 1.0]), &mics, &o).unwrap();
+    assert!(set.rirs[0].direct_delay_samples > 1.0);
+}
+
+#[test]
+fn degenerate_rooms_are_refused() {
+    let src = Source::omni([0.05, 0.0, 0.05]);
+    let mics = [Mic::omni([0.0, 0.0, 0.0])];
+    let o = RirOptions {
+        length_s: 0.01,
+        max_order: Some(0),
+        ..Default::default()
+    };
+    // The case proptest shrank to on 2026-12-16: a subnormal dimension gave non-finite samples.
+    let r = Room::shoebox([0.5, 1.3e-309, 0.5], 0.0);
+    let e = compute_rir(&r, &src, &mics, &o).unwrap_err();
+    assert_eq!(field_of(&e), "room.size[1]", "{e}");
+    let r = Room::shoebox([0.5, 0.09, 0.5], 0.0);
+    assert_eq!(
+        field_of(&compute_rir(&r, &src, &mics, &o).unwrap_err()),
+        "room.size[1]"
+    );
+}
+
+#[test]
+fn a_thin_room_with_a_long_rir_is_refused_before_any_work() {
+    // 0.5 x 0.5 x 1e4 m with R = 10 km: the volume ratio 4/3 pi R^3 / V says 1.7e9 images,
+    // but two 10-km disks of images at 4 per m^2 hold 2.5e9. Accepted under the old
+    // volume-ratio guard, this ran for hours.
+    let room = Room::shoebox([0.5, 0.5, 1.0e4], 0.3);
+    let o = RirOptions {
+        fs: 1000.0,
+        length_s: 30.0,
+        fd_taps: 400,
+        ..Default::default()
+    };
+    let src = Source::omni([0.25, 0.25, 10.0]);
+    let mics = [Mic::omni([0.25, 0.3, 20.0])];
+    let cost = RirCost::estimate(&room, &src, &mics, &o);
+    let r = cost.radius_m;
+    let naive = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3) / room.volume();
+    let disks = 2.0 * 4.0 * std::f64::consts::PI * r * r;
+    assert!(cost.images >= disks && disks > 1.4 * naive, "{cost:?}");
+    let t = std::time::Instant::now();
+    let e = compute_rir(&room, &src, &mics, &o).unwrap_err();
+    assert!(matches!(e, SimError::TooLarge { .. }), "{e}");
+    assert!(e.to_string().contains("estimated work"), "{e}");
+    assert!(t.elapsed().as_secs_f64() < 1.0);
+}
+
+#[test]
+fn the_work_budget_is_raisable() {
+    let o = RirOptions {
+        length_s: 0.1,
+        ..Default::default()
+    };
+    let mics = cardioid_mics();
+    let src = Source::omni(SOURCE);
+    let cost = RirCost::estimate(&room(), &src, &mics, &o);
+    assert!(cost.work > 1.0e6 && cost.work < DEFAULT_WORK_BUDGET);
+    let tight = RirOptions {
+        work_budget: cost.work * 0.99,
+        ..o
+    };
+    assert!(matches!(
+        compute_rir(&room(), &src, &mics, &tight),
+        Err(SimError::TooLarge { .. })
+    ));
+    let enough = RirOptions {
+        work_budget: cost.work,
+        ..o
+    };
+    assert!(compute_rir(&room(), &src, &mics, &enough).is_ok());
+}
+
+/// Proptest settings for CI: a fixed seed (so a run is reproducible; `PROPTEST_RNG_SEED`
+/// overrides it to explore), `cases` unless `PROPTEST_CASES` is set, and failing cases saved
+/// beside this file in `invalid_input.proptest-regressions` (commit it: they replay first).
+fn ci_config(cases: u32) -> ProptestConfig {
+    let mut c = ProptestConfig::default();
+    if matches!(c.rng_seed, proptest::test_runner::RngSeed::Random) {
+        c.rng_seed = proptest::test_runner::RngSeed::Fixed(20_261_216);
+    }
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        c.cases = cases;
+    }
+    c.failure_persistence = Some(Box::new(
+        proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"),
+    ));
+    c
+}
+
+/// Per-case work cap of the random tests: ≈ 0.1–0.3 s on one core, so 256 cases stay well
+/// under a minute however the draw falls.
+const CASE_BUDGET: f64 = 3.0e8;
 
 /// Accepted cases (print with `SIM_PROPTEST_STATS=1 … -- --nocapture`).
 static OK: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
@@ -105,7 +224,7 @@ fn any_f64() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(ci_config(256))]
     #[test]
     fn never_panics_on_random_input(
         size in prop::array::uniform3(prop_oneof![6 => 0.5f64..8.0, 1 => any_f64()]),
@@ -144,13 +263,9 @@ proptest! {
             fs, c, length_s: length, fd_taps: taps, max_order: order, air_absorption: air,
             hybrid: hybrid.map(|t| Hybrid { transition_s: t, seed: 1 }),
             random_ism: jitter.map(|d| RandomIsm { max_displacement_m: d, seed: 2 }),
+            work_budget: CASE_BUDGET,
             ..Default::default()
         };
-        // Keep accepted cases cheap: cap the work the way a caller would.
-        let est = opts.length_s * opts.c;
-        if est.is_finite() && est > 60.0 && size.iter().product::<f64>() < 30.0 {
-            return Ok(());
-        }
         match compute_rir(&room, &Source::omni(src), &mics, &opts) {
             Ok(set) => {
                 OK.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -171,7 +286,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ci_config(64))]
     /// Valid-range inputs: every option combination renders finite samples.
     #[test]
     fn valid_random_input_renders_finite_samples(
@@ -207,11 +322,12 @@ proptest! {
             convention: if pra { Convention::Pyroomacoustics } else { Convention::RirGenerator },
             hybrid: hybrid.map(|t| Hybrid { transition_s: t, seed: 1 }),
             random_ism: jitter.map(|d| RandomIsm { max_displacement_m: d, seed: 2 }),
+            work_budget: CASE_BUDGET,
             ..Default::default()
         };
         match compute_rir(&room, &src, &mics, &opts) {
             Ok(set) => prop_assert!(set.rirs[0].samples.iter().all(|v| v.is_finite())),
-            Err(e) => prop_assert!(matches!(e, SimError::InsideOccluder { .. } | SimError::TooLarge { .. } | SimError::InvalidField { .. }), "{}", e),
+            Err(e) => prop_assert!(matches!(e, SimError::InsideOccluder { .. } | SimError::TooLarge { .. } | SimError::InvalidField { .. } | SimError::SourceAtMic { .. }), "{}", e),
         }
     }
 }

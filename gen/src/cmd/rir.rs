@@ -5,6 +5,7 @@
 
 use anyhow::{Context, Result, bail};
 use serde::Deserialize;
+use sneak_sim::RirCost;
 use sneak_sim::prelude::*;
 use sneak_sim::rt60;
 use std::path::{Path, PathBuf};
@@ -28,7 +29,7 @@ pub struct Args {
         long_help = "Case file (TOML). Top-level keys: fs (Hz, default 44100), c (m/s, default 343), \
 length_s (default 0.5), max_order (-1 = limited by length only), convention \
 (\"rir-generator\" | \"pyroomacoustics\"), hpf (\"none\" | \"allen-berkley\"), fd_taps (default 81), \
-air_absorption (bool), [random_ism] {max_displacement_m, seed}, [hybrid] {transition_s, seed}. \
+air_absorption (bool), work_budget (estimated work units allowed, default 5e11: a few minutes), [random_ism] {max_displacement_m, seed}, [hybrid] {transition_s, seed}. \
 Tables: [room] {size = [Lx, Ly, Lz], absorption = one α | six α (walls x0 x1 y0 y1 floor ceiling) | \
 six 7-band vectors | one 7-band vector; or rt60 = T (Sabine)}, [source] {position, optional pattern/p \
 + look = [x, y, z]}, [[mic]] {position, pattern = omni|subcardioid|cardioid|supercardioid|\
@@ -66,13 +67,28 @@ pub fn run(args: Args) -> Result<()> {
     let (room, source, mics, opts) = case
         .build()
         .with_context(|| format!("in {}", args.config.display()))?;
+    let cost = RirCost::estimate(&room, &source, &mics, &opts);
+    println!(
+        "estimate: <= {:.3e} images x {} mics x {} taps x {} lane(s), {} samples: {:.2e} work units \
+         (budget {:.1e}), {:.0} MB",
+        cost.images,
+        mics.len(),
+        cost.fd_taps,
+        cost.lanes,
+        cost.samples,
+        cost.work,
+        opts.work_budget,
+        cost.memory_bytes / 1e6
+    );
     let mut ws = RirWorkspace::new();
     let mut set = RirSet {
         fs: opts.fs,
         rirs: Vec::new(),
     };
-    compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut set)
-        .with_context(|| format!("in {}", args.config.display()))?;
+    let bar = progress(cost.work, "computing the RIR set", None);
+    let r = compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut set);
+    bar.finish_and_clear();
+    r.with_context(|| format!("in {}", args.config.display()))?;
     write_wav(&args.out, &set)?;
     println!(
         "wrote {} ({} mics, {} samples at {} Hz)",
@@ -93,8 +109,10 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     if args.repeat > 0 {
+        let bar = progress(cost.work * args.repeat as f64, "timing", Some(args.repeat));
         let mut t: Vec<f64> = (0..args.repeat)
             .map(|_| {
+                bar.inc(1);
                 let s = Instant::now();
                 // Same inputs as the first run, which succeeded.
                 let r = compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut set);
@@ -102,6 +120,7 @@ pub fn run(args: Args) -> Result<()> {
                 s.elapsed().as_secs_f64() * 1e3
             })
             .collect();
+        bar.finish_and_clear();
         t.sort_by(f64::total_cmp);
         println!(
             "{} runs, {} thread(s): median {:.2} ms per {}-mic set, min {:.2} ms",
@@ -113,6 +132,33 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// Work units above which a run shows progress (≈ 1 s on one core).
+const SHOW_PROGRESS_WORK: f64 = 2.0e9;
+
+/// A progress indicator on stderr for long cases (hidden for short ones and off a
+/// terminal): a spinner, or a bar over `steps`.
+fn progress(work: f64, what: &'static str, steps: Option<usize>) -> indicatif::ProgressBar {
+    if work < SHOW_PROGRESS_WORK || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        return indicatif::ProgressBar::hidden();
+    }
+    let (bar, template) = match steps {
+        Some(n) => (
+            indicatif::ProgressBar::new(n as u64),
+            "{msg} [{bar:30}] {pos}/{len} {elapsed_precise}",
+        ),
+        None => (
+            indicatif::ProgressBar::new_spinner(),
+            "{spinner} {msg} {elapsed_precise}",
+        ),
+    };
+    let bar = bar.with_message(what);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(template) {
+        bar.set_style(style);
+    }
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
+    bar
 }
 
 fn write_wav(path: &Path, set: &RirSet) -> Result<()> {
@@ -162,6 +208,8 @@ struct Case {
     air_absorption: bool,
     #[serde(default)]
     frequency_dependent: bool,
+    #[serde(default = "default_budget")]
+    work_budget: f64,
     random_ism: Option<RandomIsmCase>,
     hybrid: Option<HybridCase>,
     room: RoomCase,
@@ -182,6 +230,9 @@ fn default_length() -> f64 {
 }
 fn default_order() -> i64 {
     -1
+}
+fn default_budget() -> f64 {
+    sneak_sim::DEFAULT_WORK_BUDGET
 }
 fn default_taps() -> usize {
     81
@@ -395,6 +446,7 @@ impl Case {
                 seed: h.seed,
             }),
             frequency_dependent: self.frequency_dependent,
+            work_budget: self.work_budget,
         };
         sneak_sim::validate(&room, &source, &mics, &opts)?;
         Ok((room, source, mics, opts))

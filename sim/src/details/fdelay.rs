@@ -86,7 +86,8 @@ impl FdKernel {
         }
     }
 
-    /// A shared kernel for `taps`, built once per process (the table costs ~1 ms).
+    /// A shared kernel for `taps`, built once per process (the table costs ~1 ms); the last 16
+    /// tap counts are kept.
     pub fn shared(taps: usize) -> Arc<FdKernel> {
         static CACHE: Mutex<Vec<Arc<FdKernel>>> = Mutex::new(Vec::new());
         let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
@@ -94,6 +95,10 @@ impl FdKernel {
             return k.clone();
         }
         let k = Arc::new(FdKernel::new(taps));
+        // Bounded: a process that tries many tap counts (a fuzzer) must not grow forever.
+        if cache.len() >= 16 {
+            cache.remove(0);
+        }
         cache.push(k.clone());
         k
     }

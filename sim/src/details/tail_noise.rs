@@ -101,7 +101,7 @@ impl TailNoise {
     }
 
     /// The bank of mic index `mic` for tails of up to `n` samples at `fs`, built once per
-    /// process and shared (≈ 10 ms and 4 MB per mic at 44.1 kHz).
+    /// process and shared (≈ 10 ms and 4 MB per mic at 44.1 kHz); the last 32 banks are kept.
     pub fn shared(fs: f64, n: usize, mic: usize) -> Arc<TailNoise> {
         static CACHE: Mutex<Vec<Arc<TailNoise>>> = Mutex::new(Vec::new());
         let len = Self::len_for(n);
@@ -114,6 +114,11 @@ impl TailNoise {
         }
         // Built under the lock: once per mic per process.
         let t = Arc::new(TailNoise::new(fs, len, mic));
+        // Bounded (≈ 4 MB a bank at the usual length): enough for every mic of a few rigs at
+        // one or two rates, without growing forever in a process that tries many rates.
+        if cache.len() >= 32 {
+            cache.remove(0);
+        }
         cache.push(t.clone());
         t
     }
