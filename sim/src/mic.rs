@@ -1,6 +1,10 @@
 //! Receivers: first-order (cardioid-family) directivity and orientation.
 
-use crate::error::{Result, finite};
+use crate::error::{Result, SimError, finite};
+
+/// Largest accepted |[`Mic::gain`]|: 10⁶ (120 dB). Larger gains overflow the `f32` samples of
+/// a RIR to ±inf (an arrival of amplitude up to 100 /m times the gain, summed over images).
+pub const MAX_MIC_GAIN: f64 = 1e6;
 
 /// First-order directivity pattern `g(θ) = p + (1 − p) cos θ`, **signed** (the rear lobe
 /// of a figure-8 or hypercardioid is negative, as in rir-generator and pyroomacoustics).
@@ -107,6 +111,36 @@ impl Mic {
         self.directivity.validate(&format!("{field}.directivity"))?;
         finite(format!("{field}.azimuth"), self.azimuth)?;
         finite(format!("{field}.elevation"), self.elevation)?;
-        finite(format!("{field}.gain"), self.gain)
+        finite(format!("{field}.gain"), self.gain)?;
+        if self.gain.abs() > MAX_MIC_GAIN {
+            return Err(SimError::InvalidField {
+                field: format!("{field}.gain"),
+                value: self.gain,
+                reason: "must be within ±MAX_MIC_GAIN = 1e6 (120 dB)",
+            });
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by sneak-fuzz (rir, seed 1, input 48): a finite but huge gain (−1.8e308) was
+    /// accepted and overflowed the f32 RIR to −inf.
+    #[test]
+    fn a_huge_gain_is_refused_by_name() {
+        let mut m = Mic::omni([1.0, 1.0, 1.0]);
+        m.gain = -f64::MAX;
+        let e = m.validate("mics[3]").unwrap_err().to_string();
+        assert!(
+            e.contains("mics[3].gain") && e.contains("MAX_MIC_GAIN"),
+            "{e}"
+        );
+        m.gain = -MAX_MIC_GAIN;
+        assert!(m.validate("mics[3]").is_ok());
+        m.gain = 0.0;
+        assert!(m.validate("mics[3]").is_ok());
     }
 }
