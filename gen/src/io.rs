@@ -165,6 +165,17 @@ pub fn read_wav(path: &Path) -> Result<Audio> {
             reason: "the file holds no samples".into(),
         });
     }
+    if let Some(i) = interleaved.iter().position(|v| !v.is_finite()) {
+        return Err(GenError::BadWav {
+            path: path.to_path_buf(),
+            reason: format!(
+                "the sample at frame {}, channel {} is {}: audio must be finite",
+                i / n_ch,
+                i % n_ch,
+                interleaved[i]
+            ),
+        });
+    }
     let frames = interleaved.len() / n_ch;
     let mut channels = vec![Vec::with_capacity(frames); n_ch];
     for frame in interleaved.chunks_exact(n_ch) {
@@ -214,6 +225,20 @@ mod tests {
         }
         w.finalize().unwrap();
         assert!(cursor.into_inner() == wav_bytes_f32(&chans, 44_100).unwrap());
+    }
+
+    #[test]
+    fn a_non_finite_sample_names_the_file_frame_and_channel() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("noise.wav");
+        let mut ch = vec![vec![0.1f32; 20], vec![0.2f32; 20]];
+        ch[0][7] = f32::NEG_INFINITY;
+        write_atomic(&p, &wav_bytes_f32(&ch, 48_000).unwrap()).unwrap();
+        let e = read_wav(&p).unwrap_err().to_string();
+        assert!(
+            e.contains("noise.wav") && e.contains("frame 7, channel 0") && e.contains("inf"),
+            "{e}"
+        );
     }
 
     #[test]

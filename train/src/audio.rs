@@ -125,6 +125,16 @@ pub fn read_wav_range(path: &Path, start: usize, frames: Option<usize>) -> Resul
             }
         }
     }
+    for (c, ch) in channels.iter().enumerate() {
+        if let Some(f) = ch.iter().position(|v| !v.is_finite()) {
+            return Err(Error::NonFinite {
+                path: path.into(),
+                frame: start + f,
+                channel: c,
+                value: ch[f],
+            });
+        }
+    }
     Ok(Audio {
         channels,
         sample_rate: spec.sample_rate,
@@ -179,5 +189,40 @@ mod tests {
         let r = read_wav_range(&p, 10, Some(5)).unwrap();
         assert_eq!(r.channels[0], vec![10.0, 11.0, 12.0, 13.0, 14.0]);
         assert_eq!(wav_info(&p).unwrap(), (2, 44100, 50));
+    }
+
+    #[test]
+    fn a_non_finite_sample_is_named_with_its_file_frame_and_channel() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("nan.wav");
+        let mut a = Audio {
+            channels: vec![vec![0.1; 40], vec![0.2; 40]],
+            sample_rate: 44100,
+        };
+        a.channels[1][17] = f32::NAN;
+        write_wav(&p, &a).unwrap();
+        let e = read_wav(&p).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::NonFinite {
+                    frame: 17,
+                    channel: 1,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        let msg = e.to_string();
+        assert!(msg.contains("nan.wav") && msg.contains("frame 17"), "{msg}");
+        // A range that starts past the bad sample reads fine; one that covers it does not.
+        assert!(read_wav_range(&p, 18, None).is_ok());
+        assert!(matches!(
+            read_wav_range(&p, 10, Some(10)),
+            Err(Error::NonFinite { frame: 17, .. })
+        ));
+        a.channels[1][17] = f32::INFINITY;
+        write_wav(&p, &a).unwrap();
+        assert!(matches!(read_wav(&p), Err(Error::NonFinite { .. })));
     }
 }

@@ -30,6 +30,18 @@ pub enum Error {
         /// What is wrong, with the value found.
         what: String,
     },
+    /// A WAV file holds a NaN or infinite sample.
+    #[error("{path}: sample at frame {frame}, channel {channel} is {value}: audio must be finite")]
+    NonFinite {
+        /// The file.
+        path: PathBuf,
+        /// Frame index from the file's start.
+        frame: usize,
+        /// Channel index.
+        channel: usize,
+        /// The sample.
+        value: f32,
+    },
     /// A CSV file could not be parsed.
     #[error("{path}: CSV error: {source}")]
     Csv {

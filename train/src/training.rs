@@ -129,18 +129,65 @@ fn save_net(net: &Net, p: &Path) -> Result<()> {
     std::fs::rename(&tmp, p).map_err(Error::io(p))
 }
 
-/// Loads weights into `net` from a `.bpk` record.
+/// Loads weights into `net` from a `.bpk` record. A record holding a NaN or infinite value
+/// (a corrupt file: one flipped bit in an exponent is enough) is an error naming the
+/// parameter, never a network that predicts NaN.
 pub fn load_weights(net: Net, p: &Path) -> Result<Net> {
-    net.try_load_file(p).map_err(|e| Error::Record {
+    let net = net.try_load_file(p).map_err(|e| Error::Record {
         path: p.into(),
         msg: format!("{e:?}"),
-    })
+    })?;
+    if let Some((param, index, value)) = first_non_finite_param(&net) {
+        return Err(Error::Record {
+            path: p.into(),
+            msg: format!(
+                "parameter `{param}` holds {value} at element {index}: the file is corrupt"
+            ),
+        });
+    }
+    Ok(net)
+}
+
+/// The first NaN/inf float in `net`'s parameters and buffers: (module path, index, value).
+fn first_non_finite_param(net: &Net) -> Option<(String, usize, f32)> {
+    struct V {
+        stack: Vec<String>,
+        found: Option<(String, usize, f32)>,
+    }
+    impl burn::module::ModuleVisitor for V {
+        fn enter_module(&mut self, name: &str, _container_type: &str) {
+            self.stack.push(name.to_string());
+        }
+        fn exit_module(&mut self, _name: &str, _container_type: &str) {
+            self.stack.pop();
+        }
+        fn visit_float<const D: usize>(&mut self, param: &burn::module::Param<Tensor<D>>) {
+            if self.found.is_some() {
+                return;
+            }
+            let data = param.val().into_data();
+            if let Some((i, v)) = data.iter::<f32>().enumerate().find(|(_, v)| !v.is_finite()) {
+                self.found = Some((self.stack.join("."), i, v));
+            }
+        }
+    }
+    let mut v = V {
+        stack: Vec::new(),
+        found: None,
+    };
+    net.visit(&mut v);
+    v.found
 }
 
 /// Loads a run: `config.json`, `net.json`, and `model.bpk` (else `checkpoint/model.bpk`).
 pub fn load_run(dir: &Path, device: &Device) -> Result<LoadedRun> {
     let config: ExperimentConfig = read_json(&dir.join("config.json"))?;
     let meta: RunMeta = read_json(&dir.join("net.json"))?;
+    // A corrupt net.json can ask for any size: check it before allocating the network.
+    meta.spec.validate().map_err(|e| Error::Config {
+        path: dir.join("net.json"),
+        msg: format!("spec: {e}"),
+    })?;
     let mut w = dir.join("model.bpk");
     if !w.is_file() {
         w = dir.join("checkpoint").join("model.bpk");
@@ -231,13 +278,28 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     let mut state = State::default();
     let state_path = ckpt.join("state.json");
     if opts.resume && state_path.is_file() {
-        state = read_json(&state_path)?;
+        // A checkpoint that cannot be read is an error, never a silent restart: the user
+        // asked to continue, and starting over would overwrite what the run had learnt.
+        state = read_json(&state_path).map_err(|e| Error::Record {
+            path: state_path.clone(),
+            msg: format!(
+                "the checkpoint's state cannot be read ({e}); delete {} to start over",
+                ckpt.display()
+            ),
+        })?;
         net = load_weights(net, &ckpt.join("model.bpk"))?;
         let op = ckpt.join("optim.bpk");
         optim = optim.load(&op).map_err(|e| Error::Record {
             path: op.clone(),
             msg: format!("{e:?}"),
         })?;
+    }
+    if opts.resume && !state_path.is_file() && ckpt.join("model.bpk").is_file() && !opts.quiet {
+        eprintln!(
+            "note: {} has weights but no state.json (the run stopped in its first epoch): \
+             starting at epoch 1",
+            ckpt.display()
+        );
     }
     if opts.freeze_encoder {
         net = net.freeze_encoder();

@@ -67,7 +67,7 @@ fn small_model_learns_direction_on_held_out_room() {
         &cfg,
         &TrainOptions {
             resume: true,
-            ..opts
+            ..opts.clone()
         },
     )
     .unwrap();
@@ -104,4 +104,27 @@ fn small_model_learns_direction_on_held_out_room() {
             .iter()
             .all(|w| (0.0..360.0).contains(&w.theta_deg) && (0.0..=1.0).contains(&w.presence_prob))
     );
+
+    // A corrupt checkpoint is a named error, never a silent restart from scratch.
+    let ckpt = cfg.out.join("checkpoint");
+    let state = std::fs::read(ckpt.join("state.json")).unwrap();
+    std::fs::write(ckpt.join("state.json"), &state[..state.len() / 2]).unwrap();
+    cfg.optim.epochs = full + 1;
+    let resume = TrainOptions {
+        resume: true,
+        ..opts
+    };
+    let e = training::train(&cfg, &resume).unwrap_err().to_string();
+    assert!(e.contains("state.json") && e.contains("start over"), "{e}");
+    std::fs::write(ckpt.join("state.json"), &state).unwrap();
+    let weights = std::fs::read(ckpt.join("model.bpk")).unwrap();
+    std::fs::write(ckpt.join("model.bpk"), &weights[..weights.len() / 3]).unwrap();
+    let e = training::train(&cfg, &resume).unwrap_err().to_string();
+    assert!(e.contains("model.bpk"), "{e}");
+    let model = cfg.out.join("model.bpk");
+    std::fs::write(&model, b"not a record").unwrap();
+    let e = sneak_train::eval::evaluate(&cfg.out, &cfg.data, 16, false)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("model.bpk"), "{e}");
 }

@@ -49,6 +49,17 @@ pub fn write_recording(out: &Path, fs_hz: u32, r: &Rendered) -> Result<u64> {
     let clip_len = (CLIP_S * fs_hz as f64).round() as usize;
     let hop = (CLIP_HOP_S * fs_hz as f64).round() as usize;
     let mut emptycond_length_s = None;
+    // Never write a NaN or infinity: the readers refuse them, and a dataset with one is
+    // silently poisoned for every consumer. Inputs are validated, so this is a bug guard.
+    for (c, ch) in r.audio.iter().enumerate() {
+        if let Some(f) = ch.iter().position(|v| !v.is_finite()) {
+            return Err(GenError::Invalid(format!(
+                "recording {} ({}): the rendered sample at frame {f}, channel {c} is {}; \
+                 nothing of it was written (please report this with the config and seed)",
+                r.recording.index, r.info.emptycond, ch[f]
+            )));
+        }
+    }
     match r.recording.kind {
         RecordingKind::EmptyCond { .. } => {
             let rel = format!("empty/{}.wav", r.info.emptycond);
