@@ -7,7 +7,9 @@
 //! { "name": "stretch-4", "mics": [ { "position": [0.1, 0.1, 1.0] }, { "position": [0.1, -0.1, 1.0] } ] }
 //! ```
 //!
-//! `name` and any other per-mic fields are optional and ignored. Looked up, in order: the
+//! `name`, and per mic `p` (omni weight of `p + (1 − p) cos θ`), `look_azimuth_deg` and
+//! `look_elevation_deg` (as sneak-gen writes them; used to find the layout's symmetries,
+//! [`crate::symmetry`]) are optional; other fields are ignored. Looked up, in order: the
 //! `--layout FILE` flag (`data.layout`), `DIR/meta/layout.json`, `DIR/layout.json`,
 //! `DIR/layout.toml`.
 
@@ -20,6 +22,15 @@ use std::path::{Path, PathBuf};
 pub struct Mic {
     /// Position [x, y, z], metres, robot frame.
     pub position: [f64; 3],
+    /// Omni weight p of the pattern `p + (1 − p) cos θ` (1 omni, 0.5 cardioid), if known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub p: Option<f64>,
+    /// Look azimuth (deg, counter-clockwise from forward), if known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub look_azimuth_deg: Option<f64>,
+    /// Look elevation (deg above the horizontal), if known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub look_elevation_deg: Option<f64>,
 }
 
 /// A mic array.
@@ -83,7 +94,15 @@ impl Layout {
         let p = [[h, h, z], [h, -h, z], [-h, h, z], [-h, -h, z]];
         Layout {
             name: Some(format!("square4-{h}")),
-            mics: p.iter().map(|&position| Mic { position }).collect(),
+            mics: p
+                .iter()
+                .map(|&position| Mic {
+                    position,
+                    p: None,
+                    look_azimuth_deg: None,
+                    look_elevation_deg: None,
+                })
+                .collect(),
         }
     }
 }

@@ -43,4 +43,5 @@ pub mod fixture;
 pub mod loss;
 pub mod plot;
 pub mod predict;
+pub mod symmetry;
 pub mod training;
