@@ -28,6 +28,7 @@ pub mod config;
 pub mod data;
 pub mod error;
 pub mod features;
+pub mod gcc;
 pub mod layout;
 pub mod model;
 

@@ -1,0 +1,246 @@
+//! Per-frame GCC-PHAT over every mic pair, limited to the array's lag range: the room-robust
+//! phase input of the DCASE SELD baseline for microphone arrays (Politis et al. 2021) and of
+//! Cross3D / SRP-DNN. Unlike a spectrogram it keeps only inter-mic timing, which is what
+//! generalises across rooms (the spectra's colour is the room's and the floor's).
+//!
+//! For frame t and pair (i, j) with i < j, from the same centred STFT as the other features
+//! (n_fft 512, hop 128, [`crate::features::Stft`]):
+//!
+//! `g_ij(τ, t) = (1/N) Σ_k  X_i(k, t) X_j*(k, t) / |X_i X_j*| · e^{+2πi k τ / N}`,  |τ| ≤ L,
+//!
+//! so a sound that reaches mic i τ samples after mic j peaks at +τ (1 for a pure delay), and
+//! `g_ji(τ) = g_ij(−τ)`. L is the largest mic distance in samples plus [`LAG_MARGIN`]. Stored as
+//! `[pair][lag][frame]` (lag index τ + L), pairs in the order (0,1), (0,2), …, (M−2, M−1).
+//!
+//! A layout symmetry ([`crate::symmetry`]) permutes the channels; [`PairGeometry::permute`]
+//! applies it to the features directly (pairs reordered, lags reversed where a pair's order
+//! flips), so augmented features never need recomputing.
+
+use crate::features::{N_BINS, N_FFT, Stft, n_frames};
+use crate::layout::Layout;
+use crate::symmetry::Symmetry;
+use realfft::RealFftPlanner;
+use realfft::num_complex::Complex;
+
+/// Extra lags beyond the geometric maximum: the windowed frames smear a delay by ±1 sample
+/// and mounted mics sit a few mm off their nominal place.
+pub const LAG_MARGIN: usize = 2;
+
+/// The mic pairs of a layout and the lag range of their GCC-PHAT.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct PairGeometry {
+    /// Mic count.
+    pub mics: usize,
+    /// Pairs (i, j), i < j, in lexicographic order.
+    pub pairs: Vec<(usize, usize)>,
+    /// Largest lag L kept (samples); each pair has 2L + 1 lags.
+    pub max_lag: usize,
+}
+
+impl PairGeometry {
+    /// All pairs of `layout`, with L = ⌈max distance / c · fs⌉ + [`LAG_MARGIN`].
+    pub fn from_layout(layout: &Layout, fs_hz: f64, c_m_per_s: f64) -> Self {
+        let m = layout.mics.len();
+        let mut d_max = 0.0f64;
+        for a in &layout.mics {
+            for b in &layout.mics {
+                let d = (0..3)
+                    .map(|k| (a.position[k] - b.position[k]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                d_max = d_max.max(d);
+            }
+        }
+        let max_lag = ((d_max / c_m_per_s * fs_hz).ceil() as usize + LAG_MARGIN).min(N_FFT / 2 - 1);
+        PairGeometry {
+            mics: m,
+            pairs: (0..m)
+                .flat_map(|i| (i + 1..m).map(move |j| (i, j)))
+                .collect(),
+            max_lag,
+        }
+    }
+
+    /// Lags per pair, 2L + 1.
+    pub fn lags(&self) -> usize {
+        2 * self.max_lag + 1
+    }
+
+    /// Floats per clip of `samples` samples.
+    pub fn len(&self, samples: usize) -> usize {
+        self.pairs.len() * self.lags() * n_frames(samples)
+    }
+
+    /// Whether there is no pair (a one-mic layout).
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+
+    /// Per-frame GCC-PHAT of `channels` (one per mic, equal lengths): `[pair][lag][frame]`.
+    pub fn compute(&self, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
+        let n = channels.first().map_or(0, Vec::len);
+        let t = n_frames(n);
+        let lags = self.lags();
+        let mut out = vec![0.0f32; self.pairs.len() * lags * t];
+        if self.pairs.is_empty() {
+            return out;
+        }
+        let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
+        let ifft = RealFftPlanner::<f32>::new().plan_fft_inverse(N_FFT);
+        let mut spec = ifft.make_input_vec();
+        let mut time = ifft.make_output_vec();
+        let mut scratch = ifft.make_scratch_vec();
+        let l = self.max_lag as isize;
+        for (p, &(i, j)) in self.pairs.iter().enumerate() {
+            let (ri, ii) = &spectra[i];
+            let (rj, ij) = &spectra[j];
+            for f in 0..t {
+                for (k, s) in spec.iter_mut().enumerate().take(N_BINS) {
+                    let (a, b) = (
+                        Complex::new(ri[k * t + f], ii[k * t + f]),
+                        Complex::new(rj[k * t + f], ij[k * t + f]),
+                    );
+                    let c = a * b.conj();
+                    let m = c.norm();
+                    *s = if m > 1e-20 {
+                        c / (m * N_FFT as f32)
+                    } else {
+                        Complex::new(0.0, 0.0)
+                    };
+                }
+                // realfft wants exactly real DC and Nyquist bins.
+                spec[0].im = 0.0;
+                spec[N_BINS - 1].im = 0.0;
+                let _ = ifft.process_with_scratch(&mut spec, &mut time, &mut scratch);
+                let base = p * lags * t;
+                for (q, tau) in (-l..=l).enumerate() {
+                    out[base + q * t + f] = time[tau.rem_euclid(N_FFT as isize) as usize];
+                }
+            }
+        }
+        out
+    }
+
+    /// The features of the clip whose channels were permuted by `sym` (input channel i is
+    /// output channel `perm[i]`), from the features `feat` of the original clip.
+    pub fn permute(&self, feat: &[f32], frames: usize, sym: &Symmetry) -> Vec<f32> {
+        let lags = self.lags();
+        let plane = lags * frames;
+        let mut inv = vec![0usize; self.mics];
+        for (i, &p) in sym.perm.iter().enumerate() {
+            inv[p] = i;
+        }
+        let mut out = vec![0.0f32; feat.len()];
+        for (q, &(a, b)) in self.pairs.iter().enumerate() {
+            let (i, j) = (inv[a], inv[b]);
+            let (src, flip) = if i < j {
+                ((i, j), false)
+            } else {
+                ((j, i), true)
+            };
+            let Some(s) = self.pairs.iter().position(|&x| x == src) else {
+                continue;
+            };
+            let (dst, from) = (
+                &mut out[q * plane..(q + 1) * plane],
+                &feat[s * plane..(s + 1) * plane],
+            );
+            for lag in 0..lags {
+                let l_src = if flip { lags - 1 - lag } else { lag };
+                dst[lag * frames..(lag + 1) * frames]
+                    .copy_from_slice(&from[l_src * frames..(l_src + 1) * frames]);
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symmetry::find_symmetries;
+
+    fn noise(n: usize, seed: u64) -> Vec<f32> {
+        let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+        (0..n)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 40) as f32 / (1u64 << 24) as f32 - 0.5
+            })
+            .collect()
+    }
+
+    /// x delayed by d samples (d ≥ 0).
+    fn delayed(x: &[f32], d: usize) -> Vec<f32> {
+        let mut y = vec![0.0; x.len()];
+        y[d..].copy_from_slice(&x[..x.len() - d]);
+        y
+    }
+
+    #[test]
+    fn a_delay_peaks_at_its_lag_with_the_documented_sign() {
+        let l = Layout::square4(0.12, 1.0); // diagonal 0.34 m: 44 samples at 44.1 kHz
+        let g = PairGeometry::from_layout(&l, 44_100.0, 343.0);
+        assert_eq!(g.max_lag, 44 + LAG_MARGIN);
+        assert_eq!(g.pairs.len(), 6);
+        let s = noise(8192, 3);
+        // Mic 0 hears the sound 5 samples after mic 1, mic 2 at the same time as mic 1,
+        // mic 3 12 samples before mic 1.
+        let ch = vec![delayed(&s, 17), delayed(&s, 12), delayed(&s, 12), s.clone()];
+        let f = g.compute(&ch, &mut Stft::new());
+        let t = n_frames(8192);
+        let peak = |pair: usize| {
+            let frame = t / 2;
+            (0..g.lags())
+                .max_by(|&a, &b| {
+                    f[(pair * g.lags() + a) * t + frame]
+                        .total_cmp(&f[(pair * g.lags() + b) * t + frame])
+                })
+                .map(|k| k as isize - g.max_lag as isize)
+                .unwrap()
+        };
+        assert_eq!(peak(0), 5); // (0, 1)
+        assert_eq!(peak(1), 5); // (0, 2)
+        assert_eq!(peak(2), 17); // (0, 3)
+        assert_eq!(peak(3), 0); // (1, 2)
+        assert_eq!(peak(5), 12); // (2, 3)
+        let v = f[(g.max_lag + 5) * t + t / 2];
+        assert!(v > 0.5 && v <= 1.0 + 1e-4, "{v}");
+    }
+
+    #[test]
+    fn permuting_features_equals_features_of_permuted_channels() {
+        let l = Layout::square4(0.12, 1.0);
+        let g = PairGeometry::from_layout(&l, 44_100.0, 343.0);
+        let s = noise(4096, 9);
+        let ch = vec![delayed(&s, 3), delayed(&s, 20), s.clone(), delayed(&s, 9)];
+        let mut stft = Stft::new();
+        let f = g.compute(&ch, &mut stft);
+        let t = n_frames(4096);
+        let syms = find_symmetries(&l);
+        assert_eq!(syms.len(), 8);
+        for sym in &syms {
+            let direct = g.compute(&sym.permute(&ch), &mut stft);
+            let moved = g.permute(&f, t, sym);
+            let err = direct
+                .iter()
+                .zip(&moved)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0f32, f32::max);
+            assert!(err < 1e-5, "{sym:?}: {err}");
+        }
+    }
+
+    #[test]
+    fn one_mic_has_no_pairs_and_an_empty_feature() {
+        let l = Layout {
+            name: None,
+            mics: vec![Layout::square4(0.1, 1.0).mics[0].clone()],
+        };
+        let g = PairGeometry::from_layout(&l, 44_100.0, 343.0);
+        assert!(g.is_empty());
+        assert!(g.compute(&[noise(1000, 1)], &mut Stft::new()).is_empty());
+    }
+}
