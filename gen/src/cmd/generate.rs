@@ -9,11 +9,11 @@ use std::path::PathBuf;
 /// Built-in starting points for a config.
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Preset {
-    /// 4 rooms x 1 min of walking (+ empties): about a minute on 2 cores.
+    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 5 s on 2 cores once built.
     Default,
     /// 2 rooms x 0.8 min: seconds; for smoke runs.
     Tiny,
-    /// 8 rooms x 10 min: a pretraining set (tens of GB).
+    /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
     Large,
 }
 
