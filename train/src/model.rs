@@ -21,6 +21,7 @@
 //! 3×3 conv + BN + LeakyReLU blocks (32-48-64-96-128, strides 1-2-2-2-2), mean and max over time,
 //! then Linear(1024→64) + LeakyReLU + Linear(64→4).
 
+use crate::error::{Error, Result};
 use burn::module::{Module, Param};
 use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::pool::{AvgPool2d, AvgPool2dConfig};
@@ -95,7 +96,111 @@ pub struct NetSpec {
     pub in_channels: usize,
 }
 
+/// Largest accepted [`NetSpec::estimated_params`]: 10⁸ (400 MB of f32 weights; `paper` has
+/// 8.4 M). A larger spec, e.g. from a corrupt `net.json`, is refused before any allocation.
+pub const MAX_PARAMS: f64 = 1e8;
+/// Largest accepted mic count of a [`NetSpec`].
+pub const MAX_MICS: usize = 64;
+
+impl ModelConfig {
+    /// Checks every size: widths, dilations and rates must be positive and bounded.
+    pub fn validate(&self) -> Result<()> {
+        let bounded = |field: &str, v: usize, hi: usize| {
+            if (1..=hi).contains(&v) {
+                Ok(())
+            } else {
+                Err(Error::invalid(field, v, &format!("must be in 1..={hi}")))
+            }
+        };
+        bounded("model.spec_feat_nc", self.spec_feat_nc, 4096)?;
+        bounded("model.aspp_width", self.aspp_width, 4096)?;
+        bounded("model.dilations (count)", self.dilations.len(), 16)?;
+        for (i, &d) in self.dilations.iter().enumerate() {
+            bounded(&format!("model.dilations[{i}]"), d, 64)?;
+        }
+        bounded("model.small_widths (count)", self.small_widths.len(), 16)?;
+        for (i, &w) in self.small_widths.iter().enumerate() {
+            bounded(&format!("model.small_widths[{i}]"), w, 4096)?;
+        }
+        Ok(())
+    }
+}
+
 impl NetSpec {
+    /// Checks the model settings, the mic and channel counts, and that the network's size
+    /// ([`NetSpec::estimated_params`]) is at most [`MAX_PARAMS`]; errors name the field.
+    pub fn validate(&self) -> Result<()> {
+        self.model.validate()?;
+        if !(1..=MAX_MICS).contains(&self.mics) {
+            return Err(Error::invalid(
+                "mics",
+                self.mics,
+                &format!("must be in 1..={MAX_MICS}"),
+            ));
+        }
+        if !(1..=16).contains(&self.in_channels) {
+            return Err(Error::invalid(
+                "in_channels",
+                self.in_channels,
+                "must be in 1..=16",
+            ));
+        }
+        let n = self.estimated_params();
+        if !(n <= MAX_PARAMS) {
+            return Err(Error::invalid(
+                "model (estimated parameters)",
+                format!("{n:.3e}"),
+                &format!(
+                    "exceeds MAX_PARAMS = {MAX_PARAMS:.0e} (kind {:?}, {} mics, {} channels)",
+                    self.model.kind, self.mics, self.in_channels
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The network's parameter count, estimated from the spec alone (weights of the convs
+    /// and linear layers; within a few per cent).
+    pub fn estimated_params(&self) -> f64 {
+        let m = &self.model;
+        let (mics, cin) = (self.mics as f64, self.in_channels as f64);
+        match m.kind {
+            ModelKind::Paper => {
+                let nc = m.spec_feat_nc as f64;
+                let fused = nc * mics;
+                let r = m.aspp_width as f64;
+                let l = m.dilations.len() as f64;
+                let enc = 16.0 * (cin * 64.0 + 64.0 * 128.0 + 128.0 * 256.0 + 256.0 * 512.0);
+                let backsub = if m.background_sub {
+                    16.0 * (cin * 64.0 + 64.0) + 4800.0
+                } else {
+                    0.0
+                };
+                enc + backsub
+                    + 512.0 * nc
+                    + fused * fused
+                    + 2.0 * fused * r
+                    + 9.0 * l * fused * r
+                    + r * (2.0 + l) * 256.0
+                    + 9.0 * 256.0
+                    + 4.0 * 240.0 * 480.0
+            }
+            ModelKind::Small => {
+                let mut prev = mics * cin;
+                let mut n = 0.0;
+                for &w in &m.small_widths {
+                    n += 9.0 * prev * w as f64;
+                    prev = w as f64;
+                }
+                let mut fq = 64usize;
+                for _ in 1..m.small_widths.len() {
+                    fq = fq.div_ceil(2);
+                }
+                n + 2.0 * prev * fq as f64 * 64.0 + 64.0 * 4.0
+            }
+        }
+    }
+
     /// Builds the network on `device`.
     pub fn init(&self, device: &Device) -> Net {
         match self.model.kind {
@@ -518,6 +623,51 @@ mod tests {
         let mut no_bs = spec(ModelKind::Paper, 4);
         no_bs.model.background_sub = false;
         assert_eq!(trainable_params(&no_bs.init(&Device::flex())), 8_366_404);
+    }
+
+    #[test]
+    fn the_size_estimate_is_close_and_corrupt_specs_are_refused_before_allocating() {
+        for (kind, m) in [
+            (ModelKind::Paper, 4),
+            (ModelKind::Small, 4),
+            (ModelKind::Small, 1),
+        ] {
+            let s = spec(kind, m);
+            s.validate().unwrap();
+            let n = trainable_params(&s.init(&Device::flex())) as f64;
+            let e = s.estimated_params();
+            assert!(
+                (e / n - 1.0).abs() < 0.05,
+                "{kind:?} {m} mics: estimate {e}, actual {n}"
+            );
+        }
+        // Found by sneak-fuzz (checkpoint target): a net.json with a huge width made
+        // load_run allocate 38 GB and abort.
+        let mut s = spec(ModelKind::Small, 4);
+        s.model.small_widths = vec![32, 100_000, 64];
+        let e = s.validate().unwrap_err().to_string();
+        assert!(e.contains("small_widths[1]") && e.contains("100000"), "{e}");
+        s.model.small_widths = vec![4096; 16];
+        let e = s.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("estimated parameters") && e.contains("MAX_PARAMS"),
+            "{e}"
+        );
+        let mut s = spec(ModelKind::Paper, 64);
+        s.model.spec_feat_nc = 4096;
+        assert!(s.validate().unwrap_err().to_string().contains("MAX_PARAMS"));
+        for bad in [0, 65, usize::MAX] {
+            let s = spec(ModelKind::Small, bad);
+            assert!(s.validate().unwrap_err().to_string().contains("mics"));
+        }
+        let mut s = spec(ModelKind::Paper, 4);
+        s.model.dilations = vec![2, 0];
+        assert!(
+            s.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("dilations[1]")
+        );
     }
 
     #[test]
