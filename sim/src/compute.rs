@@ -174,6 +174,14 @@ pub fn compute_rir_into(
     out: &mut RirSet,
 ) -> Result<()> {
     validate(room, source, mics, opts)?;
+    if mics.is_empty() {
+        // Nothing to render. The work estimate counts image × mic pairs, so it is 0 here;
+        // enumerating the images anyway took 14 s for a 0.7 × 0.12 × 0.3 m room
+        // (sneak-fuzz, rir seed 9 input 5261).
+        out.fs = opts.fs;
+        out.rirs.clear();
+        return Ok(());
+    }
     let n = opts.n_samples();
     let fs_over_c = opts.fs / opts.c;
     let delay = opts.convention.delay_samples(opts.fd_taps);
@@ -465,4 +473,29 @@ fn shared_decay(key: &[u64], build: impl FnOnce() -> DecayMoments) -> Arc<DecayM
     }
     cache.push((key.to_vec(), m.clone()));
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by sneak-fuzz (rir, seed 9, input 5261): with no mics the estimated work is 0,
+    /// so the budget let through a request whose ~10⁹ images were then enumerated for
+    /// nothing (14 s). It now returns an empty set at once.
+    #[test]
+    fn no_mics_gives_an_empty_set_without_enumerating_images() {
+        let room = Room::shoebox([0.7155, 0.1198, 0.3013], 0.136);
+        let opts = RirOptions {
+            fs: 96_000.0,
+            c: 1049.5,
+            length_s: 0.2795,
+            fd_taps: 124,
+            work_budget: 2e7,
+            ..Default::default()
+        };
+        let t = std::time::Instant::now();
+        let set = compute_rir(&room, &Source::omni([0.1956, 0.0498, 0.0449]), &[], &opts).unwrap();
+        assert!(set.rirs.is_empty());
+        assert!(t.elapsed().as_secs_f64() < 1.0, "{:?}", t.elapsed());
+    }
 }

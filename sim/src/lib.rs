@@ -51,7 +51,9 @@ pub use cost::{DEFAULT_WORK_BUDGET, MAX_MEMORY_BYTES, RirCost};
 pub use error::{Result, SimError};
 pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};
 pub use occluder::Occluder;
-pub use options::{Convention, HighPass, Hybrid, MAX_SAMPLES, RandomIsm, RirOptions};
+pub use options::{
+    Convention, HighPass, Hybrid, MAX_C_M_S, MAX_SAMPLES, MIN_C_M_S, RandomIsm, RirOptions,
+};
 pub use rir::{Rir, RirSet};
 pub use room::{MAX_ROOM_SIZE_M, MIN_ROOM_SIZE_M, Room, WALL_NAMES};
 pub use source::Source;

@@ -121,6 +121,13 @@ impl Default for RirOptions {
     }
 }
 
+/// Smallest accepted speed of sound [`RirOptions::c`] (m/s).
+pub const MIN_C_M_S: f64 = 1.0;
+/// Largest accepted speed of sound [`RirOptions::c`] (m/s): 10⁵, beyond any solid. Near
+/// `f64::MAX` the hybrid tail's level `4π c / (V fs)` overflows and the RIR turned NaN
+/// (sneak-fuzz, rir seed 1 input 23183, `c = 1e308`).
+pub const MAX_C_M_S: f64 = 1.0e5;
+
 /// Largest accepted RIR length (samples): 2^24 ≈ 6.3 min at 44.1 kHz.
 pub const MAX_SAMPLES: f64 = 16_777_216.0;
 
@@ -152,6 +159,13 @@ impl RirOptions {
     pub fn validate(&self) -> Result<()> {
         positive("opts.fs", self.fs)?;
         positive("opts.c", self.c)?;
+        if !(MIN_C_M_S..=MAX_C_M_S).contains(&self.c) {
+            return Err(SimError::InvalidField {
+                field: "opts.c".into(),
+                value: self.c,
+                reason: "must be within MIN_C_M_S..=MAX_C_M_S = 1..=1e5 m/s",
+            });
+        }
         positive("opts.length_s", self.length_s)?;
         positive("opts.work_budget", self.work_budget)?;
         let n = self.length_s * self.fs;
@@ -197,5 +211,32 @@ impl RirOptions {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Found by sneak-fuzz (rir, seed 1, input 23183): `c = 1e308` (finite, positive) was
+    /// accepted and the hybrid tail made the RIR NaN.
+    #[test]
+    fn an_unphysical_speed_of_sound_is_refused_by_name() {
+        for c in [1e308, 1.0e5 * (1.0 + 1e-12), 0.5] {
+            let o = RirOptions {
+                c,
+                ..Default::default()
+            };
+            let e = o.validate().unwrap_err().to_string();
+            assert!(e.contains("opts.c") && e.contains("MAX_C_M_S"), "{c}: {e}");
+        }
+        for c in [MIN_C_M_S, 343.0, 1480.0, MAX_C_M_S] {
+            RirOptions {
+                c,
+                ..Default::default()
+            }
+            .validate()
+            .unwrap();
+        }
     }
 }
