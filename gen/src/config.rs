@@ -40,6 +40,11 @@ pub fn default_config_text() -> String {
     )
 }
 
+/// Largest accepted `rooms × minutes` of person recordings: 10⁵ minutes (≈ 1700 h, about
+/// 27 TB of clips). Beyond it the plan itself (one entry per take) would exhaust memory: a
+/// config with `minutes = 1e7` made [`crate::plan::plan`] run for minutes, `1e39` overflowed it.
+pub const MAX_TOTAL_MINUTES: f64 = 1e5;
+
 /// Sample rate of every file the generator writes (Hz): the recorded dataset's rate.
 pub const FS_HZ: u32 = 44_100;
 
@@ -304,6 +309,17 @@ impl GenConfig {
                 "must be >= 0 and finite",
             ));
         }
+        let total = self.rooms as f64 * self.minutes;
+        if total > MAX_TOTAL_MINUTES {
+            return Err(GenError::field(
+                "minutes",
+                self.minutes,
+                format!(
+                    "rooms x minutes = {total:e} exceeds MAX_TOTAL_MINUTES = {MAX_TOTAL_MINUTES:e} \
+                     (about 27 TB of clips; the plan alone would not fit in memory)"
+                ),
+            ));
+        }
         positive("max_take_s", self.max_take_s)?;
         if self.max_take_s < 2.0 {
             return Err(GenError::field(
@@ -351,6 +367,13 @@ impl GenConfig {
             .validate()
             .map_err(|e| GenError::field("walk", "…", e.to_string()))?;
         positive("c_m_s", self.c_m_s)?;
+        if !(sneak_sim::MIN_C_M_S..=sneak_sim::MAX_C_M_S).contains(&self.c_m_s) {
+            return Err(GenError::field(
+                "c_m_s",
+                self.c_m_s,
+                "must lie in 1..=1e5 m/s (sneak_sim::MIN_C_M_S..=MAX_C_M_S)",
+            ));
+        }
         for style in Style::ALL {
             self.noise.pnr_db.get(style).validate_within(
                 &format!("noise.pnr_db.{style}"),
@@ -385,6 +408,36 @@ mod tests {
         let full =
             GenConfig::from_toml_str(&default_config_text(), Path::new("init.toml")).unwrap();
         assert_eq!(full, GenConfig::default());
+    }
+
+    /// Found by sneak-fuzz (config target, seeds 2 and 3): `minutes = 1e39` passed
+    /// validation and `plan()` panicked with "capacity overflow"; `minutes = 1e7` made it run
+    /// (and allocate) for minutes.
+    #[test]
+    fn a_plan_too_large_for_memory_is_refused_naming_minutes() {
+        for minutes in [1e39, 1e7, f64::MAX] {
+            let cfg = GenConfig {
+                minutes,
+                ..GenConfig::default()
+            };
+            let e = cfg.validate().unwrap_err().to_string();
+            assert!(
+                e.contains("minutes") && e.contains("MAX_TOTAL_MINUTES"),
+                "{e}"
+            );
+        }
+        let cfg = GenConfig {
+            rooms: 10_000,
+            minutes: 10.0,
+            ..GenConfig::default()
+        };
+        cfg.validate().unwrap();
+        let cfg = GenConfig {
+            rooms: 10_000,
+            minutes: 10.5,
+            ..GenConfig::default()
+        };
+        assert!(cfg.validate().is_err());
     }
 
     #[test]

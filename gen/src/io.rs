@@ -131,9 +131,15 @@ impl Audio {
     }
 }
 
+/// Largest accepted |sample| in a WAV file read by [`read_wav`]: 10⁴ (80 dB above full scale).
+/// Larger values are not audio (a corrupt or mis-scaled float file) and overflow the
+/// resampler's FFT to NaN.
+pub const MAX_ABS_SAMPLE: f32 = 1e4;
+
 /// Reads any PCM (8–32 bit) or float WAV file into de-interleaved float channels.
 ///
-/// Errors name the file: missing, unreadable, corrupt or empty.
+/// Errors name the file: missing, unreadable, corrupt or empty, or holding a sample that is
+/// NaN/inf or beyond ±[`MAX_ABS_SAMPLE`].
 pub fn read_wav(path: &Path) -> Result<Audio> {
     let reader = hound::WavReader::open(path).map_err(|e| GenError::BadWav {
         path: path.to_path_buf(),
@@ -163,6 +169,21 @@ pub fn read_wav(path: &Path) -> Result<Audio> {
         return Err(GenError::BadWav {
             path: path.to_path_buf(),
             reason: "the file holds no samples".into(),
+        });
+    }
+    if let Some(i) = interleaved
+        .iter()
+        .position(|v| v.is_finite() && v.abs() > MAX_ABS_SAMPLE)
+    {
+        return Err(GenError::BadWav {
+            path: path.to_path_buf(),
+            reason: format!(
+                "sample {} of channel {} is {:e}: beyond ±{MAX_ABS_SAMPLE:e} (full scale is 1), \
+                 the file is corrupt or mis-scaled",
+                i / n_ch,
+                i % n_ch,
+                interleaved[i]
+            ),
         });
     }
     if let Some(i) = interleaved.iter().position(|v| !v.is_finite()) {
@@ -239,6 +260,28 @@ mod tests {
             e.contains("noise.wav") && e.contains("frame 7, channel 0") && e.contains("inf"),
             "{e}"
         );
+    }
+
+    /// Found by sneak-fuzz (wav target, seed 7, input 343): a float WAV holding 3.4e38
+    /// (finite) reached rubato, whose FFT overflowed to NaN and panicked.
+    #[test]
+    fn a_sample_far_beyond_full_scale_is_refused_naming_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("loud.wav");
+        for v in [f32::MAX, -1e30, 1.0001e4] {
+            write_atomic(&path, &wav_bytes_f32(&[vec![0.1, v, 0.2]], 22_050).unwrap()).unwrap();
+            let err = read_wav(&path).unwrap_err().to_string();
+            assert!(
+                err.contains("loud.wav") && err.contains("sample 1 of channel 0"),
+                "{err}"
+            );
+        }
+        write_atomic(
+            &path,
+            &wav_bytes_f32(&[vec![0.1, 1e4, -2.0]], 22_050).unwrap(),
+        )
+        .unwrap();
+        assert!(read_wav(&path).is_ok());
     }
 
     #[test]

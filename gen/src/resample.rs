@@ -5,7 +5,14 @@ use rubato::audioadapter_buffers::direct::SequentialSliceOfVecs;
 use rubato::{Fft, FixedSync, Resampler};
 use std::path::Path;
 
+/// Lowest source rate [`resample`] accepts (Hz). Below it a short file stands for hours of
+/// audio: a 16 KB WAV at 1 Hz took 20 s and 1.4 GB to resample to 44.1 kHz.
+pub const MIN_RATE_HZ: u32 = 1_000;
+/// Highest source rate [`resample`] accepts (Hz); rubato's FFT sizes grow with it.
+pub const MAX_RATE_HZ: u32 = 768_000;
+
 /// Resamples `channels` (equal lengths) from `from_hz` to `to_hz`; a no-op copy when equal.
+/// Both rates must lie in [`MIN_RATE_HZ`]..=[`MAX_RATE_HZ`].
 ///
 /// Uses rubato's synchronous FFT resampler (fixed ratio, BlackmanHarris² anti-aliasing) with
 /// its start-up delay trimmed, so sample 0 stays at t = 0. `path` names the source in errors.
@@ -22,8 +29,12 @@ pub fn resample(
         path: path.to_path_buf(),
         reason,
     };
-    if from_hz == 0 {
-        return Err(bad("sample rate 0".into()));
+    for (what, hz) in [("source", from_hz), ("target", to_hz)] {
+        if !(MIN_RATE_HZ..=MAX_RATE_HZ).contains(&hz) {
+            return Err(bad(format!(
+                "{what} sample rate {hz} Hz is outside {MIN_RATE_HZ}..={MAX_RATE_HZ} Hz"
+            )));
+        }
     }
     let n_ch = channels.len();
     let frames = channels.first().map_or(0, Vec::len);
@@ -54,6 +65,23 @@ pub fn resample(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Found by sneak-fuzz (wav target): an 8089-frame noise WAV whose header says 1 Hz was
+    /// resampled to 44.1 kHz (356 M samples, 20 s) instead of refused.
+    #[test]
+    fn absurd_rates_are_refused_naming_the_file_and_the_rate() {
+        let x = vec![vec![0.1f32; 8089]];
+        for hz in [0, 1, 999, 768_001, u32::MAX] {
+            let e = resample(&x, hz, 44_100, Path::new("noise/room.wav"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("noise/room.wav") && e.contains(&format!("{hz} Hz")),
+                "{e}"
+            );
+        }
+        assert_eq!(resample(&x, 1_000, 1_000, Path::new("a.wav")).unwrap(), x);
+    }
 
     #[test]
     fn a_tone_keeps_its_frequency_and_the_length_scales() {
