@@ -360,3 +360,39 @@ fn bad_rates_and_configs_are_rejected_before_reading() {
     let e = err_of(SampleBank::load_with(&d.0, FS_HZ, cfg));
     assert!(e.to_string().contains("pitch_jitter_semitones"), "{e}");
 }
+
+/// Found by sneak-fuzz (wav target): a float WAV holding NaN/inf loaded into the bank and
+/// every draw from it was non-finite; a 16 KB file at 1 Hz took 20 s and 1.4 GB to resample.
+#[test]
+fn non_finite_or_huge_samples_and_absurd_rates_are_typed_errors_naming_the_file() {
+    let dir = TempDir::new("nonfinite");
+    let p = dir.0.join("nan.wav");
+    write_f32(&p, 44_100, &[0.1, f64::NAN, 0.2]);
+    let e = read_wav_mono(&p, FS_HZ).unwrap_err();
+    assert!(
+        matches!(e, SoundError::NonFiniteWav { index: 1, .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("nan.wav"), "{e}");
+    let p = dir.0.join("inf.wav");
+    write_f32(&p, 48_000, &[f64::INFINITY; 8]);
+    assert!(matches!(
+        read_wav_mono(&p, FS_HZ),
+        Err(SoundError::NonFiniteWav { index: 0, .. })
+    ));
+    // Found by sneak-fuzz (wav, seed 7, input 343): a finite 3.4e38 overflowed rubato's FFT
+    // to NaN and rubato panicked.
+    let p = dir.0.join("huge.wav");
+    write_f32(&p, 22_050, &[0.1, f64::from(f32::MAX), 0.2]);
+    let e = read_wav_mono(&p, FS_HZ).unwrap_err();
+    assert!(
+        matches!(e, SoundError::SampleOutOfRange { index: 1, .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("huge.wav"), "{e}");
+    let p = dir.0.join("slow.wav");
+    write_i16(&p, 1, 1, &[0.1; 8000]);
+    let e = read_wav_mono(&p, FS_HZ).unwrap_err();
+    assert!(matches!(e, SoundError::WavRate { rate_hz: 1, .. }), "{e:?}");
+    assert!(e.to_string().contains("slow.wav"), "{e}");
+}

@@ -65,6 +65,16 @@ impl BankConfig {
     }
 }
 
+/// Lowest sample rate accepted in a footstep WAV file (Hz). Below it a short file stands for
+/// hours of audio, and resampling it to the bank's rate takes minutes and gigabytes.
+pub const MIN_WAV_RATE_HZ: u32 = 1_000;
+/// Highest sample rate accepted in a footstep WAV file (Hz); rubato's FFT sizes grow with it.
+pub const MAX_WAV_RATE_HZ: u32 = 768_000;
+/// Largest accepted |sample| in a footstep WAV file: 10⁴ (80 dB above full scale). Larger
+/// values are not audio (a corrupt or mis-scaled float file); they overflow rubato's FFT to
+/// NaN (which panics inside rubato) and the Pa scaling of a draw to inf.
+pub const MAX_ABS_SAMPLE: f32 = 1e4;
+
 /// One recording, at the bank's rate, in digital units (full scale 1.0).
 #[derive(Clone, Debug)]
 struct Clip {
@@ -104,7 +114,9 @@ impl SampleBank {
     ///
     /// Errors: [`SoundError::ReadDir`] (folder unreadable), [`SoundError::EmptyBank`] (no WAV),
     /// [`SoundError::Wav`] (corrupt or unsupported file), [`SoundError::NotMono`],
-    /// [`SoundError::EmptyWav`], [`SoundError::Resample`], [`SoundError::InvalidConfig`],
+    /// [`SoundError::EmptyWav`], [`SoundError::WavRate`] (a file's rate outside
+    /// [`MIN_WAV_RATE_HZ`]..=[`MAX_WAV_RATE_HZ`]), [`SoundError::NonFiniteWav`] (a NaN/inf
+    /// sample), [`SoundError::SampleOutOfRange`], [`SoundError::Resample`], [`SoundError::InvalidConfig`],
     /// [`SoundError::InvalidSampleRate`]; each names the file or field.
     ///
     /// - Allocates: every clip.
@@ -256,7 +268,9 @@ fn load_folder(dir: &Path, fs_hz: f64) -> Result<Vec<Clip>> {
 /// Reads one mono WAV (8/16/24/32-bit integer or 32-bit float) and resamples it to `fs_hz`
 /// with rubato's FFT resampler (`Fft`, BlackmanHarris2 window; its delay is trimmed, so
 /// the output lines up with the input and has `ceil(len · fs_hz / rate)` samples). Integer
-/// samples are scaled to ±1 full scale.
+/// samples are scaled to ±1 full scale. The file's rate must lie in
+/// [`MIN_WAV_RATE_HZ`]..=[`MAX_WAV_RATE_HZ`] and every sample finite and within
+/// ±[`MAX_ABS_SAMPLE`].
 ///
 /// - Allocates: the samples.
 pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
@@ -271,6 +285,12 @@ pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
         return Err(SoundError::NotMono {
             path: path.to_path_buf(),
             channels: spec.channels,
+        });
+    }
+    if !(MIN_WAV_RATE_HZ..=MAX_WAV_RATE_HZ).contains(&spec.sample_rate) {
+        return Err(SoundError::WavRate {
+            path: path.to_path_buf(),
+            rate_hz: spec.sample_rate,
         });
     }
     let samples: Vec<f32> = match spec.sample_format {
@@ -290,6 +310,20 @@ pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
     if samples.is_empty() {
         return Err(SoundError::EmptyWav {
             path: path.to_path_buf(),
+        });
+    }
+    if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
+        return Err(SoundError::NonFiniteWav {
+            path: path.to_path_buf(),
+            index,
+            value: samples[index],
+        });
+    }
+    if let Some(index) = samples.iter().position(|v| v.abs() > MAX_ABS_SAMPLE) {
+        return Err(SoundError::SampleOutOfRange {
+            path: path.to_path_buf(),
+            index,
+            value: samples[index],
         });
     }
     let rate = spec.sample_rate as usize;

@@ -71,6 +71,41 @@ pub enum SoundError {
         /// The file.
         path: PathBuf,
     },
+    /// A WAV file's sample rate is outside [`MIN_WAV_RATE_HZ`](super::bank::MIN_WAV_RATE_HZ)
+    /// ..= [`MAX_WAV_RATE_HZ`](super::bank::MAX_WAV_RATE_HZ).
+    #[error(
+        "WAV file {} has a sample rate of {rate_hz} Hz; footstep samples need 1000..=768000 Hz",
+        path.display()
+    )]
+    WavRate {
+        /// The file.
+        path: PathBuf,
+        /// Its header's rate.
+        rate_hz: u32,
+    },
+    /// A WAV file holds a NaN or infinite sample.
+    #[error("WAV file {} has sample {index} = {value}: audio must be finite", path.display())]
+    NonFiniteWav {
+        /// The file.
+        path: PathBuf,
+        /// Index of the first non-finite sample.
+        index: usize,
+        /// Its value.
+        value: f32,
+    },
+    /// A WAV file holds a sample beyond ±[`MAX_ABS_SAMPLE`](super::bank::MAX_ABS_SAMPLE).
+    #[error(
+        "WAV file {} has sample {index} = {value:e}: beyond ±1e4 (full scale is 1), the file is corrupt or mis-scaled",
+        path.display()
+    )]
+    SampleOutOfRange {
+        /// The file.
+        path: PathBuf,
+        /// Index of the first such sample.
+        index: usize,
+        /// Its value.
+        value: f32,
+    },
     /// rubato refused to build a resampler or to resample a file.
     #[error("cannot resample {} from {from_hz} Hz to {to_hz} Hz", path.display())]
     Resample {
