@@ -110,7 +110,9 @@ pub fn read_wav_range(path: &Path, start: usize, frames: Option<usize>) -> Resul
         path: path.into(),
         source: e,
     })?;
-    let mut channels = vec![Vec::with_capacity(n); nch];
+    // The frame count comes from the header: a corrupt one may claim 4 GB, so reserve at
+    // most ~1 M frames up front and let the buffers grow with what is really read.
+    let mut channels = vec![Vec::with_capacity(n.min(1 << 20)); nch];
     let count = n * nch;
     match spec.sample_format {
         hound::SampleFormat::Float => {

@@ -214,6 +214,7 @@ impl ExperimentConfig {
 
     /// Checks ranges; errors name the setting.
     pub fn validate(&self) -> Result<()> {
+        self.model.validate()?;
         let d = &self.data;
         if d.subsample == 0 {
             return Err(Error::invalid(

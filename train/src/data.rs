@@ -226,10 +226,15 @@ pub fn read_csv(data_dir: &Path, depth_threshold: f32) -> Result<Vec<Clip>> {
             value,
             why,
         };
+        // A label must be a finite number: `nan`, `inf` and values beyond f32 (`1e39`) parse
+        // as floats but would reach the losses as NaN.
         let num = |c: usize, field: &str| -> Result<f32> {
             let v = get(c);
-            v.parse::<f32>()
-                .map_err(|e| bad(field, v.clone(), e.to_string()))
+            match v.parse::<f32>() {
+                Ok(x) if x.is_finite() => Ok(x),
+                Ok(x) => Err(bad(field, v.clone(), format!("{x} is not a finite number"))),
+                Err(e) => Err(bad(field, v.clone(), e.to_string())),
+            }
         };
         let p = get(cp);
         let meta = parse_path(&p).map_err(|why| bad("path", p.clone(), why))?;
@@ -253,7 +258,17 @@ pub fn read_csv(data_dir: &Path, depth_threshold: f32) -> Result<Vec<Clip>> {
             _ => 0.0,
         };
         let theta = if person {
-            (2.0 * std::f32::consts::PI * x / PANO_WIDTH).rem_euclid(2.0 * std::f32::consts::PI)
+            let t = (2.0 * std::f32::consts::PI * x / PANO_WIDTH)
+                .rem_euclid(2.0 * std::f32::consts::PI);
+            if t.is_finite() {
+                t
+            } else {
+                // A finite but huge x (beyond ~5e37) overflows 2πx to inf in f32, and the
+                // wrapped angle to NaN: wrap in f64 instead.
+                let tau = std::f64::consts::TAU;
+                ((tau * f64::from(x) / f64::from(PANO_WIDTH)).rem_euclid(tau) as f32)
+                    .min(std::f32::consts::TAU.next_down())
+            }
         } else {
             0.0
         };

@@ -36,3 +36,73 @@ fn record_round_trip_gives_identical_outputs() {
         .to_string();
     assert!(e.contains("none.bpk"), "{e}");
 }
+
+/// Found by sneak-fuzz (checkpoint target): a corrupt net.json asking for a huge network
+/// made `load_run` allocate 38 GB and abort the process; it is now an error naming the file.
+#[test]
+fn a_run_whose_net_json_asks_for_a_huge_network_is_refused_naming_the_file() {
+    use sneak_train::training::{RunMeta, load_run};
+    let d = Device::flex();
+    let dir = tempfile::tempdir().unwrap();
+    let mut spec = NetSpec {
+        model: ModelConfig {
+            kind: ModelKind::Small,
+            ..Default::default()
+        },
+        mics: 2,
+        in_channels: 2,
+    };
+    spec.init(&d)
+        .into_record()
+        .save(dir.path().join("model.bpk"))
+        .unwrap();
+    let cfg = sneak_train::config::ExperimentConfig::default();
+    std::fs::write(
+        dir.path().join("config.json"),
+        serde_json::to_string(&cfg).unwrap(),
+    )
+    .unwrap();
+    spec.model.small_widths = vec![32, 48, 75_000_000];
+    let meta = RunMeta {
+        spec,
+        features: Default::default(),
+        pos_weight: 1.0,
+        train_rooms: vec![],
+        test_rooms: vec![],
+    };
+    std::fs::write(
+        dir.path().join("net.json"),
+        serde_json::to_string(&meta).unwrap(),
+    )
+    .unwrap();
+    let e = load_run(dir.path(), &d).err().unwrap().to_string();
+    assert!(
+        e.contains("net.json") && e.contains("small_widths[2]") && e.contains("75000000"),
+        "{e}"
+    );
+}
+
+/// Found by sneak-fuzz (checkpoint target): a record with a flipped exponent bit loaded as a
+/// network holding NaN weights; it is now an error naming the file and the parameter.
+#[test]
+fn a_record_holding_nan_is_refused_naming_the_parameter() {
+    let d = Device::flex();
+    let spec = NetSpec {
+        model: ModelConfig {
+            kind: ModelKind::Small,
+            ..Default::default()
+        },
+        mics: 2,
+        in_channels: 2,
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("model.bpk");
+    spec.init(&d).into_record().save(&p).unwrap();
+    let mut bytes = std::fs::read(&p).unwrap();
+    // The tensors' data ends the file: make its last f32 a NaN.
+    let at = (bytes.len() - 4) / 4 * 4;
+    bytes[at..at + 4].copy_from_slice(&f32::NAN.to_le_bytes());
+    std::fs::write(&p, &bytes).unwrap();
+    let e = load_weights(spec.init(&d), &p).err().unwrap().to_string();
+    assert!(e.contains("model.bpk") && e.contains("holds NaN"), "{e}");
+}

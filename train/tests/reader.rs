@@ -141,3 +141,72 @@ fn bad_csv_values_name_row_and_column() {
     let e = data::read_csv(dir.path(), 1.7).unwrap_err().to_string();
     assert!(e.contains("path") && e.contains("x_y"), "{e}");
 }
+
+/// Found by sneak-fuzz (dataset target): `nan`, `inf` and `1e39` (beyond f32) in a label
+/// column were accepted and reached training as NaN θ, depth or class.
+#[test]
+fn non_finite_labels_are_refused_naming_row_column_and_value() {
+    let dir = tempfile::tempdir().unwrap();
+    let head = "path,person,centerpoint_x,depth,emptycond,classes\n";
+    let ok = "20240101_r-a_p_normal_static_1_0,1,720,1.0,k,3\n";
+    for (row, col, val) in [
+        (
+            "20240101_r-a_p_normal_static_1_1,1,nan,1.0,k,3\n",
+            "centerpoint_x",
+            "nan",
+        ),
+        (
+            "20240101_r-a_p_normal_static_1_1,1,720,inf,k,3\n",
+            "depth",
+            "inf",
+        ),
+        (
+            "20240101_r-a_p_normal_static_1_1,1,720,-inf,k,3\n",
+            "depth",
+            "-inf",
+        ),
+        (
+            "20240101_r-a_p_normal_static_1_1,1,1e39,1.0,k,3\n",
+            "centerpoint_x",
+            "1e39",
+        ),
+        (
+            "20240101_r-a_p_normal_static_1_1,1,720,1.0,k,NaN\n",
+            "classes",
+            "NaN",
+        ),
+        (
+            "20240101_r-a_empty_static_1_2,0,-1,-1,k,inf\n",
+            "classes",
+            "inf",
+        ),
+    ] {
+        std::fs::write(dir.path().join("data.csv"), format!("{head}{ok}{row}")).unwrap();
+        let e = data::read_csv(dir.path(), 1.7).unwrap_err().to_string();
+        assert!(
+            e.contains("row 2") && e.contains(col) && e.contains(val) && e.contains("finite"),
+            "{e}"
+        );
+    }
+    // A finite x so large that 2πx overflows f32 still gives a finite angle in [0, 2π).
+    std::fs::write(
+        dir.path().join("data.csv"),
+        format!("{head}{ok}20240101_r-a_p_still_dynamic_0_82,1,3.4e38,4.682,k,1\n"),
+    )
+    .unwrap();
+    let clips = data::read_csv(dir.path(), 1.7).unwrap();
+    let t = clips[1].theta;
+    assert!(
+        t.is_finite() && (0.0..std::f32::consts::TAU).contains(&t),
+        "{t}"
+    );
+    // An empty row's unused position columns keep their defaults.
+    std::fs::write(
+        dir.path().join("data.csv"),
+        format!("{head}{ok}20240101_r-a_empty_static_1_2,0,nan,,k,0\n"),
+    )
+    .unwrap();
+    let clips = data::read_csv(dir.path(), 1.7).unwrap();
+    assert_eq!(clips[1].depth, -1.0);
+    assert_eq!(clips[1].theta, 0.0);
+}
