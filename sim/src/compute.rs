@@ -13,7 +13,7 @@
 //! bit-identical for any rayon thread count.
 
 use crate::band::{AIR_ATTENUATION_20C, Bands, N_BANDS};
-use crate::cost::{MAX_MEMORY_BYTES, RirCost, dist, mean_position};
+use crate::cost::{MAX_MEMORY_BYTES, RirCost, dist};
 use crate::details::crossover::Crossover;
 use crate::details::fdelay::FdKernel;
 use crate::details::hpf;
@@ -194,23 +194,18 @@ pub fn compute_rir_into(
         Some(h) => (h.transition_s * opts.fs).min(n as f64),
         None => n as f64,
     };
-    let r_max = ((t_end - delay) / fs_over_c).max(0.0);
     // Samples the images can reach: all of them, or in hybrid mode the transition plus the
     // kernel's half-width (the tail is added later, straight into the output).
     let n_buf = match opts.hybrid {
         Some(_) => (t_end.ceil().max(0.0) as usize + opts.fd_taps / 2 + 2).min(n),
         None => n,
     };
-    let center = mean_position(mics);
-    let spread = mics
-        .iter()
-        .map(|m| dist(m.position, center))
-        .fold(0.0, f64::max);
+    let cost = RirCost::estimate(room, source, mics, opts);
+    let (center, radius) = (cost.center_m, cost.radius_m);
     let jitter = opts
         .random_ism
         .map(|r| (r.max_displacement_m, r.seed))
         .filter(|r| r.0 > 0.0);
-    let radius = r_max + spread + jitter.map_or(0.0, |j| j.0 * 3f64.sqrt()) + 1e-9;
     // The slab partition only needs a rough size (the volume ratio; the work budget was
     // checked in `validate` with a rigorous bound). Kept as is: it fixes the summation order.
     let mut est =

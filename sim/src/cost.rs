@@ -38,8 +38,11 @@ const PER_SAMPLE_LANE: f64 = 16.0;
 /// The estimated cost of one RIR set, from the geometry and options alone.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RirCost {
-    /// Radius (m) of the sphere of images kept, around the mic array's centre.
+    /// Radius (m) of the sphere of images kept, around the mic array's centre: the
+    /// renderer culls with exactly this value.
     pub radius_m: f64,
+    /// The mic array's centre (m), the sphere's centre.
+    pub center_m: [f64; 3],
     /// Upper bound on the number of images inside that sphere.
     pub images: f64,
     /// `images × mics`.
@@ -71,7 +74,8 @@ impl RirCost {
             Some(h) => (h.transition_s * opts.fs).min(n as f64),
             None => n as f64,
         };
-        let r_max = ((t_end - delay) * opts.c / opts.fs).max(0.0);
+        // The exact expression the renderer culls with (`compute_rir_into` reads radius_m).
+        let r_max = ((t_end - delay) / (opts.fs / opts.c)).max(0.0);
         let center = mean_position(mics);
         let spread = mics
             .iter()
@@ -99,6 +103,7 @@ impl RirCost {
         }
         RirCost {
             radius_m,
+            center_m: center,
             images,
             image_mic_pairs,
             fd_taps: opts.fd_taps,
