@@ -8,7 +8,9 @@
 //!   gait numbers.
 //! - [`plan_walk`] plans a [`Walk`] for a style and duration in a [`sneak_scenes::Scene`]:
 //!   collision-checked against walls, furniture and the (possibly moving) robot, with the
-//!   distance to the robot kept in range ([`WalkConfig`]).
+//!   distance to the robot kept in range ([`WalkConfig`]); [`plan_walk_with`] takes the
+//!   waypoint rule ([`Waypoints`]: anywhere on the floor, or circling the robot at log-normal
+//!   distances).
 //! - A [`Walk`] labels any instant ([`Walk::position_at`], [`Walk::heading_at`],
 //!   [`Walk::is_moving`]) and lists its [`Footstep`] events (onset, floor position, foot).
 //!
@@ -39,10 +41,12 @@ pub mod path;
 pub mod sound;
 pub mod style;
 pub mod walk;
+pub mod waypoints;
 
 pub use error::WalkError;
 pub use events::{Foot, Footstep, sound_floor};
 pub use gait::{GaitConfig, GaitTable};
 pub use path::{PathSample, Trajectory};
 pub use style::Style;
-pub use walk::{Walk, WalkConfig, plan_walk};
+pub use walk::{Walk, WalkConfig, plan_walk, plan_walk_with};
+pub use waypoints::{AroundRobot, Waypoints};

@@ -14,6 +14,7 @@ use crate::events::{Foot, Footstep};
 use crate::gait::{GaitConfig, GaitTable, StepSampler, uniform};
 use crate::path::{PathSample, Trajectory};
 use crate::style::Style;
+use crate::waypoints::Waypoints;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use sneak_scenes::motion::wrap_pi;
@@ -155,7 +156,8 @@ impl Walk {
     }
 }
 
-/// Plans `duration_s` seconds of walking in `style` around the scene's robot.
+/// Plans `duration_s` seconds of walking in `style` around the scene's robot, with waypoints
+/// anywhere on the free floor ([`Waypoints::Room`]; see [`plan_walk_with`]).
 ///
 /// Deterministic: the same scene, style, duration, config, `seed` and `walker` give a
 /// bit-identical walk.
@@ -167,7 +169,30 @@ pub fn plan_walk(
     seed: u64,
     walker: u64,
 ) -> Result<Walk, WalkError> {
+    plan_walk_with(
+        scene,
+        style,
+        duration_s,
+        cfg,
+        &Waypoints::Room,
+        seed,
+        walker,
+    )
+}
+
+/// [`plan_walk`] with the waypoint rule `waypoints` (e.g. circling the robot at log-normal
+/// distances, [`Waypoints::Around`]). The start point follows the same rule.
+pub fn plan_walk_with(
+    scene: &Scene,
+    style: Style,
+    duration_s: f64,
+    cfg: &WalkConfig,
+    waypoints: &Waypoints,
+    seed: u64,
+    walker: u64,
+) -> Result<Walk, WalkError> {
     cfg.validate()?;
+    waypoints.validate()?;
     check(
         "plan_walk",
         "duration_s",
@@ -181,6 +206,7 @@ pub fn plan_walk(
         scene,
         cfg,
         gait: cfg.gaits.get(style),
+        waypoints: *waypoints,
     };
     let mut last_stuck = 0.0;
     let mut started = false;
@@ -215,6 +241,7 @@ struct Ctx<'a> {
     scene: &'a Scene,
     cfg: &'a WalkConfig,
     gait: &'a GaitConfig,
+    waypoints: Waypoints,
 }
 
 /// The growing walk of one attempt.
@@ -227,6 +254,11 @@ struct State {
     t: f64,
     foot: Foot,
     goal: Option<[f64; 2]>,
+    /// The sense (±1) in which the walker circles the robot ([`Waypoints::Around`]).
+    sense: f64,
+    /// The distance from the robot the walker heads for ([`Waypoints::Around`]): an AR(1)
+    /// chain of its own, so waypoints that walls cut short do not drag it down.
+    target_r: f64,
 }
 
 impl Ctx<'_> {
@@ -293,9 +325,84 @@ impl Ctx<'_> {
     }
 
     fn sample_start<R: rand::Rng>(&self, rng: &mut R) -> Option<[f64; 2]> {
-        (0..2000).map(|_| self.random_point(rng)).find(|p| {
+        let ok = |p: &[f64; 2]| {
             self.plan.point_free(*p, self.clear()) && self.robot_ok(*p, 0.0, STAND_LOOKAHEAD_M)
-        })
+        };
+        if let Waypoints::Around(a) = self.waypoints {
+            // The start follows the waypoint law: a drawn distance, at the start azimuth.
+            let pose = self.scene.robot_pose_at(0.0);
+            let (lo, hi) = self.polar_band();
+            // Half the tries in the start range, then anywhere (a wall may block the range).
+            for i in 0..200 {
+                let r = a.draw_distance_m(rng, lo, hi);
+                let b = if i < 100 {
+                    pose.yaw_rad + a.draw_start_azimuth_rad(rng)
+                } else {
+                    uniform(rng, [-PI, PI])
+                };
+                let p = [pose.x_m + r * b.cos(), pose.y_m + r * b.sin()];
+                if ok(&p) {
+                    return Some(p);
+                }
+            }
+        }
+        (0..2000).map(|_| self.random_point(rng)).find(ok)
+    }
+
+    /// The distances a polar waypoint may take: the band less the standing look-ahead.
+    fn polar_band(&self) -> (f64, f64) {
+        let [lo, hi] = self.cfg.distance_m;
+        (lo + STAND_LOOKAHEAD_M, hi - STAND_LOOKAHEAD_M)
+    }
+
+    /// A waypoint circling the robot ([`Waypoints::Around`]): at the walker's next target
+    /// distance (AR(1) in log-distance), bearing stepped round from the walker's in its sense.
+    /// After 6 misses the distance shrinks (to half by 24), after 24 the sense reverses (and
+    /// stays so), after 32 any bearing goes.
+    /// `None` when 48 candidates fail (the caller then falls back to the room-uniform rule).
+    fn choose_polar_goal<R: rand::Rng>(
+        &self,
+        st: &mut State,
+        speed_m_s: f64,
+        rng: &mut R,
+    ) -> Option<[f64; 2]> {
+        let Waypoints::Around(a) = self.waypoints else {
+            return None;
+        };
+        let pose = self.scene.robot_pose_at(st.t);
+        let bearing = (st.pos[1] - pose.y_m).atan2(st.pos[0] - pose.x_m);
+        let (lo, hi) = self.polar_band();
+        st.target_r = a.draw_next_distance_m(rng, st.target_r, lo, hi);
+        for k in 0..48 {
+            if k == 24 {
+                st.sense = -st.sense; // blocked this way round: turn back
+            }
+            // The target first; then shorter, down to half (a wall or furniture cuts it).
+            let shrink = if k < 6 {
+                1.0
+            } else {
+                1.0 - 0.5 * ((k - 6) as f64 / 18.0).min(1.0)
+            };
+            let r = (st.target_r * shrink).clamp(lo, hi.max(lo));
+            let b = if k < 32 {
+                bearing + a.draw_step_rad(rng, st.sense)
+            } else {
+                uniform(rng, [-PI, PI])
+            };
+            let g = [pose.x_m + r * b.cos(), pose.y_m + r * b.sin()];
+            let len = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]);
+            if len < self.cfg.goal_min_m.min(r) || !self.plan.point_free(g, self.clear()) {
+                continue;
+            }
+            if !self.plan.segment_free(st.pos, g, self.clear()) {
+                continue;
+            }
+            let t1 = st.t + len / speed_m_s.max(0.05);
+            if self.move_ok_every(st.pos, g, st.t, t1, 0.1, 0.1) {
+                return Some(g);
+            }
+        }
+        None
     }
 
     /// A waypoint in free space, in line of sight, inside the distance band around the robot.
@@ -303,7 +410,10 @@ impl Ctx<'_> {
     /// The robot's motion is known in advance, so the first candidates must also be
     /// reachable along a straight line at the walk's nominal speed *while the robot moves*
     /// (checked coarsely): this keeps people out of corridors the robot is about to sweep.
-    fn choose_goal<R: rand::Rng>(&self, st: &State, speed_m_s: f64, rng: &mut R) -> [f64; 2] {
+    fn choose_goal<R: rand::Rng>(&self, st: &mut State, speed_m_s: f64, rng: &mut R) -> [f64; 2] {
+        if let Some(g) = self.choose_polar_goal(st, speed_m_s, rng) {
+            return g;
+        }
         let pose = self.scene.robot_pose_at(st.t);
         let [lo, hi] = self.cfg.distance_m;
         for k in 0..64 {
@@ -442,7 +552,8 @@ impl Ctx<'_> {
         }
         let [n0, n1] = self.gait.steps_per_bout;
         let n = rng.random_range(n0..=n1.max(n0));
-        st.goal = Some(self.choose_goal(st, sampler.cadence_hz * sampler.length_m, rng));
+        let speed = sampler.cadence_hz * sampler.length_m;
+        st.goal = Some(self.choose_goal(st, speed, rng));
         for _ in 0..n {
             self.step(st, sampler, style, walker, rng)?;
         }
@@ -476,6 +587,28 @@ impl Ctx<'_> {
                 Foot::Right
             },
             goal: None,
+            target_r: match self.waypoints {
+                Waypoints::Around(_) => {
+                    let pose = self.scene.robot_pose_at(0.0);
+                    pose.distance_to(start)
+                }
+                Waypoints::Room => 0.0,
+            },
+            // Drawn only for circling walks, so room-uniform walks keep their draws.
+            sense: match self.waypoints {
+                Waypoints::Around(a) => match a.counter_clockwise {
+                    Some(ccw) => {
+                        if ccw {
+                            1.0
+                        } else {
+                            -1.0
+                        }
+                    }
+                    None if rng.random::<bool>() => -1.0,
+                    None => 1.0,
+                },
+                Waypoints::Room => 1.0,
+            },
         };
         // Snapshots taken at each new waypoint/bout; when boxed in, the walk rolls back to
         // one (deeper after repeated failures) and re-plans with fresh draws.
@@ -496,8 +629,8 @@ impl Ctx<'_> {
                         let t_end = (st.t + pause).min(duration_s);
                         self.stand(&mut st, t_end, STAND_LOOKAHEAD_M);
                     }
-                    st.goal =
-                        Some(self.choose_goal(&st, sampler.cadence_hz * sampler.length_m, rng));
+                    let speed = sampler.cadence_hz * sampler.length_m;
+                    st.goal = Some(self.choose_goal(&mut st, speed, rng));
                 }
                 self.step(&mut st, &sampler, style, walker, rng)
             };

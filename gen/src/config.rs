@@ -6,7 +6,8 @@
 use crate::dataset::RobotState;
 use crate::dataset::names::check_name_field;
 use crate::error::{GenError, Result};
-use crate::noise::{AmbientConfig, EgoConfig};
+use crate::noise::{AmbientConfig, EgoConfig, PointSourcesConfig, PoweredConfig};
+use crate::placement::PlacementConfig;
 use crate::range::Span;
 use serde::{Deserialize, Serialize};
 use sneak_footsteps::Style;
@@ -71,6 +72,8 @@ pub struct GenConfig {
     pub robot_states: Vec<RobotState>,
     /// Speed of sound (m/s).
     pub c_m_s: f64,
+    /// Where the robot stands and where people walk relative to it.
+    pub placement: PlacementConfig,
     /// Levels and character of everything that is not the person.
     pub noise: NoiseConfig,
     /// Optional folders of recordings that replace synthesis.
@@ -159,14 +162,21 @@ pub struct NoiseConfig {
     /// Person-to-noise ratio per style (dB): mean person power over the recording, averaged over
     /// mics, against the empty-room noise power. Drawn per recording.
     pub pnr_db: StyleSpans,
-    /// Robot self-noise power re the empty-room noise when the robot drives (dB), per room.
+    /// Robot driving noise power re the empty-room noise when the robot drives (dB), per room.
     pub ego_db: Span,
+    /// Powered-on robot noise (fans, electronics) re the empty-room noise (dB), per recording,
+    /// static and dynamic alike.
+    pub powered_db: Span,
     /// Uncorrelated mic self-noise re the empty-room noise (dB).
     pub sensor_db: f64,
-    /// Synthesised empty-room noise.
+    /// Synthesised empty-room noise (diffuse field).
     pub ambient: AmbientConfig,
-    /// Synthesised robot self-noise.
+    /// Synthesised robot driving noise.
     pub ego: EgoConfig,
+    /// Synthesised powered-on robot noise.
+    pub powered: PoweredConfig,
+    /// Directional room noise sources (synthesised; a recorded `noise_dir` replaces them).
+    pub sources: PointSourcesConfig,
 }
 
 /// One range per walking style (a style left out of a config file keeps its default).
@@ -224,10 +234,13 @@ impl Default for NoiseConfig {
     fn default() -> Self {
         NoiseConfig {
             pnr_db: StyleSpans::default(),
-            ego_db: Span::new(-6.0, 6.0),
+            ego_db: Span::new(-12.0, -3.0),
+            powered_db: Span::new(-12.0, -4.0),
             sensor_db: -40.0,
             ambient: AmbientConfig::default(),
             ego: EgoConfig::default(),
+            powered: PoweredConfig::default(),
+            sources: PointSourcesConfig::default(),
         }
     }
 }
@@ -247,6 +260,7 @@ impl Default for GenConfig {
             styles: Style::ALL.to_vec(),
             robot_states: RobotState::ALL.to_vec(),
             c_m_s: 343.0,
+            placement: PlacementConfig::default(),
             noise: NoiseConfig::default(),
             sources: SourcesConfig::default(),
             rir: RirConfig::default(),
@@ -258,13 +272,20 @@ impl Default for GenConfig {
 }
 
 impl GenConfig {
-    /// Parses a config file's text; `path` names it in errors (unknown keys included).
+    /// Parses a config file's text; `path` names it in errors (unknown keys and values out
+    /// of range included: the message names the file, the field and the value).
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Self> {
         let cfg: GenConfig = toml::from_str(text).map_err(|e| GenError::Config {
             path: path.to_path_buf(),
             reason: e.to_string(),
         })?;
-        cfg.validate()?;
+        cfg.validate().map_err(|e| match e {
+            GenError::Field { .. } => GenError::Config {
+                path: path.to_path_buf(),
+                reason: e.to_string(),
+            },
+            other => other,
+        })?;
         Ok(cfg)
     }
 
@@ -361,6 +382,10 @@ impl GenConfig {
         self.noise
             .ego_db
             .validate_within("noise.ego_db", -60.0, 60.0)?;
+        self.noise
+            .powered_db
+            .validate_within("noise.powered_db", -60.0, 60.0)?;
+        self.placement.validate()?;
         if !(-200.0..=0.0).contains(&self.noise.sensor_db) {
             return Err(GenError::field(
                 "noise.sensor_db",
@@ -370,6 +395,8 @@ impl GenConfig {
         }
         self.noise.ambient.validate("noise.ambient")?;
         self.noise.ego.validate("noise.ego")?;
+        self.noise.powered.validate("noise.powered")?;
+        self.noise.sources.validate("noise.sources")?;
         Ok(())
     }
 }
@@ -408,5 +435,45 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(err.contains("noise.pnr_db.sneaky"), "{err}");
+        for (text, field, value) in [
+            (
+                "[placement]\ndistance_median_m = 0.0\n",
+                "placement.distance_median_m",
+                "0",
+            ),
+            (
+                "[placement]\naround_step_deg = [90.0, 200.0]\n",
+                "placement.around_step_deg",
+                "200",
+            ),
+            (
+                "[noise]\npowered_db = [5.0, -5.0]\n",
+                "noise.powered_db",
+                "[5, -5]",
+            ),
+            (
+                "[noise.sources]\ncount = [2, 9]\n",
+                "noise.sources.count",
+                "[2, 9]",
+            ),
+            (
+                "[noise.powered]\nfan_hz = [10.0, 300.0]\n",
+                "noise.powered.fan_hz",
+                "10",
+            ),
+        ] {
+            let err = GenConfig::from_toml_str(text, Path::new("cal.toml"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                err.contains("cal.toml") && err.contains(field) && err.contains(value),
+                "{err}"
+            );
+        }
+        let err =
+            GenConfig::from_toml_str("[placement]\nrobot_pose = \"take\"\n", Path::new("p.toml"))
+                .unwrap_err()
+                .to_string();
+        assert!(err.contains("p.toml") && err.contains("take"), "{err}");
     }
 }

@@ -14,6 +14,7 @@ pub mod generate;
 pub mod inspect;
 pub mod io;
 pub mod noise;
+pub mod placement;
 pub mod plan;
 pub mod plot;
 pub mod range;

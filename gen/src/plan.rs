@@ -103,14 +103,27 @@ fn takes(total_s: f64, max_s: f64) -> Vec<f64> {
     vec![total_s / n as f64; n]
 }
 
+/// The (style, robot state) combinations recorded, in plan order.
+pub fn combos(cfg: &GenConfig) -> Vec<(Style, RobotState)> {
+    cfg.styles
+        .iter()
+        .flat_map(|&s| cfg.robot_states.iter().map(move |&r| (s, r)))
+        .collect()
+}
+
+/// Takes per (room, style, robot state) combination.
+pub fn takes_per_combo(cfg: &GenConfig) -> usize {
+    let n = combos(cfg).len();
+    if n == 0 {
+        return 0;
+    }
+    takes(cfg.minutes * 60.0 / n as f64, cfg.max_take_s).len()
+}
+
 /// Builds the plan of a validated config.
 pub fn plan(cfg: &GenConfig) -> Vec<Recording> {
     let mut out = Vec::new();
-    let combos: Vec<(Style, RobotState)> = cfg
-        .styles
-        .iter()
-        .flat_map(|&s| cfg.robot_states.iter().map(move |&r| (s, r)))
-        .collect();
+    let combos = combos(cfg);
     let person_s = cfg.minutes * 60.0;
     for room in 0..cfg.rooms {
         let room_name = cfg.room_name(room);

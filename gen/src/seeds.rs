@@ -21,6 +21,9 @@ pub enum Stream {
     Participants = 3,
     /// Everything inside one recording (robot path, walk, steps, noise samples, PNR).
     Recording = 4,
+    /// What the recordings of one bucket (style × robot state) share across rooms: the
+    /// offset of their stratified start directions.
+    Bucket = 5,
 }
 
 /// SplitMix64's finaliser (Steele, Lea & Flood, "Fast splittable pseudorandom number

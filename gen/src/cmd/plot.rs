@@ -1,7 +1,8 @@
 //! `sneak-gen plot`: draws a sampled scene from above as a PNG.
 
 use anyhow::Context;
-use sneak_footsteps::{Style, WalkConfig, plan_walk};
+use sneak_footsteps::{Style, WalkConfig, plan_walk_with};
+use sneak_gen::placement::PlacementConfig;
 use sneak_gen::plot::{PlotOptions, plot_scene};
 use sneak_scenes::{MotionKind, Scene, SceneConfig};
 use std::path::PathBuf;
@@ -10,7 +11,8 @@ use std::path::PathBuf;
 ///
 /// Samples a scene (room, materials, furniture, robot, mics) from the default scene config
 /// (or `--scene-config`) with `--seed`, plans one person's walk in `--style` around the robot,
-/// and draws both from above: walls, furniture, the robot's path with heading arrows, the
+/// (with the generator's default `[placement]` waypoints: circling the robot), and draws both
+/// from above: walls, furniture, the robot's path with heading arrows, the
 /// mics and their look directions, the person's path and the left/right footsteps.
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -67,11 +69,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     cfg.motion.kind = args.robot;
     cfg.motion.duration_s = args.duration_s + 1.0;
     let scene = Scene::sample(&cfg, args.seed).context("sampling the scene")?;
-    let walk = plan_walk(
+    let walk = plan_walk_with(
         &scene,
         args.style,
         args.duration_s,
         &WalkConfig::default(),
+        &PlacementConfig::default().waypoints(),
         args.seed,
         0,
     )

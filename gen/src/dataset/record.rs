@@ -71,8 +71,15 @@ pub struct RecordingInfo {
     pub participant: Option<String>,
     /// Person-to-noise ratio drawn for the recording (dB), for person recordings.
     pub pnr_db: Option<f64>,
-    /// Robot self-noise re room noise (dB), when the robot drives.
+    /// Robot driving noise re room noise (dB), when the robot drives.
     pub ego_db: Option<f64>,
+    /// Switched-on robot noise (fans, electronics) re room noise (dB), when synthesised.
+    #[serde(default)]
+    pub powered_db: Option<f64>,
+    /// The room's directional noise sources heard in it: `Kind@[x,y,z]:level` (m, dB re the
+    /// diffuse field).
+    #[serde(default)]
+    pub room_sources: Vec<String>,
     /// The `emptycond` key its clips point to.
     pub emptycond: String,
     /// Which noise source was used (`synth` or a recorded file name).

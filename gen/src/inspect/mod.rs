@@ -1,10 +1,13 @@
 //! `inspect`: what a dataset folder holds — clips per bucket, azimuth and distance histograms,
-//! person-to-noise ratios — as text and as a PNG. Reads any Robot-Kidnapper-layout folder;
-//! the richer `meta/clips.csv` is used when present (our datasets).
+//! the distance median, each room's spread of directions ([`spread`]), person-to-noise ratios —
+//! as text and as a PNG ([`Inspection::plot`]). Reads any Robot-Kidnapper-layout folder; the
+//! richer `meta/clips.csv` is used when present (our datasets).
+
+mod png;
+pub mod spread;
 
 use crate::error::{GenError, Result};
-use crate::font;
-use plotters::prelude::*;
+use spread::{RoomSpread, const_front_error_deg, median, room_spreads};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
@@ -29,6 +32,24 @@ pub struct Inspection {
     pub r_hist: Vec<usize>,
     /// Person-to-noise ratios (dB) per style, one per recording (from `meta/clips.csv`).
     pub pnr_db: BTreeMap<String, Vec<f64>>,
+    /// Person-clip azimuths per room (deg, counter-clockwise from the robot's front).
+    pub room_theta_deg: BTreeMap<String, Vec<f64>>,
+    /// Person-clip distances (m; clips with a depth only).
+    pub depths_m: Vec<f64>,
+    /// Constant-front oracle error per person bucket: (sum of errors deg, clips).
+    pub bucket_const_front: BTreeMap<String, (f64, usize)>,
+}
+
+impl Inspection {
+    /// Median person-clip distance (m; NaN without person clips).
+    pub fn depth_median_m(&self) -> f64 {
+        median(&self.depths_m)
+    }
+
+    /// Each room's spread of person-clip directions.
+    pub fn room_spreads(&self) -> Vec<RoomSpread> {
+        room_spreads(&self.room_theta_deg)
+    }
 }
 
 /// Reads `dir/data.csv` (and `dir/meta/clips.csv` when present).
@@ -88,10 +109,9 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
                 });
             }
         };
-        *ins.buckets.entry(bucket).or_default() += 1;
-        if let Some(room) = fields.get(1) {
-            *ins.rooms.entry(room.to_string()).or_default() += 1;
-        }
+        *ins.buckets.entry(bucket.clone()).or_default() += 1;
+        let room = fields.get(1).map(|r| r.to_string()).unwrap_or_default();
+        *ins.rooms.entry(room.clone()).or_default() += 1;
         let num = |c: usize, name: &str| -> Result<f64> {
             row[c].trim().parse::<f64>().map_err(|_| GenError::Output {
                 path: data.clone(),
@@ -101,12 +121,18 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
         if num(c_person, "person")? >= 0.5 {
             let x = num(c_x, "centerpoint_x")?;
             if (0.0..1440.0).contains(&x) {
-                let b = ((x / 4.0) / THETA_BIN_DEG) as usize;
+                let deg = x / 4.0;
+                let b = (deg / THETA_BIN_DEG) as usize;
                 let last = ins.theta_hist.len() - 1;
                 ins.theta_hist[b.min(last)] += 1;
+                ins.room_theta_deg.entry(room).or_default().push(deg);
+                let e = ins.bucket_const_front.entry(bucket).or_default();
+                e.0 += const_front_error_deg(deg);
+                e.1 += 1;
             }
             let d = num(c_depth, "depth")?;
             if d >= 0.0 {
+                ins.depths_m.push(d);
                 let b = (d / R_BIN_M) as usize;
                 let last = ins.r_hist.len() - 1;
                 ins.r_hist[b.min(last)] += 1;
@@ -173,6 +199,31 @@ impl fmt::Display for Inspection {
             };
             writeln!(f, "  {lo:3.1}-{hi} m {n:6} {}", bar(*n, m, 40))?;
         }
+        writeln!(
+            f,
+            "distance median {:.2} m over {} person clips (recorded dataset: 1.7 m)",
+            self.depth_median_m(),
+            self.depths_m.len()
+        )?;
+        writeln!(
+            f,
+            "angle spread per room: clips per quadrant FL 0-90 / BL 90-180 / BR 180-270 / FR 270-360 deg, \
+             largest empty arc, constant-front oracle (uniform directions: 45 deg)"
+        )?;
+        for r in self.room_spreads() {
+            let [a, b, c, d] = r.quadrants;
+            writeln!(
+                f,
+                "  {:12} {:6} clips  {a:5} / {b:5} / {c:5} / {d:5}  gap {:5.1} deg  const-front {:4.1} deg",
+                r.room, r.clips, r.largest_gap_deg, r.const_front_deg
+            )?;
+        }
+        if !self.bucket_const_front.is_empty() {
+            writeln!(f, "constant-front oracle per bucket, all rooms (deg):")?;
+            for (b, (sum, n)) in &self.bucket_const_front {
+                writeln!(f, "  {b:16} {:5.1}  ({n} clips)", sum / *n as f64)?;
+            }
+        }
         if !self.pnr_db.is_empty() {
             writeln!(
                 f,
@@ -192,90 +243,5 @@ impl fmt::Display for Inspection {
             }
         }
         Ok(())
-    }
-}
-
-impl Inspection {
-    /// Draws the two histograms and the bucket counts side by side into a PNG at `path`.
-    pub fn plot(&self, path: &Path) -> Result<()> {
-        font::register();
-        let tmp = crate::io::partial_name(path).with_extension("png");
-        let draw = || -> std::result::Result<(), Box<dyn std::error::Error>> {
-            let root = BitMapBackend::new(&tmp, (1500, 420)).into_drawing_area();
-            root.fill(&WHITE)?;
-            let panels = root.split_evenly((1, 3));
-            let hist = |area: &DrawingArea<BitMapBackend, plotters::coord::Shift>,
-                        title: &str,
-                        xlabel: &str,
-                        w: f64,
-                        v: &[usize]|
-             -> std::result::Result<(), Box<dyn std::error::Error>> {
-                let ymax = v.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
-                let mut c = ChartBuilder::on(area)
-                    .caption(title, ("sans-serif", 20))
-                    .margin(10)
-                    .x_label_area_size(35)
-                    .y_label_area_size(50)
-                    .build_cartesian_2d(0.0..w * v.len() as f64, 0.0..ymax)?;
-                c.configure_mesh().x_desc(xlabel).y_desc("clips").draw()?;
-                c.draw_series(v.iter().enumerate().map(|(i, n)| {
-                    Rectangle::new(
-                        [(i as f64 * w, 0.0), ((i as f64 + 0.9) * w, *n as f64)],
-                        BLUE.mix(0.6).filled(),
-                    )
-                }))?;
-                Ok(())
-            };
-            hist(
-                &panels[0],
-                "azimuth of person clips",
-                "deg (ccw from front)",
-                THETA_BIN_DEG,
-                &self.theta_hist,
-            )?;
-            hist(
-                &panels[1],
-                "distance of person clips",
-                "m",
-                R_BIN_M,
-                &self.r_hist,
-            )?;
-            let names: Vec<&String> = self.buckets.keys().collect();
-            let counts: Vec<usize> = self.buckets.values().copied().collect();
-            let ymax = counts.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
-            let mut c = ChartBuilder::on(&panels[2])
-                .caption("clips per bucket", ("sans-serif", 20))
-                .margin(10)
-                .x_label_area_size(35)
-                .y_label_area_size(50)
-                .build_cartesian_2d((0..names.len()).into_segmented(), 0.0..ymax)?;
-            c.configure_mesh()
-                .x_label_formatter(&|x| match x {
-                    SegmentValue::CenterOf(i) => names
-                        .get(*i)
-                        .map(|s| s.replace('_', " "))
-                        .unwrap_or_default(),
-                    _ => String::new(),
-                })
-                .x_label_style(("sans-serif", 11))
-                .y_desc("clips")
-                .draw()?;
-            c.draw_series(counts.iter().enumerate().map(|(i, n)| {
-                Rectangle::new(
-                    [
-                        (SegmentValue::Exact(i), 0.0),
-                        (SegmentValue::Exact(i + 1), *n as f64),
-                    ],
-                    GREEN.mix(0.6).filled(),
-                )
-            }))?;
-            root.present()?;
-            Ok(())
-        };
-        draw().map_err(|e| GenError::Output {
-            path: path.to_path_buf(),
-            reason: format!("cannot draw the plot: {e}"),
-        })?;
-        std::fs::rename(&tmp, path).map_err(|e| GenError::io(path, e))
     }
 }

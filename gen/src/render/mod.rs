@@ -7,22 +7,30 @@
 //! 2. each footstep is a source at its floor contact point, heard through an RIR set computed
 //!    for the mic poses at its onset, with the furniture and the robot's body as occluders;
 //! 3. the dry person signal is scaled to the drawn person-to-noise ratio against the room
-//!    noise (unit power), then room noise, robot self-noise (when driving) and mic self-noise
-//!    are added, the per-mic gains applied, and the sum scaled to a fixed recording level.
+//!    noise (diffuse field plus directional point sources, unit power together), then room
+//!    noise, the switched-on robot's fans and electronics (always), its driving noise (when
+//!    driving) and mic self-noise are added, the per-mic gains applied, and the sum scaled to
+//!    a fixed recording level.
+//!
+//! The robot's pose is drawn per recording ([`crate::placement`]) unless the config keeps one
+//! per room; walks follow the config's waypoint rule.
+
+mod noise_mix;
+mod place;
+mod radiate;
 
 use crate::config::{FS_HZ, GenConfig};
 use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, StepInfo, TrackPoint};
-use crate::dataset::{ClipLabel, ClipName, RobotState, centerpoint_x, robot_frame_azimuth};
+use crate::dataset::{ClipLabel, ClipName, centerpoint_x, robot_frame_azimuth};
 use crate::error::{GenError, Result};
-use crate::noise::{AmbientNoise, EgoNoise, NoiseBank};
+use crate::noise::{AmbientNoise, EgoNoise, NoiseBank, PointSource, PoweredNoise, draw_sources};
 use crate::plan::{CLIP_HOP_S, Recording, RecordingKind, emptycond_key};
 use crate::seeds::{Stream, derive, rng};
 use rand::RngExt;
-use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
+use sneak_footsteps::Walk;
 use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, Shoe};
-use sneak_footsteps::{Walk, plan_walk};
-use sneak_scenes::{MicLayout, RobotMotion, Scene};
+use sneak_scenes::{MicLayout, Scene};
 use sneak_sim::render::{Event, render_events};
 use sneak_sim::{Hybrid, Mic, RirOptions, RirSet, RirWorkspace, Room, Source, compute_rir_into};
 use std::sync::OnceLock;
@@ -31,8 +39,12 @@ use std::sync::OnceLock;
 /// that a room's background profile matches its clips.
 pub const ROOM_NOISE_RMS: f64 = 0.003;
 
-/// Height of the self-noise source above the floor (m): the drive wheels' contact line.
-const EGO_SOURCE_Z_M: f64 = 0.05;
+/// Robot-frame position of the driving noise (m): the drive wheels' contact line.
+const EGO_SOURCE_M: [f64; 3] = [0.0, 0.0, 0.05];
+
+/// Robot poses tried per recording before its walk planning error is reported: a pose in a
+/// corner crowded with furniture can leave a walker no room.
+const POSE_TRIES: u64 = 8;
 
 /// Everything shared by the recordings of one room.
 #[derive(Clone, Debug)]
@@ -45,8 +57,12 @@ pub struct RoomContext {
     pub ambient: AmbientNoise,
     /// Robot self-noise character.
     pub ego: EgoNoise,
-    /// Self-noise power re room noise (dB).
+    /// Driving noise power re room noise (dB).
     pub ego_db: f64,
+    /// The switched-on robot's fans and electronics.
+    pub powered: PoweredNoise,
+    /// Directional room noise sources (empty when a recorded noise bank is used).
+    pub sources: Vec<PointSource>,
     /// Index into the recorded noise bank, when one is used.
     pub noise_file: Option<usize>,
     /// Index into the recorded self-noise bank, when one is used.
@@ -172,6 +188,23 @@ impl Renderer {
         let ego_db = self.cfg.noise.ego_db.draw(&mut nrng);
         let noise_file = self.noise_bank.as_ref().map(|b| b.pick(&mut nrng));
         let self_noise_file = self.self_noise_bank.as_ref().map(|b| b.pick(&mut nrng));
+        // New draws take their own sub-streams, so each can be switched off alone.
+        let powered = PoweredNoise::draw(
+            &self.cfg.noise.powered,
+            &mut rng(seed, Stream::RoomNoise, &[k as u64, 1]),
+        );
+        let sources = if self.noise_bank.is_some() {
+            Vec::new() // recorded rooms carry their own sources
+        } else {
+            let plan = scene.floor_plan();
+            draw_sources(
+                &self.cfg.noise.sources,
+                scene.room.size_m,
+                ambient.hum_hz,
+                &|p| plan.point_free(p, 0.02),
+                &mut rng(seed, Stream::RoomNoise, &[k as u64, 2]),
+            )
+        };
         let mut prng = rng(seed, Stream::Participants, &[k as u64]);
         let shoes = [Shoe::HardSole, Shoe::Sneaker, Shoe::Socks];
         let participants = (0..self.cfg.participants_per_room)
@@ -189,6 +222,8 @@ impl Renderer {
             ambient,
             ego,
             ego_db,
+            powered,
+            sources,
             noise_file,
             self_noise_file,
             participants,
@@ -240,9 +275,7 @@ impl Renderer {
         let frames = (rec.length_s * fs).round() as usize;
         let mut rng = rng(cfg.seed, Stream::Recording, &[rec.index as u64]);
         let robot_state = rec.kind.robot();
-        let motion = self.plan_motion(ctx, robot_state, rec.length_s, &mut rng)?;
-        let mut scene = ctx.scene.clone();
-        scene.motion = motion;
+        let (scene, person) = self.place(ctx, rec)?;
         let n_mics = self.n_mics();
 
         // --- the person -------------------------------------------------------------------
@@ -251,21 +284,10 @@ impl Renderer {
             emptycond: emptycond_key(&cfg.date, &rec.room_name, robot_state),
             ..RecordingInfo::default()
         };
-        let mut person = None;
         let mut person_audio = vec![vec![0.0f32; frames]; n_mics];
-        if let RecordingKind::Person { style, .. } = rec.kind {
+        if let (RecordingKind::Person { style, .. }, Some(walk)) = (rec.kind, person.as_ref()) {
             let pidx = rec.participant.unwrap_or(0) % ctx.participants.len().max(1);
             let (pid, shoe) = ctx.participants[pidx].clone();
-            let walk_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 3]);
-            let walk = plan_walk(
-                &scene,
-                style,
-                rec.length_s,
-                &cfg.walk,
-                walk_seed,
-                rec.index as u64,
-            )
-            .map_err(scene_err)?;
             let tail_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 1]);
             let mut ws = RirWorkspace::new();
             let mut events = Vec::with_capacity(walk.footsteps.len());
@@ -316,53 +338,15 @@ impl Renderer {
             }
             info.pnr_db = Some(pnr_db);
             info.participant = Some(pid);
-            person = Some(walk);
         }
 
-        // --- room noise (unit power) ------------------------------------------------------
-        let mut mix = match (&self.noise_bank, ctx.noise_file) {
-            (Some(bank), Some(file)) => {
-                let (seg, _) = bank.segment(file, frames, &mut rng);
-                info.noise_source = bank.names[file].clone();
-                normalise_power(seg)
+        // --- room noise, the robot's own noise -------------------------------------------
+        let mut mix = self.room_noise(ctx, rec, &scene, frames, &mut info, &mut rng)?;
+        let robot = self.robot_noise(ctx, rec, &scene, frames, &mut info, &mut rng)?;
+        for (m, e) in mix.iter_mut().zip(&robot) {
+            for (a, b) in m.iter_mut().zip(e) {
+                *a += *b;
             }
-            _ => {
-                info.noise_source = "synth".into();
-                let pos: Vec<[f64; 3]> = scene
-                    .world_mics_at(0.0)
-                    .iter()
-                    .map(|m| m.position_m)
-                    .collect();
-                ctx.ambient.render(&pos, frames, fs, cfg.c_m_s, &mut rng)
-            }
-        };
-
-        // --- robot self-noise when driving -------------------------------------------------
-        if robot_state == RobotState::Dynamic {
-            let ego_gain = 10f64.powf(ctx.ego_db / 20.0);
-            let ego = match (&self.self_noise_bank, ctx.self_noise_file) {
-                (Some(bank), Some(file)) => {
-                    let (seg, _) = bank.segment(file, frames, &mut rng);
-                    info.self_noise_source = Some(bank.names[file].clone());
-                    normalise_power(seg)
-                }
-                _ => {
-                    info.self_noise_source = Some("synth".into());
-                    self.render_ego(
-                        ctx,
-                        &scene,
-                        frames,
-                        derive(cfg.seed, Stream::Recording, &[rec.index as u64, 4]),
-                        &mut rng,
-                    )?
-                }
-            };
-            for (m, e) in mix.iter_mut().zip(&ego) {
-                for (a, b) in m.iter_mut().zip(e) {
-                    *a += (*b as f64 * ego_gain) as f32;
-                }
-            }
-            info.ego_db = Some(ctx.ego_db);
         }
 
         // --- sum, mic self-noise, mic gains, level ------------------------------------------
@@ -404,104 +388,6 @@ impl Renderer {
             track,
             info,
         })
-    }
-
-    /// Static: the scene's start pose. Dynamic: a fresh room-covering drive of the recording's length.
-    fn plan_motion(
-        &self,
-        ctx: &RoomContext,
-        state: RobotState,
-        length_s: f64,
-        rng: &mut ChaCha8Rng,
-    ) -> Result<RobotMotion> {
-        let start = ctx.scene.motion.start;
-        match state {
-            RobotState::Static => Ok(RobotMotion::stationary(start)),
-            RobotState::Dynamic => {
-                let mut mc = self.cfg.scene.motion.clone();
-                mc.kind = sneak_scenes::MotionKind::Dynamic;
-                mc.duration_s = length_s + 1.0;
-                RobotMotion::plan_dynamic(
-                    &ctx.scene.floor_plan(),
-                    &ctx.scene.robot,
-                    start,
-                    &mc,
-                    rng,
-                )
-                .map_err(scene_err)
-            }
-        }
-    }
-
-    /// Self-noise radiated from the base: 2-s blocks, each through the RIR of the robot pose
-    /// at its centre (the body does not occlude its own base), joined by 0.1-s sin²/cos²
-    /// crossfades (the weights of neighbouring blocks sum to one). At 0.25 m/s the robot
-    /// moves 0.5 m per block; the direct path, which dominates, is fixed to the body anyway.
-    /// `tail_seed` seeds the blocks' diffuse tails (block k uses `tail_seed ^ k`).
-    fn render_ego(
-        &self,
-        ctx: &RoomContext,
-        scene: &Scene,
-        frames: usize,
-        tail_seed: u64,
-        rng: &mut ChaCha8Rng,
-    ) -> Result<Vec<Vec<f32>>> {
-        let fs = FS_HZ as f64;
-        let speed: Vec<(f64, f64)> = (0..frames)
-            .map(|i| scene.robot_speed_at(i as f64 / fs))
-            .collect();
-        let dry = ctx.ego.render(&speed, fs, rng);
-        let hop = 2 * FS_HZ as usize;
-        let fade = FS_HZ as usize / 10;
-        let n_blocks = frames.div_ceil(hop).max(1);
-        // Weight of a fade that starts at `t0`: 0 before, sin² ramp over `fade`, 1 after.
-        let ramp = |t: usize, t0: usize| {
-            let x = (t as f64 - t0 as f64 + 0.5) / fade as f64;
-            (std::f64::consts::FRAC_PI_2 * x.clamp(0.0, 1.0))
-                .sin()
-                .powi(2)
-        };
-        let mut events = Vec::with_capacity(n_blocks);
-        let mut ws = RirWorkspace::new();
-        for k in 0..n_blocks {
-            // Block k owns [k·hop, (k+1)·hop); fades straddle the boundaries.
-            let lo = (k * hop).saturating_sub(fade / 2);
-            let hi = ((k + 1) * hop + fade / 2).min(frames);
-            let signal: Vec<f32> = (lo..hi)
-                .map(|t| {
-                    let up = if k == 0 {
-                        1.0
-                    } else {
-                        ramp(t, k * hop - fade / 2)
-                    };
-                    let down = if k + 1 == n_blocks {
-                        1.0
-                    } else {
-                        1.0 - ramp(t, (k + 1) * hop - fade / 2)
-                    };
-                    (dry[t] as f64 * up * down) as f32
-                })
-                .collect();
-            let centre_s = ((lo + hi) as f64 / 2.0) / fs;
-            let pose = scene.robot_pose_at(centre_s);
-            let room = scene.room.to_sim(); // the body does not occlude its own base
-            let mics = sim_mics(scene, centre_s);
-            let src = Source::omni([pose.x_m, pose.y_m, EGO_SOURCE_Z_M]);
-            // Each block's tail (and random-ISM) seed is its own: recording stream, block index.
-            let opts = self.rir_options(&room, tail_seed ^ k as u64);
-            let mut rirs = RirSet {
-                fs,
-                rirs: Vec::new(),
-            };
-            compute_rir_into(&mut ws, &room, &src, &mics, &opts, &mut rirs).map_err(sim_err)?;
-            events.push(Event {
-                onset: lo,
-                signal,
-                rirs,
-            });
-        }
-        let wet = render_events(&events, self.n_mics(), frames).map_err(sim_err)?;
-        Ok(normalise_power(wet))
     }
 
     /// Labels on the 4 Hz grid from the exact geometry at each clip's first sample.

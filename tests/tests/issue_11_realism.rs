@@ -1,0 +1,62 @@
+//! Issue 11: generated rooms have the recorded dataset's label statistics — people all around
+//! the robot in every room, at a median distance of about 1.7 m (Yang et al. 2024, Fig. 3b).
+//!
+//! A small default-config dataset (2 rooms × 1.5 min of person recordings, every style and
+//! robot state): every room's person-clip azimuths must fall in all four quadrants, and the
+//! person-clip depth median must lie in [1.5, 1.9] m. With the pre-issue placement (one robot
+//! pose per room, waypoints anywhere on the floor) the same check fails: the depth median
+//! comes out far above 1.9 m, which the second test shows.
+
+use sneak_gen::config::GenConfig;
+use sneak_gen::generate::generate;
+use sneak_gen::inspect::inspect;
+use sneak_gen::placement::{PosePer, WaypointRule};
+
+fn small(seed: u64) -> GenConfig {
+    GenConfig {
+        seed,
+        rooms: 2,
+        minutes: 1.5,
+        empty_fraction: 0.1,
+        emptycond_s: 23.0,
+        ..GenConfig::default()
+    }
+}
+
+#[test]
+fn every_room_has_people_all_around_at_the_recorded_distances() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = small(21);
+    generate(&cfg, &sneak_tests::opts(tmp.path())).unwrap();
+    let ins = inspect(tmp.path()).unwrap();
+    eprintln!("{ins}");
+    let spreads = ins.room_spreads();
+    assert_eq!(spreads.len(), cfg.rooms, "{spreads:?}");
+    for r in &spreads {
+        assert!(
+            r.quadrants.iter().all(|&n| n > 0),
+            "room {} misses a quadrant: {:?}",
+            r.room,
+            r.quadrants
+        );
+    }
+    let median = ins.depth_median_m();
+    assert!(
+        (1.5..=1.9).contains(&median),
+        "person-clip depth median {median:.2} m outside [1.5, 1.9]"
+    );
+}
+
+#[test]
+fn the_old_placement_puts_people_too_far() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut cfg = small(21);
+    cfg.placement.robot_pose = PosePer::Room;
+    cfg.placement.waypoints = WaypointRule::Room;
+    // Only the labels matter here: no noise sources, one style, static robot.
+    cfg.styles = vec![sneak_footsteps::Style::Normal];
+    cfg.robot_states = vec![sneak_gen::dataset::RobotState::Static];
+    generate(&cfg, &sneak_tests::opts(tmp.path())).unwrap();
+    let median = inspect(tmp.path()).unwrap().depth_median_m();
+    assert!(median > 1.9, "old placement's depth median {median:.2} m");
+}
