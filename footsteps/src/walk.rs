@@ -357,8 +357,9 @@ impl Ctx<'_> {
 
     /// A waypoint circling the robot ([`Waypoints::Around`]): at the walker's next target
     /// distance (AR(1) in log-distance), bearing stepped round from the walker's in its sense.
-    /// After 6 misses the distance shrinks (to half by 24), after 24 the sense reverses (and
-    /// stays so), after 32 any bearing goes.
+    /// After 6 misses the distance shrinks (to half by 24), after 24 the step grows to
+    /// 120–166° (past an obstacle), after 36 the sense reverses (and stays so), after 42 any
+    /// bearing goes.
     /// `None` when 48 candidates fail (the caller then falls back to the room-uniform rule).
     fn choose_polar_goal<R: rand::Rng>(
         &self,
@@ -374,7 +375,7 @@ impl Ctx<'_> {
         let (lo, hi) = self.polar_band();
         st.target_r = a.draw_next_distance_m(rng, st.target_r, lo, hi);
         for k in 0..48 {
-            if k == 24 {
+            if k == 36 {
                 st.sense = -st.sense; // blocked this way round: turn back
             }
             // The target first; then shorter, down to half (a wall or furniture cuts it).
@@ -384,10 +385,12 @@ impl Ctx<'_> {
                 1.0 - 0.5 * ((k - 6) as f64 / 18.0).min(1.0)
             };
             let r = (st.target_r * shrink).clamp(lo, hi.max(lo));
-            let b = if k < 32 {
-                bearing + a.draw_step_rad(rng, st.sense)
-            } else {
-                uniform(rng, [-PI, PI])
+            let b = match k {
+                0..24 => bearing + a.draw_step_rad(rng, st.sense),
+                // Still this way round, but further: past the obstacle, behind the robot.
+                24..36 => bearing + st.sense * uniform(rng, [2.1, 2.9]),
+                36..42 => bearing + a.draw_step_rad(rng, st.sense),
+                _ => uniform(rng, [-PI, PI]),
             };
             let g = [pose.x_m + r * b.cos(), pose.y_m + r * b.sin()];
             let len = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]);

@@ -234,8 +234,8 @@ impl Default for NoiseConfig {
     fn default() -> Self {
         NoiseConfig {
             pnr_db: StyleSpans::default(),
-            ego_db: Span::new(-12.0, -3.0),
-            powered_db: Span::new(-12.0, -4.0),
+            ego_db: Span::new(-3.0, 6.0),
+            powered_db: Span::new(0.0, 8.0),
             sensor_db: -40.0,
             ambient: AmbientConfig::default(),
             ego: EgoConfig::default(),

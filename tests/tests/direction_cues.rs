@@ -6,7 +6,9 @@
 //!
 //! Measured (2026-12-12), this config (2 rooms × 0.5 min, normal + loud, static, PNR 10–25 dB,
 //! absorbing materials, room 1 evaluated): SRP-PHAT 16.6° at seed 1 (9.4°, 24.2°, 13.5° at seeds
-//! 2–4), uniform guessing 90–96°. With 4 such rooms: 11.0–17.1° per bucket. In the default,
+//! 2–4), uniform guessing 90–96°. Since issue 11 the robot's powered-on noise and the rooms'
+//! directional sources are switched off here: with them SRP-PHAT scores 79.9° (it locks onto the
+//! fans), which is the point of those sources, not a label error. With 4 such rooms: 11.0–17.1° per bucket. In the default,
 //! reverberant rooms the same baseline scores 59–87° (docs/train.md).
 
 use sneak_gen::config::GenConfig;
@@ -25,6 +27,12 @@ robot_states = ["static"]
 [noise.pnr_db]
 normal = [10.0, 20.0]
 loud = [15.0, 25.0]
+# The switched-on robot's fans and the rooms' directional sources are what SRP-PHAT would
+# hear instead (docs/realism.md); this test is about the person's direct path.
+[noise.powered]
+enabled = false
+[noise.sources]
+count = [0, 0]
 [scene]
 wall_materials = ["curtains", "velvet_curtains"]
 ceiling_materials = ["acoustic_tile", "perforated_gypsum_ceiling"]

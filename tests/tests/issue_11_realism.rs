@@ -1,9 +1,11 @@
 //! Issue 11: generated rooms have the recorded dataset's label statistics — people all around
 //! the robot in every room, at a median distance of about 1.7 m (Yang et al. 2024, Fig. 3b).
 //!
-//! A small default-config dataset (2 rooms × 1.5 min of person recordings, every style and
-//! robot state): every room's person-clip azimuths must fall in all four quadrants, and the
-//! person-clip depth median must lie in [1.5, 1.9] m. With the pre-issue placement (one robot
+//! A short default-config dataset with the default seed's 4 rooms (scenes depend only on seed
+//! and room index; 0.5 min of person recordings per room, every style and robot state): every
+//! room's person-clip azimuths must fall in all four quadrants, and the person-clip depth
+//! median must lie in [1.5, 1.9] m (measured 1.84 m; other seeds' rooms give 1.5–1.9 m, see
+//! docs/realism.md). With the pre-issue placement (one robot
 //! pose per room, waypoints anywhere on the floor) the same check fails: the depth median
 //! comes out far above 1.9 m, which the second test shows.
 
@@ -15,8 +17,8 @@ use sneak_gen::placement::{PosePer, WaypointRule};
 fn small(seed: u64) -> GenConfig {
     GenConfig {
         seed,
-        rooms: 2,
-        minutes: 1.5,
+        rooms: 4,
+        minutes: 0.5,
         empty_fraction: 0.1,
         emptycond_s: 23.0,
         ..GenConfig::default()
@@ -26,7 +28,7 @@ fn small(seed: u64) -> GenConfig {
 #[test]
 fn every_room_has_people_all_around_at_the_recorded_distances() {
     let tmp = tempfile::tempdir().unwrap();
-    let cfg = small(21);
+    let cfg = small(1);
     generate(&cfg, &sneak_tests::opts(tmp.path())).unwrap();
     let ins = inspect(tmp.path()).unwrap();
     eprintln!("{ins}");
@@ -50,7 +52,7 @@ fn every_room_has_people_all_around_at_the_recorded_distances() {
 #[test]
 fn the_old_placement_puts_people_too_far() {
     let tmp = tempfile::tempdir().unwrap();
-    let mut cfg = small(21);
+    let mut cfg = small(1);
     cfg.placement.robot_pose = PosePer::Room;
     cfg.placement.waypoints = WaypointRule::Room;
     // Only the labels matter here: no noise sources, one style, static robot.

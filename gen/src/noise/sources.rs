@@ -45,7 +45,7 @@ impl Default for PointSourcesConfig {
     fn default() -> Self {
         PointSourcesConfig {
             count: [0, 3],
-            level_db: Span::new(-6.0, 3.0),
+            level_db: Span::new(0.0, 8.0),
             kinds: vec![SourceKind::Hvac, SourceKind::Computer, SourceKind::Fridge],
         }
     }
@@ -209,7 +209,7 @@ mod tests {
             for p in &s {
                 let [x, y, z] = p.position_m;
                 assert!(x > 0.0 && x < size[0] && y > 0.0 && y < size[1] && z > 0.0 && z < size[2]);
-                assert!((-6.0..=3.0).contains(&p.level_db));
+                assert!((0.0..=8.0).contains(&p.level_db));
             }
         }
         assert!(counts.iter().all(|&c| c > 20), "{counts:?}");
