@@ -7,7 +7,9 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 #[command(
     long_about = "Summarise a dataset folder in the Robot Kidnapper layout (ours or the recorded one): \
-clips per bucket and room, azimuth and distance histograms of the person clips, and — for sneak-gen \
+clips per bucket and room, azimuth and distance histograms of the person clips, the distance median, \
+each room's angle spread (person clips per quadrant, largest empty arc of azimuth, the constant-front \
+oracle's mean error: 45 deg for directions all around) and the oracle per bucket, and — for sneak-gen \
 datasets — the person-to-noise ratios per style. Prints text and writes a PNG."
 )]
 pub struct Args {
