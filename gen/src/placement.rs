@@ -171,7 +171,7 @@ pub fn start_direction(
     }
     let s = (room * takes + take + combo) % n;
     let az = (s as f64 + u) * 180.0 / n as f64 + 180.0 * (s % 2) as f64;
-    Some((az, combo % 2 == 0))
+    Some((az, combo.is_multiple_of(2)))
 }
 
 /// A robot pose drawn uniformly over the floor that keeps `clearance_m` from walls and

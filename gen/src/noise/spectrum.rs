@@ -61,7 +61,7 @@ impl Spectrum {
             let a = if k < exact_below {
                 self.amplitude(k as f64 * df)
             } else {
-                if (k - exact_below) % STRIDE == 0 {
+                if (k - exact_below).is_multiple_of(STRIDE) {
                     a0 = self.amplitude(k as f64 * df);
                     da = (self.amplitude((k + STRIDE) as f64 * df) - a0) / STRIDE as f64;
                 }

@@ -92,14 +92,14 @@ impl Renderer {
         let idx = rec.index as u64;
         let mut out = vec![vec![0.0f32; frames]; self.n_mics()];
         let driving = rec.kind.robot() == RobotState::Dynamic;
-        if driving {
-            if let (Some(bank), Some(file)) = (&self.self_noise_bank, ctx.self_noise_file) {
-                let (seg, _) = bank.segment(file, frames, rng);
-                info.self_noise_source = Some(bank.names[file].clone());
-                info.ego_db = Some(ctx.ego_db);
-                add_scaled(&mut out, &normalise_power(seg), db_gain(ctx.ego_db));
-                return Ok(out);
-            }
+        if let (true, Some(bank), Some(file)) =
+            (driving, &self.self_noise_bank, ctx.self_noise_file)
+        {
+            let (seg, _) = bank.segment(file, frames, rng);
+            info.self_noise_source = Some(bank.names[file].clone());
+            info.ego_db = Some(ctx.ego_db);
+            add_scaled(&mut out, &normalise_power(seg), db_gain(ctx.ego_db));
+            return Ok(out);
         }
         if cfg.noise.powered.enabled {
             let mut prng = crate::seeds::rng(cfg.seed, Stream::Recording, &[idx, 6]);
