@@ -204,8 +204,8 @@ impl Default for StyleSpans {
         StyleSpans {
             still: Span::new(-15.0, 0.0),
             sneaky: Span::new(-10.0, 5.0),
-            normal: Span::new(0.0, 15.0),
-            loud: Span::new(5.0, 20.0),
+            normal: Span::new(-3.0, 12.0),
+            loud: Span::new(0.0, 15.0),
         }
     }
 }
@@ -258,7 +258,7 @@ impl Default for GenConfig {
             room_prefix: "synth".into(),
             rooms: 4,
             minutes: 1.0,
-            max_take_s: 30.0,
+            max_take_s: 2.5,
             empty_fraction: 0.5,
             emptycond_s: 25.0,
             participants_per_room: 2,
