@@ -204,7 +204,7 @@ impl Default for StyleSpans {
         StyleSpans {
             still: Span::new(-15.0, 0.0),
             sneaky: Span::new(-10.0, 5.0),
-            normal: Span::new(-3.0, 12.0),
+            normal: Span::new(-6.0, 9.0),
             loud: Span::new(0.0, 15.0),
         }
     }

@@ -70,7 +70,7 @@ impl Default for PlacementConfig {
             robot_pose: PosePer::Recording,
             robot_clearance_m: 1.0,
             waypoints: WaypointRule::Around,
-            distance_median_m: 2.8,
+            distance_median_m: 3.2,
             distance_log_sd: 0.45,
             distance_memory: 0.6,
             around_step_deg: Span::new(60.0, 120.0),
@@ -147,19 +147,24 @@ impl PlacementConfig {
 /// The start direction of a person recording under `stratify_start`: a robot-frame azimuth
 /// (degrees) and the sense of circling (counter-clockwise?).
 ///
-/// A bucket (style × robot state, combo `c`) has `n = rooms · takes` recordings; the one of
-/// room `k`, take `t` gets index `s = (k · takes + t + c) mod n`. The constant-front oracle's
-/// error is a triangle wave of azimuth with period 180° (front and back pair alike), and `n`
-/// evenly spaced points of such a wave average exactly to its mean, 45° — for any path shape
-/// that all of them follow from their start. So the bucket's starts are evenly spaced over
-/// one period with a common offset `u` ∈ [0, 1) drawn per bucket,
-/// `(s + u) · 180°/n + 180° · (s mod 2)` (alternately in front and behind), and its walks
-/// all circle in one sense (counter-clockwise for even `c`). The offset `c` turns each room's
-/// buckets to different starts. `None` without the option or for a single recording.
+/// A bucket (style × robot state, combo `c` of `combos`) has `n = rooms · takes` recordings;
+/// the one of room `k`, take `t` (`i = k · takes + t`) gets slot
+/// `s = (a · i + ⌊c · n / combos⌋) mod n`, with `a` coprime to `n` near `n · 0.618` (golden-ratio
+/// hashing). The constant-front oracle's error is a triangle wave of azimuth with period 180°
+/// (front and back pair alike), and `n` evenly spaced points of such a wave average exactly to
+/// its mean, 45° — for any path shape that all of them follow from their start. So the bucket's
+/// starts are evenly spaced over one period with a common offset `u` ∈ [0, 1) drawn per bucket,
+/// `(s + u) · 180°/n + 180° · (s mod 2)` (alternately in front and behind), and its walks all
+/// circle in one sense (counter-clockwise for even `c`). Because `i ↦ s` is a bijection for
+/// each bucket, the bucket stays balanced; because neighbouring rooms land far apart and a
+/// room's buckets are `n / combos` slots apart, every room gets starts all round the robot even
+/// when rooms outnumber the slots of one period (a plain `s = i + c` gave each room of a
+/// 64-room set one narrow sector). `None` without the option or for a single recording.
 pub fn start_direction(
     cfg: &PlacementConfig,
     rooms: usize,
     takes: usize,
+    combos: usize,
     room: usize,
     take: usize,
     combo: usize,
@@ -169,9 +174,23 @@ pub fn start_direction(
     if !cfg.stratify_start || n < 2 {
         return None;
     }
-    let s = (room * takes + take + combo) % n;
+    let a = golden_coprime(n);
+    let i = room * takes + take;
+    let s = ((a * i) % n + combo * n / combos.max(1)) % n;
     let az = (s as f64 + u) * 180.0 / n as f64 + 180.0 * (s % 2) as f64;
     Some((az, combo.is_multiple_of(2)))
+}
+
+/// The integer nearest `n · (√5 − 1)/2` (at least 1) that is coprime with `n`.
+fn golden_coprime(n: usize) -> usize {
+    fn gcd(a: usize, b: usize) -> usize {
+        if b == 0 { a } else { gcd(b, a % b) }
+    }
+    let mut a = ((n as f64 * 0.618_033_988_75).round() as usize).max(1);
+    while gcd(a, n) != 1 {
+        a += 1;
+    }
+    a
 }
 
 /// A robot pose drawn uniformly over the floor that keeps `clearance_m` from walls and
@@ -251,7 +270,7 @@ mod tests {
         for (combo, u) in [(0, 0.0), (3, 0.37), (5, 0.99)] {
             let starts: Vec<f64> = (0..4)
                 .flat_map(|room| (0..2).map(move |take| (room, take)))
-                .map(|(room, take)| start_direction(&cfg, 4, 2, room, take, combo, u).unwrap().0)
+                .map(|(room, take)| start_direction(&cfg, 4, 2, 6, room, take, combo, u).unwrap().0)
                 .collect();
             // Evenly spaced modulo 180°, half of them behind, mean oracle error exactly 45°.
             let mut folded: Vec<f64> = starts.iter().map(|a| a % 180.0).collect();
@@ -271,6 +290,40 @@ mod tests {
             stratify_start: false,
             ..PlacementConfig::default()
         };
-        assert_eq!(start_direction(&off, 4, 2, 1, 0, 3, 0.5), None);
+        assert_eq!(start_direction(&off, 4, 2, 6, 1, 0, 3, 0.5), None);
+    }
+
+    /// Many rooms: each bucket stays a permutation of the slots, and each room's buckets start
+    /// in every quadrant of the robot frame.
+    #[test]
+    fn every_room_starts_all_round_in_a_large_set() {
+        let cfg = PlacementConfig::default();
+        for (rooms, takes, combos) in [(64, 1, 6), (32, 2, 8), (7, 3, 6)] {
+            let n = rooms * takes;
+            for combo in 0..combos {
+                let mut slots: Vec<usize> = (0..n)
+                    .map(|i| {
+                        let a = start_direction(&cfg, rooms, takes, combos, i / takes, i % takes, combo, 0.0)
+                            .unwrap()
+                            .0;
+                        ((a % 180.0) * n as f64 / 180.0).round() as usize
+                    })
+                    .collect();
+                slots.sort_unstable();
+                assert_eq!(slots, (0..n).collect::<Vec<_>>(), "{rooms} x {takes}, combo {combo}");
+            }
+            for room in 0..rooms {
+                let mut quadrants = [false; 4];
+                for combo in 0..combos {
+                    for take in 0..takes {
+                        let a = start_direction(&cfg, rooms, takes, combos, room, take, combo, 0.3)
+                            .unwrap()
+                            .0;
+                        quadrants[(a.rem_euclid(360.0) / 90.0) as usize] = true;
+                    }
+                }
+                assert!(quadrants.iter().filter(|q| **q).count() >= 3, "room {room} of {rooms}: {quadrants:?}");
+            }
+        }
     }
 }

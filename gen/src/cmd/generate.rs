@@ -15,6 +15,10 @@ pub enum Preset {
     Tiny,
     /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
     Large,
+    /// 64 rooms x 0.5 min (+ empties), ~6 GB: many short recordings in widely drawn rooms,
+    /// for pretraining (train/configs/transfer.toml). Room size, materials (so T60), furniture,
+    /// noise levels, participants and robot pose are drawn per room / recording as by default.
+    Pretrain,
 }
 
 impl Preset {
@@ -32,6 +36,11 @@ impl Preset {
                 c.rooms = 8;
                 c.minutes = 10.0;
                 c.max_take_s = 60.0;
+            }
+            Preset::Pretrain => {
+                c.rooms = 64;
+                c.minutes = 0.5;
+                c.emptycond_s = 23.0;
             }
         }
         c

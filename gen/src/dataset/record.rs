@@ -28,7 +28,8 @@ pub struct ClipInfo {
     pub start_s: f64,
     /// The `data.csv` row.
     pub label: ClipLabel,
-    /// Exact azimuth in the robot frame (rad, counter-clockwise from forward), if a person.
+    /// Exact azimuth in the robot frame (rad, counter-clockwise from forward) at the clip's
+    /// centre (start + 0.5 s), if a person; every label and pose below is at that instant.
     pub theta_rad: Option<f64>,
     /// Exact horizontal distance robot → person (m), if a person.
     pub r_m: Option<f64>,

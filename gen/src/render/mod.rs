@@ -24,7 +24,7 @@ use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, StepInfo, TrackP
 use crate::dataset::{ClipLabel, ClipName, centerpoint_x, robot_frame_azimuth};
 use crate::error::{GenError, Result};
 use crate::noise::{AmbientNoise, EgoNoise, NoiseBank, PointSource, PoweredNoise, draw_sources};
-use crate::plan::{CLIP_HOP_S, Recording, RecordingKind, emptycond_key};
+use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind, emptycond_key};
 use crate::seeds::{Stream, derive, rng};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
@@ -409,7 +409,10 @@ impl Renderer {
         (0..rec.clip_count())
             .map(|k| {
                 let t0 = k as f64 * CLIP_HOP_S;
-                let pose = scene.robot_pose_at(t0);
+                // Labels describe the clip's centre: a walker circling at 1.7 m turns ~40°/s,
+                // so the start of a 1-s clip lags the mean direction of its steps by ~20°.
+                let t_label = t0 + 0.5 * CLIP_S;
+                let pose = scene.robot_pose_at(t_label);
                 let name = ClipName {
                     date: cfg.date.clone(),
                     room: rec.room_name.clone(),
@@ -426,7 +429,7 @@ impl Renderer {
                     .count();
                 let (label, theta, r, pxy) = match (walk, &person) {
                     (Some(w), Some((_, style))) => {
-                        let p = w.position_at(t0);
+                        let p = w.position_at(t_label);
                         let theta = robot_frame_azimuth(p, [pose.x_m, pose.y_m], pose.yaw_rad);
                         let r = ((p[0] - pose.x_m).powi(2) + (p[1] - pose.y_m).powi(2)).sqrt();
                         (

@@ -38,6 +38,7 @@ impl Renderer {
                         &cfg.placement,
                         cfg.rooms,
                         takes_per_combo(cfg),
+                        combos(cfg).len(),
                         rec.room,
                         rec.take as usize,
                         c,
