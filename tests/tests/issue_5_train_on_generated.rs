@@ -13,8 +13,6 @@
 use sneak_gen::config::GenConfig;
 use sneak_gen::generate::generate;
 use sneak_train::config::ExperimentConfig;
-use sneak_train::features::FeatureKind;
-use sneak_train::model::ModelKind;
 use sneak_train::training::{self, TrainOptions};
 
 #[test]
@@ -31,15 +29,15 @@ fn trainer_fits_generated_data_and_evaluates_a_held_out_room() {
     };
     generate(&gen_cfg, &sneak_tests::opts(&data)).unwrap();
 
-    let mut cfg = ExperimentConfig::default();
+    // The transfer recipe (train/configs/transfer.toml). Until 2026-12-16 this test trained
+    // `small` on `logmag-ipd`; on the realistic rooms of issue 11 that network no longer fits
+    // its training angles at this budget (371 → 361 px in 6 epochs; docs/train.md says why).
+    let recipe =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../train/configs/transfer.toml");
+    let mut cfg = ExperimentConfig::load(&recipe).unwrap();
     cfg.data.data_dir = data;
     cfg.data.test_rooms = vec![gen_cfg.room_name(2)];
-    cfg.data.subsample = 1;
-    cfg.features.kind = FeatureKind::LogmagIpd;
-    cfg.model.kind = ModelKind::Small;
     cfg.optim.batch_size = 16;
-    cfg.optim.lr = 1e-3;
-    cfg.optim.grad_clip = Some(1.0);
     cfg.optim.epochs = 6;
     cfg.optim.eval_every_epoch = false;
     cfg.out = tmp.path().join("run");

@@ -48,14 +48,13 @@ fn median(mut v: Vec<f64>) -> f64 {
 pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result<BenchResult> {
     let fk = FeatureKind::Paper;
     let shape = FeatureShape::new(mics, fk, CLIP_SAMPLES);
-    let spec = NetSpec {
-        model: ModelConfig {
+    let spec = NetSpec::for_shape(
+        ModelConfig {
             kind,
             ..Default::default()
         },
-        mics,
-        in_channels: fk.channels(),
-    };
+        shape,
+    );
     let device = Device::flex().autodiff();
     device.seed(0);
     let mut net = spec.init(&device);

@@ -42,6 +42,9 @@ pub struct DataConfig {
     pub cache_mb: usize,
     /// Optional mic layout file (JSON or TOML, see `layout.rs`); default: looked up in the dataset.
     pub layout: Option<PathBuf>,
+    /// Layout-symmetry augmentation on the training split: each clip's channels permuted by a
+    /// symmetry of the layout drawn uniformly, its angle mapped with it (`symmetry.rs`).
+    pub symmetry_aug: bool,
 }
 
 impl Default for DataConfig {
@@ -60,6 +63,7 @@ impl Default for DataConfig {
             profile_seconds: 20.0,
             cache_mb: 1024,
             layout: None,
+            symmetry_aug: false,
         }
     }
 }
@@ -77,14 +81,21 @@ impl DataConfig {
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(default, deny_unknown_fields)]
 pub struct FeatureConfig {
-    /// `paper` (dB of |Re| + Im, per mic) or `logmag-ipd` (ours, see `features.rs`).
+    /// `paper` (dB of |Re| + Im, per mic), `logmag-ipd` (ours, see `features.rs`) or
+    /// `gcc-phat` (energy-weighted GCC-PHAT per mic pair, see `gcc.rs`; needs the layout).
     pub kind: FeatureKind,
+    /// Time segments per clip of `gcc-phat` (8).
+    pub segments: usize,
+    /// Lowest frequency in the `gcc-phat` cross-spectra (Hz, 300): below it room noise rules.
+    pub gcc_min_hz: f64,
 }
 
 impl Default for FeatureConfig {
     fn default() -> Self {
         FeatureConfig {
             kind: FeatureKind::Paper,
+            segments: 8,
+            gcc_min_hz: 300.0,
         }
     }
 }
@@ -102,6 +113,21 @@ pub struct LossConfig {
     /// Presence pos_weight; `None` = n_empty / n_person of the training split (the original's
     /// effective behaviour: its `--cls_posw` flag is overwritten).
     pub cls_pos_weight: Option<f32>,
+    /// How the angle is supervised: `pixels` (the original: L1 of atan2's wrap-around error, in
+    /// pixels, weight `reg_w`) or `vector` (squared error of (sin, cos) against the unit vector
+    /// of the true angle, weight `reg_w`; smooth, its gradient never vanishes).
+    pub angle: AngleLoss,
+}
+
+/// The angle loss of [`LossConfig::angle`].
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum AngleLoss {
+    /// L1 of the wrap-around error of atan2(sin, cos), pixels (the original).
+    #[default]
+    Pixels,
+    /// (sin − sin θ)² + (cos − cos θ)².
+    Vector,
 }
 
 impl Default for LossConfig {
@@ -111,6 +137,7 @@ impl Default for LossConfig {
             depth_w: 0.5,
             cls_w: 1.5,
             cls_pos_weight: None,
+            angle: AngleLoss::Pixels,
         }
     }
 }

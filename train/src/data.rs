@@ -21,7 +21,9 @@
 use crate::audio::{self, Audio, SAMPLE_RATE};
 use crate::config::DataConfig;
 use crate::error::{Error, Result};
-use crate::features::{self, FeatureKind, FeatureShape, Stft};
+use crate::featurizer::Featurizer;
+use crate::features::{FeatureShape, Stft};
+use crate::symmetry::Symmetry;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -376,16 +378,12 @@ fn mean_into(acc: &mut [f32], v: &[f32], n: usize) {
 }
 
 /// Mean feature map of consecutive 1-s chunks `[0, n_chunks)` of a recording, each RMS-normalised.
-pub fn profile_of_recording(a: &Audio, n_chunks: usize, kind: FeatureKind) -> Vec<f32> {
+pub fn profile_of_recording(a: &Audio, n_chunks: usize, feat: &Featurizer) -> Vec<f32> {
     let n = n_chunks.max(1);
     let chunks: Vec<Vec<f32>> = (0..n)
         .into_par_iter()
         .map_init(Stft::new, |stft, i| {
-            features::features_of(
-                kind,
-                &a.window(i * CLIP_SAMPLES, CLIP_SAMPLES).channels,
-                stft,
-            )
+            feat.compute(&a.window(i * CLIP_SAMPLES, CLIP_SAMPLES).channels, stft)
         })
         .collect();
     let mut acc = vec![0.0; chunks[0].len()];
@@ -405,7 +403,8 @@ pub struct AugBank {
 
 impl AugBank {
     /// Reads `empty_aug.csv` and computes the file profiles. `Ok(None)` when the csv is absent.
-    pub fn load(empty_dir: &Path, kind: FeatureKind, mics: usize) -> Result<Option<AugBank>> {
+    pub fn load(empty_dir: &Path, feat: &Featurizer) -> Result<Option<AugBank>> {
+        let mics = feat.mics;
         let path = empty_dir.join("empty_aug.csv");
         if !path.is_file() {
             return Ok(None);
@@ -461,7 +460,7 @@ impl AugBank {
             .iter()
             .map(|(p, _)| {
                 let a = audio::read_wav_range(p, 0, Some(20 * CLIP_SAMPLES))?;
-                Ok(Arc::new(profile_of_recording(&a, 20, kind)))
+                Ok(Arc::new(profile_of_recording(&a, 20, feat)))
             })
             .collect::<Result<Vec<_>>>()?;
         Ok(Some(AugBank { files, profiles }))
@@ -474,8 +473,12 @@ pub struct ClipSet {
     pub data_dir: PathBuf,
     /// The clips.
     pub clips: Vec<Clip>,
-    /// Feature set.
-    pub kind: FeatureKind,
+    /// The features, bound to the rig.
+    pub featurizer: Featurizer,
+    /// Layout symmetries drawn for augmentation (empty: none; training side only).
+    pub symmetries: Vec<Symmetry>,
+    /// Symmetries predictions on this set are averaged over (`model.symmetrize`; empty: none).
+    pub tta: Vec<Symmetry>,
     /// Per-clip feature shape.
     pub shape: FeatureShape,
     /// Background profile per `emptycond` key.
@@ -499,6 +502,8 @@ pub struct Item {
     pub profile: Arc<Vec<f32>>,
     /// Index into the set's clips.
     pub index: usize,
+    /// The angle label (rad, [0, 2π)), mapped by the symmetry the item was augmented with.
+    pub theta: f32,
 }
 
 /// Number of mics of a dataset: the channel count of the first clip's WAV.
@@ -515,11 +520,12 @@ impl ClipSet {
     pub fn new(
         cfg: &DataConfig,
         clips: Vec<Clip>,
-        kind: FeatureKind,
-        mics: usize,
+        featurizer: &Featurizer,
+        symmetries: Vec<Symmetry>,
         augment: bool,
     ) -> Result<ClipSet> {
-        let shape = FeatureShape::new(mics, kind, CLIP_SAMPLES);
+        let mics = featurizer.mics;
+        let shape = featurizer.shape();
         let empty_dir = cfg.empty_dir();
         let mut keys: Vec<String> = clips.iter().map(|c| c.emptycond.clone()).collect();
         keys.sort();
@@ -545,7 +551,7 @@ impl ClipSet {
                         what: "shorter than 1 s".into(),
                     });
                 }
-                profile_of_recording(&a, n, kind)
+                profile_of_recording(&a, n, featurizer)
             } else {
                 let chosen: Vec<&str> = sorted_paths
                     .iter()
@@ -561,11 +567,7 @@ impl ClipSet {
                 let maps = chosen
                     .par_iter()
                     .map_init(Stft::new, |stft, p| {
-                        Ok(features::features_of(
-                            kind,
-                            &read_clip(&cfg.data_dir, p)?.channels,
-                            stft,
-                        ))
+                        Ok(featurizer.compute(&read_clip(&cfg.data_dir, p)?.channels, stft))
                     })
                     .collect::<Result<Vec<_>>>()?;
                 let mut acc = vec![0.0; shape.len()];
@@ -577,7 +579,7 @@ impl ClipSet {
             profiles.insert(key, Arc::new(prof));
         }
         let aug = if augment && cfg.empty_aug && cfg.empty_aug_prob > 0.0 {
-            let b = AugBank::load(&empty_dir, kind, mics)?;
+            let b = AugBank::load(&empty_dir, featurizer)?;
             if b.is_none() {
                 eprintln!(
                     "note: {} has no empty_aug.csv; empty-room augmentation is off",
@@ -591,7 +593,9 @@ impl ClipSet {
         Ok(ClipSet {
             data_dir: cfg.data_dir.clone(),
             clips,
-            kind,
+            featurizer: featurizer.clone(),
+            symmetries: if augment { symmetries } else { Vec::new() },
+            tta: Vec::new(),
             shape,
             profiles,
             aug,
@@ -600,6 +604,12 @@ impl ClipSet {
             cache: Mutex::new((HashMap::new(), 0)),
             cache_budget: cfg.cache_mb * 1024 * 1024,
         })
+    }
+
+    /// The set with predictions averaged over `tta` (see [`ClipSet::tta`]).
+    pub fn with_tta(mut self, tta: Vec<Symmetry>) -> Self {
+        self.tta = tta;
+        self
     }
 
     /// Number of clips.
@@ -622,8 +632,41 @@ impl ClipSet {
     }
 
     /// Prepares clip `i`. `aug_seed` (training) draws the augmentation decision and the
-    /// empty excerpt from a ChaCha8 stream seeded by it, so results do not depend on threads.
+    /// empty excerpt from a ChaCha8 stream seeded by it, and the layout symmetry from a second
+    /// one, so results do not depend on threads.
     pub fn item(&self, i: usize, aug_seed: Option<u64>, stft: &mut Stft) -> Result<Item> {
+        let clip = &self.clips[i];
+        let (spec, profile) = self.features(i, aug_seed, stft)?;
+        let mut item = Item {
+            spec,
+            profile,
+            index: i,
+            theta: clip.theta,
+        };
+        if let (Some(seed), false) = (aug_seed, self.symmetries.is_empty()) {
+            // A stream of its own: switching symmetries on leaves the empty-room draws as they were.
+            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5A4D_4D45_5452_5953);
+            let sym = &self.symmetries[rng.random_range(0..self.symmetries.len())];
+            if !sym.is_identity() {
+                item.spec = Arc::new(self.featurizer.permute(&item.spec, sym));
+                item.profile = Arc::new(self.featurizer.permute(&item.profile, sym));
+                if clip.person {
+                    let t = sym.transform.map_azimuth(f64::from(clip.theta));
+                    item.theta = (t.rem_euclid(std::f64::consts::TAU) as f32)
+                        .min(std::f32::consts::TAU.next_down());
+                }
+            }
+        }
+        Ok(item)
+    }
+
+    /// Clip `i`'s (features, background profile), with empty-room augmentation when drawn.
+    fn features(
+        &self,
+        i: usize,
+        aug_seed: Option<u64>,
+        stft: &mut Stft,
+    ) -> Result<(Arc<Vec<f32>>, Arc<Vec<f32>>)> {
         let clip = &self.clips[i];
         let room_profile = self
             .profiles
@@ -647,18 +690,14 @@ impl ClipSet {
                         *x = (1.0 - w) * *x + w * y;
                     }
                 }
-                let spec = features::features_of(self.kind, &a.channels, stft);
+                let spec = self.featurizer.compute(&a.channels, stft);
                 let bp = &bank.profiles[j];
                 let profile: Vec<f32> = room_profile
                     .iter()
                     .zip(bp.iter())
                     .map(|(r, b)| (1.0 - w) * r + w * b)
                     .collect();
-                return Ok(Item {
-                    spec: Arc::new(spec),
-                    profile: Arc::new(profile),
-                    index: i,
-                });
+                return Ok((Arc::new(spec), Arc::new(profile)));
             }
         }
         if let Some(s) = self
@@ -668,24 +707,20 @@ impl ClipSet {
             .0
             .get(&i)
         {
-            return Ok(Item {
-                spec: s.clone(),
-                profile: room_profile,
-                index: i,
-            });
+            return Ok((s.clone(), room_profile));
         }
         let a = read_clip(&self.data_dir, &clip.path)?;
-        if a.n_channels() != self.shape.mics {
+        if a.n_channels() != self.featurizer.mics {
             return Err(Error::WavShape {
                 path: self.data_dir.join(&clip.path).join("audio.wav"),
                 what: format!(
                     "{} channels, the dataset has {}",
                     a.n_channels(),
-                    self.shape.mics
+                    self.featurizer.mics
                 ),
             });
         }
-        let spec = Arc::new(features::features_of(self.kind, &a.channels, stft));
+        let spec = Arc::new(self.featurizer.compute(&a.channels, stft));
         let mut g = self
             .cache
             .lock()
@@ -695,11 +730,7 @@ impl ClipSet {
             g.1 += bytes;
             g.0.insert(i, spec.clone());
         }
-        Ok(Item {
-            spec,
-            profile: room_profile,
-            index: i,
-        })
+        Ok((spec, room_profile))
     }
 
     /// Bucket counts, for reports.
@@ -755,7 +786,7 @@ pub fn make_batch(set: &ClipSet, idx: &[usize], aug_seeds: Option<&[u64]>) -> Re
         shape: set.shape,
         spec,
         profile,
-        theta: idx.iter().map(|&i| c(i).theta).collect(),
+        theta: items.iter().map(|it| it.theta).collect(),
         person: idx
             .iter()
             .map(|&i| if c(i).person { 1.0 } else { 0.0 })

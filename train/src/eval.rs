@@ -8,6 +8,9 @@
 
 use crate::data::{Clip, ClipSet, Loader};
 use crate::error::{Error, Result};
+use crate::features::FeatureShape;
+use crate::featurizer::Featurizer;
+use crate::symmetry::Symmetry;
 use crate::loss::{self, PX_PER_RAD};
 use crate::model::Net;
 use burn::module::Module;
@@ -293,6 +296,7 @@ pub fn predict_set(
     let (mut lsum, mut nb) = (0.0, 0usize);
     for hb in Loader::new(set.clone(), order, batch, drop_last, None, None) {
         let mut hb = hb?;
+        let kept = (!set.tta.is_empty()).then(|| (hb.spec.clone(), hb.profile.clone()));
         let (x, e) = batch_tensors(&mut hb, device);
         let out = net.forward(x, e);
         let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), device);
@@ -306,9 +310,22 @@ pub fn predict_set(
         );
         lsum += l.total.into_scalar::<f32>() as f64;
         nb += 1;
-        let theta = to_vec(out.sin.atan2(out.cos))?;
-        let far = to_vec(out.far)?;
-        let pres = to_vec(out.presence)?;
+        let (theta, far, pres) = match kept {
+            Some((spec, profile)) => forward_symmetrized(
+                net,
+                &set.featurizer,
+                &set.tta,
+                spec,
+                profile,
+                hb.shape,
+                device,
+            )?,
+            None => (
+                to_vec(out.sin.atan2(out.cos))?,
+                to_vec(out.far)?,
+                to_vec(out.presence)?,
+            ),
+        };
         for (k, &i) in hb.index.iter().enumerate() {
             preds[i] = Some(Prediction {
                 theta: (theta[k] as f64).rem_euclid(2.0 * std::f64::consts::PI),
@@ -319,6 +336,52 @@ pub fn predict_set(
     }
     let keep: Vec<Prediction> = preds.into_iter().flatten().collect();
     Ok((keep, if nb > 0 { lsum / nb as f64 } else { f64::NAN }))
+}
+
+/// Per-clip (θ in rad, near/far logit, presence logit) of a batch of feature maps and profiles
+/// (`[B][M][C][F][T]` of `shape`), averaged over the symmetries `tta`: for each g the maps are
+/// permuted by g ([`Featurizer::permute`]), the predicted angle is mapped back by g⁻¹, the
+/// angles are averaged as unit vectors and the logits arithmetically. The result is exactly
+/// equivariant: permuting a clip by a symmetry h turns its angle by h. Empty `tta`: one pass.
+pub fn forward_symmetrized(
+    net: &Net,
+    feat: &Featurizer,
+    tta: &[Symmetry],
+    spec: Vec<f32>,
+    profile: Vec<f32>,
+    shape: FeatureShape,
+    device: &Device,
+) -> Result<(Vec<f32>, Vec<f32>, Vec<f32>)> {
+    let n = shape.len();
+    let b = spec.len() / n.max(1);
+    let dims = [b, shape.mics, shape.channels, shape.bins, shape.frames];
+    let identity = [Symmetry::identity(feat.mics)];
+    let group: &[Symmetry] = if tta.is_empty() { &identity } else { tta };
+    let (mut c, mut s) = (vec![0.0f64; b], vec![0.0f64; b]);
+    let (mut far, mut pres) = (vec![0.0f32; b], vec![0.0f32; b]);
+    for g in group {
+        let (mut xs, mut es) = (spec.clone(), profile.clone());
+        if !g.is_identity() {
+            for k in 0..b {
+                let r = k * n..(k + 1) * n;
+                xs[r.clone()].copy_from_slice(&feat.permute(&spec[r.clone()], g));
+                es[r.clone()].copy_from_slice(&feat.permute(&profile[r], g));
+            }
+        }
+        let x = Tensor::from_data(TensorData::new(xs, dims), device);
+        let e = Tensor::from_data(TensorData::new(es, dims), device);
+        let o = net.forward(x, e);
+        let th = to_vec(o.sin.atan2(o.cos))?;
+        for (k, ((t, f), p)) in th.iter().zip(to_vec(o.far)?).zip(to_vec(o.presence)?).enumerate() {
+            let back = g.transform.inverse_azimuth(f64::from(*t));
+            c[k] += back.cos();
+            s[k] += back.sin();
+            far[k] += f / group.len() as f32;
+            pres[k] += p / group.len() as f32;
+        }
+    }
+    let theta = s.iter().zip(&c).map(|(s, c)| s.atan2(*c) as f32).collect();
+    Ok((theta, far, pres))
 }
 
 /// Evaluates a network on a set: the report of [`EvalReport::from_predictions`] plus the loss.
@@ -374,13 +437,9 @@ pub fn evaluate(
     if test.clips.is_empty() {
         return Err(Error::Empty("the test split is empty".into()));
     }
-    let set = Arc::new(ClipSet::new(
-        &dcfg,
-        test.clips,
-        loaded.config.features.kind,
-        loaded.spec.mics,
-        false,
-    )?);
+    let feat = loaded.featurizer()?;
+    let tta = crate::featurizer::tta(&loaded.config.model, &feat, loaded.layout.as_ref());
+    let set = Arc::new(ClipSet::new(&dcfg, test.clips, &feat, Vec::new(), false)?.with_tta(tta));
     let name = run
         .file_name()
         .map_or("run".into(), |s| s.to_string_lossy().to_string());

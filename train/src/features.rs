@@ -44,6 +44,10 @@ pub enum FeatureKind {
     Paper,
     /// Ours: global-reference log magnitude plus cos/sin of ring inter-mic phase differences.
     LogmagIpd,
+    /// Energy-weighted GCC-PHAT of every mic pair over the array's lag range, in time segments
+    /// ([`crate::gcc::GccSegments`]); needs the layout, so it is computed by
+    /// [`crate::featurizer::Featurizer`], not by [`compute`].
+    GccPhat,
 }
 
 impl FeatureKind {
@@ -52,13 +56,15 @@ impl FeatureKind {
         match self {
             FeatureKind::Paper => 2,
             FeatureKind::LogmagIpd => 3,
+            FeatureKind::GccPhat => 1,
         }
     }
-    /// Parses `paper` / `logmag-ipd`.
+    /// Parses `paper` / `logmag-ipd` / `gcc-phat`.
     pub fn parse(s: &str) -> Option<Self> {
         match s {
             "paper" => Some(FeatureKind::Paper),
             "logmag-ipd" => Some(FeatureKind::LogmagIpd),
+            "gcc-phat" => Some(FeatureKind::GccPhat),
             _ => None,
         }
     }
@@ -179,8 +185,12 @@ fn amplitude_to_db_ref_max(mag: &mut [f32], reference: f32) {
 }
 
 /// Features of RMS-normalised audio (normalise first with [`crate::audio::normalize_rms`]).
-/// Returns `[mic][channel][bin][frame]`.
+/// Returns `[mic][channel][bin][frame]`; empty for [`FeatureKind::GccPhat`], which needs the
+/// layout ([`crate::featurizer::Featurizer`]).
 pub fn compute(kind: FeatureKind, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
+    if kind == FeatureKind::GccPhat {
+        return Vec::new();
+    }
     let m = channels.len();
     let n = channels.first().map_or(0, Vec::len);
     let shape = FeatureShape::new(m, kind, n);
@@ -188,6 +198,7 @@ pub fn compute(kind: FeatureKind, channels: &[Vec<f32>], stft: &mut Stft) -> Vec
     let mut out = vec![0.0; shape.len()];
     let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
     match kind {
+        FeatureKind::GccPhat => {}
         FeatureKind::Paper => {
             for (i, (re, im)) in spectra.iter().enumerate() {
                 let base = i * 2 * plane;

@@ -35,6 +35,10 @@ pub struct PairGeometry {
     pub pairs: Vec<(usize, usize)>,
     /// Largest lag L kept (samples); each pair has 2L + 1 lags.
     pub max_lag: usize,
+    /// Bins below this one are left out of the cross-spectrum (0: all). Room noise, fans and
+    /// HVAC put most of their power below a few hundred hertz, footsteps are broadband, and
+    /// PHAT gives every bin the same weight whatever its SNR.
+    pub min_bin: usize,
 }
 
 impl PairGeometry {
@@ -58,6 +62,7 @@ impl PairGeometry {
                 .flat_map(|i| (i + 1..m).map(move |j| (i, j)))
                 .collect(),
             max_lag,
+            min_bin: 0,
         }
     }
 
@@ -79,13 +84,20 @@ impl PairGeometry {
     /// Per-frame GCC-PHAT of `channels` (one per mic, equal lengths): `[pair][lag][frame]`.
     pub fn compute(&self, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
         let n = channels.first().map_or(0, Vec::len);
-        let t = n_frames(n);
+        if self.pairs.is_empty() {
+            return Vec::new();
+        }
+        let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
+        self.from_spectra(&spectra, n_frames(n))
+    }
+
+    /// [`PairGeometry::compute`] from the mics' STFTs (re, im; `[bin][frame]`, `t` frames).
+    pub fn from_spectra(&self, spectra: &[(Vec<f32>, Vec<f32>)], t: usize) -> Vec<f32> {
         let lags = self.lags();
         let mut out = vec![0.0f32; self.pairs.len() * lags * t];
         if self.pairs.is_empty() {
             return out;
         }
-        let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
         let ifft = RealFftPlanner::<f32>::new().plan_fft_inverse(N_FFT);
         let mut spec = ifft.make_input_vec();
         let mut time = ifft.make_output_vec();
@@ -96,6 +108,10 @@ impl PairGeometry {
             let (rj, ij) = &spectra[j];
             for f in 0..t {
                 for (k, s) in spec.iter_mut().enumerate().take(N_BINS) {
+                    if k < self.min_bin {
+                        *s = Complex::new(0.0, 0.0);
+                        continue;
+                    }
                     let (a, b) = (
                         Complex::new(ri[k * t + f], ii[k * t + f]),
                         Complex::new(rj[k * t + f], ij[k * t + f]),
@@ -149,6 +165,79 @@ impl PairGeometry {
                 let l_src = if flip { lags - 1 - lag } else { lag };
                 dst[lag * frames..(lag + 1) * frames]
                     .copy_from_slice(&from[l_src * frames..(l_src + 1) * frames]);
+            }
+        }
+        out
+    }
+}
+
+/// Clip-level GCC-PHAT for learning: the per-frame maps of [`PairGeometry::compute`] pooled
+/// into `segments` equal runs of frames, each a weighted mean `Σ_t w_t g(τ, t) / Σ_t w_t` with
+/// `w_t = max(E_t − median E, 0) + 10⁻³ median E`, `E_t` the frame's energy summed over mics
+/// and bins: the energy of the clip's transients above its steady floor.
+/// PHAT whitens every frame to unit weight, so without this a footstep's few loud frames would
+/// count no more than the silence between steps (the prototype of issue 12 found the weighting
+/// essential). Stored as `[pair][lag][segment]`, so [`PairGeometry::permute`] applies with
+/// `frames = segments`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GccSegments {
+    /// Pairs and lag range.
+    pub geometry: PairGeometry,
+    /// Time segments per clip (≥ 1).
+    pub segments: usize,
+}
+
+impl GccSegments {
+    /// Floats per clip.
+    pub fn len(&self) -> usize {
+        self.geometry.pairs.len() * self.geometry.lags() * self.segments
+    }
+
+    /// Whether the feature is empty (one mic: no pair).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The pooled features of `channels`: `[pair][lag][segment]`.
+    pub fn compute(&self, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
+        let g = &self.geometry;
+        let n = channels.first().map_or(0, Vec::len);
+        let t = n_frames(n);
+        let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
+        let per_frame = g.from_spectra(&spectra, t);
+        let mut energy = vec![0.0f64; t];
+        for (re, im) in &spectra {
+            for k in 0..N_BINS {
+                for (f, e) in energy.iter_mut().enumerate() {
+                    let (a, b) = (re[k * t + f] as f64, im[k * t + f] as f64);
+                    *e += a * a + b * b;
+                }
+            }
+        }
+        // Footsteps are transients over steady noise: weight a frame by its energy above the
+        // clip's median frame energy (the noise floor), not by its energy, which fans and HVAC
+        // spread evenly over every frame.
+        let mut sorted = energy.clone();
+        sorted.sort_by(f64::total_cmp);
+        let floor = sorted.get(sorted.len() / 2).copied().unwrap_or(0.0);
+        for e in &mut energy {
+            *e = (*e - floor).max(0.0) + 1e-3 * floor;
+        }
+        let s = self.segments.max(1);
+        let lags = g.lags();
+        let mut out = vec![0.0f32; g.pairs.len() * lags * s];
+        for seg in 0..s {
+            let (lo, hi) = (seg * t / s, ((seg + 1) * t / s).max(seg * t / s + 1).min(t));
+            let wsum: f64 = energy[lo..hi].iter().sum();
+            if wsum <= 0.0 {
+                continue; // digital silence: no evidence, all zeros
+            }
+            for p in 0..g.pairs.len() {
+                for q in 0..lags {
+                    let row = &per_frame[(p * lags + q) * t..(p * lags + q + 1) * t];
+                    let v: f64 = (lo..hi).map(|f| energy[f] * row[f] as f64).sum();
+                    out[(p * lags + q) * s + seg] = (v / wsum) as f32;
+                }
             }
         }
         out

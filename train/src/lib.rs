@@ -5,8 +5,9 @@
 //! it. The flow, one module per stage:
 //! * [`data`]: `data.csv` reader, leave-rooms-out [`data::split`], background profiles,
 //!   empty-room augmentation, [`data::ClipSet`] and the background [`data::Loader`];
-//! * [`features`]: the original's STFT features (and our `logmag-ipd` set);
-//! * [`model`]: [`model::NetSpec`] → [`model::Net`] (`paper` or `small`);
+//! * [`features`]: the original's STFT features (and our `logmag-ipd` set); [`gcc`]: GCC-PHAT;
+//!   [`featurizer`]: a feature kind bound to the rig; [`symmetry`]: the layout's symmetries;
+//! * [`model`]: [`model::NetSpec`] → [`model::Net`] (`paper`, `small` or `compact`);
 //! * [`loss`]: the original's losses; [`training`]: [`training::train`] / [`training::pretrain`];
 //!   [`finetune`], [`cv`];
 //! * [`eval`]: [`eval::EvalReport`] (the paper's tables); [`baselines`]: Table I baselines;
@@ -15,7 +16,7 @@
 //!
 //! ```
 //! use sneak_train::model::{ModelConfig, ModelKind, NetSpec, trainable_params};
-//! let spec = NetSpec { model: ModelConfig::default(), mics: 4, in_channels: 2 };
+//! let spec = NetSpec::stft(ModelConfig::default(), 4, 2);
 //! assert_eq!(spec.model.kind, ModelKind::Paper);
 //! let net = spec.init(&burn::tensor::Device::flex());
 //! assert_eq!(trainable_params(&net), 8_374_472);
@@ -28,6 +29,7 @@ pub mod config;
 pub mod data;
 pub mod error;
 pub mod features;
+pub mod featurizer;
 pub mod gcc;
 pub mod layout;
 pub mod model;

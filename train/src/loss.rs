@@ -6,8 +6,12 @@
 //! * Near/far: BCE-with-logits over clips with a valid depth (target −1 masked), mean over them.
 //! * Presence: BCE-with-logits with pos_weight (n_empty / n_person), mean over the batch.
 //! * Total: reg_w · angle + depth_w · near/far + cls_w · presence.
+//!
+//! With `loss.angle = "vector"` the angle term is instead the mean over person clips of
+//! (sin − sin θ)² + (cos − cos θ)², the Cartesian DOA regression of the SELD baselines
+//! (Adavanne et al. 2019); `angle_px` is still reported, in pixels, for comparison.
 
-use crate::config::LossConfig;
+use crate::config::{AngleLoss, LossConfig};
 use crate::model::Output;
 use burn::tensor::Tensor;
 use std::f32::consts::PI;
@@ -56,13 +60,22 @@ pub fn losses(
     pos_weight: f32,
 ) -> Losses {
     let n_person = person.clone().sum();
-    let d = wrap_distance(out.sin.clone(), out.cos.clone(), theta).mul_scalar(PX_PER_RAD);
-    let angle_px = (d * person.clone()).sum() / n_person.add_scalar(1e-8);
+    let d = wrap_distance(out.sin.clone(), out.cos.clone(), theta.clone()).mul_scalar(PX_PER_RAD);
+    let angle_px = (d * person.clone()).sum() / n_person.clone().add_scalar(1e-8);
+    let angle_term = match cfg.angle {
+        AngleLoss::Pixels => angle_px.clone(),
+        AngleLoss::Vector => {
+            let es = out.sin.clone() - theta.clone().sin();
+            let ec = out.cos.clone() - theta.cos();
+            ((es.clone() * es + ec.clone() * ec) * person.clone()).sum()
+                / n_person.add_scalar(1e-8)
+        }
+    };
     let valid = far.clone().greater_equal_elem(0.0).float();
     let n_valid = valid.clone().sum().clamp_min(1.0);
     let far_l = (bce_with_logits(out.far.clone(), far.clamp_min(0.0), 1.0) * valid).sum() / n_valid;
     let pres = bce_with_logits(out.presence.clone(), person, pos_weight).mean();
-    let total = angle_px.clone().mul_scalar(cfg.reg_w)
+    let total = angle_term.mul_scalar(cfg.reg_w)
         + far_l.clone().mul_scalar(cfg.depth_w)
         + pres.clone().mul_scalar(cfg.cls_w);
     Losses {

@@ -121,15 +121,18 @@ enum Cmd {
     },
     /// Print a model's layer summary and parameter count.
     Info {
-        /// paper | small.
+        /// paper | small | compact.
         #[arg(long, default_value = "paper", value_parser = parse_model)]
         model: ModelKind,
-        /// Mic count.
+        /// Mic count (ignored with --layout).
         #[arg(long, default_value_t = 4)]
         mics: usize,
-        /// paper | logmag-ipd (sets the input channels per mic).
+        /// paper | logmag-ipd | gcc-phat (sets the input channels per mic).
         #[arg(long, default_value = "paper", value_parser = parse_features)]
         features: FeatureKind,
+        /// Mic layout file (JSON/TOML, e.g. a dataset's meta/layout.json); gcc-phat needs one.
+        #[arg(long, value_name = "FILE")]
+        layout: Option<PathBuf>,
         /// Without the learned background subtraction.
         #[arg(long)]
         no_backsub: bool,
@@ -176,11 +179,11 @@ enum Cmd {
 }
 
 fn parse_model(s: &str) -> std::result::Result<ModelKind, String> {
-    ModelKind::parse(s).ok_or_else(|| format!("unknown model {s:?}: use paper or small"))
+    ModelKind::parse(s).ok_or_else(|| format!("unknown model {s:?}: use paper, small or compact"))
 }
 fn parse_features(s: &str) -> std::result::Result<FeatureKind, String> {
     FeatureKind::parse(s)
-        .ok_or_else(|| format!("unknown feature set {s:?}: use paper or logmag-ipd"))
+        .ok_or_else(|| format!("unknown feature set {s:?}: use paper, logmag-ipd or gcc-phat"))
 }
 
 /// Training flags; each overrides the TOML config (--config), whose defaults are the paper's.
@@ -201,10 +204,10 @@ struct TrainArgs {
     /// TOML experiment config (sections [data] [features] [model] [loss] [optim]); flags override it.
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
-    /// paper | small.
+    /// paper | small | compact.
     #[arg(long, value_parser = parse_model)]
     model: Option<ModelKind>,
-    /// paper | logmag-ipd.
+    /// paper | logmag-ipd | gcc-phat.
     #[arg(long, value_parser = parse_features)]
     features: Option<FeatureKind>,
     /// Epochs (paper 75).
@@ -437,20 +440,30 @@ fn run(cli: Cli) -> Result<()> {
             model,
             mics,
             features,
+            layout,
             no_backsub,
         } => {
+            let layout = layout
+                .map(|p| sneak_train::layout::Layout::load(&p))
+                .transpose()?;
+            let mics = layout.as_ref().map_or(mics, |l| l.mics.len());
             if mics == 0 {
                 bail!("--mics must be at least 1");
             }
-            let spec = NetSpec {
-                model: ModelConfig {
+            let fcfg = sneak_train::config::FeatureConfig {
+                kind: features,
+                ..Default::default()
+            };
+            let feat = sneak_train::featurizer::Featurizer::new(&fcfg, mics, layout.as_ref())?;
+            let spec = NetSpec::for_shape(
+                ModelConfig {
                     kind: model,
                     background_sub: !no_backsub,
                     ..Default::default()
                 },
-                mics,
-                in_channels: features.channels(),
-            };
+                feat.shape(),
+            );
+            spec.validate()?;
             let net = spec.init(&burn::tensor::Device::flex());
             use burn::module::Module;
             println!("{net}");

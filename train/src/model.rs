@@ -32,6 +32,9 @@ use burn::tensor::ops::{InterpolateMode, InterpolateOptions};
 use burn::tensor::{Device, Tensor};
 use serde::{Deserialize, Serialize};
 
+mod compact;
+pub use compact::CompactNet;
+
 /// Which network.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq, Default)]
 #[serde(rename_all = "lowercase")]
@@ -41,14 +44,17 @@ pub enum ModelKind {
     Paper,
     /// Ours, CPU-friendly.
     Small,
+    /// Ours, over `gcc-phat` features: the transfer recipe's network ([`compact`]).
+    Compact,
 }
 
 impl ModelKind {
-    /// Parses `paper` / `small`.
+    /// Parses `paper` / `small` / `compact`.
     pub fn parse(s: &str) -> Option<Self> {
         match s {
             "paper" => Some(ModelKind::Paper),
             "small" => Some(ModelKind::Small),
+            "compact" => Some(ModelKind::Compact),
             _ => None,
         }
     }
@@ -70,6 +76,13 @@ pub struct ModelConfig {
     pub dilations: Vec<usize>,
     /// Channel widths of `small`'s conv blocks.
     pub small_widths: Vec<usize>,
+    /// Hidden width of `compact` (256).
+    pub compact_width: usize,
+    /// Dropout probability of `compact` (0.1).
+    pub dropout: f64,
+    /// Predict as the average over the layout's symmetries g of g⁻¹(f(g·x)) (test-time
+    /// augmentation): the prediction is then exactly equivariant under them.
+    pub symmetrize: bool,
 }
 
 impl Default for ModelConfig {
@@ -81,6 +94,9 @@ impl Default for ModelConfig {
             aspp_width: 128,
             dilations: vec![2, 4, 8],
             small_widths: vec![32, 48, 64, 96, 128],
+            compact_width: 256,
+            dropout: 0.1,
+            symmetrize: false,
         }
     }
 }
@@ -94,6 +110,20 @@ pub struct NetSpec {
     pub mics: usize,
     /// Feature channels per mic.
     pub in_channels: usize,
+    /// Frequency bins (or lags) per channel; 257 for the STFT features.
+    #[serde(default = "default_bins")]
+    pub bins: usize,
+    /// Frames (or segments) per clip; 345 for the STFT features of a 1-s clip.
+    #[serde(default = "default_frames")]
+    pub frames: usize,
+}
+
+fn default_bins() -> usize {
+    crate::features::N_BINS
+}
+
+fn default_frames() -> usize {
+    crate::features::n_frames(crate::data::CLIP_SAMPLES)
 }
 
 /// Largest accepted [`NetSpec::estimated_params`]: 10⁸ (400 MB of f32 weights; `paper` has
@@ -122,11 +152,49 @@ impl ModelConfig {
         for (i, &w) in self.small_widths.iter().enumerate() {
             bounded(&format!("model.small_widths[{i}]"), w, 4096)?;
         }
+        bounded("model.compact_width", self.compact_width, 4096)?;
+        if self.compact_width < 2 {
+            return Err(Error::invalid(
+                "model.compact_width",
+                self.compact_width,
+                "must be >= 2",
+            ));
+        }
+        if !(0.0..1.0).contains(&self.dropout) {
+            return Err(Error::invalid(
+                "model.dropout",
+                self.dropout,
+                "must be in [0, 1)",
+            ));
+        }
         Ok(())
     }
 }
 
 impl NetSpec {
+    /// The spec of `model` for the STFT features (`paper`, `logmag-ipd`) of 1-s clips:
+    /// 257 bins × 345 frames per channel.
+    pub fn stft(model: ModelConfig, mics: usize, in_channels: usize) -> Self {
+        NetSpec {
+            model,
+            mics,
+            in_channels,
+            bins: default_bins(),
+            frames: default_frames(),
+        }
+    }
+
+    /// The spec of `model` for feature maps of `shape`.
+    pub fn for_shape(model: ModelConfig, shape: crate::features::FeatureShape) -> Self {
+        NetSpec {
+            model,
+            mics: shape.mics,
+            in_channels: shape.channels,
+            bins: shape.bins,
+            frames: shape.frames,
+        }
+    }
+
     /// Checks the model settings, the mic and channel counts, and that the network's size
     /// ([`NetSpec::estimated_params`]) is at most [`MAX_PARAMS`]; errors name the field.
     pub fn validate(&self) -> Result<()> {
@@ -185,6 +253,10 @@ impl NetSpec {
                     + 9.0 * 256.0
                     + 4.0 * 240.0 * 480.0
             }
+            ModelKind::Compact => CompactNet::params(
+                self.mics * self.in_channels * self.bins,
+                m.compact_width,
+            ),
             ModelKind::Small => {
                 let mut prev = mics * cin;
                 let mut n = 0.0;
@@ -216,6 +288,12 @@ impl NetSpec {
                 self.in_channels,
                 device,
             )),
+            ModelKind::Compact => Net::Compact(CompactNet::new(
+                self.mics * self.in_channels * self.bins,
+                self.model.compact_width,
+                self.model.dropout,
+                device,
+            )),
         }
     }
 }
@@ -231,6 +309,18 @@ pub struct Output {
     pub far: Tensor<1>,
     /// Presence logit.
     pub presence: Tensor<1>,
+}
+
+/// The heads without the clamp of sin and cos (for [`CompactNet`]).
+fn split_heads_unclamped(o: Tensor<2>) -> Output {
+    let [b, _] = o.dims();
+    let col = |i: usize| o.clone().narrow(1, i, 1).reshape([b]);
+    Output {
+        sin: col(0),
+        cos: col(1),
+        far: col(2),
+        presence: col(3),
+    }
 }
 
 fn split_heads(o: Tensor<2>) -> Output {
@@ -258,6 +348,8 @@ pub enum Net {
     Paper(PaperNet),
     /// Ours.
     Small(SmallNet),
+    /// Ours, over GCC-PHAT.
+    Compact(CompactNet),
 }
 
 impl Net {
@@ -266,6 +358,7 @@ impl Net {
         match self {
             Net::Paper(n) => n.forward(spec, profile),
             Net::Small(n) => n.forward(spec, profile),
+            Net::Compact(n) => n.forward(spec, profile),
         }
     }
 
@@ -287,6 +380,7 @@ impl Net {
                     .collect();
                 Net::Small(n)
             }
+            Net::Compact(n) => Net::Compact(n.freeze_encoder()),
         }
     }
 
@@ -321,6 +415,7 @@ impl Net {
                 ("fc1", trainable_params(&n.fc1)),
                 ("heads", trainable_params(&n.fc2)),
             ],
+            Net::Compact(n) => n.parts(),
         }
     }
 }
@@ -604,14 +699,14 @@ mod tests {
     use crate::features::FeatureKind;
 
     fn spec(kind: ModelKind, mics: usize) -> NetSpec {
-        NetSpec {
-            model: ModelConfig {
+        NetSpec::stft(
+            ModelConfig {
                 kind,
                 ..Default::default()
             },
             mics,
-            in_channels: FeatureKind::Paper.channels(),
-        }
+            FeatureKind::Paper.channels(),
+        )
     }
 
     #[test]

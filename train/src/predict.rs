@@ -7,7 +7,7 @@
 use crate::audio;
 use crate::data::{CLIP_SAMPLES, profile_of_recording};
 use crate::error::{Error, Result};
-use crate::features::{self, FeatureShape, Stft};
+use crate::features::Stft;
 use crate::training;
 use burn::module::Module;
 use burn::tensor::{Tensor, TensorData};
@@ -71,15 +71,15 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
     let device = crate::backend::device();
     let loaded = training::load_run(run, &device)?;
     let net = loaded.net.valid();
-    let kind = loaded.config.features.kind;
+    let feat = loaded.featurizer()?;
     let a = audio::read_wav(wav)?;
-    if a.n_channels() != loaded.spec.mics {
+    if a.n_channels() != loaded.rig_mics() {
         return Err(Error::WavShape {
             path: wav.into(),
             what: format!(
                 "{} channels, the run was trained on {} mics",
                 a.n_channels(),
-                loaded.spec.mics
+                loaded.rig_mics()
             ),
         });
     }
@@ -96,9 +96,9 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
                     ),
                 });
             }
-            profile_of_recording(&e, (e.len() / CLIP_SAMPLES).max(1), kind)
+            profile_of_recording(&e, (e.len() / CLIP_SAMPLES).max(1), &feat)
         }
-        None => profile_of_recording(&a, (a.len() / CLIP_SAMPLES).clamp(1, 20), kind),
+        None => profile_of_recording(&a, (a.len() / CLIP_SAMPLES).clamp(1, 20), &feat),
     };
     let hop = ((opts.hop_s * a.sample_rate as f64).round() as usize).max(1);
     let n_win = if a.len() <= CLIP_SAMPLES {
@@ -106,8 +106,8 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
     } else {
         1 + (a.len() - CLIP_SAMPLES) / hop
     };
-    let shape = FeatureShape::new(a.n_channels(), kind, CLIP_SAMPLES);
-    let dims = |b: usize| [b, shape.mics, shape.channels, shape.bins, shape.frames];
+    let shape = feat.shape();
+    let tta = crate::featurizer::tta(&loaded.config.model, &feat, loaded.layout.as_ref());
     let t0 = Instant::now();
     let mut windows = Vec::new();
     for _ in 0..opts.repeat.max(1) {
@@ -117,23 +117,14 @@ pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<Pre
             let feats: Vec<Vec<f32>> = idx
                 .par_iter()
                 .map_init(Stft::new, |s, &w| {
-                    features::features_of(kind, &a.window(w * hop, CLIP_SAMPLES).channels, s)
+                    feat.compute(&a.window(w * hop, CLIP_SAMPLES).channels, s)
                 })
                 .collect();
             let b = idx.len();
             let spec: Vec<f32> = feats.concat();
             let prof: Vec<f32> = (0..b).flat_map(|_| profile.iter().copied()).collect();
-            let x = Tensor::<5>::from_data(TensorData::new(spec, dims(b)), &device);
-            let e = Tensor::<5>::from_data(TensorData::new(prof, dims(b)), &device);
-            let o = net.forward(x, e);
-            let v = |t: Tensor<1>| {
-                t.into_data()
-                    .try_to_vec::<f32>()
-                    .map_err(|e| Error::Numeric(format!("{e:?}")))
-            };
-            let th = v(o.sin.atan2(o.cos))?;
-            let far = v(o.far)?;
-            let pr = v(o.presence)?;
+            let (th, far, pr) =
+                crate::eval::forward_symmetrized(&net, &feat, &tta, spec, prof, shape, &device)?;
             for (k, &w) in idx.iter().enumerate() {
                 windows.push(WindowPrediction {
                     start_s: (w * hop) as f64 / a.sample_rate as f64,

@@ -48,6 +48,14 @@ impl Transform {
         t.rem_euclid(TAU)
     }
 
+    /// The preimage of azimuth `theta` (rad): `map_azimuth(inverse_azimuth(θ)) = θ`.
+    pub fn inverse_azimuth(&self, theta: f64) -> f64 {
+        match *self {
+            Transform::Rotation { angle_rad } => (theta - angle_rad).rem_euclid(TAU),
+            Transform::Reflection { .. } => self.map_azimuth(theta),
+        }
+    }
+
     /// The image of a point or direction (x, y, z): z is unchanged.
     pub fn map_point(&self, p: [f64; 3]) -> [f64; 3] {
         let (x, y) = match *self {
@@ -74,6 +82,14 @@ pub struct Symmetry {
 }
 
 impl Symmetry {
+    /// The identity of an `mics`-mic layout.
+    pub fn identity(mics: usize) -> Self {
+        Symmetry {
+            transform: Transform::Rotation { angle_rad: 0.0 },
+            perm: (0..mics).collect(),
+        }
+    }
+
     /// Whether this is the identity.
     pub fn is_identity(&self) -> bool {
         self.perm.iter().enumerate().all(|(i, &p)| i == p)

@@ -100,6 +100,28 @@ pub struct LoadedRun {
     pub net: Net,
     /// Presence pos_weight used in training.
     pub pos_weight: f32,
+    /// The mic layout the run was trained for (`RUN/layout.json`), if it used one.
+    pub layout: Option<crate::layout::Layout>,
+}
+
+impl LoadedRun {
+    /// Mics of the recordings the run reads: the layout's for `gcc-phat` (whose network sees
+    /// pairs), else the network's mic count.
+    pub fn rig_mics(&self) -> usize {
+        match (&self.layout, self.config.features.kind) {
+            (Some(l), FeatureKind::GccPhat) => l.mics.len(),
+            _ => self.spec.mics,
+        }
+    }
+
+    /// The run's features, bound to its own layout.
+    pub fn featurizer(&self) -> Result<crate::featurizer::Featurizer> {
+        crate::featurizer::Featurizer::new(
+            &self.config.features,
+            self.rig_mics(),
+            self.layout.as_ref(),
+        )
+    }
 }
 
 fn read_json<T: serde::de::DeserializeOwned>(p: &Path) -> Result<T> {
@@ -193,11 +215,18 @@ pub fn load_run(dir: &Path, device: &Device) -> Result<LoadedRun> {
         w = dir.join("checkpoint").join("model.bpk");
     }
     let net = load_weights(meta.spec.init(device), &w)?;
+    let lp = dir.join("layout.json");
+    let layout = if lp.is_file() {
+        Some(crate::layout::Layout::load(&lp)?)
+    } else {
+        None
+    };
     Ok(LoadedRun {
         config,
         spec: meta.spec,
         net,
         pos_weight: meta.pos_weight,
+        layout,
     })
 }
 
@@ -222,26 +251,31 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         ));
     }
     let mics = data::dataset_mics(&cfg.data.data_dir, &train_side.clips)?;
-    let kind = cfg.features.kind;
+    let (featurizer, symmetries, layout) =
+        crate::featurizer::for_data(&cfg.features, &cfg.data, mics, None)?;
+    if let Some(l) = &layout {
+        // The run keeps the rig it was trained for: eval on another dataset needs nothing else.
+        l.save_json(&out.join("layout.json"))?;
+    }
     let pos_weight = cfg.loss.cls_pos_weight.unwrap_or(train_side.pos_weight);
-    let train_set = Arc::new(ClipSet::new(&cfg.data, train_side.clips, kind, mics, true)?);
+    let train_set = Arc::new(ClipSet::new(
+        &cfg.data,
+        train_side.clips,
+        &featurizer,
+        symmetries,
+        true,
+    )?);
     let test_set = if test_side.clips.is_empty() {
         None
     } else {
-        Some(Arc::new(ClipSet::new(
-            &cfg.data,
-            test_side.clips,
-            kind,
-            mics,
-            false,
-        )?))
+        let tta = crate::featurizer::tta(&cfg.model, &featurizer, layout.as_ref());
+        Some(Arc::new(
+            ClipSet::new(&cfg.data, test_side.clips, &featurizer, Vec::new(), false)?
+                .with_tta(tta),
+        ))
     };
 
-    let spec = NetSpec {
-        model: cfg.model.clone(),
-        mics,
-        in_channels: kind.channels(),
-    };
+    let spec = NetSpec::for_shape(cfg.model.clone(), featurizer.shape());
     let device = crate::backend::train_device();
     device.seed(cfg.optim.seed);
     let mut net = spec.init(&device);
@@ -308,7 +342,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     let test_rooms = cfg.data.test_rooms.clone();
     let meta = RunMeta {
         spec: spec.clone(),
-        features: kind,
+        features: cfg.features.kind,
         pos_weight,
         train_rooms: all_rooms
             .iter()
@@ -324,7 +358,8 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     let o = &cfg.optim;
     for epoch in state.epochs_done..o.epochs {
         let order = data::epoch_order(train_set.len(), o.seed, epoch, true);
-        let augment = train_set.aug.is_some().then_some((o.seed, epoch));
+        let augment = (train_set.aug.is_some() || !train_set.symmetries.is_empty())
+            .then_some((o.seed, epoch));
         let loader = Loader::new(
             train_set.clone(),
             order,

@@ -8,14 +8,14 @@ use sneak_train::training::load_weights;
 #[test]
 fn record_round_trip_gives_identical_outputs() {
     let d = Device::flex();
-    let spec = NetSpec {
-        model: ModelConfig {
+    let spec = NetSpec::stft(
+        ModelConfig {
             kind: ModelKind::Small,
             ..Default::default()
         },
-        mics: 2,
-        in_channels: 2,
-    };
+        2,
+        2,
+    );
     d.seed(1);
     let a = spec.init(&d);
     let dir = tempfile::tempdir().unwrap();
@@ -44,14 +44,14 @@ fn a_run_whose_net_json_asks_for_a_huge_network_is_refused_naming_the_file() {
     use sneak_train::training::{RunMeta, load_run};
     let d = Device::flex();
     let dir = tempfile::tempdir().unwrap();
-    let mut spec = NetSpec {
-        model: ModelConfig {
+    let mut spec = NetSpec::stft(
+        ModelConfig {
             kind: ModelKind::Small,
             ..Default::default()
         },
-        mics: 2,
-        in_channels: 2,
-    };
+        2,
+        2,
+    );
     spec.init(&d)
         .into_record()
         .save(dir.path().join("model.bpk"))
@@ -87,14 +87,14 @@ fn a_run_whose_net_json_asks_for_a_huge_network_is_refused_naming_the_file() {
 #[test]
 fn a_record_holding_nan_is_refused_naming_the_parameter() {
     let d = Device::flex();
-    let spec = NetSpec {
-        model: ModelConfig {
+    let spec = NetSpec::stft(
+        ModelConfig {
             kind: ModelKind::Small,
             ..Default::default()
         },
-        mics: 2,
-        in_channels: 2,
-    };
+        2,
+        2,
+    );
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("model.bpk");
     spec.init(&d).into_record().save(&p).unwrap();

@@ -2,7 +2,8 @@
 
 use sneak_train::config::DataConfig;
 use sneak_train::data::{self, ClipSet, Movement};
-use sneak_train::features::{FeatureKind, Stft};
+use sneak_train::features::Stft;
+use sneak_train::featurizer::Featurizer;
 use sneak_train::fixture::{FixtureConfig, write_fixture};
 
 fn fixture() -> (tempfile::TempDir, DataConfig) {
@@ -89,11 +90,12 @@ fn labels_profiles_and_augmentation() {
     let (train, test) = data::split(rows, &cfg).unwrap();
     let mics = data::dataset_mics(&cfg.data_dir, &train.clips).unwrap();
     assert_eq!(mics, 4);
-    let set = ClipSet::new(&cfg, train.clips, FeatureKind::Paper, mics, true).unwrap();
+    let feat = Featurizer::new(&Default::default(), mics, None).unwrap();
+    let set = ClipSet::new(&cfg, train.clips, &feat, Vec::new(), true).unwrap();
     // Rooms a and c use an emptycond recording; the test room b its own empty clips by prefix.
     assert!(set.profiles.contains_key("room-a_emptycond"));
     assert!(set.profiles.contains_key("room-c_emptycond"));
-    let tset = ClipSet::new(&cfg, test.clips, FeatureKind::Paper, mics, false).unwrap();
+    let tset = ClipSet::new(&cfg, test.clips, &feat, Vec::new(), false).unwrap();
     assert_eq!(
         tset.profiles.keys().collect::<Vec<_>>(),
         vec!["20240101_room-b_empty"]

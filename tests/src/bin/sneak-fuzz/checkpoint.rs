@@ -35,14 +35,14 @@ fn check_net(net: &Net) -> Res {
 }
 
 fn small_spec(mics: usize, in_channels: usize) -> NetSpec {
-    NetSpec {
-        model: ModelConfig {
+    NetSpec::stft(
+        ModelConfig {
             kind: ModelKind::Small,
             ..Default::default()
         },
         mics,
         in_channels,
-    }
+    )
 }
 
 /// The base record (small, 2 mics, 2 channels, seed 1) and the run files around it.
@@ -116,15 +116,15 @@ pub(crate) fn run_checkpoint(rng: &mut Rng, calls: &mut Calls, dir: &Path, base:
         let spec = match rng.random_range(0..10) {
             0 => small_spec(4, 2),
             1 => small_spec(2, 1),
-            2 => NetSpec {
-                model: ModelConfig {
+            2 => NetSpec::stft(
+                ModelConfig {
                     kind: ModelKind::Small,
                     small_widths: vec![16, 16],
                     ..Default::default()
                 },
-                mics: 2,
-                in_channels: 2,
-            },
+                2,
+                2,
+            ),
             _ => small_spec(2, 2),
         };
         if calls.verbose {

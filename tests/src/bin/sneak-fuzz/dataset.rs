@@ -142,9 +142,10 @@ pub(crate) fn run_dataset(rng: &mut Rng, calls: &mut Calls, dir: &Path) {
         };
         let _ = std::fs::write(empty.join("empty_aug.csv"), aug);
         let _ = std::fs::write(empty.join("room_empty_static.wav"), clip_wav(rng));
-        let kind = sneak_train::features::FeatureKind::default();
+        let feat = sneak_train::featurizer::Featurizer::new(&Default::default(), 4, None)
+            .expect("paper features need no layout");
         calls.probe("sneak_train::data::AugBank::load", || {
-            match AugBank::load(&empty, kind, 4) {
+            match AugBank::load(&empty, &feat) {
                 Ok(Some(b)) => {
                     for p in &b.profiles {
                         if let Some(k) = p.iter().position(|v| !v.is_finite()) {

@@ -1,0 +1,102 @@
+//! `compact`: a small network over `gcc-phat` features, for localisation that transfers to
+//! unseen rooms (issue 12; the shape of the DCASE SELD baseline for microphone arrays, whose
+//! input is the same per-pair GCC-PHAT, with its recurrent layer replaced by a temporal
+//! convolution: our clips have 8 segments, not hundreds of frames).
+//!
+//! Input `[B, P, 1, L, S]` (pairs, lags, time segments, [`crate::gcc::GccSegments`]) and the
+//! background profile of the same shape (the room's empty-room GCC-PHAT: where its steady
+//! sources and the robot's own fans sit). Per segment, the P·L lags of the clip and the
+//! profile's segment mean are encoded by two dense layers; a kernel-3 convolution over
+//! segments mixes neighbouring segments (a footstep falls between two); mean and max over
+//! segments pool; a dense layer and four linear heads give (sin θ, cos θ, near/far, presence).
+//! The lag axis is kept dense, not convolved: a lag *is* a direction for a fixed pair, so
+//! position along it carries the answer (a convolution would have to relearn that).
+//!
+//! sin and cos are not clamped (the paper's clamp to ±1 stops the gradient when both
+//! saturate); the loss reads only their angle, or their distance to the unit vector.
+
+use super::{Output, split_heads_unclamped};
+use burn::module::Module;
+use burn::nn::conv::{Conv1d, Conv1dConfig};
+use burn::nn::{Dropout, DropoutConfig, LayerNorm, LayerNormConfig, Linear, LinearConfig, PaddingConfig1d};
+use burn::tensor::activation::relu;
+use burn::tensor::{Device, Tensor};
+
+/// The network.
+#[derive(Module, Debug)]
+pub struct CompactNet {
+    input_norm: LayerNorm,
+    segment_in: Linear,
+    segment_hidden: Linear,
+    temporal: Conv1d,
+    fc: Linear,
+    heads: Linear,
+    dropout: Dropout,
+}
+
+impl CompactNet {
+    /// For inputs of `inputs` = P·L values per segment and hidden width `h`.
+    pub fn new(inputs: usize, h: usize, dropout: f64, device: &Device) -> Self {
+        CompactNet {
+            input_norm: LayerNormConfig::new(2 * inputs).init(device),
+            segment_in: LinearConfig::new(2 * inputs, h).init(device),
+            segment_hidden: LinearConfig::new(h, h).init(device),
+            temporal: Conv1dConfig::new(h, h, 3)
+                .with_padding(PaddingConfig1d::Explicit(1, 1))
+                .init(device),
+            fc: LinearConfig::new(2 * h, h / 2).init(device),
+            heads: LinearConfig::new(h / 2, 4).init(device),
+            dropout: DropoutConfig::new(dropout).init(),
+        }
+    }
+
+    /// Parameters of [`CompactNet::new`], for the spec's size check.
+    pub fn params(inputs: usize, h: usize) -> f64 {
+        let (i, h) = (inputs as f64, h as f64);
+        4.0 * i + (2.0 * i + 1.0) * h + (h + 1.0) * h + (3.0 * h + 1.0) * h + (2.0 * h + 1.0) * (h / 2.0)
+            + (h / 2.0 + 1.0) * 4.0
+    }
+
+    /// Freezes the two segment layers (fine-tuning keeps what was learnt about lags).
+    pub fn freeze_encoder(mut self) -> Self {
+        self.segment_in = self.segment_in.freeze();
+        self.segment_hidden = self.segment_hidden.freeze();
+        self
+    }
+
+    /// Named parameter counts, for `info`.
+    pub fn parts(&self) -> Vec<(&'static str, usize)> {
+        use super::trainable_params as n;
+        vec![
+            (
+                "input norm + segment encoder (2 dense)",
+                n(&self.input_norm) + n(&self.segment_in) + n(&self.segment_hidden),
+            ),
+            ("temporal conv (k 3)", n(&self.temporal)),
+            ("fc", n(&self.fc)),
+            ("heads (sin, cos, near/far, presence)", n(&self.heads)),
+        ]
+    }
+
+    /// Forward pass; `spec`, `profile`: `[B, P, 1, L, S]`.
+    pub fn forward(&self, spec: Tensor<5>, profile: Tensor<5>) -> Output {
+        let [b, p, c, l, s] = spec.dims();
+        let n = p * c * l;
+        let x = spec.reshape([b, n, s]).swap_dims(1, 2); // [B, S, P·L]
+        let e = profile
+            .reshape([b, n, s])
+            .mean_dim(2)
+            .reshape([b, 1, n])
+            .repeat_dim(1, s);
+        // GCC-PHAT values are small (a clip's mean over lags is ~0.01): normalise each
+        // segment's vector so the first layer starts in its working range.
+        let x = self.input_norm.forward(Tensor::cat(vec![x, e], 2));
+        let h = relu(self.segment_in.forward(x));
+        let h = relu(self.segment_hidden.forward(self.dropout.forward(h)));
+        let h = relu(self.temporal.forward(h.swap_dims(1, 2))); // [B, H, S]
+        let [_, w, _] = h.dims();
+        let pooled = Tensor::cat(vec![h.clone().mean_dim(2), h.max_dim(2)], 1).reshape([b, 2 * w]);
+        let z = self.dropout.forward(relu(self.fc.forward(pooled)));
+        split_heads_unclamped(self.heads.forward(z))
+    }
+}
