@@ -88,6 +88,8 @@ pub struct FeatureConfig {
     pub segments: usize,
     /// Lowest frequency in the `gcc-phat` cross-spectra (Hz, 300): below it room noise rules.
     pub gcc_min_hz: f64,
+    /// Azimuth bins of `srp-phat` over 360° (72: 5°; a multiple of 8).
+    pub azimuths: usize,
 }
 
 impl Default for FeatureConfig {
@@ -96,6 +98,7 @@ impl Default for FeatureConfig {
             kind: FeatureKind::Paper,
             segments: 8,
             gcc_min_hz: 300.0,
+            azimuths: 72,
         }
     }
 }

@@ -48,6 +48,9 @@ pub enum FeatureKind {
     /// ([`crate::gcc::GccSegments`]); needs the layout, so it is computed by
     /// [`crate::featurizer::Featurizer`], not by [`compute`].
     GccPhat,
+    /// [`FeatureKind::GccPhat`] steered to a grid of azimuths × elevations
+    /// ([`crate::srp::SrpMap`]): a function of direction, not of mic pairs.
+    SrpPhat,
 }
 
 impl FeatureKind {
@@ -57,6 +60,7 @@ impl FeatureKind {
             FeatureKind::Paper => 2,
             FeatureKind::LogmagIpd => 3,
             FeatureKind::GccPhat => 1,
+            FeatureKind::SrpPhat => crate::srp::ELEVATIONS_DEG.len(),
         }
     }
     /// Parses `paper` / `logmag-ipd` / `gcc-phat`.
@@ -65,6 +69,7 @@ impl FeatureKind {
             "paper" => Some(FeatureKind::Paper),
             "logmag-ipd" => Some(FeatureKind::LogmagIpd),
             "gcc-phat" => Some(FeatureKind::GccPhat),
+            "srp-phat" => Some(FeatureKind::SrpPhat),
             _ => None,
         }
     }
@@ -188,7 +193,7 @@ fn amplitude_to_db_ref_max(mag: &mut [f32], reference: f32) {
 /// Returns `[mic][channel][bin][frame]`; empty for [`FeatureKind::GccPhat`], which needs the
 /// layout ([`crate::featurizer::Featurizer`]).
 pub fn compute(kind: FeatureKind, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
-    if kind == FeatureKind::GccPhat {
+    if matches!(kind, FeatureKind::GccPhat | FeatureKind::SrpPhat) {
         return Vec::new();
     }
     let m = channels.len();
@@ -198,7 +203,7 @@ pub fn compute(kind: FeatureKind, channels: &[Vec<f32>], stft: &mut Stft) -> Vec
     let mut out = vec![0.0; shape.len()];
     let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
     match kind {
-        FeatureKind::GccPhat => {}
+        FeatureKind::GccPhat | FeatureKind::SrpPhat => {}
         FeatureKind::Paper => {
             for (i, (re, im)) in spectra.iter().enumerate() {
                 let base = i * 2 * plane;

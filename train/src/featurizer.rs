@@ -13,6 +13,7 @@ use crate::error::{Error, Result};
 use crate::features::{self, FeatureKind, FeatureShape, Stft};
 use crate::gcc::{GccSegments, PairGeometry};
 use crate::layout::Layout;
+use crate::srp::SrpMap;
 use crate::model::ModelConfig;
 use crate::symmetry::{Symmetry, find_symmetries};
 
@@ -29,6 +30,8 @@ pub struct Featurizer {
     pub mics: usize,
     /// The GCC-PHAT geometry (`gcc-phat` only).
     pub gcc: Option<GccSegments>,
+    /// The steered map (`srp-phat` only).
+    pub srp: Option<SrpMap>,
 }
 
 impl Featurizer {
@@ -36,7 +39,7 @@ impl Featurizer {
     /// range) and at least two mics; the error says where the layout is looked for.
     pub fn new(cfg: &FeatureConfig, mics: usize, layout: Option<&Layout>) -> Result<Self> {
         let gcc = match cfg.kind {
-            FeatureKind::GccPhat => {
+            FeatureKind::GccPhat | FeatureKind::SrpPhat => {
                 let l = layout.ok_or_else(|| {
                     Error::invalid(
                         "features.kind",
@@ -83,15 +86,38 @@ impl Featurizer {
             }
             _ => None,
         };
+        let srp = match (cfg.kind, &gcc, layout) {
+            (FeatureKind::SrpPhat, Some(g), Some(l)) => {
+                if !(8..=720).contains(&cfg.azimuths) || cfg.azimuths % 8 != 0 {
+                    return Err(Error::invalid(
+                        "features.azimuths",
+                        cfg.azimuths,
+                        "must be a multiple of 8 in 8..=720",
+                    ));
+                }
+                Some(SrpMap::new(g.clone(), l, cfg.azimuths, SPEED_OF_SOUND_M_S))
+            }
+            _ => None,
+        };
+        let gcc = if srp.is_some() { None } else { gcc };
         Ok(Featurizer {
             kind: cfg.kind,
             mics,
             gcc,
+            srp,
         })
     }
 
     /// The shape of one 1-s clip's map.
     pub fn shape(&self) -> FeatureShape {
+        if let Some(m) = &self.srp {
+            return FeatureShape {
+                mics: 1,
+                channels: crate::srp::ELEVATIONS_DEG.len(),
+                bins: m.azimuths,
+                frames: m.gcc.segments,
+            };
+        }
         match &self.gcc {
             Some(g) => FeatureShape {
                 mics: g.geometry.pairs.len(),
@@ -105,6 +131,11 @@ impl Featurizer {
 
     /// Features of a clip's channels (copied and RMS-normalised first, as the original does).
     pub fn compute(&self, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
+        if let Some(m) = &self.srp {
+            let mut c = channels.to_vec();
+            crate::audio::normalize_rms(&mut c);
+            return m.compute(&c, stft);
+        }
         match &self.gcc {
             Some(g) => {
                 let mut c = channels.to_vec();
@@ -121,9 +152,21 @@ impl Featurizer {
         !matches!(self.kind, FeatureKind::LogmagIpd)
     }
 
+    /// The symmetries of `all` this featurizer can apply (an `srp-phat` grid keeps only those
+    /// that map its azimuth bins onto bins).
+    pub fn usable(&self, all: Vec<Symmetry>) -> Vec<Symmetry> {
+        match &self.srp {
+            Some(m) => all.into_iter().filter(|s| crate::srp::on_grid(s, m.azimuths)).collect(),
+            None => all,
+        }
+    }
+
     /// The features of the clip whose channels were permuted by `sym` (input channel i is
     /// output channel `perm[i]`), from those of the clip. Identity for unsupported kinds.
     pub fn permute(&self, feat: &[f32], sym: &Symmetry) -> Vec<f32> {
+        if let Some(m) = &self.srp {
+            return m.permute(feat, sym);
+        }
         if let Some(g) = &self.gcc {
             return g.geometry.permute(feat, g.segments, sym);
         }
@@ -148,7 +191,8 @@ pub fn for_data(
     mics: usize,
     layout: Option<Layout>,
 ) -> Result<(Featurizer, Vec<Symmetry>, Option<Layout>)> {
-    let needs = features.kind == FeatureKind::GccPhat || data.symmetry_aug;
+    let needs = matches!(features.kind, FeatureKind::GccPhat | FeatureKind::SrpPhat)
+        || data.symmetry_aug;
     let layout = match layout {
         Some(l) => Some(l),
         None if needs => Layout::find(&data.data_dir, data.layout.as_deref())?.map(|(l, _)| l),
@@ -182,7 +226,7 @@ pub fn for_data(
                 &format!("mics in the layout, but the recordings have {mics} channels"),
             ));
         }
-        find_symmetries(l)
+        f.usable(find_symmetries(l))
     } else {
         Vec::new()
     };
@@ -194,7 +238,7 @@ pub fn for_data(
 pub fn tta(model: &ModelConfig, feat: &Featurizer, layout: Option<&Layout>) -> Vec<Symmetry> {
     match layout {
         Some(l) if model.symmetrize && feat.supports_symmetry() && l.mics.len() == feat.mics => {
-            find_symmetries(l)
+            feat.usable(find_symmetries(l))
         }
         _ => Vec::new(),
     }

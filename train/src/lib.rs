@@ -46,5 +46,6 @@ pub mod fixture;
 pub mod loss;
 pub mod plot;
 pub mod predict;
+pub mod srp;
 pub mod symmetry;
 pub mod training;

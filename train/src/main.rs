@@ -121,13 +121,13 @@ enum Cmd {
     },
     /// Print a model's layer summary and parameter count.
     Info {
-        /// paper | small | compact.
+        /// paper | small | compact | circular.
         #[arg(long, default_value = "paper", value_parser = parse_model)]
         model: ModelKind,
         /// Mic count (ignored with --layout).
         #[arg(long, default_value_t = 4)]
         mics: usize,
-        /// paper | logmag-ipd | gcc-phat (sets the input channels per mic).
+        /// paper | logmag-ipd | gcc-phat | srp-phat (sets the input channels per mic).
         #[arg(long, default_value = "paper", value_parser = parse_features)]
         features: FeatureKind,
         /// Mic layout file (JSON/TOML, e.g. a dataset's meta/layout.json); gcc-phat needs one.
@@ -179,11 +179,11 @@ enum Cmd {
 }
 
 fn parse_model(s: &str) -> std::result::Result<ModelKind, String> {
-    ModelKind::parse(s).ok_or_else(|| format!("unknown model {s:?}: use paper, small or compact"))
+    ModelKind::parse(s).ok_or_else(|| format!("unknown model {s:?}: use paper, small, compact or circular"))
 }
 fn parse_features(s: &str) -> std::result::Result<FeatureKind, String> {
     FeatureKind::parse(s)
-        .ok_or_else(|| format!("unknown feature set {s:?}: use paper, logmag-ipd or gcc-phat"))
+        .ok_or_else(|| format!("unknown feature set {s:?}: use paper, logmag-ipd, gcc-phat or srp-phat"))
 }
 
 /// Training flags; each overrides the TOML config (--config), whose defaults are the paper's.
@@ -204,10 +204,10 @@ struct TrainArgs {
     /// TOML experiment config (sections [data] [features] [model] [loss] [optim]); flags override it.
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
-    /// paper | small | compact.
+    /// paper | small | compact | circular.
     #[arg(long, value_parser = parse_model)]
     model: Option<ModelKind>,
-    /// paper | logmag-ipd | gcc-phat.
+    /// paper | logmag-ipd | gcc-phat | srp-phat.
     #[arg(long, value_parser = parse_features)]
     features: Option<FeatureKind>,
     /// Epochs (paper 75).

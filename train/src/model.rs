@@ -32,7 +32,9 @@ use burn::tensor::ops::{InterpolateMode, InterpolateOptions};
 use burn::tensor::{Device, Tensor};
 use serde::{Deserialize, Serialize};
 
+mod circular;
 mod compact;
+pub use circular::CircularNet;
 pub use compact::CompactNet;
 
 /// Which network.
@@ -44,8 +46,10 @@ pub enum ModelKind {
     Paper,
     /// Ours, CPU-friendly.
     Small,
-    /// Ours, over `gcc-phat` features: the transfer recipe's network ([`compact`]).
+    /// Ours, over `gcc-phat` features ([`compact`]).
     Compact,
+    /// Ours, over `srp-phat` maps: circular convolutions along azimuth ([`circular`]).
+    Circular,
 }
 
 impl ModelKind {
@@ -55,6 +59,7 @@ impl ModelKind {
             "paper" => Some(ModelKind::Paper),
             "small" => Some(ModelKind::Small),
             "compact" => Some(ModelKind::Compact),
+            "circular" => Some(ModelKind::Circular),
             _ => None,
         }
     }
@@ -78,6 +83,8 @@ pub struct ModelConfig {
     pub small_widths: Vec<usize>,
     /// Hidden width of `compact` (256).
     pub compact_width: usize,
+    /// Channel width of `circular`'s convolutions (32).
+    pub circular_width: usize,
     /// Dropout probability of `compact` (0.1).
     pub dropout: f64,
     /// Predict as the average over the layout's symmetries g of g⁻¹(f(g·x)) (test-time
@@ -95,6 +102,7 @@ impl Default for ModelConfig {
             dilations: vec![2, 4, 8],
             small_widths: vec![32, 48, 64, 96, 128],
             compact_width: 256,
+            circular_width: 32,
             dropout: 0.1,
             symmetrize: false,
         }
@@ -153,6 +161,7 @@ impl ModelConfig {
             bounded(&format!("model.small_widths[{i}]"), w, 4096)?;
         }
         bounded("model.compact_width", self.compact_width, 4096)?;
+        bounded("model.circular_width", self.circular_width, 1024)?;
         if self.compact_width < 2 {
             return Err(Error::invalid(
                 "model.compact_width",
@@ -253,6 +262,9 @@ impl NetSpec {
                     + 9.0 * 256.0
                     + 4.0 * 240.0 * 480.0
             }
+            ModelKind::Circular => {
+                CircularNet::params(self.in_channels, self.bins, m.circular_width)
+            }
             ModelKind::Compact => CompactNet::params(
                 self.mics * self.in_channels * self.bins,
                 m.compact_width,
@@ -286,6 +298,12 @@ impl NetSpec {
                 &self.model,
                 self.mics,
                 self.in_channels,
+                device,
+            )),
+            ModelKind::Circular => Net::Circular(CircularNet::new(
+                self.in_channels,
+                self.bins,
+                self.model.circular_width,
                 device,
             )),
             ModelKind::Compact => Net::Compact(CompactNet::new(
@@ -350,6 +368,8 @@ pub enum Net {
     Small(SmallNet),
     /// Ours, over GCC-PHAT.
     Compact(CompactNet),
+    /// Ours, over SRP-PHAT maps.
+    Circular(CircularNet),
 }
 
 impl Net {
@@ -359,6 +379,7 @@ impl Net {
             Net::Paper(n) => n.forward(spec, profile),
             Net::Small(n) => n.forward(spec, profile),
             Net::Compact(n) => n.forward(spec, profile),
+            Net::Circular(n) => n.forward(spec, profile),
         }
     }
 
@@ -381,6 +402,7 @@ impl Net {
                 Net::Small(n)
             }
             Net::Compact(n) => Net::Compact(n.freeze_encoder()),
+            Net::Circular(n) => Net::Circular(n.freeze_encoder()),
         }
     }
 
@@ -416,6 +438,7 @@ impl Net {
                 ("heads", trainable_params(&n.fc2)),
             ],
             Net::Compact(n) => n.parts(),
+            Net::Circular(n) => n.parts(),
         }
     }
 }

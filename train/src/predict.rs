@@ -10,7 +10,6 @@ use crate::error::{Error, Result};
 use crate::features::Stft;
 use crate::training;
 use burn::module::Module;
-use burn::tensor::{Tensor, TensorData};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};

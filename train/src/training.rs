@@ -109,7 +109,7 @@ impl LoadedRun {
     /// pairs), else the network's mic count.
     pub fn rig_mics(&self) -> usize {
         match (&self.layout, self.config.features.kind) {
-            (Some(l), FeatureKind::GccPhat) => l.mics.len(),
+            (Some(l), FeatureKind::GccPhat | FeatureKind::SrpPhat) => l.mics.len(),
             _ => self.spec.mics,
         }
     }
