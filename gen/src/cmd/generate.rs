@@ -15,9 +15,10 @@ pub enum Preset {
     Tiny,
     /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
     Large,
-    /// 64 rooms x 0.5 min (+ empties), ~6 GB: many short recordings in widely drawn rooms,
-    /// for pretraining (train/configs/transfer.toml). Room size, materials (so T60), furniture,
-    /// noise levels, participants and robot pose are drawn per room / recording as by default.
+    /// 64 rooms x 0.4 min (+ a quarter of that empty), ~5.5 GB: many short recordings in
+    /// widely drawn rooms, for pretraining (train/configs/transfer.toml). Room size, materials
+    /// (so T60), furniture, noise levels, participants and robot pose are drawn per room or
+    /// recording as by default.
     Pretrain,
 }
 
@@ -39,7 +40,8 @@ impl Preset {
             }
             Preset::Pretrain => {
                 c.rooms = 64;
-                c.minutes = 0.5;
+                c.minutes = 0.4;
+                c.empty_fraction = 0.25;
                 c.emptycond_s = 23.0;
             }
         }
