@@ -141,7 +141,7 @@ mod tests {
             .iter()
             .map(|m| {
                 let t = -(0..3).map(|k| u[k] * m.position[k]).sum::<f64>() / 343.0 * 44_100.0;
-                let d = (100.0 + t).round() as usize;
+                let d = (100.0 - t).round() as usize; // x_m[n] = s[n − t_m]
                 s[d..d + n].to_vec()
             })
             .collect()
