@@ -4,12 +4,12 @@
 //! The drawing is in room metres with equal x and y scales; text uses the embedded font
 //! ([`crate::font`]) so the PNG looks the same everywhere.
 
-use crate::error::{GenError, Result};
+use crate::error::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use sneak_footsteps::{Foot, Walk};
 use sneak_scenes::{FurnitureKind, RobotPose, Scene};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// What to draw and how big.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,7 +59,6 @@ pub fn plot_scene(
     walk: Option<&Walk>,
     opts: &PlotOptions,
 ) -> Result<()> {
-    crate::font::register();
     let [lx, ly, lz] = scene.room.size_m;
     let header_px = 66u32;
     let legend_px = 36u32;
@@ -68,19 +67,9 @@ pub fn plot_scene(
     let plot_w = width - 2 * margin_px;
     let height =
         header_px + legend_px + 30 + ((plot_w.saturating_sub(40) as f64) * ly / lx).round() as u32;
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "plot.png".into());
-    // The temporary name keeps the .png extension: the bitmap encoder picks the format by it.
-    let tmp: PathBuf = out.with_file_name(format!(".{name}.partial.png"));
-    if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent).map_err(|e| GenError::io(parent, e))?;
-    }
-    {
-        let root = BitMapBackend::new(&tmp, (width, height)).into_drawing_area();
+    crate::font::write_png(out, (width, height), |root| {
         draw(
-            &root,
+            root,
             scene,
             walk,
             opts,
@@ -89,14 +78,10 @@ pub fn plot_scene(
             legend_px,
             margin_px,
         )
-        .map_err(|e| GenError::Invalid(format!("plot {}: {e}", out.display())))?;
-        root.present()
-            .map_err(|e| GenError::Invalid(format!("plot {}: {e}", out.display())))?;
-    }
-    std::fs::rename(&tmp, out).map_err(|e| GenError::io(out, e))
+    })
 }
 
-type DrawResult<T> = std::result::Result<T, Box<dyn std::error::Error>>;
+use crate::font::DrawResult;
 
 #[allow(clippy::too_many_arguments)]
 fn draw(

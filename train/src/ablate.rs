@@ -28,6 +28,7 @@ use crate::error::{Error, Result};
 use crate::eval::{self, EvalReport};
 use crate::features::FeatureKind;
 use crate::model::ModelKind;
+use crate::plot;
 use crate::training::{self, TrainOptions};
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -749,21 +750,27 @@ pub fn to_markdown(r: &AblationReport) -> String {
     s
 }
 
-/// A grouped bar chart of overall MAE per row: the model (blue), GCC-PHAT (orange), SRP-PHAT
-/// (green), constant front (grey); a dashed line at 90° (uniform guessing). Text uses the
-/// generator's embedded font, so the PNG looks the same everywhere.
+/// A grouped bar chart of overall MAE per row: the model, GCC-PHAT, SRP-PHAT and constant
+/// front in [`plot::PALETTE`]'s first colours; a dashed line at 90° (uniform guessing). Drawn
+/// like every trainer PNG ([`plot`]: embedded font, legend, atomic write).
 pub fn write_chart(path: &Path, r: &AblationReport) -> Result<()> {
-    sneak_gen::font::register();
-    let err = |e: String| Error::Plot {
-        path: path.into(),
-        msg: e,
-    };
     let n = r.rows.len().max(1);
     let w = (180 * n as u32 + 160).max(640);
+    plot::write_atomic(path, (w, 480), |root| draw_chart(root, r))
+}
+
+fn draw_chart<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    r: &AblationReport,
+) -> plot::DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let n = r.rows.len().max(1);
     let series: [(&str, RGBColor); 4] = [
-        ("model", RGBColor(40, 90, 200)),
-        ("GCC-PHAT (oracle pair)", RGBColor(230, 130, 30)),
-        ("SRP-PHAT (all mics)", RGBColor(50, 160, 70)),
+        ("model", plot::PALETTE[0]),
+        ("GCC-PHAT (oracle pair)", plot::PALETTE[1]),
+        ("SRP-PHAT (all mics)", plot::PALETTE[2]),
         ("Constant front (oracle pair)", RGBColor(150, 150, 150)),
     ];
     let value = |row: &AblationRow, k: usize| -> Option<f64> {
@@ -778,88 +785,59 @@ pub fn write_chart(path: &Path, r: &AblationReport) -> Result<()> {
         .flat_map(|row| (0..4).filter_map(move |k| value(row, k)))
         .fold(100.0f64, f64::max)
         * 1.1;
-    {
-        let root = BitMapBackend::new(path, (w, 480)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| err(e.to_string()))?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(
-                format!(
-                    "Overall MAE on the held-out room ({})",
-                    r.test_rooms.join(", ")
-                ),
-                ("sans-serif", 20),
-            )
-            .margin(16)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(0.0..n as f64, 0.0..ymax)
-            .map_err(|e| err(e.to_string()))?;
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            format!(
+                "Overall MAE on the held-out room ({})",
+                r.test_rooms.join(", ")
+            ),
+            ("sans-serif", plot::TITLE_PX),
+        )
+        .margin(16)
+        .x_label_area_size(40)
+        .y_label_area_size(56)
+        .build_cartesian_2d(0.0..n as f64, 0.0..ymax)?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(0)
+        .y_desc("angular MAE on held-out person clips (°)")
+        .label_style(("sans-serif", plot::LABEL_PX))
+        .draw()?;
+    for (k, (name, colour)) in series.iter().enumerate() {
+        let bars = r.rows.iter().enumerate().filter_map(|(i, row)| {
+            let v = value(row, k)?;
+            let x0 = i as f64 + 0.1 + 0.2 * k as f64;
+            Some(Rectangle::new([(x0, 0.0), (x0 + 0.18, v)], colour.filled()))
+        });
         chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .x_labels(0)
-            .y_desc("MAE (degrees)")
-            .label_style(("sans-serif", 13))
-            .draw()
-            .map_err(|e| err(e.to_string()))?;
-        for (k, (name, colour)) in series.iter().enumerate() {
-            let bars: Vec<Rectangle<(f64, f64)>> = r
-                .rows
-                .iter()
-                .enumerate()
-                .filter_map(|(i, row)| {
-                    let v = value(row, k)?;
-                    let x0 = i as f64 + 0.1 + 0.2 * k as f64;
-                    Some(Rectangle::new([(x0, 0.0), (x0 + 0.18, v)], colour.filled()))
-                })
-                .collect();
-            chart
-                .draw_series(bars)
-                .map_err(|e| err(e.to_string()))?
-                .label(*name)
-                .legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled())
-                });
-        }
-        chart
-            .draw_series(DashedLineSeries::new(
-                vec![(0.0, 90.0), (n as f64, 90.0)],
-                6,
-                4,
-                BLACK.mix(0.5).stroke_width(1),
-            ))
-            .map_err(|e| err(e.to_string()))?
-            .label("uniform guess (90°)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK.mix(0.5)));
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 12))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| err(e.to_string()))?;
-        for (i, row) in r.rows.iter().enumerate() {
-            let (px, py) = chart.backend_coord(&(i as f64 + 0.5, 0.0));
-            let label = format!(
-                "{} ({} mic{})",
-                row.variant.name,
-                row.mics,
-                if row.mics == 1 { "" } else { "s" }
-            );
-            root.draw(&Text::new(
-                label,
-                (px, py + 8),
-                ("sans-serif", 13).into_font().color(&BLACK).pos(
-                    plotters::style::text_anchor::Pos::new(
-                        plotters::style::text_anchor::HPos::Center,
-                        plotters::style::text_anchor::VPos::Top,
-                    ),
-                ),
-            ))
-            .map_err(|e| err(e.to_string()))?;
-        }
-        root.present().map_err(|e| err(e.to_string()))?;
+            .draw_series(bars)?
+            .label(*name)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled()));
+    }
+    chart
+        .draw_series(DashedLineSeries::new(
+            vec![(0.0, plot::CHANCE_DEG), (n as f64, plot::CHANCE_DEG)],
+            8,
+            5,
+            BLACK.mix(0.55).stroke_width(2),
+        ))?
+        .label("chance (uniform guess), 90°")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK.mix(0.55)));
+    plot::legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+    let label = ("sans-serif", plot::LABEL_PX)
+        .into_font()
+        .color(&BLACK)
+        .pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Center,
+            plotters::style::text_anchor::VPos::Top,
+        ));
+    for (i, row) in r.rows.iter().enumerate() {
+        let (px, py) = chart.backend_coord(&(i as f64 + 0.5, 0.0));
+        let mics = format!("{} mic{}", row.mics, if row.mics == 1 { "" } else { "s" });
+        let text = format!("{} ({mics})", row.variant.name);
+        root.draw(&Text::new(text, (px, py + 8), label.clone()))?;
     }
     Ok(())
 }

@@ -96,7 +96,15 @@ pub enum Error {
     /// A numeric failure (NaN loss, tensor conversion).
     #[error("numeric error: {0}")]
     Numeric(String),
-    /// Plotting the training curves failed.
+    /// A run folder (or dataset) lacks a file the command needs.
+    #[error("{path} is missing: {hint}")]
+    MissingFile {
+        /// The file.
+        path: PathBuf,
+        /// What writes it, or what to do instead.
+        hint: String,
+    },
+    /// Plotting failed.
     #[error("{path}: plot error: {msg}")]
     Plot {
         /// The PNG file.

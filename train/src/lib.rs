@@ -10,6 +10,7 @@
 //! * [`loss`]: the original's losses; [`training`]: [`training::train`] / [`training::pretrain`];
 //!   [`finetune`], [`cv`];
 //! * [`eval`]: [`eval::EvalReport`] (the paper's tables); [`baselines`]: Table I baselines;
+//!   [`compare`]: runs and baselines side by side; [`plot`]: the PNGs;
 //! * [`predict`]: sliding-window inference; [`bench`]: throughput; [`fixture`]: a synthetic
 //!   dataset for tests; [`layout`]: mic geometry; [`config`]: the TOML experiment config.
 //!
@@ -37,6 +38,7 @@ pub use error::{Error, Result};
 pub mod ablate;
 pub mod baselines;
 pub mod bench;
+pub mod compare;
 pub mod cv;
 pub mod eval;
 pub mod finetune;

@@ -12,6 +12,7 @@ use std::process::ExitCode;
 
 #[cfg(feature = "ablate")]
 mod cmd_ablate;
+mod cmd_compare;
 
 /// Train and evaluate acoustic person localisation ("The Un-Kidnappable Robot", ICRA 2024) on
 /// datasets in the Robot Kidnapper layout: DIR/data.csv + DIR/<path>/audio.wav, empty-room
@@ -152,6 +153,8 @@ enum Cmd {
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
     },
+    /// Several runs and the classical baselines on one held-out split: one PNG and a Markdown table.
+    Compare(cmd_compare::CompareArgs),
     /// Mic-layout ablation on paired synthetic datasets (sneak-gen): table (Markdown, JSON) and bar chart.
     #[cfg(feature = "ablate")]
     Ablate(cmd_ablate::AblateArgs),
@@ -496,6 +499,7 @@ fn run(cli: Cli) -> Result<()> {
                     .with_context(|| format!("writing {}", p.display()))?;
             }
         }
+        Cmd::Compare(a) => cmd_compare::run(a)?,
         #[cfg(feature = "ablate")]
         Cmd::Ablate(a) => cmd_ablate::run(a)?,
         Cmd::Fixture {

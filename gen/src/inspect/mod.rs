@@ -36,6 +36,8 @@ pub struct Inspection {
     pub room_theta_deg: BTreeMap<String, Vec<f64>>,
     /// Person-clip distances (m; clips with a depth only).
     pub depths_m: Vec<f64>,
+    /// The same distances per room.
+    pub room_depths_m: BTreeMap<String, Vec<f64>>,
     /// Constant-front oracle error per person bucket: (sum of errors deg, clips).
     pub bucket_const_front: BTreeMap<String, (f64, usize)>,
 }
@@ -125,7 +127,10 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
                 let b = (deg / THETA_BIN_DEG) as usize;
                 let last = ins.theta_hist.len() - 1;
                 ins.theta_hist[b.min(last)] += 1;
-                ins.room_theta_deg.entry(room).or_default().push(deg);
+                ins.room_theta_deg
+                    .entry(room.clone())
+                    .or_default()
+                    .push(deg);
                 let e = ins.bucket_const_front.entry(bucket).or_default();
                 e.0 += const_front_error_deg(deg);
                 e.1 += 1;
@@ -133,6 +138,7 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
             let d = num(c_depth, "depth")?;
             if d >= 0.0 {
                 ins.depths_m.push(d);
+                ins.room_depths_m.entry(room).or_default().push(d);
                 let b = (d / R_BIN_M) as usize;
                 let last = ins.r_hist.len() - 1;
                 ins.r_hist[b.min(last)] += 1;
