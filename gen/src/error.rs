@@ -74,6 +74,15 @@ pub enum GenError {
     Invalid(String),
 }
 
+impl From<sneak_plot::PlotError> for GenError {
+    fn from(e: sneak_plot::PlotError) -> Self {
+        match e {
+            sneak_plot::PlotError::Io { path, source } => GenError::Io { path, source },
+            d @ sneak_plot::PlotError::Draw { .. } => GenError::Invalid(d.to_string()),
+        }
+    }
+}
+
 impl GenError {
     /// An I/O error on `path`.
     pub fn io(path: &Path, source: std::io::Error) -> Self {

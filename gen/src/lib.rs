@@ -9,7 +9,6 @@
 pub mod config;
 pub mod dataset;
 pub mod error;
-pub mod font;
 pub mod generate;
 pub mod inspect;
 pub mod io;

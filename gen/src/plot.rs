@@ -2,7 +2,7 @@
 //! the mics, the person's path and footsteps (left/right markers).
 //!
 //! The drawing is in room metres with equal x and y scales; text uses the embedded font
-//! ([`crate::font`]) so the PNG looks the same everywhere.
+//! (`sneak_plot`) so the PNG looks the same everywhere.
 
 use crate::error::Result;
 use plotters::coord::Shift;
@@ -67,7 +67,7 @@ pub fn plot_scene(
     let plot_w = width - 2 * margin_px;
     let height =
         header_px + legend_px + 30 + ((plot_w.saturating_sub(40) as f64) * ly / lx).round() as u32;
-    crate::font::write_png(out, (width, height), |root| {
+    Ok(sneak_plot::write_png(out, (width, height), |root| {
         draw(
             root,
             scene,
@@ -78,10 +78,10 @@ pub fn plot_scene(
             legend_px,
             margin_px,
         )
-    })
+    })?)
 }
 
-use crate::font::DrawResult;
+use sneak_plot::DrawResult;
 
 #[allow(clippy::too_many_arguments)]
 fn draw(

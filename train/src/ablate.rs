@@ -756,7 +756,9 @@ pub fn to_markdown(r: &AblationReport) -> String {
 pub fn write_chart(path: &Path, r: &AblationReport) -> Result<()> {
     let n = r.rows.len().max(1);
     let w = (180 * n as u32 + 160).max(640);
-    plot::write_atomic(path, (w, 480), |root| draw_chart(root, r))
+    Ok(sneak_plot::write_png(path, (w, 480), |root| {
+        draw_chart(root, r)
+    })?)
 }
 
 fn draw_chart<DB: DrawingBackend>(
@@ -814,17 +816,17 @@ where
         chart
             .draw_series(bars)?
             .label(*name)
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 12, y + 5)], colour.filled()));
+            .legend(sneak_plot::swatch(*colour));
     }
     chart
         .draw_series(DashedLineSeries::new(
             vec![(0.0, plot::CHANCE_DEG), (n as f64, plot::CHANCE_DEG)],
             8,
             5,
-            BLACK.mix(0.55).stroke_width(2),
+            sneak_plot::REFERENCE.stroke_width(2),
         ))?
         .label("chance (uniform guess), 90°")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 12, y)], BLACK.mix(0.55)));
+        .legend(sneak_plot::stroke(sneak_plot::REFERENCE.stroke_width(2)));
     plot::legend(&mut chart, SeriesLabelPosition::UpperRight)?;
     let label = ("sans-serif", plot::LABEL_PX)
         .into_font()

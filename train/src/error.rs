@@ -117,6 +117,15 @@ pub enum Error {
 /// The crate's result alias.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
+impl From<sneak_plot::PlotError> for Error {
+    fn from(e: sneak_plot::PlotError) -> Self {
+        match e {
+            sneak_plot::PlotError::Io { path, source } => Error::Io { path, source },
+            sneak_plot::PlotError::Draw { path, msg } => Error::Plot { path, msg },
+        }
+    }
+}
+
 impl Error {
     /// An [`Error::Io`] for `path`.
     pub fn io(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Error {

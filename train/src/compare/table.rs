@@ -81,7 +81,7 @@ impl Comparison {
             ));
         }
         let title = self.title();
-        plot::write_atomic(png, COMPARE_SIZE, |root| {
+        sneak_plot::write_png(png, COMPARE_SIZE, |root| {
             plot::draw_compare(root, &title, &self.series)
         })?;
         let md = png.with_extension("md");

@@ -128,7 +128,7 @@ where
         area.draw(&Text::new(s.summary(), (36, y + 20), font(LABEL_PX)))?;
         y += 50;
     }
-    let grey = BLACK.mix(0.55).stroke_width(2);
+    let grey = sneak_plot::REFERENCE.stroke_width(2);
     area.draw(&PathElement::new(vec![(10, y + 9), (28, y + 9)], grey))?;
     area.draw(&Text::new(
         "chance (uniform guess), 90°",
@@ -184,7 +184,9 @@ mod tests {
     fn compare_png_is_atomic_deterministic_and_has_text() {
         let title = "2 runs and 1 baseline on held-out room-c";
         let bytes = written_twice(|p| {
-            super::super::write_atomic(p, COMPARE_SIZE, |r| draw_compare(r, title, &series()))
+            Ok(sneak_plot::write_png(p, COMPARE_SIZE, |r| {
+                draw_compare(r, title, &series())
+            })?)
         });
         // Look at it: SNEAK_PLOT_DUMP=/tmp/x.png cargo test --release -p sneak-train compare_png
         if let Some(p) = std::env::var_os("SNEAK_PLOT_DUMP") {

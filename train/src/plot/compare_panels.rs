@@ -56,7 +56,7 @@ where
         [(0.0, CHANCE_DEG), (groups, CHANCE_DEG)],
         8,
         5,
-        BLACK.mix(0.55).stroke_width(2),
+        sneak_plot::REFERENCE.stroke_width(2),
     ))?;
     // Bucket names centred under their groups, horizontal ("sneaky static").
     let label = ("sans-serif", LABEL_PX + 2)

@@ -15,12 +15,14 @@ pub const CURVES_SIZE: (u32, u32) = (1100, 460);
 
 /// Writes `curves.png`: loss per epoch (train and held-out, left) and held-out angular MAE
 /// (right, with chance at 90° and the best epoch marked), titled, with labelled axes, ticks
-/// and legends, atomically ([`super::write_atomic`]). Nothing is written for no rows.
+/// and legends, atomically ([`sneak_plot::write_png`]). Nothing is written for no rows.
 pub fn write_png(path: &Path, rows: &[EpochRow]) -> Result<()> {
     if rows.is_empty() {
         return Ok(());
     }
-    super::write_atomic(path, CURVES_SIZE, |root| draw_curves(root, rows))
+    Ok(sneak_plot::write_png(path, CURVES_SIZE, |root| {
+        draw_curves(root, rows)
+    })?)
 }
 
 /// The x axis of a per-epoch chart: epochs 1..=last (at least 2, so the range is not empty).
@@ -76,9 +78,7 @@ where
     ] {
         c.draw_series(LineSeries::new(line(f), color.stroke_width(2)))?
             .label(name)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
-            });
+            .legend(sneak_plot::stroke(color.stroke_width(2)));
     }
     legend(&mut c, SeriesLabelPosition::UpperRight)?;
 
@@ -99,7 +99,7 @@ where
     let green = PALETTE[2];
     c2.draw_series(LineSeries::new(mae.clone(), green.stroke_width(2)))?
         .label("held-out MAE")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], green.stroke_width(2)));
+        .legend(sneak_plot::stroke(green.stroke_width(2)));
     chance_line(&mut c2, xmax)?;
     if let Some(p) = best {
         c2.draw_series(std::iter::once(Circle::new(p, 5, green.filled())))?;
@@ -129,7 +129,7 @@ pub fn chance_line<DB: DrawingBackend>(c: &mut XyChart<'_, DB>, xmax: f64) -> Dr
 where
     DB::ErrorType: 'static,
 {
-    let grey = BLACK.mix(0.55);
+    let grey = sneak_plot::REFERENCE;
     c.draw_series(DashedLineSeries::new(
         [(1.0, CHANCE_DEG), (xmax, CHANCE_DEG)],
         8,
@@ -137,7 +137,7 @@ where
         grey.stroke_width(2),
     ))?
     .label("chance (uniform guess), 90°")
-    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], grey.stroke_width(2)));
+    .legend(sneak_plot::stroke(grey.stroke_width(2)));
     Ok(())
 }
 

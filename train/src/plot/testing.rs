@@ -1,6 +1,6 @@
 //! Helpers of the plot tests: render into a buffer, count text pixels, write twice.
 
-use super::{DrawResult, register_font};
+use super::DrawResult;
 use crate::error::Result;
 use crate::eval::{BucketMetrics, EvalReport};
 use plotters::coord::Shift;
@@ -48,23 +48,10 @@ pub fn render(
     size: (u32, u32),
     draw: impl FnOnce(&DrawingArea<BitMapBackend<'_>, Shift>) -> DrawResult,
 ) -> Vec<u8> {
-    register_font();
-    let mut buf = vec![0u8; (size.0 * size.1 * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-        draw(&root).unwrap();
-        root.present().unwrap();
-    }
-    buf
+    sneak_plot::render_rgb(size, draw).unwrap()
 }
 
-/// Dark (text-coloured) pixels of an RGB buffer `w` wide in `x0..x1` × `y0..y1`.
-pub fn dark(buf: &[u8], w: u32, (x0, x1): (u32, u32), (y0, y1): (u32, u32)) -> usize {
-    (y0..y1)
-        .flat_map(|y| (x0..x1).map(move |x| ((y * w + x) * 3) as usize))
-        .filter(|&i| buf[i] < 100 && buf[i + 1] < 100 && buf[i + 2] < 100)
-        .count()
-}
+pub use sneak_plot::dark_pixels as dark;
 
 /// Writes with `write` twice into a fresh folder; checks both files are identical PNGs and
 /// that nothing else (no partial file) is left. Returns the bytes.

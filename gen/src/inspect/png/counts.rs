@@ -1,11 +1,11 @@
 //! The panels over the whole dataset: clips per bucket and the distance histogram of all rooms.
 
-use super::{bucket_order, caption, legend, slots, stroke, swatch};
-use crate::font::{DrawResult, LABEL_PX, PALETTE};
+use super::{bucket_order, caption, slots};
 use crate::inspect::{Inspection, R_BIN_M};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use sneak_plot::{DrawResult, LABEL_PX, PALETTE, legend, stroke, swatch};
 
 /// The recorded dataset's median person distance, which is also the near/far threshold (m).
 const RECORDED_MEDIAN_M: f64 = 1.7;

@@ -8,20 +8,22 @@ mod rooms;
 
 use super::Inspection;
 use crate::error::Result;
-use crate::font::{self, DrawResult, LABEL_PX, PALETTE, TITLE_PX};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::SegmentedCoord;
 use plotters::coord::types::RangedCoordusize;
 use plotters::prelude::*;
+use sneak_plot::{DrawResult, PALETTE, TITLE_PX};
 use std::path::Path;
 
 /// Size of `inspect.png` (px).
 pub const INSPECT_SIZE: (u32, u32) = (1800, 1040);
 
 impl Inspection {
-    /// Writes the figure as a PNG at `path`, atomically ([`font::write_png`]).
+    /// Writes the figure as a PNG at `path`, atomically ([`sneak_plot::write_png`]).
     pub fn plot(&self, path: &Path) -> Result<()> {
-        font::write_png(path, INSPECT_SIZE, |root| self.draw(root))
+        Ok(sneak_plot::write_png(path, INSPECT_SIZE, |root| {
+            self.draw(root)
+        })?)
     }
 
     /// Draws the figure on any plotters drawing area.
@@ -29,7 +31,7 @@ impl Inspection {
     where
         DB::ErrorType: 'static,
     {
-        font::register();
+        sneak_plot::register_font();
         root.fill(&WHITE)?;
         let total: usize = self.buckets.values().sum();
         let person: usize = self.theta_hist.iter().sum();
@@ -78,34 +80,6 @@ fn slots(n: usize) -> SegmentedCoord<RangedCoordusize> {
 /// The caption style of every panel.
 fn caption() -> (&'static str, u32) {
     ("sans-serif", TITLE_PX)
-}
-
-/// The legend box of every panel.
-fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
-    c: &mut ChartContext<'a, DB, CT>,
-    pos: SeriesLabelPosition,
-) -> DrawResult
-where
-    DB::ErrorType: 'static,
-{
-    c.configure_series_labels()
-        .position(pos)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.4))
-        .label_font(("sans-serif", LABEL_PX))
-        .draw()?;
-    Ok(())
-}
-
-/// A legend swatch: a filled square of `colour`.
-fn swatch<C: Color>(colour: C) -> impl Fn((i32, i32)) -> Rectangle<(i32, i32)> {
-    let style = colour.filled();
-    move |(x, y)| Rectangle::new([(x, y - 6), (x + 12, y + 6)], style)
-}
-
-/// A legend swatch: a short line in `style`.
-fn stroke(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
-    move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style)
 }
 
 #[cfg(test)]

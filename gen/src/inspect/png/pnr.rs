@@ -1,12 +1,12 @@
 //! The person-to-noise ratio per walking style, one value per recording (from
 //! `meta/clips.csv`; other datasets get a note instead).
 
-use super::{caption, legend, slots, stroke, swatch};
-use crate::font::{DrawResult, LABEL_PX, PALETTE};
+use super::{caption, slots};
 use crate::inspect::Inspection;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use sneak_plot::{DrawResult, LABEL_PX, PALETTE, legend, stroke, swatch};
 
 /// The quantile `q` of sorted values (nearest rank).
 fn quantile(sorted: &[f64], q: f64) -> f64 {
@@ -123,4 +123,3 @@ where
         .legend(stroke(whisker));
     legend(&mut c, SeriesLabelPosition::UpperRight)
 }
-

@@ -2,13 +2,13 @@
 //! distance (one line per room, in the room's colour), and the constant-front oracle error per
 //! room with its largest empty arc.
 
-use super::{caption, legend, slots, stroke, swatch};
-use crate::font::{DrawResult, LABEL_PX};
+use super::{caption, slots};
 use crate::inspect::spread::median;
 use crate::inspect::{Inspection, R_BIN_M, R_MAX_M, THETA_BIN_DEG};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use sneak_plot::{DrawResult, LABEL_PX, legend, stroke, swatch};
 use std::collections::BTreeMap;
 
 /// Shares (%) of `values` per bin of `width` from 0; the last bin also takes everything beyond.
@@ -81,7 +81,7 @@ where
         c.draw_series(pts.into_iter().map(|p| Circle::new(p, 3, col.filled())))?;
     }
     if let Some((y, text)) = spec.reference {
-        let grey = BLACK.mix(0.55).stroke_width(2);
+        let grey = sneak_plot::REFERENCE.stroke_width(2);
         let line = [(0.0, y), (width * bins as f64, y)];
         c.draw_series(DashedLineSeries::new(line, 6, 4, grey))?
             .label(text)
@@ -192,7 +192,7 @@ where
         let text = format!("{:.1}°, gap {:.0}°", s.const_front_deg, s.largest_gap_deg);
         Text::new(text, (SegmentValue::CenterOf(i), 2.0), font.clone())
     }))?;
-    let grey = BLACK.mix(0.55).stroke_width(2);
+    let grey = sneak_plot::REFERENCE.stroke_width(2);
     let line = [
         (SegmentValue::Exact(0), 45.0),
         (SegmentValue::Exact(n), 45.0),

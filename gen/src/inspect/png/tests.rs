@@ -2,7 +2,6 @@
 
 use super::INSPECT_SIZE;
 use crate::inspect::Inspection;
-use plotters::prelude::*;
 use std::collections::BTreeMap;
 
 /// Two rooms: one seen all around at 1–3 m, one only from the front-left at 4 m.
@@ -40,23 +39,12 @@ fn inspection() -> Inspection {
 }
 
 fn render(ins: &Inspection) -> Vec<u8> {
-    let (w, h) = INSPECT_SIZE;
-    let mut buf = vec![0u8; (w * h * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        ins.draw(&root).unwrap();
-        root.present().unwrap();
-    }
-    buf
+    sneak_plot::render_rgb(INSPECT_SIZE, |root| ins.draw(root)).unwrap()
 }
 
 /// Dark (text-coloured) pixels in `x0..x1` × `y0..y1`.
-fn dark(buf: &[u8], (x0, x1): (u32, u32), (y0, y1): (u32, u32)) -> usize {
-    let w = INSPECT_SIZE.0;
-    (y0..y1)
-        .flat_map(|y| (x0..x1).map(move |x| ((y * w + x) * 3) as usize))
-        .filter(|&i| buf[i] < 100 && buf[i + 1] < 100 && buf[i + 2] < 100)
-        .count()
+fn dark(buf: &[u8], xs: (u32, u32), ys: (u32, u32)) -> usize {
+    sneak_plot::dark_pixels(buf, INSPECT_SIZE.0, xs, ys)
 }
 
 #[test]
