@@ -93,40 +93,46 @@ pub enum PlotError {
     },
 }
 
-/// Draws a `size` PNG with `draw` into `.{name}.partial.png` beside `path` (creating the
-/// folder), then renames it to `path`: `path` appears only complete, and a failed drawing
-/// leaves no file behind.
+/// Draws a `size` PNG with `draw`, encodes it (best compression: figures committed to the
+/// docs stay small) and writes it to `.{name}.partial` beside `path` (creating the folder),
+/// then renames it to `path`: `path` appears only complete, and a failure leaves no file.
 pub fn write_png(
     path: &Path,
     size: (u32, u32),
     draw: impl FnOnce(&DrawingArea<BitMapBackend<'_>, Shift>) -> DrawResult,
 ) -> Result<(), PlotError> {
-    register_font();
     fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PlotError + '_ {
         move |source| PlotError::Io {
             path: path.into(),
             source,
         }
     }
-    let name = path
-        .file_name()
-        .map_or("plot.png".into(), |n| n.to_string_lossy());
-    // The temporary name keeps the .png extension: the bitmap encoder picks the format by it.
-    let tmp = path.with_file_name(format!(".{name}.partial.png"));
+    let failed = |e: &dyn std::fmt::Display| PlotError::Draw {
+        path: path.into(),
+        msg: e.to_string(),
+    };
+    let rgb = render_rgb(size, draw).map_err(|e| failed(&e))?;
+    let mut bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut bytes, size.0, size.1);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        enc.set_compression(png::Compression::Best);
+        enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+        let mut w = enc.write_header().map_err(|e| failed(&e))?;
+        w.write_image_data(&rgb).map_err(|e| failed(&e))?;
+    }
     if let Some(parent) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(io(parent))?;
     }
-    let drawn = {
-        let root = BitMapBackend::new(&tmp, size).into_drawing_area();
-        draw(&root).and_then(|()| Ok(root.present()?))
-    };
-    if let Err(e) = drawn {
-        // Dropping the backend may have flushed a partial image: remove it.
+    let name = path
+        .file_name()
+        .map_or("plot.png".into(), |n| n.to_string_lossy());
+    let tmp = path.with_file_name(format!(".{name}.partial"));
+    if let Err(e) = std::fs::write(&tmp, &bytes) {
+        // A full disk: leave no partial file behind.
         let _ = std::fs::remove_file(&tmp);
-        return Err(PlotError::Draw {
-            path: path.into(),
-            msg: e.to_string(),
-        });
+        return Err(io(&tmp)(e));
     }
     std::fs::rename(&tmp, path).map_err(io(path))
 }

@@ -786,7 +786,7 @@ where
         .iter()
         .flat_map(|row| (0..4).filter_map(move |k| value(row, k)))
         .fold(100.0f64, f64::max)
-        * 1.1;
+        * 1.45; // head room for the legend
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(root)
         .caption(
@@ -804,7 +804,10 @@ where
         .configure_mesh()
         .disable_x_mesh()
         .x_labels(0)
+        .x_desc("row (layout, mics)")
         .y_desc("angular MAE on held-out person clips (°)")
+        .y_label_formatter(&|v| format!("{v:.0}"))
+        .light_line_style(WHITE)
         .label_style(("sans-serif", plot::LABEL_PX))
         .draw()?;
     for (k, (name, colour)) in series.iter().enumerate() {
@@ -879,5 +882,57 @@ mod tests {
         assert!(!v[2].background_sub && v[2].empty_aug);
         assert!(v[3].background_sub && !v[3].empty_aug);
         assert_eq!(layout_label("my arrays/ring 6.toml"), "ring-6");
+    }
+
+    fn report(maes: &[f64]) -> AblationReport {
+        let row = |i: usize, mae: f64| {
+            let mut base = crate::plot::testing::report("SRP-PHAT (all mics)", mae + 10.0);
+            base.overall.mae_deg = Some(mae + 10.0);
+            AblationRow {
+                variant: Variant {
+                    name: format!("layout-{i}"),
+                    layout: "stretch4".into(),
+                    background_sub: true,
+                    empty_aug: true,
+                },
+                mics: 4,
+                dataset: PathBuf::new(),
+                run: PathBuf::new(),
+                train_clips: 100,
+                test_clips: 80,
+                params: 1,
+                steps: 1,
+                train_s: 0.0,
+                model: crate::plot::testing::report("model", mae),
+                baselines: vec![base],
+                pairing: None,
+            }
+        };
+        AblationReport {
+            budget: Budget::tiny(),
+            seed: 1,
+            test_rooms: vec!["room-c".into()],
+            model: ModelKind::Small,
+            features: FeatureKind::LogmagIpd,
+            command: None,
+            rows: maes.iter().enumerate().map(|(i, m)| row(i, *m)).collect(),
+        }
+    }
+
+    #[test]
+    fn the_chart_is_atomic_deterministic_and_titled() {
+        use crate::plot::testing::{dark, render, written_twice};
+        let bytes = written_twice(|p| write_chart(p, &report(&[40.0, 60.0])));
+        // Look at it: SNEAK_PLOT_DUMP=/tmp/ablation.png cargo test --release -p sneak-train chart
+        if let Some(p) = std::env::var_os("SNEAK_PLOT_DUMP") {
+            std::fs::write(p, &bytes).unwrap();
+        }
+        let (w, h) = (640, 480);
+        let buf = render((w, h), |r| draw_chart(r, &report(&[40.0, 60.0])));
+        assert!(dark(&buf, w, (w / 4, 3 * w / 4), (10, 40)) > 200, "title");
+        assert!(
+            dark(&buf, w, (60, w - 20), (h - 40, h - 16)) > 100,
+            "row names"
+        );
     }
 }

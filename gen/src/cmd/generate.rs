@@ -9,7 +9,7 @@ use std::path::PathBuf;
 /// Built-in starting points for a config.
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Preset {
-    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 5 s on 2 cores once built.
+    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 12 s on 2 cores once built.
     Default,
     /// 2 rooms x 0.8 min: seconds; for smoke runs.
     Tiny,

@@ -43,7 +43,7 @@ impl Comparison {
         for b in &buckets {
             s += &format!(" {} |", b.replace('_', " "));
         }
-        s += " clips | best epoch (MAE °) |\n|---|---|---|";
+        s += " clips (with a person) | best epoch (MAE °) |\n|---|---|---|";
         s += &"---|".repeat(buckets.len() + 2);
         s += "\n";
         for x in &self.series {
@@ -62,7 +62,8 @@ impl Comparison {
             }
             let best =
                 plot::best(&x.curve).map_or("–".into(), |(e, v)| format!("{e:.0} ({v:.1})"));
-            s += &format!(" {} | {best} |\n", x.report.overall.n);
+            let o = &x.report.overall;
+            s += &format!(" {} ({}) | {best} |\n", o.n, o.n_person);
         }
         for n in &self.notes {
             s += &format!("\n**Note.** {n}\n");

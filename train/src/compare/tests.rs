@@ -78,10 +78,10 @@ fn runs_and_baselines_side_by_side_in_png_and_table() {
     );
     let md = c.to_markdown();
     // The baselines score all six buckets; a run's missing ones are dashes, not zeros.
-    assert!(md.contains("| sneaky static | sneaky dynamic | normal static | normal dynamic | loud static | loud dynamic | overall | clips | best epoch (MAE °) |"), "{md}");
+    assert!(md.contains("| sneaky static | sneaky dynamic | normal static | normal dynamic | loud static | loud dynamic | overall | clips (with a person) | best epoch (MAE °) |"), "{md}");
     assert!(
         md.contains(&format!(
-            "| {a} | run | room-c | 35.0 | – | 40.0 | – | – | 30.0 | 37.0 | 80 | 2 (30.0) |"
+            "| {a} | run | room-c | 35.0 | – | 40.0 | – | – | 30.0 | 37.0 | 80 (20) | 2 (30.0) |"
         )),
         "{md}"
     );

@@ -81,8 +81,17 @@ pub fn chart_buckets(series: &[CompareSeries]) -> Vec<String> {
     v
 }
 
+/// The colour of the `i`-th series.
 pub(super) fn colour(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
+}
+
+/// The bar and swatch fill of series `s`, the `i`-th: solid for runs, pale for baselines.
+pub(super) fn fill(s: &CompareSeries, i: usize) -> ShapeStyle {
+    match s.kind {
+        SeriesKind::Run => colour(i).filled(),
+        SeriesKind::Baseline => colour(i).mix(0.45).filled(),
+    }
 }
 
 /// Draws the figure; `title` goes on top (e.g. the held-out rooms and clip count).
@@ -117,13 +126,7 @@ where
     area.draw(&Text::new("Series", (10, 20), font(TITLE_PX)))?;
     let mut y = 60;
     for (k, s) in series.iter().enumerate() {
-        let col = colour(k);
-        let fill = if s.kind == SeriesKind::Run {
-            col.filled()
-        } else {
-            col.mix(0.45).filled()
-        };
-        area.draw(&Rectangle::new([(10, y), (28, y + 18)], fill))?;
+        area.draw(&Rectangle::new([(10, y), (28, y + 18)], fill(s, k)))?;
         area.draw(&Text::new(s.name.clone(), (36, y), font(LABEL_PX + 2)))?;
         area.draw(&Text::new(s.summary(), (36, y + 20), font(LABEL_PX)))?;
         y += 50;

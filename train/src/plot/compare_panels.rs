@@ -1,6 +1,6 @@
 //! The two charts of the comparison figure: MAE per bucket and MAE per epoch.
 
-use super::compare::{CompareSeries, SeriesKind, chart_buckets, colour};
+use super::compare::{CompareSeries, SeriesKind, chart_buckets, colour, fill};
 use super::curves::{chance_line, epoch_axis, mae_mesh};
 use super::{CHANCE_DEG, DrawResult, LABEL_PX, TITLE_PX, best};
 use plotters::coord::Shift;
@@ -21,11 +21,23 @@ where
         .iter()
         .flat_map(|s| buckets.iter().filter_map(|b| s.mae(b)));
     let ymax = values.fold(CHANCE_DEG, f64::max) * 1.12;
+    // How many clips each bar averages: few clips make a noisy bar.
+    let n = series
+        .iter()
+        .flat_map(|s| s.report.buckets.values())
+        .map(|m| m.n_person);
+    let (lo, hi) = n
+        .filter(|&k| k > 0)
+        .fold((usize::MAX, 0), |(a, b), k| (a.min(k), b.max(k)));
+    let title = match (lo, hi) {
+        (usize::MAX, _) => "Held-out MAE per bucket (movement, robot)".to_string(),
+        (a, b) if a == b => {
+            format!("Held-out MAE per bucket (movement, robot): {a} person clips each")
+        }
+        (a, b) => format!("Held-out MAE per bucket (movement, robot): {a}–{b} person clips each"),
+    };
     let mut c = ChartBuilder::on(area)
-        .caption(
-            "Held-out MAE per bucket (movement, robot)",
-            ("sans-serif", TITLE_PX),
-        )
+        .caption(title, ("sans-serif", TITLE_PX))
         .margin(12)
         .x_label_area_size(34)
         .y_label_area_size(56)
@@ -40,10 +52,7 @@ where
         .draw()?;
     let width = 0.84 / series.len().max(1) as f64;
     for (k, s) in series.iter().enumerate() {
-        let style = match s.kind {
-            SeriesKind::Run => colour(k).filled(),
-            SeriesKind::Baseline => colour(k).mix(0.45).filled(),
-        };
+        let style = fill(s, k);
         c.draw_series(buckets.iter().enumerate().filter_map(|(g, b)| {
             let x0 = g as f64 + 0.08 + width * k as f64;
             Some(Rectangle::new(
