@@ -18,17 +18,13 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Render a labelled dataset in the Robot Kidnapper layout (the main job).
+    // These six carry `about` and `long_about` (with examples) in their Args: a doc comment here
+    // would replace the long help with the one-line summary.
     Generate(cmd::generate::Args),
-    /// Join shard folders into one dataset, identical to an unsharded run.
     Merge(cmd::merge::Args),
-    /// Write the commented default config.
     Init(cmd::init::Args),
-    /// Summarise a dataset: clips per bucket, azimuth/distance histograms, PNR (text + PNG).
     Inspect(cmd::inspect::Args),
-    /// Compute one RIR set from a case file and write it as a WAV (one channel per mic).
     Rir(cmd::rir::Args),
-    /// Write dry footstep sounds (one step per WAV) for listening and analysis.
     Footsteps(cmd::footsteps::Args),
     /// Draw a sampled scene from above (walls, furniture, robot and person paths, footsteps).
     Plot(cmd::plot::Args),

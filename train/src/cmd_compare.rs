@@ -7,6 +7,7 @@ use std::path::PathBuf;
 /// Arguments of `sneak-train compare`.
 #[derive(clap::Args)]
 #[command(
+    about = "Several runs and the classical baselines on one held-out split: one PNG and a Markdown table",
     long_about = "Held-out MAE of several runs and the classical baselines, side by side.\n\n\
 Reads each RUN/eval.json (the held-out report written at the end of training) and \
 RUN/metrics.csv (held-out MAE per epoch). With --baselines DATA, scores constant front and \

@@ -153,7 +153,7 @@ enum Cmd {
         #[arg(long, value_name = "FILE")]
         json: Option<PathBuf>,
     },
-    /// Several runs and the classical baselines on one held-out split: one PNG and a Markdown table.
+    // No doc comment: it would replace the long help (with its example) that CompareArgs carries.
     Compare(cmd_compare::CompareArgs),
     /// Mic-layout ablation on paired synthetic datasets (sneak-gen): table (Markdown, JSON) and bar chart.
     #[cfg(feature = "ablate")]

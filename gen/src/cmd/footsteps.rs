@@ -20,6 +20,7 @@ const FS_HZ: u32 = 44_100;
 /// Arguments of `sneak-gen footsteps`.
 #[derive(clap::Args, Debug, Clone, PartialEq)]
 #[command(
+    about = "Write dry footstep sounds (one step per WAV) for listening and analysis",
     long_about = "Write N dry footstep sounds, one step per mono float32 WAV at 44.1 kHz, \
     for listening and analysis. Samples are sound pressure in Pa at 1 m, free field, at the level \
     the synthesis gives them (not normalised), so that styles, floors and shoes compare. Step i is \

@@ -41,6 +41,7 @@ impl Preset {
 /// Arguments of `sneak-gen generate`.
 #[derive(clap::Args, Debug)]
 #[command(
+    about = "Render a labelled dataset in the Robot Kidnapper layout (the main job)",
     long_about = "Render a labelled dataset in the Robot Kidnapper layout.\n\n\
 OUT gets data.csv and one folder per 1-s clip (the original code's --data_dir), OUT/empty/ with \
 empty_aug.csv and the <emptycond>.wav background recordings (its --empty_data_dir), OUT/meta/ with \

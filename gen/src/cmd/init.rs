@@ -7,6 +7,7 @@ use std::path::PathBuf;
 /// Arguments of `sneak-gen init`.
 #[derive(clap::Args, Debug)]
 #[command(
+    about = "Write the commented default config",
     long_about = "Write the commented default config (every key with its default value and unit) to FILE, or print it with `-`. Edit it and pass it to `generate --config`."
 )]
 pub struct Args {

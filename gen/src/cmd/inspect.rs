@@ -6,6 +6,7 @@ use std::path::PathBuf;
 /// Arguments of `sneak-gen inspect`.
 #[derive(clap::Args, Debug)]
 #[command(
+    about = "Summarise a dataset: clips per bucket, per-room angles and distances, PNR (text + PNG)",
     long_about = "Summarise a dataset folder in the Robot Kidnapper layout (ours or the recorded one): \
 clips per bucket and room, azimuth and distance histograms of the person clips, the distance median, \
 each room's angle spread (person clips per quadrant, largest empty arc of azimuth, the constant-front \

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 /// Arguments of `sneak-gen merge`.
 #[derive(clap::Args, Debug)]
 #[command(
+    about = "Join shard folders into one dataset, identical to an unsharded run",
     long_about = "Join the folders written by `generate --shard I --num-shards N` (same config) into OUT. \
 The result is byte-identical to an unsharded run. Files are hard-linked where possible, else copied; the shards are left as they are."
 )]

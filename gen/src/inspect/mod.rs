@@ -148,7 +148,7 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
     let clips = dir.join("meta").join("clips.csv");
     if let Ok(mut rdr) = csv::Reader::from_path(&clips) {
         let mut seen = std::collections::BTreeSet::new();
-        let h = rdr.headers().map(|h| h.clone()).unwrap_or_default();
+        let h = rdr.headers().cloned().unwrap_or_default();
         let idx = |n: &str| h.iter().position(|x| x == n);
         if let (Some(cp), Some(cr), Some(cn)) = (idx("path"), idx("recording"), idx("pnr_db")) {
             for row in rdr.records().flatten() {

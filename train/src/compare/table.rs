@@ -15,11 +15,14 @@ impl Comparison {
             .filter(|s| s.kind == SeriesKind::Run)
             .count();
         let base = self.series.len() - runs;
-        let what = format!(
-            "{runs} run{} and {base} baseline{}",
-            plural(runs),
-            plural(base)
-        );
+        let what = match base {
+            0 => format!("{runs} run{}", plural(runs)),
+            _ => format!(
+                "{runs} run{} and {base} baseline{}",
+                plural(runs),
+                plural(base)
+            ),
+        };
         if self.notes.is_empty() {
             format!(
                 "{what} on held-out {}: {} clips, {} with a person",

@@ -118,7 +118,10 @@ fn missing_reports_and_mixed_rooms_are_explained() {
     })
     .unwrap();
     assert!(c.notes[0].contains("x: room-a; y: room-b"), "{:?}", c.notes);
-    assert!(c.title().contains("differ"));
+    assert_eq!(
+        c.title(),
+        "2 runs (held-out rooms or clips differ: see the table)"
+    );
     let err = compare(&CompareOptions {
         runs,
         baselines: Some(t.path().join("data")),
