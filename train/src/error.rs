@@ -96,7 +96,15 @@ pub enum Error {
     /// A numeric failure (NaN loss, tensor conversion).
     #[error("numeric error: {0}")]
     Numeric(String),
-    /// Plotting the training curves failed.
+    /// A run folder (or dataset) lacks a file the command needs.
+    #[error("{path} is missing: {hint}")]
+    MissingFile {
+        /// The file.
+        path: PathBuf,
+        /// What writes it, or what to do instead.
+        hint: String,
+    },
+    /// Plotting failed.
     #[error("{path}: plot error: {msg}")]
     Plot {
         /// The PNG file.
@@ -108,6 +116,15 @@ pub enum Error {
 
 /// The crate's result alias.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl From<sneak_plot::PlotError> for Error {
+    fn from(e: sneak_plot::PlotError) -> Self {
+        match e {
+            sneak_plot::PlotError::Io { path, source } => Error::Io { path, source },
+            sneak_plot::PlotError::Draw { path, msg } => Error::Plot { path, msg },
+        }
+    }
+}
 
 impl Error {
     /// An [`Error::Io`] for `path`.

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 /// Built-in starting points for a config.
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Preset {
-    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 5 s on 2 cores once built.
+    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 12 s on 2 cores once built.
     Default,
     /// 2 rooms x 0.8 min: seconds; for smoke runs.
     Tiny,
@@ -52,6 +52,7 @@ impl Preset {
 /// Arguments of `sneak-gen generate`.
 #[derive(clap::Args, Debug)]
 #[command(
+    about = "Render a labelled dataset in the Robot Kidnapper layout (the main job)",
     long_about = "Render a labelled dataset in the Robot Kidnapper layout.\n\n\
 OUT gets data.csv and one folder per 1-s clip (the original code's --data_dir), OUT/empty/ with \
 empty_aug.csv and the <emptycond>.wav background recordings (its --empty_data_dir), OUT/meta/ with \
