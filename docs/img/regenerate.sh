@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Regenerates the figures of docs/img/ that the docs embed, from nothing but this checkout:
 #   inspect.png            sneak-gen inspect of the default preset       (docs/realism.md)
-#   curves.png             RUN/curves.png of a short sneak-train run on it (docs/train.md)
-#   compare.png, .md       sneak-train compare of three short runs and the classical baselines
+#   curves.png             RUN/curves.png of a short transfer-recipe run on it (docs/train.md)
+#   compare.png, .md       sneak-train compare of three such runs (seeds 1-3) and the classical baselines
 #                          on its held-out room synth-03                 (docs/train.md)
 # scene.png is `sneak-gen plot`'s (command in docs/scenes.md).
 #
 # Usage: docs/img/regenerate.sh [WORK_DIR]
 # WORK_DIR (default: a temporary folder, removed at the end) receives the 1.1-GB dataset and the
-# run folders. Measured 2026-12-16 on 2 cores shared with a build, once built: 9 min 52 s in all
-# (7 min of CPU): 14 s to generate, 1.5–3.5 min per run (4 epochs of `small`), seconds for the
+# run folders. Measured 2026-12-16 on 2 cores shared with other work, once built: 1 min 53 s in all (3 min of CPU):
+# ~15 s to generate, about a minute per run (10 epochs of the transfer recipe), seconds for the
 # rest. The dataset is the same bytes everywhere (its manifest's dataset_sha256), so inspect.png
 # is too; two runs here gave the same metrics, other machines may differ in the last digits.
 set -euo pipefail
@@ -31,14 +31,14 @@ fi
 "$bin/sneak-gen" inspect "$data" --png docs/img/inspect.png
 
 runs=()
-for spec in "small-ipd-seed1 logmag-ipd 1" "small-ipd-seed2 logmag-ipd 2" "small-paper-seed1 paper 1"; do
-    read -r name features seed <<< "$spec"
+# Three runs of the transfer recipe (train/configs/transfer.toml), training seeds 1-3.
+for seed in 1 2 3; do
+    name="transfer-seed$seed"
     rm -rf "$work/runs/$name"
-    "$bin/sneak-train" pretrain --data "$data" --test-room synth-03 --model small \
-        --features "$features" --seed "$seed" --epochs 4 --batch 16 --lr 1e-3 --grad-clip 1.0 \
-        --out "$work/runs/$name" --quiet
+    "$bin/sneak-train" pretrain --config train/configs/transfer.toml --data "$data" \
+        --test-room synth-03 --seed "$seed" --epochs 10 --out "$work/runs/$name" --quiet
     runs+=("$work/runs/$name")
 done
-cp "$work/runs/small-ipd-seed1/curves.png" docs/img/curves.png
+cp "$work/runs/transfer-seed1/curves.png" docs/img/curves.png
 "$bin/sneak-train" compare "${runs[@]}" --baselines "$data" --out docs/img/compare.png
 ls -l docs/img/*.png
