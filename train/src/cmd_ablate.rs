@@ -9,7 +9,9 @@ use std::path::PathBuf;
 
 /// Arguments of `sneak-train ablate`.
 #[derive(clap::Args)]
-#[command(long_about = "Mic-layout ablation on paired synthetic datasets.\n\n\
+#[command(
+    about = "Mic-layout ablation on paired synthetic datasets (sneak-gen): table (Markdown, JSON) and bar chart.",
+    long_about = "Mic-layout ablation on paired synthetic datasets.\n\n\
 For each layout, sneak-gen renders a dataset from one generator config that differs only in \
 scene.layout (same rooms, walks, footsteps and noise draws; checked from meta/clips.csv). The \
 same model is trained with the same budget on each, evaluated on the held-out synthetic room, \
@@ -18,7 +20,8 @@ without the learned background subtraction (backsub) or the empty-room augmentat
 Writes OUT/ablation.md, OUT/ablation.json and OUT/ablation.png; datasets in OUT/data/<layout>/ \
 and runs in OUT/runs/<row>/ are reused by a rerun with the same settings.\n\n\
 Example (the paper's 1/2/4-mic and component ablation, a few minutes on 2 cores):\n  \
-sneak-train ablate --layouts mono,front2,stretch4 --factors backsub,aug --budget tiny --out runs/ablate")]
+sneak-train ablate --layouts mono,front2,stretch4 --factors backsub,aug --budget tiny --out runs/ablate"
+)]
 pub struct AblateArgs {
     /// Layouts, comma-separated: sneak-gen presets (stretch4, front2, mono, tetra4, line4, circle8, …) or layout TOML files.
     #[arg(

@@ -158,7 +158,7 @@ enum Cmd {
     },
     // No doc comment: it would replace the long help (with its example) that CompareArgs carries.
     Compare(cmd_compare::CompareArgs),
-    /// Mic-layout ablation on paired synthetic datasets (sneak-gen): table (Markdown, JSON) and bar chart.
+    // No doc comment: it would replace the long help (with its example) that AblateArgs carries.
     #[cfg(feature = "ablate")]
     Ablate(cmd_ablate::AblateArgs),
     /// Write the small synthetic fixture dataset (for the quick start and tests).
