@@ -270,7 +270,11 @@ mod tests {
         for (combo, u) in [(0, 0.0), (3, 0.37), (5, 0.99)] {
             let starts: Vec<f64> = (0..4)
                 .flat_map(|room| (0..2).map(move |take| (room, take)))
-                .map(|(room, take)| start_direction(&cfg, 4, 2, 6, room, take, combo, u).unwrap().0)
+                .map(|(room, take)| {
+                    start_direction(&cfg, 4, 2, 6, room, take, combo, u)
+                        .unwrap()
+                        .0
+                })
                 .collect();
             // Evenly spaced modulo 180°, half of them behind, mean oracle error exactly 45°.
             let mut folded: Vec<f64> = starts.iter().map(|a| a % 180.0).collect();
@@ -303,14 +307,27 @@ mod tests {
             for combo in 0..combos {
                 let mut slots: Vec<usize> = (0..n)
                     .map(|i| {
-                        let a = start_direction(&cfg, rooms, takes, combos, i / takes, i % takes, combo, 0.0)
-                            .unwrap()
-                            .0;
+                        let a = start_direction(
+                            &cfg,
+                            rooms,
+                            takes,
+                            combos,
+                            i / takes,
+                            i % takes,
+                            combo,
+                            0.0,
+                        )
+                        .unwrap()
+                        .0;
                         ((a % 180.0) * n as f64 / 180.0).round() as usize
                     })
                     .collect();
                 slots.sort_unstable();
-                assert_eq!(slots, (0..n).collect::<Vec<_>>(), "{rooms} x {takes}, combo {combo}");
+                assert_eq!(
+                    slots,
+                    (0..n).collect::<Vec<_>>(),
+                    "{rooms} x {takes}, combo {combo}"
+                );
             }
             for room in 0..rooms {
                 let mut quadrants = [false; 4];
@@ -322,7 +339,10 @@ mod tests {
                         quadrants[(a.rem_euclid(360.0) / 90.0) as usize] = true;
                     }
                 }
-                assert!(quadrants.iter().filter(|q| **q).count() >= 3, "room {room} of {rooms}: {quadrants:?}");
+                assert!(
+                    quadrants.iter().filter(|q| **q).count() >= 3,
+                    "room {room} of {rooms}: {quadrants:?}"
+                );
             }
         }
     }

@@ -102,10 +102,9 @@ fn the_recipe_localises_in_an_unseen_room_for_three_data_seeds_and_is_equivarian
         .find(|c| c.person && c.path.contains("synth-03") && c.path.contains("loud"))
         .expect("a loud clip of the held-out room");
     let audio = sneak_train::data::read_clip(&data, &clip.path).unwrap();
-    let empty = sneak_train::audio::read_wav(
-        &data.join("empty").join(format!("{}.wav", clip.emptycond)),
-    )
-    .unwrap();
+    let empty =
+        sneak_train::audio::read_wav(&data.join("empty").join(format!("{}.wav", clip.emptycond)))
+            .unwrap();
     // A clip and its room's empty recording, both with their channels permuted: the same scene
     // turned by the symmetry, background included.
     let predict = |sym: &sneak_train::symmetry::Symmetry, name: &str| -> f64 {
@@ -133,6 +132,9 @@ fn the_recipe_localises_in_an_unseen_room_for_three_data_seeds_and_is_equivarian
         let moved = predict(sym, &format!("clip-{i}"));
         let want = sym.transform.map_azimuth(base.to_radians()).to_degrees();
         let err = sneak_train::loss::wrap_deg(moved.to_radians(), want.to_radians());
-        assert!(err < 10.0, "{sym:?}: {moved:.1} deg, expected {want:.1} deg");
+        assert!(
+            err < 10.0,
+            "{sym:?}: {moved:.1} deg, expected {want:.1} deg"
+        );
     }
 }

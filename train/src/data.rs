@@ -21,8 +21,8 @@
 use crate::audio::{self, Audio, SAMPLE_RATE};
 use crate::config::DataConfig;
 use crate::error::{Error, Result};
-use crate::featurizer::Featurizer;
 use crate::features::{FeatureShape, Stft};
+use crate::featurizer::Featurizer;
 use crate::symmetry::Symmetry;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

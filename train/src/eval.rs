@@ -10,9 +10,9 @@ use crate::data::{Clip, ClipSet, Loader};
 use crate::error::{Error, Result};
 use crate::features::FeatureShape;
 use crate::featurizer::Featurizer;
-use crate::symmetry::Symmetry;
 use crate::loss::{self, PX_PER_RAD};
 use crate::model::Net;
+use crate::symmetry::Symmetry;
 use burn::module::Module;
 use burn::tensor::{Device, Tensor, TensorData};
 use serde::{Deserialize, Serialize};
@@ -372,7 +372,12 @@ pub fn forward_symmetrized(
         let e = Tensor::from_data(TensorData::new(es, dims), device);
         let o = net.forward(x, e);
         let th = to_vec(o.sin.atan2(o.cos))?;
-        for (k, ((t, f), p)) in th.iter().zip(to_vec(o.far)?).zip(to_vec(o.presence)?).enumerate() {
+        for (k, ((t, f), p)) in th
+            .iter()
+            .zip(to_vec(o.far)?)
+            .zip(to_vec(o.presence)?)
+            .enumerate()
+        {
             let back = g.transform.inverse_azimuth(f64::from(*t));
             c[k] += back.cos();
             s[k] += back.sin();

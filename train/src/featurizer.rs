@@ -13,8 +13,8 @@ use crate::error::{Error, Result};
 use crate::features::{self, FeatureKind, FeatureShape, Stft};
 use crate::gcc::{GccSegments, PairGeometry};
 use crate::layout::Layout;
-use crate::srp::SrpMap;
 use crate::model::ModelConfig;
+use crate::srp::SrpMap;
 use crate::symmetry::{Symmetry, find_symmetries};
 
 /// Speed of sound assumed for the lag range (m/s); the margin of [`crate::gcc::LAG_MARGIN`]
@@ -78,7 +78,8 @@ impl Featurizer {
                     ));
                 }
                 let mut geometry = PairGeometry::from_layout(l, fs, SPEED_OF_SOUND_M_S);
-                geometry.min_bin = (cfg.gcc_min_hz / fs * crate::features::N_FFT as f64).ceil() as usize;
+                geometry.min_bin =
+                    (cfg.gcc_min_hz / fs * crate::features::N_FFT as f64).ceil() as usize;
                 Some(GccSegments {
                     geometry,
                     segments: cfg.segments,
@@ -156,7 +157,10 @@ impl Featurizer {
     /// that map its azimuth bins onto bins).
     pub fn usable(&self, all: Vec<Symmetry>) -> Vec<Symmetry> {
         match &self.srp {
-            Some(m) => all.into_iter().filter(|s| crate::srp::on_grid(s, m.azimuths)).collect(),
+            Some(m) => all
+                .into_iter()
+                .filter(|s| crate::srp::on_grid(s, m.azimuths))
+                .collect(),
             None => all,
         }
     }
@@ -191,8 +195,8 @@ pub fn for_data(
     mics: usize,
     layout: Option<Layout>,
 ) -> Result<(Featurizer, Vec<Symmetry>, Option<Layout>)> {
-    let needs = matches!(features.kind, FeatureKind::GccPhat | FeatureKind::SrpPhat)
-        || data.symmetry_aug;
+    let needs =
+        matches!(features.kind, FeatureKind::GccPhat | FeatureKind::SrpPhat) || data.symmetry_aug;
     let layout = match layout {
         Some(l) => Some(l),
         None if needs => Layout::find(&data.data_dir, data.layout.as_deref())?.map(|(l, _)| l),
@@ -293,7 +297,11 @@ mod tests {
         let l = Layout::square4(0.12, 1.0);
         let f = Featurizer::new(&cfg(FeatureKind::Paper), 4, Some(&l)).unwrap();
         let x: Vec<Vec<f32>> = (0..4)
-            .map(|m| (0..4410).map(|n| ((n * (m + 3)) % 101) as f32 / 101.0 - 0.5).collect())
+            .map(|m| {
+                (0..4410)
+                    .map(|n| ((n * (m + 3)) % 101) as f32 / 101.0 - 0.5)
+                    .collect()
+            })
             .collect();
         let mut stft = Stft::new();
         let base = f.compute(&x, &mut stft);
@@ -301,7 +309,11 @@ mod tests {
             let direct = f.compute(&sym.permute(&x), &mut stft);
             let moved = f.permute(&base, &sym);
             // Equal up to the rounding of the (channel-order) RMS sum.
-            let err = direct.iter().zip(&moved).map(|(a, b)| (a - b).abs()).fold(0.0, f32::max);
+            let err = direct
+                .iter()
+                .zip(&moved)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f32::max);
             assert!(err < 1e-3, "{sym:?}: {err}");
         }
     }

@@ -67,8 +67,7 @@ pub fn losses(
         AngleLoss::Vector => {
             let es = out.sin.clone() - theta.clone().sin();
             let ec = out.cos.clone() - theta.cos();
-            ((es.clone() * es + ec.clone() * ec) * person.clone()).sum()
-                / n_person.add_scalar(1e-8)
+            ((es.clone() * es + ec.clone() * ec) * person.clone()).sum() / n_person.add_scalar(1e-8)
         }
     };
     let valid = far.clone().greater_equal_elem(0.0).float();

@@ -182,11 +182,13 @@ enum Cmd {
 }
 
 fn parse_model(s: &str) -> std::result::Result<ModelKind, String> {
-    ModelKind::parse(s).ok_or_else(|| format!("unknown model {s:?}: use paper, small, compact or circular"))
+    ModelKind::parse(s)
+        .ok_or_else(|| format!("unknown model {s:?}: use paper, small, compact or circular"))
 }
 fn parse_features(s: &str) -> std::result::Result<FeatureKind, String> {
-    FeatureKind::parse(s)
-        .ok_or_else(|| format!("unknown feature set {s:?}: use paper, logmag-ipd, gcc-phat or srp-phat"))
+    FeatureKind::parse(s).ok_or_else(|| {
+        format!("unknown feature set {s:?}: use paper, logmag-ipd, gcc-phat or srp-phat")
+    })
 }
 
 /// Training flags; each overrides the TOML config (--config), whose defaults are the paper's.

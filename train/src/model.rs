@@ -265,10 +265,9 @@ impl NetSpec {
             ModelKind::Circular => {
                 CircularNet::params(self.in_channels, self.bins, m.circular_width)
             }
-            ModelKind::Compact => CompactNet::params(
-                self.mics * self.in_channels * self.bins,
-                m.compact_width,
-            ),
+            ModelKind::Compact => {
+                CompactNet::params(self.mics * self.in_channels * self.bins, m.compact_width)
+            }
             ModelKind::Small => {
                 let mut prev = mics * cin;
                 let mut n = 0.0;

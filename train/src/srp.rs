@@ -181,7 +181,11 @@ mod tests {
             assert!(on_grid(&sym, 72));
             let direct = m.compute(&sym.permute(&x), &mut stft);
             let moved = m.permute(&f, &sym);
-            let err = direct.iter().zip(&moved).map(|(a, b)| (a - b).abs()).fold(0.0, f32::max);
+            let err = direct
+                .iter()
+                .zip(&moved)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f32::max);
             assert!(err < 1e-3, "{sym:?}: {err}");
         }
     }

@@ -270,8 +270,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     } else {
         let tta = crate::featurizer::tta(&cfg.model, &featurizer, layout.as_ref());
         Some(Arc::new(
-            ClipSet::new(&cfg.data, test_side.clips, &featurizer, Vec::new(), false)?
-                .with_tta(tta),
+            ClipSet::new(&cfg.data, test_side.clips, &featurizer, Vec::new(), false)?.with_tta(tta),
         ))
     };
 

@@ -77,14 +77,21 @@ impl CircularNet {
     pub fn forward(&self, spec: Tensor<5>, profile: Tensor<5>) -> Output {
         let [b, m, e, a, s] = spec.dims();
         let x = Tensor::cat(
-            vec![spec.reshape([b, m * e, a, s]), profile.reshape([b, m * e, a, s])],
+            vec![
+                spec.reshape([b, m * e, a, s]),
+                profile.reshape([b, m * e, a, s]),
+            ],
             1,
         );
         let mut h = x;
         for c in &self.convs {
             h = relu(c.forward(wrap(h)));
         }
-        let l = self.logit.forward(wrap(h.clone())).max_dim(3).reshape([b, a])
+        let l = self
+            .logit
+            .forward(wrap(h.clone()))
+            .max_dim(3)
+            .reshape([b, a])
             + self.az_bias.val().reshape([1, a]);
         let p = softmax(l, 1);
         let device = p.device();
@@ -96,7 +103,8 @@ impl CircularNet {
         let cos = (p * az.cos()).sum_dim(1).reshape([b]);
         let [_, w, _, _] = h.dims();
         let flat = h.reshape([b, w, a * s]);
-        let pooled = Tensor::cat(vec![flat.clone().mean_dim(2), flat.max_dim(2)], 1).reshape([b, 2 * w]);
+        let pooled =
+            Tensor::cat(vec![flat.clone().mean_dim(2), flat.max_dim(2)], 1).reshape([b, 2 * w]);
         let o = self.heads.forward(pooled);
         Output {
             sin,

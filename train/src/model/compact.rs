@@ -18,7 +18,9 @@
 use super::{Output, split_heads_unclamped};
 use burn::module::Module;
 use burn::nn::conv::{Conv1d, Conv1dConfig};
-use burn::nn::{Dropout, DropoutConfig, LayerNorm, LayerNormConfig, Linear, LinearConfig, PaddingConfig1d};
+use burn::nn::{
+    Dropout, DropoutConfig, LayerNorm, LayerNormConfig, Linear, LinearConfig, PaddingConfig1d,
+};
 use burn::tensor::activation::relu;
 use burn::tensor::{Device, Tensor};
 
@@ -53,7 +55,11 @@ impl CompactNet {
     /// Parameters of [`CompactNet::new`], for the spec's size check.
     pub fn params(inputs: usize, h: usize) -> f64 {
         let (i, h) = (inputs as f64, h as f64);
-        4.0 * i + (2.0 * i + 1.0) * h + (h + 1.0) * h + (3.0 * h + 1.0) * h + (2.0 * h + 1.0) * (h / 2.0)
+        4.0 * i
+            + (2.0 * i + 1.0) * h
+            + (h + 1.0) * h
+            + (3.0 * h + 1.0) * h
+            + (2.0 * h + 1.0) * (h / 2.0)
             + (h / 2.0 + 1.0) * 4.0
     }
 
