@@ -43,21 +43,30 @@ fn recipe() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../train/configs/transfer.toml")
 }
 
-/// Trains the recipe on rooms 0–2 of data seed `seed`, holding out room 3; returns
-/// (recipe MAE, SRP-PHAT MAE) on room 3 and the run folder.
-fn train_and_compare(tmp: &Path, seed: u64) -> (f64, f64, PathBuf, PathBuf) {
-    let mut gen_cfg = GenConfig::from_toml_str(QUIET_ROOMS, Path::new("quiet.toml")).unwrap();
+/// The embedded defaults (fans, driving noise, directional room sources, PNR as calibrated in
+/// docs/realism.md) on a small set: 5 rooms × 0.5 min.
+const DEFAULT_ROOMS: &str = r#"
+rooms = 5
+minutes = 0.5
+emptycond_s = 23.0
+"#;
+
+/// Trains the recipe on all rooms but the last of the `toml` config with data seed `seed`,
+/// holding out the last; returns (recipe MAE, SRP-PHAT MAE) on it, the run and data folders.
+fn train_and_compare(tmp: &Path, toml: &str, seed: u64) -> (f64, f64, PathBuf, PathBuf) {
+    let mut gen_cfg = GenConfig::from_toml_str(toml, Path::new("rooms.toml")).unwrap();
     gen_cfg.seed = seed;
-    let data = tmp.join(format!("data-{seed}"));
+    let tag = format!("{}-{seed}", gen_cfg.rooms);
+    let data = tmp.join(format!("data-{tag}"));
     generate(&gen_cfg, &sneak_tests::opts(&data)).unwrap();
 
     let mut cfg = ExperimentConfig::load(&recipe()).unwrap();
     cfg.data.data_dir = data.clone();
-    cfg.data.test_rooms = vec![gen_cfg.room_name(3)];
+    cfg.data.test_rooms = vec![gen_cfg.room_name(gen_cfg.rooms - 1)];
     cfg.model.symmetrize = true;
     cfg.optim.epochs = 20;
     cfg.optim.eval_every_epoch = false;
-    cfg.out = tmp.join(format!("run-{seed}"));
+    cfg.out = tmp.join(format!("run-{tag}"));
     let s = training::train(
         &cfg,
         &TrainOptions {
@@ -84,7 +93,7 @@ fn the_recipe_localises_in_an_unseen_room_for_three_data_seeds_and_is_equivarian
     let tmp = tempfile::tempdir().unwrap();
     let mut first = None;
     for seed in [1, 2, 3] {
-        let (recipe, srp, run, data) = train_and_compare(tmp.path(), seed);
+        let (recipe, srp, run, data) = train_and_compare(tmp.path(), QUIET_ROOMS, seed);
         // Chance is 90°; constant front on these rooms 38–50°.
         assert!(
             recipe < 50.0,
@@ -135,6 +144,20 @@ fn the_recipe_localises_in_an_unseen_room_for_three_data_seeds_and_is_equivarian
         assert!(
             err < 10.0,
             "{sym:?}: {moved:.1} deg, expected {want:.1} deg"
+        );
+    }
+}
+
+/// The issue's bar, on rooms as hard as the recordings for the classical methods: the recipe's
+/// held-out MAE below SRP-PHAT's on the same room, for each of three fixed data seeds.
+#[test]
+fn on_default_rooms_the_recipe_beats_srp_phat_for_three_data_seeds() {
+    let tmp = tempfile::tempdir().unwrap();
+    for seed in [1, 2, 3] {
+        let (recipe, srp, _, _) = train_and_compare(tmp.path(), DEFAULT_ROOMS, seed);
+        assert!(
+            recipe < srp && recipe < 60.0,
+            "data seed {seed}: recipe {recipe:.1} deg, SRP-PHAT {srp:.1} deg (chance 90)"
         );
     }
 }

@@ -90,6 +90,9 @@ pub struct FeatureConfig {
     pub gcc_min_hz: f64,
     /// Azimuth bins of `srp-phat` over 360° (72: 5°; a multiple of 8).
     pub azimuths: usize,
+    /// `gcc-phat` only: log-spaced bands of per-mic transient levels appended after the pairs
+    /// (`levels.rs`: the level cue of directional mics; 0 = none).
+    pub mic_level_bands: usize,
 }
 
 impl Default for FeatureConfig {
@@ -99,6 +102,7 @@ impl Default for FeatureConfig {
             segments: 8,
             gcc_min_hz: 300.0,
             azimuths: 72,
+            mic_level_bands: 0,
         }
     }
 }

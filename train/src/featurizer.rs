@@ -13,6 +13,7 @@ use crate::error::{Error, Result};
 use crate::features::{self, FeatureKind, FeatureShape, Stft};
 use crate::gcc::{GccSegments, PairGeometry};
 use crate::layout::Layout;
+use crate::levels::MicLevels;
 use crate::model::ModelConfig;
 use crate::srp::SrpMap;
 use crate::symmetry::{Symmetry, find_symmetries};
@@ -80,9 +81,19 @@ impl Featurizer {
                 let mut geometry = PairGeometry::from_layout(l, fs, SPEED_OF_SOUND_M_S);
                 geometry.min_bin =
                     (cfg.gcc_min_hz / fs * crate::features::N_FFT as f64).ceil() as usize;
+                let levels = match (cfg.mic_level_bands, cfg.kind) {
+                    (0, _) | (_, FeatureKind::SrpPhat) => None,
+                    (b, _) => Some(MicLevels::new(
+                        mics,
+                        b.min(geometry.lags()),
+                        geometry.min_bin,
+                        fs,
+                    )),
+                };
                 Some(GccSegments {
                     geometry,
                     segments: cfg.segments,
+                    levels,
                 })
             }
             _ => None,
@@ -121,7 +132,7 @@ impl Featurizer {
         }
         match &self.gcc {
             Some(g) => FeatureShape {
-                mics: g.geometry.pairs.len(),
+                mics: g.rows(),
                 channels: 1,
                 bins: g.geometry.lags(),
                 frames: g.segments,
@@ -172,7 +183,7 @@ impl Featurizer {
             return m.permute(feat, sym);
         }
         if let Some(g) = &self.gcc {
-            return g.geometry.permute(feat, g.segments, sym);
+            return g.permute(feat, sym);
         }
         if !self.supports_symmetry() || sym.perm.len() != self.mics {
             return feat.to_vec();
@@ -290,6 +301,48 @@ mod tests {
         let v = f.compute(&x, &mut Stft::new());
         assert_eq!(v.len(), s.len());
         assert!(v.iter().all(|x| x.is_finite() && x.abs() <= 1.0 + 1e-4));
+    }
+
+    #[test]
+    fn gcc_with_levels_has_a_row_per_mic_and_permutes_exactly() {
+        let l = Layout::square4(0.12, 1.0);
+        let c = FeatureConfig {
+            mic_level_bands: 12,
+            ..cfg(FeatureKind::GccPhat)
+        };
+        let f = Featurizer::new(&c, 4, Some(&l)).unwrap();
+        let s = f.shape();
+        assert_eq!((s.mics, s.bins, s.frames), (6 + 4, 93, 8));
+        let x: Vec<Vec<f32>> = (0..4)
+            .map(|m| {
+                (0..CLIP_SAMPLES)
+                    .map(|n| {
+                        let burst = if (20_000..21_000).contains(&n) {
+                            1.0 + m as f32
+                        } else {
+                            0.1
+                        };
+                        burst * ((((n * 7919 + m * 31) % 997) as f32 / 997.0) - 0.5)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut stft = Stft::new();
+        let base = f.compute(&x, &mut stft);
+        assert_eq!(base.len(), s.len());
+        // The level rows carry something (mic 3 is the loudest in the burst).
+        let row = s.bins * s.frames;
+        assert!(base[9 * row..].iter().any(|v| *v > 0.1));
+        for sym in find_symmetries(&l) {
+            let direct = f.compute(&sym.permute(&x), &mut stft);
+            let moved = f.permute(&base, &sym);
+            let err = direct
+                .iter()
+                .zip(&moved)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f32::max);
+            assert!(err < 1e-3, "{sym:?}: {err}");
+        }
     }
 
     #[test]

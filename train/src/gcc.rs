@@ -18,6 +18,7 @@
 
 use crate::features::{N_BINS, N_FFT, Stft, n_frames};
 use crate::layout::Layout;
+use crate::levels::MicLevels;
 use crate::symmetry::Symmetry;
 use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
@@ -185,12 +186,31 @@ pub struct GccSegments {
     pub geometry: PairGeometry,
     /// Time segments per clip (≥ 1).
     pub segments: usize,
+    /// Per-mic transient band levels appended as one row per mic after the pairs
+    /// (`features.mic_level_bands`; bands fill the first lags of the row, the rest are 0).
+    pub levels: Option<MicLevels>,
 }
 
 impl GccSegments {
+    /// Rows of the map: pairs, then one per mic with levels.
+    pub fn rows(&self) -> usize {
+        self.geometry.pairs.len() + self.levels.as_ref().map_or(0, |l| l.mics)
+    }
+
     /// Floats per clip.
     pub fn len(&self) -> usize {
-        self.geometry.pairs.len() * self.geometry.lags() * self.segments
+        self.rows() * self.geometry.lags() * self.segments
+    }
+
+    /// The features of the clip whose channels were permuted by `sym`, from those of the clip:
+    /// pairs re-paired ([`PairGeometry::permute`]), level rows moved with their mic.
+    pub fn permute(&self, feat: &[f32], sym: &Symmetry) -> Vec<f32> {
+        let split = self.geometry.pairs.len() * self.geometry.lags() * self.segments;
+        let mut out = self.geometry.permute(&feat[..split], self.segments, sym);
+        if let Some(l) = &self.levels {
+            out.extend(l.permute(&feat[split..], sym));
+        }
+        out
     }
 
     /// Whether the feature is empty (one mic: no pair).
@@ -225,7 +245,7 @@ impl GccSegments {
         }
         let s = self.segments.max(1);
         let lags = g.lags();
-        let mut out = vec![0.0f32; g.pairs.len() * lags * s];
+        let mut out = vec![0.0f32; self.rows() * lags * s];
         for seg in 0..s {
             let (lo, hi) = (seg * t / s, ((seg + 1) * t / s).max(seg * t / s + 1).min(t));
             let wsum: f64 = energy[lo..hi].iter().sum();
@@ -237,6 +257,16 @@ impl GccSegments {
                     let row = &per_frame[(p * lags + q) * t..(p * lags + q + 1) * t];
                     let v: f64 = (lo..hi).map(|f| energy[f] * row[f] as f64).sum();
                     out[(p * lags + q) * s + seg] = (v / wsum) as f32;
+                }
+            }
+        }
+        if let Some(l) = &self.levels {
+            let v = l.compute(&spectra, t, s);
+            let (nb, base) = (l.bands.len().min(lags), g.pairs.len() * lags * s);
+            for m in 0..l.mics {
+                for b in 0..nb {
+                    let (src, dst) = ((m * l.bands.len() + b) * s, base + (m * lags + b) * s);
+                    out[dst..dst + s].copy_from_slice(&v[src..src + s]);
                 }
             }
         }

@@ -33,6 +33,7 @@ pub mod features;
 pub mod featurizer;
 pub mod gcc;
 pub mod layout;
+pub mod levels;
 pub mod model;
 
 pub use error::{Error, Result};

@@ -151,6 +151,7 @@ mod tests {
         let g = GccSegments {
             geometry: PairGeometry::from_layout(l, 44_100.0, 343.0),
             segments: 2,
+            levels: None,
         };
         SrpMap::new(g, l, 72, 343.0)
     }

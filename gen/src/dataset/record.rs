@@ -81,6 +81,10 @@ pub struct RecordingInfo {
     /// diffuse field).
     #[serde(default)]
     pub room_sources: Vec<String>,
+    /// The room's Sabine reverberation time per octave band (s; 125 Hz … 8 kHz, sim's
+    /// `OCTAVE_BANDS_HZ`), with the robot at its start pose: for studies by T60.
+    #[serde(default)]
+    pub rt60_s: Vec<f64>,
     /// The `emptycond` key its clips point to.
     pub emptycond: String,
     /// Which noise source was used (`synth` or a recorded file name).

@@ -281,6 +281,9 @@ impl Renderer {
         // --- the person -------------------------------------------------------------------
         let mut info = RecordingInfo {
             scene_id: ctx.scene_id.clone(),
+            rt60_s: sneak_sim::rt60::sabine(&scene.sim_room(scene.robot_pose_at(0.0)), cfg.c_m_s)
+                .0
+                .to_vec(),
             emptycond: emptycond_key(&cfg.date, &rec.room_name, robot_state),
             ..RecordingInfo::default()
         };

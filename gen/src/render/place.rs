@@ -49,9 +49,6 @@ impl Renderer {
                 .map(|(az, ccw)| ([az - 2.0, az + 2.0], ccw)),
             _ => None,
         };
-        let waypoints = cfg
-            .placement
-            .waypoints_from(sector.map(|s| s.0), sector.map(|s| s.1));
         let mut last_err = None;
         let mut fallback = None;
         for t in 0..tries {
@@ -78,21 +75,30 @@ impl Renderer {
             } else {
                 derive(cfg.seed, Stream::Recording, &[idx, 3, t])
             };
-            match plan_walk_with(
-                &scene,
-                style,
-                rec.length_s,
-                &cfg.walk,
-                &waypoints,
-                walk_seed,
-                idx,
-            ) {
+            let plan = |sector: Option<([f64; 2], bool)>| {
+                let waypoints = cfg
+                    .placement
+                    .waypoints_from(sector.map(|s| s.0), sector.map(|s| s.1));
+                plan_walk_with(
+                    &scene,
+                    style,
+                    rec.length_s,
+                    &cfg.walk,
+                    &waypoints,
+                    walk_seed,
+                    idx,
+                )
+            };
+            match plan(sector) {
                 // A walk whose start sector was blocked (a wall beside the robot) started
                 // elsewhere: another pose keeps the bucket's starts stratified.
                 Ok(walk) if t + 1 < tries && !starts_in(&scene, &walk, sector.map(|s| s.0)) => {
                     fallback.get_or_insert((scene, walk));
                 }
-                Ok(walk) => return Ok((scene, Some(walk))),
+                Ok(walk) => {
+                    let walk = centre_on_slot(&scene, walk, sector, rec.length_s, plan);
+                    return Ok((scene, Some(walk)));
+                }
                 Err(e) => last_err = Some(e),
             }
         }
@@ -132,6 +138,57 @@ impl Renderer {
     }
 }
 
+/// Re-plans [`centre_on_slot`] may try.
+const RECENTRE_TRIES: usize = 6;
+
+/// The walk re-planned so that the person stands at the stratified slot at the take's middle
+/// (`length_s / 2`, the mean of its clip-centre label times), not at its start.
+///
+/// A walker circling at distance r and speed v turns v/r rad/s, so the label times sit
+/// ≈ v·T/(2r) past the start — 20–90° for a 2.5-s take, varying with the drawn distance, and
+/// walls turn walks round. That offset, random per take, jitters each stratified direction.
+/// Re-planning with the start sector moved back by the measured offset, same seed (so, walls
+/// apart, the same walk turned about the robot), up to [`RECENTRE_TRIES`] times, keeps the walk
+/// that starts in its sector and lands nearest the slot (median miss 4°, from 20–80°). Over
+/// seeds 1–8 of the default preset this cut the spread of the per-bucket constant-front error
+/// from ±4.8° to ±3.9° (`docs/realism.md`); the rest is the walks' own shapes. `plan` plans a
+/// walk for a sector.
+fn centre_on_slot<E>(
+    scene: &Scene,
+    walk: Walk,
+    sector: Option<([f64; 2], bool)>,
+    length_s: f64,
+    plan: impl Fn(Option<([f64; 2], bool)>) -> std::result::Result<Walk, E>,
+) -> Walk {
+    let Some(([lo, hi], ccw)) = sector else {
+        return walk;
+    };
+    let slot = 0.5 * (lo + hi);
+    let mid = 0.5 * length_s;
+    let miss = |w: &Walk| {
+        let az = scene
+            .robot_pose_at(mid)
+            .azimuth_of(w.position_at(mid))
+            .to_degrees();
+        (az - slot + 180.0).rem_euclid(360.0) - 180.0
+    };
+    let mut d = miss(&walk);
+    let (mut best, mut best_miss, mut shift) = (walk, d.abs(), 0.0);
+    for _ in 0..RECENTRE_TRIES {
+        shift = (shift + d + 180.0).rem_euclid(360.0) - 180.0;
+        let moved = Some(([lo - shift, hi - shift], ccw));
+        let Ok(w) = plan(moved) else { break };
+        d = miss(&w);
+        if starts_in(scene, &w, moved.map(|s| s.0)) && d.abs() < best_miss {
+            (best, best_miss) = (w, d.abs());
+        }
+        if best_miss < 5.0 {
+            break;
+        }
+    }
+    best
+}
+
 /// Whether the walk starts inside `sector` (robot-frame degrees; `None`: anywhere).
 fn starts_in(scene: &Scene, walk: &Walk, sector: Option<[f64; 2]>) -> bool {
     let Some([lo, hi]) = sector else {
@@ -140,7 +197,6 @@ fn starts_in(scene: &Scene, walk: &Walk, sector: Option<[f64; 2]>) -> bool {
     let az = scene
         .robot_pose_at(0.0)
         .azimuth_of(walk.position_at(0.0))
-        .to_degrees()
-        .rem_euclid(360.0);
-    (lo..hi).contains(&az) || (lo..hi).contains(&(az + 360.0))
+        .to_degrees();
+    (az - lo).rem_euclid(360.0) < hi - lo
 }
