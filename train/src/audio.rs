@@ -9,6 +9,8 @@ use std::path::Path;
 
 /// The sample rate of the Robot Kidnapper layout, Hz.
 pub const SAMPLE_RATE: u32 = 44_100;
+/// Samples per clip (1.0 s at 44.1 kHz).
+pub const CLIP_SAMPLES: usize = 44_100;
 /// Target RMS of the original's `normalize` (0.02).
 pub const TARGET_RMS: f32 = 0.02;
 /// RMS floor of the original's `normalize` (1e-4).

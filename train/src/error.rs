@@ -104,6 +104,15 @@ pub enum Error {
         /// What writes it, or what to do instead.
         hint: String,
     },
+    /// The run a fine-tuning run starts from could not be read (its config, for the defaults).
+    #[error("reading the init run {init}")]
+    InitRun {
+        /// The init run folder.
+        init: PathBuf,
+        /// Why.
+        #[source]
+        source: Box<Error>,
+    },
     /// Plotting failed.
     #[error("{path}: plot error: {msg}")]
     Plot {

@@ -425,7 +425,7 @@ pub fn evaluate(
     drop_last: bool,
 ) -> Result<EvalReport> {
     let device = crate::backend::device();
-    let loaded = crate::training::load_run(run, &device)?;
+    let loaded = crate::run::load_run(run, &device)?;
     let mut dcfg = loaded.config.data.clone();
     dcfg.data_dir = data.data_dir.clone();
     dcfg.empty_dir = data.empty_dir.clone();

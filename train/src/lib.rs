@@ -2,14 +2,16 @@
 //! Robot Kidnapper layout (the method of "The Un-Kidnappable Robot", ICRA 2024).
 //!
 //! It reads what `sneak-gen` writes (or the recorded dataset) from disk and does not depend on
-//! it. The flow, one module per stage:
+//! it; only the opt-in feature `ablate` (module `ablate`, off by default) links the generator to
+//! render its paired datasets. The flow, one module per stage:
 //! * [`data`]: `data.csv` reader, leave-rooms-out [`data::split`], background profiles,
 //!   empty-room augmentation, [`data::ClipSet`] and the background [`data::Loader`];
 //! * [`features`]: the original's STFT features (and our `logmag-ipd` set); [`gcc`]: GCC-PHAT;
 //!   [`featurizer`]: a feature kind bound to the rig; [`symmetry`]: the layout's symmetries;
 //! * [`model`]: [`model::NetSpec`] → [`model::Net`] (`paper`, `small` or `compact`);
 //! * [`loss`]: the original's losses; [`training`]: [`training::train`] / [`training::pretrain`];
-//!   [`finetune`], [`cv`];
+//!   [`finetune`], [`cv`]; [`run`]: the run folder on disk (written by training, read by eval
+//!   and predict);
 //! * [`eval`]: [`eval::EvalReport`] (the paper's tables); [`baselines`]: Table I baselines;
 //!   [`compare`]: runs and baselines side by side; [`plot`]: the PNGs;
 //! * [`predict`]: sliding-window inference; [`bench`]: throughput; [`fixture`]: a synthetic
@@ -48,6 +50,7 @@ pub mod fixture;
 pub mod loss;
 pub mod plot;
 pub mod predict;
+pub mod run;
 pub mod srp;
 pub mod symmetry;
 pub mod training;

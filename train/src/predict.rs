@@ -8,7 +8,6 @@ use crate::audio;
 use crate::data::{CLIP_SAMPLES, profile_of_recording};
 use crate::error::{Error, Result};
 use crate::features::Stft;
-use crate::training;
 use burn::module::Module;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -68,7 +67,7 @@ fn sigmoid(x: f32) -> f64 {
 /// Runs a saved run over `wav`.
 pub fn predict_file(run: &Path, wav: &Path, opts: &PredictOptions) -> Result<PredictResult> {
     let device = crate::backend::device();
-    let loaded = training::load_run(run, &device)?;
+    let loaded = crate::run::load_run(run, &device)?;
     let net = loaded.net.valid();
     let feat = loaded.featurizer()?;
     let a = audio::read_wav(wav)?;

@@ -1,6 +1,6 @@
 //! The two charts of the comparison figure: MAE per bucket and MAE per epoch.
 
-use super::compare::{CompareSeries, SeriesKind, chart_buckets, colour, fill};
+use super::series::{CompareSeries, SeriesKind, chart_buckets, colour, fill};
 use super::curves::{chance_line, epoch_axis, mae_mesh};
 use super::{CHANCE_DEG, DrawResult, LABEL_PX, TITLE_PX, best};
 use plotters::coord::Shift;

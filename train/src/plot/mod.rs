@@ -8,8 +8,10 @@
 mod compare;
 mod compare_panels;
 mod curves;
+mod series;
 
-pub use compare::{COMPARE_SIZE, CompareSeries, SeriesKind, chart_buckets, draw_compare};
+pub use compare::{COMPARE_SIZE, draw_compare};
+pub use series::{CompareSeries, SeriesKind, chart_buckets};
 pub use curves::{CURVES_SIZE, draw_curves, write_png};
 
 use crate::error::{Error, Result};

@@ -19,7 +19,7 @@ each series' overall and best MAE) and the same numbers as a Markdown table besi
 Example:\n  \
 sneak-train compare runs/a runs/b runs/c --baselines data/synth --out runs/compare.png"
 )]
-pub struct CompareArgs {
+pub struct Args {
     /// Run folders (each with eval.json; metrics.csv for its curve).
     #[arg(required = true, num_args = 1.., value_name = "RUN")]
     runs: Vec<PathBuf>,
@@ -38,7 +38,7 @@ pub struct CompareArgs {
 }
 
 /// Runs the subcommand.
-pub fn run(a: CompareArgs) -> Result<()> {
+pub fn run(a: Args) -> Result<()> {
     let c = compare::compare(&CompareOptions {
         runs: a.runs,
         baselines: a.baselines,

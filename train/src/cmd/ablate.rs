@@ -22,7 +22,7 @@ and runs in OUT/runs/<row>/ are reused by a rerun with the same settings.\n\n\
 Example (the paper's 1/2/4-mic and component ablation, a few minutes on 2 cores):\n  \
 sneak-train ablate --layouts mono,front2,stretch4 --factors backsub,aug --budget tiny --out runs/ablate"
 )]
-pub struct AblateArgs {
+pub struct Args {
     /// Layouts, comma-separated: sneak-gen presets (stretch4, front2, mono, tetra4, line4, circle8, …) or layout TOML files.
     #[arg(
         long,
@@ -67,7 +67,7 @@ pub struct AblateArgs {
 }
 
 /// Runs `ablate`.
-pub fn run(a: AblateArgs) -> Result<()> {
+pub fn run(a: Args) -> Result<()> {
     let budget = Budget::parse(&a.budget)?;
     let layouts: Vec<&str> = a
         .layouts

@@ -1,0 +1,172 @@
+//! The workspace's dependency graph is the one docs/ARCHITECTURE.md draws: read from
+//! `cargo metadata` (offline, no resolution), every workspace crate depends on exactly the
+//! workspace crates listed here, the optional ones only through the named feature, and no
+//! dev- or build-dependency points between workspace crates. Adding a dependency that goes the
+//! wrong way (sim on scenes, train on the generator outside `ablate`, …) fails this test; a
+//! deliberate change updates the table here and the drawing in ARCHITECTURE.md together.
+
+use serde_json::Value;
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+use std::process::Command;
+
+/// (crate, [(workspace dependency, the feature that enables it; None = always)]).
+const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
+    ("sneak-sim", &[]),
+    ("sneak-scenes", &[("sneak-sim", None)]),
+    ("sneak-footsteps", &[("sneak-scenes", None)]),
+    ("sneak-plot", &[]),
+    (
+        "sneak-gen",
+        &[
+            ("sneak-sim", None),
+            ("sneak-scenes", None),
+            ("sneak-footsteps", None),
+            ("sneak-plot", None),
+        ],
+    ),
+    (
+        "sneak-train",
+        &[("sneak-plot", None), ("sneak-gen", Some("ablate"))],
+    ),
+    (
+        "sneak-tests",
+        &[
+            ("sneak-sim", None),
+            ("sneak-scenes", None),
+            ("sneak-footsteps", None),
+            ("sneak-gen", None),
+            ("sneak-train", None),
+        ],
+    ),
+];
+
+/// `cargo metadata --format-version 1 --no-deps --offline` of the workspace.
+fn metadata() -> Value {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml");
+    let out = Command::new(env!("CARGO"))
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--offline",
+        ])
+        .arg("--manifest-path")
+        .arg(&manifest)
+        .output()
+        .expect("running cargo metadata");
+    assert!(
+        out.status.success(),
+        "cargo metadata failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("cargo metadata prints JSON")
+}
+
+fn packages(m: &Value) -> BTreeMap<String, &Value> {
+    m["packages"]
+        .as_array()
+        .expect("packages")
+        .iter()
+        .map(|p| (p["name"].as_str().expect("name").to_string(), p))
+        .collect()
+}
+
+/// The feature of `pkg` that enables the optional dependency `dep` (`dep:NAME` or `NAME` in
+/// its list); panics unless exactly one does.
+fn enabling_feature(pkg: &Value, dep: &str) -> String {
+    let features = pkg["features"].as_object().expect("features");
+    let on: Vec<&String> = features
+        .iter()
+        .filter(|(_, list)| {
+            list.as_array().expect("feature list").iter().any(|f| {
+                let f = f.as_str().unwrap_or("");
+                f == format!("dep:{dep}") || f == dep
+            })
+        })
+        .map(|(name, _)| name)
+        .collect();
+    assert_eq!(
+        on.len(),
+        1,
+        "{}: optional {dep} should be enabled by exactly one feature, found {on:?}",
+        pkg["name"]
+    );
+    on[0].clone()
+}
+
+#[test]
+fn workspace_crates_depend_on_each_other_as_architecture_md_draws() {
+    let m = metadata();
+    let pkgs = packages(&m);
+    let members: BTreeSet<&str> = pkgs.keys().map(String::as_str).collect();
+    let expected_members: BTreeSet<&str> = EXPECTED.iter().map(|(n, _)| *n).collect();
+    assert_eq!(
+        members, expected_members,
+        "the workspace's crates are not the ones this test (and ARCHITECTURE.md) knows"
+    );
+    for (name, want) in EXPECTED {
+        let pkg = pkgs[*name];
+        let mut normal = BTreeMap::new();
+        for d in pkg["dependencies"].as_array().expect("dependencies") {
+            let dep = d["name"].as_str().expect("dependency name");
+            if !members.contains(dep) {
+                continue;
+            }
+            let kind = d["kind"].as_str();
+            assert!(
+                kind.is_none(),
+                "{name} has a {} dependency on the workspace crate {dep}: only normal \
+                 dependencies may point between workspace crates",
+                kind.unwrap_or("?")
+            );
+            let feature = d["optional"]
+                .as_bool()
+                .unwrap_or(false)
+                .then(|| enabling_feature(pkg, dep));
+            normal.insert(dep.to_string(), feature);
+        }
+        let want: BTreeMap<String, Option<String>> = want
+            .iter()
+            .map(|(d, f)| (d.to_string(), f.map(str::to_string)))
+            .collect();
+        assert_eq!(
+            normal, want,
+            "{name}'s workspace dependencies (name → enabling feature) differ from \
+             docs/ARCHITECTURE.md"
+        );
+    }
+}
+
+#[test]
+fn the_trainer_builds_without_the_generator_by_default_and_the_workspace_tests_ablate() {
+    let m = metadata();
+    let pkgs = packages(&m);
+    let train = pkgs["sneak-train"];
+    let default: Vec<&str> = train["features"]["default"]
+        .as_array()
+        .map(|v| v.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_default();
+    assert!(
+        !default.contains(&"ablate"),
+        "sneak-train's default features {default:?} must not link the generator"
+    );
+    // `cargo test --workspace` unifies features: the tests crate switching `ablate` on is what
+    // builds and runs the trainer's ablate tests there.
+    let tests = pkgs["sneak-tests"];
+    let dep = tests["dependencies"]
+        .as_array()
+        .expect("dependencies")
+        .iter()
+        .find(|d| d["name"] == "sneak-train" && d["kind"].is_null())
+        .expect("sneak-tests depends on sneak-train");
+    let features: Vec<&str> = dep["features"]
+        .as_array()
+        .map(|v| v.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_default();
+    assert!(
+        features.contains(&"ablate"),
+        "sneak-tests must enable sneak-train/ablate (found {features:?})"
+    );
+}

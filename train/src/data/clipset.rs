@@ -1,0 +1,283 @@
+//! [`ClipSet`]: one split side made ready for batching (background profiles, augmentation,
+//! layout symmetries, a feature cache), and the [`Item`]s it prepares.
+
+use super::profile::mean_into;
+use super::{AugBank, CLIP_SAMPLES, Clip, profile_of_recording, read_clip};
+use crate::audio;
+use crate::config::DataConfig;
+use crate::error::{Error, Result};
+use crate::features::{FeatureShape, Stft};
+use crate::featurizer::Featurizer;
+use crate::symmetry::Symmetry;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use std::collections::{BTreeMap, HashMap};
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+
+/// A split side made ready for batching: profiles computed, augmentation loaded, feature cache.
+pub struct ClipSet {
+    /// Dataset root.
+    pub data_dir: PathBuf,
+    /// The clips.
+    pub clips: Vec<Clip>,
+    /// The features, bound to the rig.
+    pub featurizer: Featurizer,
+    /// Layout symmetries drawn for augmentation (empty: none; training side only).
+    pub symmetries: Vec<Symmetry>,
+    /// Symmetries predictions on this set are averaged over (`model.symmetrize`; empty: none).
+    pub tta: Vec<Symmetry>,
+    /// Per-clip feature shape.
+    pub shape: FeatureShape,
+    /// Background profile per `emptycond` key.
+    pub profiles: HashMap<String, Arc<Vec<f32>>>,
+    /// Augmentation (training side only).
+    pub aug: Option<Arc<AugBank>>,
+    /// Augmentation probability and weight.
+    pub aug_prob: f32,
+    /// Augmentation mixing weight.
+    pub aug_w: f32,
+    cache: Mutex<(HashMap<usize, Arc<Vec<f32>>>, usize)>,
+    cache_budget: usize,
+}
+
+/// One prepared example.
+#[derive(Clone, Debug)]
+pub struct Item {
+    /// Features `[mic][ch][bin][frame]`.
+    pub spec: Arc<Vec<f32>>,
+    /// Background profile, same layout.
+    pub profile: Arc<Vec<f32>>,
+    /// Index into the set's clips.
+    pub index: usize,
+    /// The angle label (rad, [0, 2π)), mapped by the symmetry the item was augmented with.
+    pub theta: f32,
+}
+impl ClipSet {
+    /// Prepares `clips` (one split side). `augment` loads `empty_aug.csv` when `cfg.empty_aug`.
+    pub fn new(
+        cfg: &DataConfig,
+        clips: Vec<Clip>,
+        featurizer: &Featurizer,
+        symmetries: Vec<Symmetry>,
+        augment: bool,
+    ) -> Result<ClipSet> {
+        let mics = featurizer.mics;
+        let shape = featurizer.shape();
+        let empty_dir = cfg.empty_dir();
+        let mut keys: Vec<String> = clips.iter().map(|c| c.emptycond.clone()).collect();
+        keys.sort();
+        keys.dedup();
+        let mut sorted_paths: Vec<&str> = clips.iter().map(|c| c.path.as_str()).collect();
+        sorted_paths.sort();
+        let n_clips = ((cfg.profile_seconds * 4.0 / cfg.subsample_empty as f32) as usize).max(1);
+        let mut profiles = HashMap::new();
+        for key in keys {
+            let prof = if key.contains("emptycond") {
+                let p = empty_dir.join(format!("{key}.wav"));
+                let a = audio::read_wav(&p)?;
+                if a.n_channels() != mics {
+                    return Err(Error::WavShape {
+                        path: p,
+                        what: format!("{} channels, the dataset has {mics}", a.n_channels()),
+                    });
+                }
+                let n = a.len() / CLIP_SAMPLES;
+                if n == 0 {
+                    return Err(Error::WavShape {
+                        path: p,
+                        what: "shorter than 1 s".into(),
+                    });
+                }
+                profile_of_recording(&a, n, featurizer)
+            } else {
+                let chosen: Vec<&str> = sorted_paths
+                    .iter()
+                    .filter(|p| !key.is_empty() && p.contains(key.as_str()))
+                    .take(n_clips)
+                    .copied()
+                    .collect();
+                if chosen.is_empty() {
+                    return Err(Error::Empty(format!(
+                        "emptycond key {key:?}: no `emptycond` in the name and no clip of this split contains it, so no background profile"
+                    )));
+                }
+                let maps = chosen
+                    .par_iter()
+                    .map_init(Stft::new, |stft, p| {
+                        Ok(featurizer.compute(&read_clip(&cfg.data_dir, p)?.channels, stft))
+                    })
+                    .collect::<Result<Vec<_>>>()?;
+                let mut acc = vec![0.0; shape.len()];
+                for m in &maps {
+                    mean_into(&mut acc, m, maps.len());
+                }
+                acc
+            };
+            profiles.insert(key, Arc::new(prof));
+        }
+        let aug = if augment && cfg.empty_aug && cfg.empty_aug_prob > 0.0 {
+            let b = AugBank::load(&empty_dir, featurizer)?;
+            if b.is_none() {
+                eprintln!(
+                    "note: {} has no empty_aug.csv; empty-room augmentation is off",
+                    empty_dir.display()
+                );
+            }
+            b.map(Arc::new)
+        } else {
+            None
+        };
+        Ok(ClipSet {
+            data_dir: cfg.data_dir.clone(),
+            clips,
+            featurizer: featurizer.clone(),
+            symmetries: if augment { symmetries } else { Vec::new() },
+            tta: Vec::new(),
+            shape,
+            profiles,
+            aug,
+            aug_prob: cfg.empty_aug_prob,
+            aug_w: cfg.empty_w,
+            cache: Mutex::new((HashMap::new(), 0)),
+            cache_budget: cfg.cache_mb * 1024 * 1024,
+        })
+    }
+
+    /// The set with predictions averaged over `tta` (see [`ClipSet::tta`]).
+    pub fn with_tta(mut self, tta: Vec<Symmetry>) -> Self {
+        self.tta = tta;
+        self
+    }
+
+    /// Number of clips.
+    pub fn len(&self) -> usize {
+        self.clips.len()
+    }
+    /// True when there are no clips.
+    pub fn is_empty(&self) -> bool {
+        self.clips.is_empty()
+    }
+
+    /// n_empty / n_person of these clips.
+    pub fn empty_person_ratio(&self) -> f32 {
+        let p = self.clips.iter().filter(|c| c.person).count();
+        if p == 0 {
+            1.0
+        } else {
+            (self.clips.len() - p) as f32 / p as f32
+        }
+    }
+
+    /// Prepares clip `i`. `aug_seed` (training) draws the augmentation decision and the
+    /// empty excerpt from a ChaCha8 stream seeded by it, and the layout symmetry from a second
+    /// one, so results do not depend on threads.
+    pub fn item(&self, i: usize, aug_seed: Option<u64>, stft: &mut Stft) -> Result<Item> {
+        let clip = &self.clips[i];
+        let (spec, profile) = self.features(i, aug_seed, stft)?;
+        let mut item = Item {
+            spec,
+            profile,
+            index: i,
+            theta: clip.theta,
+        };
+        if let (Some(seed), false) = (aug_seed, self.symmetries.is_empty()) {
+            // A stream of its own: switching symmetries on leaves the empty-room draws as they were.
+            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5A4D_4D45_5452_5953);
+            let sym = &self.symmetries[rng.random_range(0..self.symmetries.len())];
+            if !sym.is_identity() {
+                item.spec = Arc::new(self.featurizer.permute(&item.spec, sym));
+                item.profile = Arc::new(self.featurizer.permute(&item.profile, sym));
+                if clip.person {
+                    let t = sym.transform.map_azimuth(f64::from(clip.theta));
+                    item.theta = (t.rem_euclid(std::f64::consts::TAU) as f32)
+                        .min(std::f32::consts::TAU.next_down());
+                }
+            }
+        }
+        Ok(item)
+    }
+
+    /// Clip `i`'s (features, background profile), with empty-room augmentation when drawn.
+    fn features(
+        &self,
+        i: usize,
+        aug_seed: Option<u64>,
+        stft: &mut Stft,
+    ) -> Result<(Arc<Vec<f32>>, Arc<Vec<f32>>)> {
+        let clip = &self.clips[i];
+        let room_profile = self
+            .profiles
+            .get(&clip.emptycond)
+            .cloned()
+            .ok_or_else(|| Error::Empty(format!("no profile for key {:?}", clip.emptycond)))?;
+        if let (Some(seed), Some(bank)) = (aug_seed, self.aug.as_ref()) {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            if rng.random::<f32>() < self.aug_prob {
+                let j = rng.random_range(0..bank.files.len());
+                let (path, len) = &bank.files[j];
+                let s = rng.random_range(20..len.saturating_sub(2).max(21));
+                let mut e = audio::read_wav_range(path, s * CLIP_SAMPLES, Some(CLIP_SAMPLES))?
+                    .window(0, CLIP_SAMPLES);
+                let mut a = read_clip(&self.data_dir, &clip.path)?;
+                audio::normalize_rms(&mut a.channels);
+                audio::normalize_rms(&mut e.channels);
+                let w = self.aug_w;
+                for (ca, ce) in a.channels.iter_mut().zip(&e.channels) {
+                    for (x, y) in ca.iter_mut().zip(ce) {
+                        *x = (1.0 - w) * *x + w * y;
+                    }
+                }
+                let spec = self.featurizer.compute(&a.channels, stft);
+                let bp = &bank.profiles[j];
+                let profile: Vec<f32> = room_profile
+                    .iter()
+                    .zip(bp.iter())
+                    .map(|(r, b)| (1.0 - w) * r + w * b)
+                    .collect();
+                return Ok((Arc::new(spec), Arc::new(profile)));
+            }
+        }
+        if let Some(s) = self
+            .cache
+            .lock()
+            .map_err(|_| Error::Numeric("cache poisoned".into()))?
+            .0
+            .get(&i)
+        {
+            return Ok((s.clone(), room_profile));
+        }
+        let a = read_clip(&self.data_dir, &clip.path)?;
+        if a.n_channels() != self.featurizer.mics {
+            return Err(Error::WavShape {
+                path: self.data_dir.join(&clip.path).join("audio.wav"),
+                what: format!(
+                    "{} channels, the dataset has {}",
+                    a.n_channels(),
+                    self.featurizer.mics
+                ),
+            });
+        }
+        let spec = Arc::new(self.featurizer.compute(&a.channels, stft));
+        let mut g = self
+            .cache
+            .lock()
+            .map_err(|_| Error::Numeric("cache poisoned".into()))?;
+        let bytes = spec.len() * 4;
+        if g.1 + bytes <= self.cache_budget {
+            g.1 += bytes;
+            g.0.insert(i, spec.clone());
+        }
+        Ok((spec, room_profile))
+    }
+
+    /// Bucket counts, for reports.
+    pub fn bucket_counts(&self) -> BTreeMap<String, usize> {
+        let mut m = BTreeMap::new();
+        for c in &self.clips {
+            *m.entry(c.meta.bucket()).or_insert(0) += 1;
+        }
+        m
+    }
+}

@@ -1,0 +1,98 @@
+//! Parameter counts, size bounds and output shapes of the networks.
+
+use super::*;
+use crate::features::FeatureKind;
+use burn::tensor::{Device, Tensor};
+
+fn spec(kind: ModelKind, mics: usize) -> NetSpec {
+    NetSpec::stft(
+        ModelConfig {
+            kind,
+            ..Default::default()
+        },
+        mics,
+        FeatureKind::Paper.channels(),
+    )
+}
+
+#[test]
+fn paper_parameter_count_is_the_originals() {
+    let net = spec(ModelKind::Paper, 4).init(&Device::flex());
+    assert_eq!(trainable_params(&net), 8_374_472);
+    let parts: usize = net.parts().iter().map(|p| p.1).sum();
+    assert_eq!(parts, 8_374_472);
+    let mut no_bs = spec(ModelKind::Paper, 4);
+    no_bs.model.background_sub = false;
+    assert_eq!(trainable_params(&no_bs.init(&Device::flex())), 8_366_404);
+}
+
+#[test]
+fn the_size_estimate_is_close_and_corrupt_specs_are_refused_before_allocating() {
+    for (kind, m) in [
+        (ModelKind::Paper, 4),
+        (ModelKind::Small, 4),
+        (ModelKind::Small, 1),
+    ] {
+        let s = spec(kind, m);
+        s.validate().unwrap();
+        let n = trainable_params(&s.init(&Device::flex())) as f64;
+        let e = s.estimated_params();
+        assert!(
+            (e / n - 1.0).abs() < 0.05,
+            "{kind:?} {m} mics: estimate {e}, actual {n}"
+        );
+    }
+    // Found by sneak-fuzz (checkpoint target): a net.json with a huge width made
+    // load_run allocate 38 GB and abort.
+    let mut s = spec(ModelKind::Small, 4);
+    s.model.small_widths = vec![32, 100_000, 64];
+    let e = s.validate().unwrap_err().to_string();
+    assert!(e.contains("small_widths[1]") && e.contains("100000"), "{e}");
+    s.model.small_widths = vec![4096; 16];
+    let e = s.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("estimated parameters") && e.contains("MAX_PARAMS"),
+        "{e}"
+    );
+    let mut s = spec(ModelKind::Paper, 64);
+    s.model.spec_feat_nc = 4096;
+    assert!(s.validate().unwrap_err().to_string().contains("MAX_PARAMS"));
+    for bad in [0, 65, usize::MAX] {
+        let s = spec(ModelKind::Small, bad);
+        assert!(s.validate().unwrap_err().to_string().contains("mics"));
+    }
+    let mut s = spec(ModelKind::Paper, 4);
+    s.model.dilations = vec![2, 0];
+    assert!(
+        s.validate()
+            .unwrap_err()
+            .to_string()
+            .contains("dilations[1]")
+    );
+}
+
+#[test]
+fn small_is_well_under_a_million() {
+    for m in [1, 2, 4, 8] {
+        let n = trainable_params(&spec(ModelKind::Small, m).init(&Device::flex()));
+        assert!(n < 1_000_000 && n > 10_000, "{m} mics: {n}");
+    }
+}
+
+#[test]
+fn output_shapes() {
+    let d = Device::flex();
+    for (kind, m, b) in [(ModelKind::Small, 3, 2), (ModelKind::Paper, 2, 1)] {
+        let net = spec(kind, m).init(&d).valid();
+        let x = Tensor::<5>::random(
+            [b, m, 2, 257, 345],
+            burn::tensor::Distribution::Normal(0.0, 1.0),
+            &d,
+        );
+        let o = net.forward(x.clone(), x);
+        assert_eq!(o.sin.dims(), [b]);
+        assert_eq!(o.presence.dims(), [b]);
+        let s: Vec<f32> = o.sin.into_data().try_to_vec::<f32>().unwrap();
+        assert!(s.iter().all(|v| v.abs() <= 1.0 && v.is_finite()));
+    }
+}

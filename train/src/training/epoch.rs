@@ -1,0 +1,136 @@
+//! One training epoch: the batches of the epoch's order through the network and Adam, with
+//! a progress bar, summed into an [`EpochRow`] (test columns left NaN for the caller).
+
+use super::State;
+use crate::config::ExperimentConfig;
+use crate::data::{self, ClipSet, Loader};
+use crate::error::{Error, Result};
+use crate::eval;
+use crate::loss;
+use crate::model::Net;
+use crate::plot::EpochRow;
+use burn::optim::{GradientsParams, ModuleOptimizer};
+use burn::tensor::{Device, Tensor};
+use std::sync::Arc;
+use std::time::Instant;
+
+/// What stays the same from epoch to epoch.
+pub(super) struct Epochs<'a> {
+    /// The run's config (`optim` schedule, `loss` weights).
+    pub cfg: &'a ExperimentConfig,
+    /// The training side.
+    pub set: &'a Arc<ClipSet>,
+    /// The training device (autodiff).
+    pub device: &'a Device,
+    /// Presence pos_weight.
+    pub pos_weight: f32,
+    /// Draw a progress bar (stderr is a terminal and progress is wanted).
+    pub tty: bool,
+}
+
+impl Epochs<'_> {
+    /// Trains epoch `epoch` (0-based); counts the steps in `state.steps`.
+    pub(super) fn run(
+        &self,
+        epoch: usize,
+        mut net: Net,
+        optim: &mut ModuleOptimizer,
+        state: &mut State,
+    ) -> Result<(Net, EpochRow)> {
+        let (cfg, train_set, device, pos_weight) =
+            (self.cfg, self.set, self.device, self.pos_weight);
+        let o = &cfg.optim;
+        let order = data::epoch_order(train_set.len(), o.seed, epoch, true);
+        let augment = (train_set.aug.is_some() || !train_set.symmetries.is_empty())
+            .then_some((o.seed, epoch));
+        let loader = Loader::new(
+            train_set.clone(),
+            order,
+            o.batch_size,
+            true,
+            augment,
+            o.max_steps_per_epoch,
+        );
+        let n_batches = loader.n_batches;
+        if n_batches == 0 {
+            return Err(Error::Empty(format!(
+                "{} training clips give no full batch of {} (drop_last); lower optim.batch_size",
+                train_set.len(),
+                o.batch_size
+            )));
+        }
+        let bar = if self.tty {
+            indicatif::ProgressBar::new(n_batches as u64)
+        } else {
+            indicatif::ProgressBar::hidden()
+        };
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "epoch {prefix} [{bar:30}] {pos}/{len} {msg} ETA {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+        );
+        bar.set_prefix(format!("{}/{}", epoch + 1, o.epochs));
+        let t0 = Instant::now();
+        let (mut s_tot, mut s_ang, mut s_far, mut s_pres, mut n) =
+            (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
+        let mut wait = 0.0f64;
+        let mut tw = Instant::now();
+        for hb in loader {
+            let mut hb = hb?;
+            wait += tw.elapsed().as_secs_f64();
+            let (x, e) = eval::batch_tensors(&mut hb, &device);
+            let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), &device);
+            let out_t = net.forward(x, e);
+            let l = loss::losses(
+                &out_t,
+                t(&hb.theta),
+                t(&hb.person),
+                t(&hb.far),
+                &cfg.loss,
+                pos_weight,
+            );
+            let total: f32 = l.total.clone().into_scalar();
+            if !total.is_finite() {
+                return Err(Error::Numeric(format!(
+                    "loss is {total} at epoch {} step {}",
+                    epoch + 1,
+                    state.steps + 1
+                )));
+            }
+            s_tot += total as f64;
+            s_ang += l.angle_px.clone().into_scalar::<f32>() as f64;
+            s_far += l.far.clone().into_scalar::<f32>() as f64;
+            s_pres += l.presence.clone().into_scalar::<f32>() as f64;
+            n += 1;
+            let grads = GradientsParams::from_grads(l.total.backward(), &net);
+            net = optim.step(o.lr, net, grads);
+            state.steps += 1;
+            bar.set_message(format!(
+                "loss {:.4} (angle {:.0} px)",
+                s_tot / n as f64,
+                s_ang / n as f64
+            ));
+            bar.inc(1);
+            tw = Instant::now();
+        }
+        bar.finish_and_clear();
+        let secs = t0.elapsed().as_secs_f64();
+        let row = EpochRow {
+            epoch: epoch + 1,
+            step: state.steps,
+            train_loss: s_tot / n as f64,
+            train_angle_px: s_ang / n as f64,
+            train_far: s_far / n as f64,
+            train_presence: s_pres / n as f64,
+            test_loss: f64::NAN,
+            test_mae_deg: f64::NAN,
+            test_presence_acc: f64::NAN,
+            seconds: secs,
+            data_wait_s: wait,
+            samples_per_s: (n * o.batch_size) as f64 / secs,
+        };
+        Ok((net, row))
+    }
+}

@@ -1,0 +1,207 @@
+//! Training: `pretrain` on synthetic data, the shared loop used by `finetune` and `cv`.
+//!
+//! A run folder ([`crate::run`]) holds `config.json` (the [`ExperimentConfig`]), `net.json`
+//! (what rebuilds the network: [`NetSpec`], feature set, pos_weight), `checkpoint/{model,optim}.bpk`
+//! and `checkpoint/state.json` (rewritten after every epoch; `--resume` continues from them),
+//! `model.bpk` (final weights), `metrics.csv` and `curves.png` (training curves), and
+//! `eval.json` / `eval.md` (the final test-room report) plus `summary.json`.
+//!
+//! The loop is written by hand (burn's `SupervisedTraining` prints a line per batch without
+//! the `tui` feature): Adam (coupled L2 weight decay, as torch's), the original's losses,
+//! batches prepared on a background thread with rayon while the network trains.
+//!
+//! One file per job: `sets` the data of a run, `checkpoint` ([`State`], resume, the fine-tuning
+//! start), `epoch` one pass over the training side; this file the loop around them.
+
+mod checkpoint;
+mod epoch;
+mod sets;
+
+pub use crate::run::{LoadedRun, RunMeta, load_run, load_weights};
+pub use checkpoint::State;
+
+use crate::config::ExperimentConfig;
+use crate::error::{Error, Result};
+use crate::eval::{self, EvalReport};
+use crate::model::NetSpec;
+use crate::plot::{self, EpochRow};
+use crate::run::{save_net, write_json};
+use burn::module::Module;
+use serde::{Deserialize, Serialize};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+/// Options beyond the config: resuming, initialising from another run, freezing.
+#[derive(Clone, Debug, Default)]
+pub struct TrainOptions {
+    /// Continue from `out/checkpoint` if present.
+    pub resume: bool,
+    /// Initialise weights from this run's `model.bpk` (fine-tuning).
+    pub init: Option<PathBuf>,
+    /// Freeze the encoder (fine-tuning).
+    pub freeze_encoder: bool,
+    /// No progress bar and no per-epoch lines.
+    pub quiet: bool,
+}
+
+/// What a training run returns.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct RunSummary {
+    /// The run folder.
+    pub out: PathBuf,
+    /// Epochs completed.
+    pub epochs: usize,
+    /// Optimiser steps.
+    pub steps: usize,
+    /// Training clips.
+    pub train_clips: usize,
+    /// Test clips.
+    pub test_clips: usize,
+    /// Mics.
+    pub mics: usize,
+    /// Trainable parameters.
+    pub params: usize,
+    /// Last epoch's row.
+    pub last: Option<EpochRow>,
+    /// Final test report.
+    pub test: Option<EvalReport>,
+}
+/// Trains on the config's data with the paper's schedule: [`train`] with default options.
+pub fn pretrain(cfg: &ExperimentConfig) -> Result<RunSummary> {
+    train(cfg, &TrainOptions::default())
+}
+
+/// The training loop shared by `pretrain`, `finetune` and `cv`.
+pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> {
+    cfg.validate()?;
+    let out = cfg.out.clone();
+    let ckpt = out.join("checkpoint");
+    std::fs::create_dir_all(&ckpt).map_err(Error::io(&ckpt))?;
+    let sets::Sets {
+        all_rooms,
+        mics,
+        featurizer,
+        pos_weight,
+        train: train_set,
+        test: test_set,
+    } = sets::prepare(cfg, &out)?;
+
+    let spec = NetSpec::for_shape(cfg.model.clone(), featurizer.shape());
+    let device = crate::backend::train_device();
+    device.seed(cfg.optim.seed);
+    let mut net = spec.init(&device);
+    if let Some(init) = &opts.init {
+        net = checkpoint::init_from(net, init, &spec, mics)?;
+    }
+    let mut optim = checkpoint::optimizer(cfg);
+    let mut state = State::default();
+    if opts.resume {
+        (state, net, optim) = checkpoint::resume(&ckpt, net, optim, opts.quiet)?;
+    }
+    if opts.freeze_encoder {
+        net = net.freeze_encoder();
+    }
+    cfg.save_json(&out.join("config.json"))?;
+    let test_rooms = cfg.data.test_rooms.clone();
+    let meta = RunMeta {
+        spec: spec.clone(),
+        features: cfg.features.kind,
+        pos_weight,
+        train_rooms: all_rooms
+            .iter()
+            .filter(|r| !test_rooms.contains(r))
+            .cloned()
+            .collect(),
+        test_rooms: test_rooms.clone(),
+    };
+    write_json(&out.join("net.json"), &meta)?;
+    let tty = std::io::stderr().is_terminal() && cfg.progress && !opts.quiet;
+    let epochs = epoch::Epochs {
+        cfg,
+        set: &train_set,
+        device: &device,
+        pos_weight,
+        tty,
+    };
+    let eval_device = crate::backend::device();
+    let o = &cfg.optim;
+    for epoch in state.epochs_done..o.epochs {
+        let (trained, mut row) = epochs.run(epoch, net, &mut optim, &mut state)?;
+        net = trained;
+        let last_epoch = epoch + 1 == o.epochs;
+        if let Some(ts) = &test_set {
+            if o.eval_every_epoch || last_epoch {
+                let r = eval::evaluate_net(
+                    "epoch",
+                    &net.valid(),
+                    ts.clone(),
+                    &test_rooms,
+                    o.test_batch_size,
+                    false,
+                    &eval_device,
+                    &cfg.loss,
+                    pos_weight,
+                )?;
+                row.test_loss = r.loss.unwrap_or(f64::NAN);
+                row.test_mae_deg = r.overall.mae_deg.unwrap_or(f64::NAN);
+                row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
+            }
+        }
+        if !opts.quiet {
+            eprintln!(
+                "epoch {}/{}: train loss {:.4} (angle {:.0} px), test MAE {:.1}°, presence acc {:.3}, {:.1} samples/s ({:.1} s of {:.1} s waiting for data)",
+                epoch + 1,
+                o.epochs,
+                row.train_loss,
+                row.train_angle_px,
+                row.test_mae_deg,
+                row.test_presence_acc,
+                row.samples_per_s,
+                row.data_wait_s,
+                row.seconds
+            );
+        }
+        state.history.push(row);
+        state.epochs_done = epoch + 1;
+        checkpoint::save(&ckpt, &net, &optim, &state)?;
+        plot::write_csv(&out.join("metrics.csv"), &state.history)?;
+        plot::write_png(&out.join("curves.png"), &state.history)?;
+    }
+    save_net(&net, &out.join("model.bpk"))?;
+    let test = match &test_set {
+        Some(ts) => {
+            let name = out
+                .file_name()
+                .map_or("run".into(), |s| s.to_string_lossy().to_string());
+            let r = eval::evaluate_net(
+                &name,
+                &net.valid(),
+                ts.clone(),
+                &test_rooms,
+                o.test_batch_size,
+                false,
+                &eval_device,
+                &cfg.loss,
+                pos_weight,
+            )?;
+            write_json(&out.join("eval.json"), &r)?;
+            std::fs::write(out.join("eval.md"), r.to_markdown())
+                .map_err(Error::io(out.join("eval.md")))?;
+            Some(r)
+        }
+        None => None,
+    };
+    let summary = RunSummary {
+        out: out.clone(),
+        epochs: state.epochs_done,
+        steps: state.steps,
+        train_clips: train_set.len(),
+        test_clips: test_set.as_ref().map_or(0, |t| t.len()),
+        mics,
+        params: crate::model::trainable_params(&net),
+        last: state.history.last().cloned(),
+        test,
+    };
+    write_json(&out.join("summary.json"), &summary)?;
+    Ok(summary)
+}
