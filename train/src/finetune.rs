@@ -1,4 +1,4 @@
-//! Fine-tuning a pretrained run on (recorded) data: the training loop of `training.rs`,
+//! Fine-tuning a pretrained run on (recorded) data: the training loop of [`crate::training`],
 //! initialised from another run's weights, optionally with a frozen encoder, a lower learning
 //! rate and few epochs.
 

@@ -8,7 +8,7 @@ use crate::model::ModelKind;
 use sneak_gen::config::GenConfig;
 use std::path::{Path, PathBuf};
 
-/// Everything [`run`] needs.
+/// Everything [`super::run`] needs.
 #[derive(Clone, Debug)]
 pub struct AblateConfig {
     /// Output folder.

@@ -15,7 +15,7 @@ pub struct Output {
     pub presence: Tensor<1>,
 }
 
-/// The heads without the clamp of sin and cos (for [`CompactNet`]).
+/// The heads without the clamp of sin and cos (for [`super::CompactNet`]).
 pub(super) fn split_heads_unclamped(o: Tensor<2>) -> Output {
     let [b, _] = o.dims();
     let col = |i: usize| o.clone().narrow(1, i, 1).reshape([b]);

@@ -1,7 +1,7 @@
 //! The two charts of the comparison figure: MAE per bucket and MAE per epoch.
 
-use super::series::{CompareSeries, SeriesKind, chart_buckets, colour, fill};
 use super::curves::{chance_line, epoch_axis, mae_mesh};
+use super::series::{CompareSeries, SeriesKind, chart_buckets, colour, fill};
 use super::{CHANCE_DEG, DrawResult, LABEL_PX, TITLE_PX, best};
 use plotters::coord::Shift;
 use plotters::prelude::*;

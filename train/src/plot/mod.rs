@@ -11,8 +11,8 @@ mod curves;
 mod series;
 
 pub use compare::{COMPARE_SIZE, draw_compare};
-pub use series::{CompareSeries, SeriesKind, chart_buckets};
 pub use curves::{CURVES_SIZE, draw_curves, write_png};
+pub use series::{CompareSeries, SeriesKind, chart_buckets};
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};

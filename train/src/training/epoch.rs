@@ -80,8 +80,8 @@ impl Epochs<'_> {
         for hb in loader {
             let mut hb = hb?;
             wait += tw.elapsed().as_secs_f64();
-            let (x, e) = eval::batch_tensors(&mut hb, &device);
-            let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), &device);
+            let (x, e) = eval::batch_tensors(&mut hb, device);
+            let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), device);
             let out_t = net.forward(x, e);
             let l = loss::losses(
                 &out_t,

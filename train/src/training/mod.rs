@@ -21,15 +21,17 @@ pub use crate::run::{LoadedRun, RunMeta, load_run, load_weights};
 pub use checkpoint::State;
 
 use crate::config::ExperimentConfig;
+use crate::data::ClipSet;
 use crate::error::{Error, Result};
 use crate::eval::{self, EvalReport};
-use crate::model::NetSpec;
+use crate::model::{Net, NetSpec};
 use crate::plot::{self, EpochRow};
 use crate::run::{save_net, write_json};
 use burn::module::Module;
 use serde::{Deserialize, Serialize};
 use std::io::IsTerminal;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Options beyond the config: resuming, initialising from another run, freezing.
 #[derive(Clone, Debug, Default)]
@@ -125,23 +127,27 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     };
     let eval_device = crate::backend::device();
     let o = &cfg.optim;
+    // The held-out report of the network as it is (validation mode, every clip kept).
+    let evaluate = |name: &str, net: &Net, ts: &Arc<ClipSet>| {
+        eval::evaluate_net(
+            name,
+            &net.valid(),
+            ts.clone(),
+            &test_rooms,
+            o.test_batch_size,
+            false,
+            &eval_device,
+            &cfg.loss,
+            pos_weight,
+        )
+    };
     for epoch in state.epochs_done..o.epochs {
         let (trained, mut row) = epochs.run(epoch, net, &mut optim, &mut state)?;
         net = trained;
         let last_epoch = epoch + 1 == o.epochs;
         if let Some(ts) = &test_set {
             if o.eval_every_epoch || last_epoch {
-                let r = eval::evaluate_net(
-                    "epoch",
-                    &net.valid(),
-                    ts.clone(),
-                    &test_rooms,
-                    o.test_batch_size,
-                    false,
-                    &eval_device,
-                    &cfg.loss,
-                    pos_weight,
-                )?;
+                let r = evaluate("epoch", &net, ts)?;
                 row.test_loss = r.loss.unwrap_or(f64::NAN);
                 row.test_mae_deg = r.overall.mae_deg.unwrap_or(f64::NAN);
                 row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
@@ -173,17 +179,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             let name = out
                 .file_name()
                 .map_or("run".into(), |s| s.to_string_lossy().to_string());
-            let r = eval::evaluate_net(
-                &name,
-                &net.valid(),
-                ts.clone(),
-                &test_rooms,
-                o.test_batch_size,
-                false,
-                &eval_device,
-                &cfg.loss,
-                pos_weight,
-            )?;
+            let r = evaluate(&name, &net, ts)?;
             write_json(&out.join("eval.json"), &r)?;
             std::fs::write(out.join("eval.md"), r.to_markdown())
                 .map_err(Error::io(out.join("eval.md")))?;
