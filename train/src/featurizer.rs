@@ -7,8 +7,8 @@
 //! ([`crate::gcc::GccSegments`]): the networks that read it ([`crate::model::ModelKind::Compact`])
 //! know.
 
+use crate::audio::CLIP_SAMPLES;
 use crate::config::{DataConfig, FeatureConfig};
-use crate::data::CLIP_SAMPLES;
 use crate::error::{Error, Result};
 use crate::features::{self, FeatureKind, FeatureShape, Stft};
 use crate::gcc::{GccSegments, PairGeometry};

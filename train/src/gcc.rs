@@ -16,7 +16,7 @@
 //! applies it to the features directly (pairs reordered, lags reversed where a pair's order
 //! flips), so augmented features never need recomputing.
 
-use crate::features::{N_BINS, N_FFT, Stft, n_frames};
+use crate::features::stft::{N_BINS, N_FFT, Stft, n_frames};
 use crate::layout::Layout;
 use crate::levels::MicLevels;
 use crate::symmetry::Symmetry;

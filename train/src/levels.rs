@@ -21,7 +21,7 @@
 //! A layout symmetry maps mics (with their look directions) onto mics, so it moves whole rows
 //! ([`MicLevels::permute`]).
 
-use crate::features::{N_BINS, N_FFT};
+use crate::features::stft::{N_BINS, N_FFT};
 use crate::symmetry::Symmetry;
 
 /// Highest frequency of the level bands (Hz): above it footsteps carry little energy at 1–3 m.

@@ -10,7 +10,7 @@
 //! counter-clockwise from forward, elevation rows are [`ELEVATIONS_DEG`]; stored
 //! `[elevation][azimuth][segment]`.
 
-use crate::features::Stft;
+use crate::features::stft::Stft;
 use crate::gcc::GccSegments;
 use crate::layout::Layout;
 use crate::symmetry::{Symmetry, Transform};

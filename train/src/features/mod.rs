@@ -18,7 +18,7 @@
 //!
 //! The transform itself, its sizes and frame count are in `stft` ([`Stft`], re-exported here).
 
-mod stft;
+pub mod stft;
 
 pub use stft::{AMIN, HOP, N_BINS, N_FFT, Stft, TOP_DB, n_frames};
 
