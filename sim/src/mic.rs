@@ -43,11 +43,6 @@ impl Directivity {
         self.p * self.p + (1.0 - self.p) * (1.0 - self.p) / 3.0
     }
 
-    /// Whether the pattern is omnidirectional (p = 1), which skips the direction maths.
-    pub fn is_omni(&self) -> bool {
-        self.p == 1.0
-    }
-
     /// Checks p ∈ [0, 1].
     pub fn validate(&self, field: &str) -> Result<()> {
         crate::error::unit(format!("{field}.p"), self.p)

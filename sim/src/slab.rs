@@ -218,7 +218,7 @@ fn render_slab_body(
                                 amp[b] = (a0 * gx[b] * gy[b] * gz[b] * occ[b] * air_b) as f32;
                             }
                             if a0.is_finite() {
-                                ctx.kernel.add_lanes_inline(as_lanes(out), tau, &amp);
+                                ctx.kernel.add_lanes(as_lanes(out), tau, &amp);
                             }
                         }
                     }

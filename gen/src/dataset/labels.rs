@@ -5,9 +5,6 @@ use serde::{Deserialize, Serialize};
 /// Width of the panorama whose pixel column encodes the azimuth (px per 360°).
 pub const PANORAMA_WIDTH_PX: f64 = 1440.0;
 
-/// Near/far threshold used by the original training script (m): far when `depth >= 1.7`.
-pub const NEAR_FAR_THRESHOLD_M: f64 = 1.7;
-
 /// The azimuth of `person_xy` seen from a robot at `robot_xy` heading `robot_yaw_rad`:
 /// counter-clockwise from the robot's forward axis toward its left, in `[0, 2π)`.
 pub fn robot_frame_azimuth(person_xy: [f64; 2], robot_xy: [f64; 2], robot_yaw_rad: f64) -> f64 {

@@ -150,8 +150,9 @@ impl FdKernel {
         add_scalar(o, r0, r1, g0, g1);
     }
 
-    /// Adds `amp[b] · kernel(i − tau)` into lane b of the 8-lane interleaved `out`.
-    #[inline]
+    /// Adds `amp[b] · kernel(i − tau)` into lane b of the 8-lane interleaved `out`. Inlined
+    /// always: it sits in the image loop (the SIMD choice is made inside, per call).
+    #[inline(always)]
     pub fn add_lanes(&self, out: &mut [[f32; 8]], tau: f64, amp: &[f32; 8]) {
         let (first, j, f) = self.locate(tau);
         let (lo, hi) = clip(first, self.taps, out.len());
@@ -177,20 +178,6 @@ impl FdKernel {
         let r1 = &self.row(j + 1)[lo..hi];
         let o = &mut out[(first + lo as isize) as usize..(first + hi as isize) as usize];
         add_body(o, r0, r1, amp * (1.0 - f), amp * f);
-    }
-
-    /// [`FdKernel::add_lanes`] without the SIMD dispatch (see [`FdKernel::add_inline`]).
-    #[inline(always)]
-    pub fn add_lanes_inline(&self, out: &mut [[f32; 8]], tau: f64, amp: &[f32; 8]) {
-        let (first, j, f) = self.locate(tau);
-        let (lo, hi) = clip(first, self.taps, out.len());
-        if lo >= hi {
-            return;
-        }
-        let r0 = &self.row(j)[lo..hi];
-        let r1 = &self.row(j + 1)[lo..hi];
-        let o = &mut out[(first + lo as isize) as usize..(first + hi as isize) as usize];
-        add_lanes_dispatch(self.avx2, o, r0, r1, 1.0 - f, f, amp);
     }
 
     /// Whether the AVX2 path is used.
