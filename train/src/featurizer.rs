@@ -262,6 +262,7 @@ pub fn tta(model: &ModelConfig, feat: &Featurizer, layout: Option<&Layout>) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_signals::*;
 
     fn cfg(kind: FeatureKind) -> FeatureConfig {
         FeatureConfig {
@@ -336,11 +337,7 @@ mod tests {
         for sym in find_symmetries(&l) {
             let direct = f.compute(&sym.permute(&x), &mut stft);
             let moved = f.permute(&base, &sym);
-            let err = direct
-                .iter()
-                .zip(&moved)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f32::max);
+            let err = max_abs_diff(&direct, &moved);
             assert!(err < 1e-3, "{sym:?}: {err}");
         }
     }
@@ -362,11 +359,7 @@ mod tests {
             let direct = f.compute(&sym.permute(&x), &mut stft);
             let moved = f.permute(&base, &sym);
             // Equal up to the rounding of the (channel-order) RMS sum.
-            let err = direct
-                .iter()
-                .zip(&moved)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f32::max);
+            let err = max_abs_diff(&direct, &moved);
             assert!(err < 1e-3, "{sym:?}: {err}");
         }
     }

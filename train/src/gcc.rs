@@ -278,18 +278,7 @@ impl GccSegments {
 mod tests {
     use super::*;
     use crate::symmetry::find_symmetries;
-
-    fn noise(n: usize, seed: u64) -> Vec<f32> {
-        let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-        (0..n)
-            .map(|_| {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                (x >> 40) as f32 / (1u64 << 24) as f32 - 0.5
-            })
-            .collect()
-    }
+    use crate::test_signals::*;
 
     /// x delayed by d samples (d ≥ 0).
     fn delayed(x: &[f32], d: usize) -> Vec<f32> {
@@ -343,11 +332,7 @@ mod tests {
         for sym in &syms {
             let direct = g.compute(&sym.permute(&ch), &mut stft);
             let moved = g.permute(&f, t, sym);
-            let err = direct
-                .iter()
-                .zip(&moved)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0f32, f32::max);
+            let err = max_abs_diff(&direct, &moved);
             assert!(err < 1e-5, "{sym:?}: {err}");
         }
     }

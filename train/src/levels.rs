@@ -137,18 +137,7 @@ fn median(x: &[f64]) -> f64 {
 mod tests {
     use super::*;
     use crate::features::{Stft, n_frames};
-
-    fn noise(n: usize, seed: u64) -> Vec<f32> {
-        let mut x = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
-        (0..n)
-            .map(|_| {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                (x >> 40) as f32 / (1u64 << 24) as f32 - 0.5
-            })
-            .collect()
-    }
+    use crate::test_signals::*;
 
     #[test]
     fn bands_are_ordered_nonempty_and_within_range() {
@@ -228,11 +217,7 @@ mod tests {
         for sym in crate::symmetry::find_symmetries(&layout) {
             let direct = of(&sym.permute(&ch), &mut stft);
             let moved = l.permute(&base, &sym);
-            let err = direct
-                .iter()
-                .zip(&moved)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0f32, f32::max);
+            let err = max_abs_diff(&direct, &moved);
             assert!(err < 1e-4, "{sym:?}: {err}");
         }
     }

@@ -54,4 +54,6 @@ pub mod predict;
 pub mod run;
 pub mod srp;
 pub mod symmetry;
+#[cfg(test)]
+mod test_signals;
 pub mod training;

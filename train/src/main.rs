@@ -29,7 +29,8 @@ struct Cli {
 enum Cmd {
     /// Train from scratch (e.g. on synthetic data), holding out --test-room.
     Pretrain(cmd::train_args::TrainArgs),
-    /// Continue training a run (--init) on other (e.g. recorded) data: lr ÷ 10 and 10 epochs unless given.
+    /// Continue training a run (--init) on other (e.g. recorded) data with its own settings (or
+    /// --config): lr ÷ 10 and 10 epochs unless given.
     Finetune(cmd::finetune::Args),
     /// Leave-one-room-out cross-validation over all rooms (or --rooms); runs go to OUT/<room>/.
     Cv(cmd::cv::Args),

@@ -124,6 +124,7 @@ mod tests {
     use super::*;
     use crate::gcc::PairGeometry;
     use crate::symmetry::find_symmetries;
+    use crate::test_signals::*;
 
     fn plane_wave(l: &Layout, az: f64, el: f64, n: usize) -> Vec<Vec<f32>> {
         // Broadband noise delayed per mic by whole samples (a far-field source).
@@ -182,11 +183,7 @@ mod tests {
             assert!(on_grid(&sym, 72));
             let direct = m.compute(&sym.permute(&x), &mut stft);
             let moved = m.permute(&f, &sym);
-            let err = direct
-                .iter()
-                .zip(&moved)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f32::max);
+            let err = max_abs_diff(&direct, &moved);
             assert!(err < 1e-3, "{sym:?}: {err}");
         }
     }

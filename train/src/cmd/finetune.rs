@@ -2,7 +2,7 @@
 //! (lr ÷ 10, 10 epochs unless given) are the library's ([`sneak_train::finetune`]).
 
 use super::train_args::{TrainArgs, print_summary};
-use anyhow::Result;
+use anyhow::{Context, Result};
 use sneak_train::finetune::{self, FinetuneOptions};
 use std::path::PathBuf;
 
@@ -19,9 +19,16 @@ pub struct Args {
     pub train: TrainArgs,
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand. Without `--config` the init run's own config (data, loss, schedule
+/// settings) is the base, so a recipe run is fine-tuned with its recipe.
 pub fn run(a: Args) -> Result<()> {
-    let c = a.train.config()?;
+    let path = a.init.join("config.json");
+    let mut base = sneak_train::config::ExperimentConfig::load(&path)
+        .with_context(|| format!("reading the init run's config {}", path.display()))?;
+    // Its data folders and held-out rooms are the pretraining set's, not these.
+    base.data.empty_dir = None;
+    base.data.test_rooms.clear();
+    let c = a.train.config_over(base)?;
     let opts = FinetuneOptions {
         freeze_encoder: a.freeze_encoder,
         resume: a.train.resume,

@@ -83,9 +83,14 @@ pub struct TrainArgs {
 impl TrainArgs {
     /// The experiment config: `--config` (else the defaults) with the flags applied.
     pub fn config(&self) -> Result<ExperimentConfig> {
+        self.config_over(ExperimentConfig::default())
+    }
+
+    /// The experiment config: `--config` if given, else `base`, with the flags applied.
+    pub fn config_over(&self, base: ExperimentConfig) -> Result<ExperimentConfig> {
         let mut c = match &self.config {
             Some(p) => ExperimentConfig::load(p)?,
-            None => ExperimentConfig::default(),
+            None => base,
         };
         c.data.data_dir = self.data.clone();
         if self.empty_dir.is_some() {
