@@ -85,8 +85,10 @@ impl AblateConfig {
         c.data.empty_dir = None;
         c.data.layout = None;
         c.data.test_rooms = self.held_out();
-        c.data.empty_aug = v.empty_aug;
-        c.model.background_sub = v.background_sub;
+        // A factor turns a component off; it never turns on what the trainer config left off
+        // (the transfer recipe trains without empty-room augmentation).
+        c.data.empty_aug = self.train.data.empty_aug && v.empty_aug;
+        c.model.background_sub = self.train.model.background_sub && v.background_sub;
         c.optim.epochs = self.budget.epochs;
         c.optim.batch_size = self.budget.batch;
         c.optim.max_steps_per_epoch = self.budget.steps;

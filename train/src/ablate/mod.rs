@@ -141,6 +141,12 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
             dir, mics, pairing, ..
         } = datasets[&label].clone();
         let c = cfg.train_config(v, &dir);
+        // The row reports what it trained with.
+        let v = &Variant {
+            empty_aug: c.data.empty_aug,
+            background_sub: c.model.background_sub,
+            ..v.clone()
+        };
         let t = Instant::now();
         let current = run_is_current(&c);
         if !current && c.out.exists() {
