@@ -229,17 +229,20 @@ impl EvalReport {
     }
 }
 
+/// The person buckets in the paper's Table I column order (action × robot state).
+pub const TABLE_BUCKETS: [&str; 6] = [
+    "sneaky_static",
+    "sneaky_dynamic",
+    "normal_static",
+    "normal_dynamic",
+    "loud_static",
+    "loud_dynamic",
+];
+
 /// The paper's Table I layout, one row per report: MAE ° per action × robot state, plus overall
 /// MAE, near/far accuracy and presence accuracy / F1.
 pub fn table_markdown(reports: &[EvalReport]) -> String {
-    let cols = [
-        "sneaky_static",
-        "sneaky_dynamic",
-        "normal_static",
-        "normal_dynamic",
-        "loud_static",
-        "loud_dynamic",
-    ];
+    let cols = TABLE_BUCKETS;
     let mut s = String::from(
         "| model | Quiet Sta. | Quiet Dyn. | Normal Sta. | Normal Dyn. | Loud Sta. | Loud Dyn. | overall MAE ° | near/far % | presence % | presence F1 % |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
     );

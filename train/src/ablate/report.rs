@@ -90,14 +90,7 @@ pub fn to_markdown(r: &AblationReport) -> String {
     s += "MAE in degrees (person clips of the held-out room), accuracies in %. Baseline columns: overall MAE of the classical baselines on the same clips (– = needs ≥ 2 mics).\n\n";
     s += "| row | layout | mics | back-sub | empty aug | Quiet Sta. | Quiet Dyn. | Normal Sta. | Normal Dyn. | Loud Sta. | Loud Dyn. | **MAE °** | near/far % | presence % | Uniform | Const. front | GCC-PHAT | SRP-PHAT | train / test clips | paired |\n";
     s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    let cols = [
-        "sneaky_static",
-        "sneaky_dynamic",
-        "normal_static",
-        "normal_dynamic",
-        "loud_static",
-        "loud_dynamic",
-    ];
+    let cols = crate::eval::TABLE_BUCKETS;
     for row in &r.rows {
         let m = &row.model;
         s += &format!(
