@@ -240,7 +240,7 @@ impl Default for NoiseConfig {
         NoiseConfig {
             pnr_db: StyleSpans::default(),
             ego_db: Span::new(-3.0, 6.0),
-            powered_db: Span::new(0.0, 8.0),
+            powered_db: Span::new(2.0, 10.0),
             sensor_db: -40.0,
             ambient: AmbientConfig::default(),
             ego: EgoConfig::default(),

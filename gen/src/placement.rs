@@ -70,7 +70,7 @@ impl Default for PlacementConfig {
             robot_pose: PosePer::Recording,
             robot_clearance_m: 1.0,
             waypoints: WaypointRule::Around,
-            distance_median_m: 3.2,
+            distance_median_m: 3.4,
             distance_log_sd: 0.45,
             distance_memory: 0.6,
             around_step_deg: Span::new(60.0, 120.0),

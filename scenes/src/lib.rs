@@ -5,6 +5,8 @@
 //! - [`Material`]: a built-in table of octave-band absorption coefficients (Vorländer 2008).
 //! - [`RoomSpec`] and [`Furniture`]: a shoebox room, a material per surface, boxes that people
 //!   and the robot walk around and that occlude sound ([`OccluderBox`]).
+//! - [`reverb`]: furnishing absorption that brings a room to a drawn reverberation time
+//!   (`SceneConfig::rt60_s`; the bare materials alone ring for seconds).
 //! - [`StretchGeometry`] and [`RobotPose`]: the Stretch RE-1 body (dimensions in one place,
 //!   [`StretchGeometry::RE1`]) as parry3d boxes, and where it stands.
 //! - [`MicLayout`]: mics in the robot frame, loaded from TOML; presets `stretch4` (default),
@@ -33,6 +35,7 @@ pub mod geometry;
 pub mod layout;
 pub mod material;
 pub mod motion;
+pub mod reverb;
 pub mod robot;
 pub mod room;
 pub mod scene;

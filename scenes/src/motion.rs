@@ -297,6 +297,35 @@ impl RobotMotion {
         }
     }
 
+    /// The same motion turned rigidly by `angle_rad` (counter-clockwise) about its start
+    /// position: every position rotated about the start, `angle_rad` added to every yaw.
+    /// Speeds and timing are unchanged; whether the turned path is free is the caller's check.
+    pub fn rotated_about_start(&self, angle_rad: f64) -> RobotMotion {
+        let (s, c) = angle_rad.sin_cos();
+        let (x0, y0) = (self.start.x_m, self.start.y_m);
+        let turn = |p: RobotPose| {
+            let (dx, dy) = (p.x_m - x0, p.y_m - y0);
+            RobotPose {
+                x_m: x0 + c * dx - s * dy,
+                y_m: y0 + s * dx + c * dy,
+                yaw_rad: p.yaw_rad + angle_rad,
+            }
+        };
+        RobotMotion {
+            kind: self.kind,
+            start: turn(self.start),
+            legs: self
+                .legs
+                .iter()
+                .map(|l| MotionLeg {
+                    from: turn(l.from),
+                    to: turn(l.to),
+                    ..*l
+                })
+                .collect(),
+        }
+    }
+
     /// Time at which the planned motion ends, seconds (0 when static).
     pub fn end_s(&self) -> f64 {
         self.legs.last().map_or(0.0, |l| l.t1_s)
@@ -311,4 +340,39 @@ pub fn wrap_pi(a: f64) -> f64 {
         x -= two_pi;
     }
     x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{MotionKind, MotionLeg, RobotMotion};
+    use crate::robot::RobotPose;
+    use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn a_rotated_motion_turns_every_pose_about_the_start() {
+        let p = |x_m, y_m, yaw_rad| RobotPose { x_m, y_m, yaw_rad };
+        let m = RobotMotion {
+            kind: MotionKind::Dynamic,
+            start: p(2.0, 3.0, 0.0),
+            legs: vec![MotionLeg {
+                t0_s: 0.0,
+                t1_s: 4.0,
+                from: p(2.0, 3.0, 0.0),
+                to: p(3.0, 3.0, 0.0),
+            }],
+        };
+        let r = m.rotated_about_start(FRAC_PI_2);
+        assert_eq!(r.legs[0].t1_s, 4.0);
+        let end = r.pose_at(4.0);
+        assert!(
+            (end.x_m - 2.0).abs() < 1e-12 && (end.y_m - 4.0).abs() < 1e-12,
+            "{end:?}"
+        );
+        assert!((end.yaw_rad - FRAC_PI_2).abs() < 1e-12);
+        assert_eq!(r.pose_at(0.0).x_m, 2.0);
+        // A standing robot only turns in place.
+        let s = RobotMotion::stationary(p(1.0, 1.0, 0.5)).rotated_about_start(1.0);
+        assert_eq!((s.start.x_m, s.start.y_m), (1.0, 1.0));
+        assert!((s.start.yaw_rad - 1.5).abs() < 1e-12);
+    }
 }

@@ -143,6 +143,11 @@ pub struct RoomSpec {
     /// Furniture.
     #[serde(default)]
     pub furniture: Vec<Furniture>,
+    /// Furnishing absorption per octave band (125 Hz … 8 kHz), 0..1: the fraction of what
+    /// every surface reflects that the room's soft furnishings and clutter absorb
+    /// (`α' = α + f (1 − α)`, see [`crate::reverb`]). Zero for bare surfaces.
+    #[serde(default)]
+    pub furnishing: [f64; 7],
 }
 
 impl RoomSpec {
@@ -154,16 +159,21 @@ impl RoomSpec {
         }
     }
 
-    /// Absorption of the six surfaces in `sneak_sim` order: x0, x1, y0, y1, floor, ceiling.
+    /// Energy absorption of the six surfaces per octave band, in `sneak_sim` order (x0, x1,
+    /// y0, y1, floor, ceiling): each material's coefficients with the furnishing added.
     pub fn surface_absorption(&self) -> [[f64; 7]; 6] {
-        [
-            self.walls[0].absorption(),
-            self.walls[1].absorption(),
-            self.walls[2].absorption(),
-            self.walls[3].absorption(),
-            self.floor.absorption(),
-            self.ceiling.absorption(),
-        ]
+        let materials = [
+            self.walls[0],
+            self.walls[1],
+            self.walls[2],
+            self.walls[3],
+            self.floor,
+            self.ceiling,
+        ];
+        materials.map(|m| {
+            let a = m.absorption();
+            std::array::from_fn(|b| a[b] + self.furnishing[b] * (1.0 - a[b]))
+        })
     }
 
     /// Checks sizes and furniture placement (each item inside the room and below the ceiling).
@@ -171,6 +181,25 @@ impl RoomSpec {
         for (k, v) in self.size_m.iter().enumerate() {
             let field = ["size_m[0]", "size_m[1]", "size_m[2]"][k];
             check_range("room", field, *v, 1.5, 100.0, "1.5..100 m")?;
+        }
+        for (b, f) in self.furnishing.iter().enumerate() {
+            let field = [
+                "furnishing[0]",
+                "furnishing[1]",
+                "furnishing[2]",
+                "furnishing[3]",
+                "furnishing[4]",
+                "furnishing[5]",
+                "furnishing[6]",
+            ][b];
+            check_range(
+                "room",
+                field,
+                *f,
+                0.0,
+                crate::reverb::MAX_FURNISHING,
+                "0..0.9",
+            )?;
         }
         for (i, f) in self.furniture.iter().enumerate() {
             let ctx = format!("furniture {i} ({})", f.kind.name());

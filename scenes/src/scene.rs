@@ -17,6 +17,10 @@ use std::f64::consts::{FRAC_PI_2, PI};
 /// aluminium/plastic shells a few mm thick, small enough for low frequencies to diffract.
 pub const ROBOT_TRANSMISSION: [f64; 7] = [0.6, 0.4, 0.2, 0.1, 0.05, 0.03, 0.02];
 
+/// Default [`SceneConfig::rt60_s`]: furnished offices, labs and homes (the domain-randomisation
+/// range of `../shared/reference/footsteps-and-noise.md`, as Cross3D and SRP-DNN draw).
+pub const DEFAULT_RT60_S: [f64; 2] = [0.2, 1.0];
+
 /// Ranges for domain randomisation. Every field has a default; unknown fields are errors.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -33,6 +37,11 @@ pub struct SceneConfig {
     pub wall_materials: Vec<Material>,
     /// Ceiling materials to draw from.
     pub ceiling_materials: Vec<Material>,
+    /// Mid-frequency (500 Hz–1 kHz) Sabine reverberation time range, seconds, drawn
+    /// log-uniformly per room and reached by furnishing absorption over the drawn materials
+    /// ([`crate::reverb`]); a room whose materials are already deader keeps them as they are.
+    /// `[0, 0]`: no furnishing, the bare materials' own reverberation.
+    pub rt60_s: [f64; 2],
     /// Number of furniture items, inclusive range.
     pub furniture_count: [u32; 2],
     /// Kinds of furniture to draw from.
@@ -61,6 +70,7 @@ impl Default for SceneConfig {
             floor_materials: Material::for_surface(Surface::Floor),
             wall_materials: Material::for_surface(Surface::Wall),
             ceiling_materials: Material::for_surface(Surface::Ceiling),
+            rt60_s: DEFAULT_RT60_S,
             furniture_count: [0, 6],
             furniture_kinds: FurnitureKind::ALL.to_vec(),
             layout: DEFAULT_LAYOUT.to_string(),
@@ -125,6 +135,16 @@ impl SceneConfig {
                     expected: "at least one material",
                 });
             }
+        }
+        if self.rt60_s != [0.0, 0.0] {
+            check_span(
+                c,
+                "rt60_s",
+                self.rt60_s,
+                0.1,
+                10.0,
+                "[0, 0] (bare materials) or ordered, 0.1..10 s",
+            )?;
         }
         if self.furniture_kinds.is_empty() && self.furniture_count[1] > 0 {
             return Err(SceneError::InvalidValue {
@@ -220,7 +240,15 @@ impl Scene {
             ceiling,
             walls,
             furniture,
+            furnishing: [0.0; 7],
         };
+        if cfg.rt60_s != [0.0, 0.0] {
+            // Its own stream, so that the target leaves every other draw of the room as it was.
+            let mut rng = rng_for(seed, &[stream::REVERB]);
+            let [lo, hi] = cfg.rt60_s.map(f64::ln);
+            let target_s = uniform(&mut rng, [lo, hi]).exp();
+            room.furnishing = room.furnishing_for_rt60(target_s);
+        }
 
         // Robot start: a uniformly drawn spot of the robot's free space. If the furniture
         // leaves none (or no room for a person), drop furniture until it does.

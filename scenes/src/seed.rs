@@ -14,6 +14,8 @@ pub mod stream {
     pub const ROBOT: u64 = 2;
     /// Per-mic gain and position jitter.
     pub const MICS: u64 = 3;
+    /// The room's target reverberation time (furnishing absorption).
+    pub const REVERB: u64 = 4;
 }
 
 /// SplitMix64 finaliser: a bijective avalanche of a 64-bit word.

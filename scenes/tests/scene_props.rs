@@ -39,3 +39,28 @@ proptest! {
         prop_assert_eq!(back, scene);
     }
 }
+
+proptest! {
+    #![proptest_config(ci_config())]
+
+    /// Every drawn room rings for the drawn time: its mid-frequency Sabine T60 lies in
+    /// `rt60_s` (within the 2-band approximation of the solve) unless its bare materials are
+    /// already deader, in which case no furnishing is added.
+    #[test]
+    fn sampled_rooms_reach_the_drawn_reverberation_time(seed in any::<u64>()) {
+        let cfg = SceneConfig::default();
+        let scene = Scene::sample(&cfg, seed).unwrap();
+        let t = scene.room.sabine_rt60_mid_s(sneak_scenes::reverb::C_M_S);
+        let [lo, hi] = cfg.rt60_s;
+        if scene.room.furnishing == [0.0; 7] {
+            prop_assert!(t <= hi, "bare room at {} s kept although above {} s", t, hi);
+        } else {
+            prop_assert!(t >= 0.9 * lo && t <= 1.1 * hi, "T60 {} s outside {:?}", t, cfg.rt60_s);
+        }
+        let bare = Scene::sample(&SceneConfig { rt60_s: [0.0, 0.0], ..cfg.clone() }, seed).unwrap();
+        prop_assert_eq!(bare.room.furnishing, [0.0; 7]);
+        // The target has its own stream: size, materials and furniture are drawn as without it.
+        prop_assert_eq!(bare.room.size_m, scene.room.size_m);
+        prop_assert_eq!(bare.room.furniture, scene.room.furniture);
+    }
+}

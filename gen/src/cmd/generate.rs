@@ -16,9 +16,9 @@ pub enum Preset {
     /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
     Large,
     /// 64 rooms x 0.4 min (+ a quarter of that empty), ~5.5 GB: many short recordings in
-    /// widely drawn rooms, for pretraining (train/configs/transfer.toml). Room size, materials
-    /// (so T60), furniture, noise levels, participants and robot pose are drawn per room or
-    /// recording as by default.
+    /// widely drawn rooms, for pretraining (train/configs/transfer.toml). Room size, materials,
+    /// furniture, noise levels, participants and robot pose are drawn per room or recording as
+    /// by default; the mid-frequency T60 over 0.2-1.2 s (default 0.2-1.0 s).
     Pretrain,
 }
 
@@ -43,6 +43,7 @@ impl Preset {
                 c.minutes = 0.4;
                 c.empty_fraction = 0.25;
                 c.emptycond_s = 23.0;
+                c.scene.rt60_s = [0.2, 1.2];
             }
         }
         c

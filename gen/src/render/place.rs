@@ -97,6 +97,14 @@ impl Renderer {
                 }
                 Ok(walk) => {
                     let walk = centre_on_slot(&scene, walk, sector, rec.length_s, plan);
+                    let scene = turn_to_slot(
+                        scene,
+                        &walk,
+                        sector,
+                        rec.length_s,
+                        cfg.walk.clearance_m,
+                        cfg.scene.motion.centre_clearance_m(&ctx.scene.robot),
+                    );
                     return Ok((scene, Some(walk)));
                 }
                 Err(e) => last_err = Some(e),
@@ -189,6 +197,71 @@ fn centre_on_slot<E>(
     best
 }
 
+/// Turns of the robot [`turn_to_slot`] may try.
+const TURN_TRIES: usize = 3;
+
+/// The scene with the robot's whole motion turned about its start so that the person, at the
+/// take's middle, stands at the stratified slot exactly, where the turned robot stays clear.
+///
+/// Re-planning ([`centre_on_slot`]) leaves misses of 20–80° where walls bend a walk (a room's
+/// takes then bunch up on one side and the bucket's constant-front error moves ±4°). The robot's
+/// yaw is a uniform draw that nothing else depends on, so turning the robot instead of the walk
+/// fixes the miss without touching the walk: exact in one turn for a standing robot; a driving
+/// one moves under 1 m in a take, so its turned path is re-checked and the miss re-measured
+/// (at most [`TURN_TRIES`] turns). A turn is kept only if the robot's centre keeps
+/// `centre_clearance_m` from walls and furniture and its body `walk_clearance_m` from the walker
+/// at every 50 ms; otherwise the last clear one is.
+fn turn_to_slot(
+    scene: Scene,
+    walk: &Walk,
+    sector: Option<([f64; 2], bool)>,
+    length_s: f64,
+    walk_clearance_m: f64,
+    centre_clearance_m: f64,
+) -> Scene {
+    let Some(([lo, hi], _)) = sector else {
+        return scene;
+    };
+    let slot = 0.5 * (lo + hi);
+    let mid = 0.5 * length_s;
+    let miss_rad = |s: &Scene| {
+        let az = s
+            .robot_pose_at(mid)
+            .azimuth_of(walk.position_at(mid))
+            .to_degrees();
+        ((az - slot + 180.0).rem_euclid(360.0) - 180.0).to_radians()
+    };
+    let plan = scene.floor_plan();
+    let steps = (length_s / 0.05).ceil() as usize;
+    let clear = |s: &Scene| {
+        (0..=steps).all(|k| {
+            let t = (k as f64 * 0.05).min(length_s);
+            let pose = s.robot_pose_at(t);
+            let free = s.motion.legs.is_empty()
+                || plan.point_free([pose.x_m, pose.y_m], centre_clearance_m);
+            free && s
+                .robot
+                .footprint(pose)
+                .distance_to_point_m(walk.position_at(t))
+                >= walk_clearance_m
+        })
+    };
+    let mut best = scene;
+    for _ in 0..TURN_TRIES {
+        let d = miss_rad(&best);
+        if d.abs() < 0.5f64.to_radians() {
+            break;
+        }
+        let mut turned = best.clone();
+        turned.motion = best.motion.rotated_about_start(d);
+        if !clear(&turned) || miss_rad(&turned).abs() >= d.abs() {
+            break;
+        }
+        best = turned;
+    }
+    best
+}
+
 /// Whether the walk starts inside `sector` (robot-frame degrees; `None`: anywhere).
 fn starts_in(scene: &Scene, walk: &Walk, sector: Option<[f64; 2]>) -> bool {
     let Some([lo, hi]) = sector else {
@@ -199,4 +272,92 @@ fn starts_in(scene: &Scene, walk: &Walk, sector: Option<[f64; 2]>) -> bool {
         .azimuth_of(walk.position_at(0.0))
         .to_degrees();
     (az - lo).rem_euclid(360.0) < hi - lo
+}
+
+#[cfg(test)]
+mod tests {
+    use super::turn_to_slot;
+    use crate::placement::PlacementConfig;
+    use sneak_footsteps::{Style, WalkConfig, plan_walk_with};
+    use sneak_scenes::{MotionConfig, MotionKind, RobotMotion, Scene, SceneConfig};
+
+    /// Walks planned from a start sector, then the robot turned: at the take's middle the
+    /// person stands at the slot (exactly for a standing robot, within a degree for a driving
+    /// one unless the turned drive would hit something), and the walk never comes closer to
+    /// the turned robot's body than the walk clearance.
+    #[test]
+    fn turning_the_robot_puts_the_take_middle_on_its_slot() {
+        let walk_cfg = WalkConfig::default();
+        let placement = PlacementConfig::default();
+        let (mut on_slot, mut total) = (0, 0);
+        for seed in 0..12u64 {
+            let dynamic = seed % 2 == 1;
+            let mut scene = Scene::sample(&SceneConfig::default(), seed).unwrap();
+            if dynamic {
+                let mc = MotionConfig {
+                    kind: MotionKind::Dynamic,
+                    duration_s: 4.0,
+                    ..MotionConfig::default()
+                };
+                let mut rng = sneak_scenes::rng_for(seed, &[99]);
+                scene.motion = RobotMotion::plan_dynamic(
+                    &scene.floor_plan(),
+                    &scene.robot,
+                    scene.motion.start,
+                    &mc,
+                    &mut rng,
+                )
+                .unwrap();
+            }
+            let slot = (seed as f64 * 97.0) % 360.0;
+            let sector = Some(([slot - 2.0, slot + 2.0], true));
+            let waypoints = placement.waypoints_from(sector.map(|s| s.0), Some(true));
+            let Ok(walk) =
+                plan_walk_with(&scene, Style::Normal, 2.5, &walk_cfg, &waypoints, seed, 0)
+            else {
+                continue;
+            };
+            let clearance = SceneConfig::default()
+                .motion
+                .centre_clearance_m(&scene.robot);
+            let turned = turn_to_slot(
+                scene.clone(),
+                &walk,
+                sector,
+                2.5,
+                walk_cfg.clearance_m,
+                clearance,
+            );
+            let az = turned
+                .robot_pose_at(1.25)
+                .azimuth_of(walk.position_at(1.25))
+                .to_degrees();
+            let miss = ((az - slot + 180.0).rem_euclid(360.0) - 180.0).abs();
+            total += 1;
+            if miss < 1.0 {
+                on_slot += 1;
+            } else {
+                // Only a turn that would have hit something may be left undone.
+                assert!(
+                    dynamic,
+                    "seed {seed}: standing robot missed its slot by {miss:.1} deg"
+                );
+            }
+            for k in 0..=50 {
+                let t = k as f64 * 0.05;
+                let d = turned
+                    .robot
+                    .footprint(turned.robot_pose_at(t))
+                    .distance_to_point_m(walk.position_at(t));
+                assert!(
+                    d >= walk_cfg.clearance_m,
+                    "seed {seed}: walker {d:.2} m from the robot"
+                );
+            }
+        }
+        assert!(
+            total >= 10 && on_slot * 10 >= total * 8,
+            "{on_slot} of {total} on their slot"
+        );
+    }
 }
