@@ -5,17 +5,8 @@
 #[non_exhaustive]
 pub enum WalkError {
     /// A gait or walk setting is NaN, out of range, or inconsistent with another.
-    #[error("{context}: field `{field}` = {value} is invalid ({expected})")]
-    InvalidValue {
-        /// Where the field lives (`walk config`, `gait normal`, …).
-        context: String,
-        /// The field name.
-        field: &'static str,
-        /// The offending value, printed.
-        value: String,
-        /// What would have been accepted.
-        expected: &'static str,
-    },
+    #[error(transparent)]
+    InvalidValue(#[from] InvalidValue),
     /// No spot in the room is far enough from walls, furniture and the robot, and within the
     /// allowed distance of the robot.
     #[error(
@@ -50,44 +41,5 @@ pub enum WalkError {
     },
 }
 
-/// Checks that `v` is finite and in `[lo, hi]`.
-pub(crate) fn check(
-    context: &str,
-    field: &'static str,
-    v: f64,
-    lo: f64,
-    hi: f64,
-    expected: &'static str,
-) -> Result<(), WalkError> {
-    if v.is_finite() && v >= lo && v <= hi {
-        Ok(())
-    } else {
-        Err(WalkError::InvalidValue {
-            context: context.into(),
-            field,
-            value: v.to_string(),
-            expected,
-        })
-    }
-}
-
-/// Checks that a span is finite, ordered and in `[lo, hi]`.
-pub(crate) fn check_span(
-    context: &str,
-    field: &'static str,
-    s: [f64; 2],
-    lo: f64,
-    hi: f64,
-    expected: &'static str,
-) -> Result<(), WalkError> {
-    if s.iter().all(|v| v.is_finite() && *v >= lo && *v <= hi) && s[0] <= s[1] {
-        Ok(())
-    } else {
-        Err(WalkError::InvalidValue {
-            context: context.into(),
-            field,
-            value: format!("{s:?}"),
-            expected,
-        })
-    }
-}
+pub use sneak_scenes::error::InvalidValue;
+pub(crate) use sneak_scenes::error::{check_range as check, check_span};

@@ -157,22 +157,22 @@ impl GaitConfig {
         let [c0, c1] = self.cadence_hz;
         let [l0, l1] = self.step_length_m;
         if c0 * l0 > self.speed_m_s[1] || c1 * l1 < self.speed_m_s[0] {
-            return Err(WalkError::InvalidValue {
+            return Err(WalkError::InvalidValue(crate::error::InvalidValue {
                 context: context.into(),
                 field: "speed_m_s",
                 value: format!("{:?}", self.speed_m_s),
                 expected: "reachable as cadence_hz x step_length_m",
-            });
+            }));
         }
         if self.stand_s[1] > 0.0
             && (self.steps_per_bout[0] == 0 || self.steps_per_bout[0] > self.steps_per_bout[1])
         {
-            return Err(WalkError::InvalidValue {
+            return Err(WalkError::InvalidValue(crate::error::InvalidValue {
                 context: context.into(),
                 field: "steps_per_bout",
                 value: format!("{:?}", self.steps_per_bout),
                 expected: "ordered, at least 1 when stand_s > 0",
-            });
+            }));
         }
         Ok(())
     }

@@ -82,12 +82,12 @@ impl WalkConfig {
             "ordered, 0..50 m",
         )?;
         if self.distance_m[1] - self.distance_m[0] < 4.0 * (self.margin_m + STAND_LOOKAHEAD_M) {
-            return Err(WalkError::InvalidValue {
+            return Err(WalkError::InvalidValue(crate::error::InvalidValue {
                 context: c.into(),
                 field: "distance_m",
                 value: format!("{:?}", self.distance_m),
                 expected: "a range at least ~1.3 m wide",
-            });
+            }));
         }
         check(
             c,

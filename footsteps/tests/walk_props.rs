@@ -3,6 +3,7 @@
 //! distance to the robot stays in range; speeds, cadence and step lengths stay inside the
 //! configured ranges; footsteps alternate beside the path; same seed → identical walk.
 
+use sneak_footsteps::error::InvalidValue;
 use sneak_footsteps::{Foot, Style, Walk, WalkConfig, WalkError, plan_walk};
 use sneak_scenes::{Furniture, FurnitureKind, MotionKind, Scene, SceneConfig};
 
@@ -178,10 +179,10 @@ fn no_free_space_is_a_typed_error() {
     bad.gaits.normal.speed_m_s = [3.0, 4.0];
     assert!(matches!(
         plan_walk(&scene_for(1), Style::Normal, 5.0, &bad, 0, 0),
-        Err(WalkError::InvalidValue {
+        Err(WalkError::InvalidValue(InvalidValue {
             field: "speed_m_s",
             ..
-        })
+        }))
     ));
 }
 

@@ -64,17 +64,8 @@ pub enum SceneError {
         part: &'static str,
     },
     /// A number in a layout, room or config is NaN, infinite or out of its valid range.
-    #[error("{context}: field `{field}` = {value} is invalid ({expected})")]
-    InvalidValue {
-        /// Where the field lives (file name, `scene config`, `furniture 3`, …).
-        context: String,
-        /// The field name.
-        field: &'static str,
-        /// The offending value, printed.
-        value: String,
-        /// What would have been accepted.
-        expected: &'static str,
-    },
+    #[error(transparent)]
+    InvalidValue(#[from] InvalidValue),
     /// A material name that is not in the built-in table.
     #[error("unknown material {0:?} (see `sneak_scenes::Material::ALL` for the table)")]
     UnknownMaterial(String),
@@ -106,45 +97,73 @@ pub enum SceneError {
 /// This crate's `Result`.
 pub type Result<T, E = SceneError> = std::result::Result<T, E>;
 
+/// A value out of its accepted range: where it lives, the field, the value and what would have
+/// been accepted. Shared by this crate's and `sneak-footsteps`' config checks (one wording for
+/// every "field is invalid" message).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{context}: field `{field}` = {value} is invalid ({expected})")]
+pub struct InvalidValue {
+    /// Where the field lives (`scene config`, `room`, `walk config`, `gait normal`, …).
+    pub context: String,
+    /// The field name.
+    pub field: &'static str,
+    /// The offending value, printed.
+    pub value: String,
+    /// What would have been accepted.
+    pub expected: &'static str,
+}
+
+impl InvalidValue {
+    /// The error for `field` of `context` holding `value`.
+    pub fn new(
+        context: impl Into<String>,
+        field: &'static str,
+        value: impl std::fmt::Display,
+        expected: &'static str,
+    ) -> Self {
+        InvalidValue {
+            context: context.into(),
+            field,
+            value: value.to_string(),
+            expected,
+        }
+    }
+}
+
 /// Checks that `value` is finite and within `[lo, hi]`.
-pub(crate) fn check_range(
+pub fn check_range(
     context: &str,
     field: &'static str,
     value: f64,
     lo: f64,
     hi: f64,
     expected: &'static str,
-) -> Result<()> {
+) -> std::result::Result<(), InvalidValue> {
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())
     } else {
-        Err(SceneError::InvalidValue {
-            context: context.to_string(),
-            field,
-            value: value.to_string(),
-            expected,
-        })
+        Err(InvalidValue::new(context, field, value, expected))
     }
 }
 
 /// Checks that a `[lo, hi]` pair is finite, ordered and within `[min, max]`.
-pub(crate) fn check_span(
+pub fn check_span(
     context: &str,
     field: &'static str,
     span: [f64; 2],
     min: f64,
     max: f64,
     expected: &'static str,
-) -> Result<()> {
+) -> std::result::Result<(), InvalidValue> {
     let ok = span.iter().all(|v| v.is_finite() && *v >= min && *v <= max) && span[0] <= span[1];
     if ok {
         Ok(())
     } else {
-        Err(SceneError::InvalidValue {
-            context: context.to_string(),
+        Err(InvalidValue::new(
+            context,
             field,
-            value: format!("{span:?}"),
+            format!("{span:?}"),
             expected,
-        })
+        ))
     }
 }

@@ -36,14 +36,7 @@ pub enum Pattern {
 impl Pattern {
     /// The omni weight `p` of the pattern `p + (1 − p)·cos θ` (1 omni … 0 figure-8).
     pub fn omni_weight(self) -> f64 {
-        match self {
-            Pattern::Omni => 1.0,
-            Pattern::Subcardioid => 0.75,
-            Pattern::Cardioid => 0.5,
-            Pattern::Supercardioid => 0.37,
-            Pattern::Hypercardioid => 0.25,
-            Pattern::Figure8 => 0.0,
-        }
+        self.to_sim().p
     }
 
     /// Lowercase name as written in layout files.

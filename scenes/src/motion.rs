@@ -40,12 +40,12 @@ impl std::str::FromStr for MotionKind {
         match s.trim().to_ascii_lowercase().as_str() {
             "static" => Ok(MotionKind::Static),
             "dynamic" => Ok(MotionKind::Dynamic),
-            _ => Err(SceneError::InvalidValue {
+            _ => Err(SceneError::InvalidValue(crate::error::InvalidValue {
                 context: "robot motion".into(),
                 field: "kind",
                 value: s.to_string(),
                 expected: "static or dynamic",
-            }),
+            })),
         }
     }
 }
@@ -107,7 +107,8 @@ impl MotionConfig {
             0.1,
             5.0,
             "0.1..5 m",
-        )
+        )?;
+        Ok(())
     }
 
     /// Clearance the robot's centre needs from walls and obstacle footprints, metres.

@@ -219,12 +219,12 @@ impl RoomSpec {
                 (0.0..=self.size_m[0]).contains(&c[0]) && (0.0..=self.size_m[1]).contains(&c[1])
             });
             if !inside || !f.center_m.iter().all(|v| v.is_finite()) {
-                return Err(SceneError::InvalidValue {
+                return Err(SceneError::InvalidValue(crate::error::InvalidValue {
                     context: ctx,
                     field: "center_m",
                     value: format!("{:?}", f.center_m),
                     expected: "footprint entirely inside the room",
-                });
+                }));
             }
         }
         Ok(())

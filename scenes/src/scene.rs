@@ -128,12 +128,12 @@ impl SceneConfig {
             ("ceiling_materials", &self.ceiling_materials),
         ] {
             if list.is_empty() {
-                return Err(SceneError::InvalidValue {
+                return Err(SceneError::InvalidValue(crate::error::InvalidValue {
                     context: c.into(),
                     field,
                     value: "[]".into(),
                     expected: "at least one material",
-                });
+                }));
             }
         }
         if self.rt60_s != [0.0, 0.0] {
@@ -147,20 +147,20 @@ impl SceneConfig {
             )?;
         }
         if self.furniture_kinds.is_empty() && self.furniture_count[1] > 0 {
-            return Err(SceneError::InvalidValue {
+            return Err(SceneError::InvalidValue(crate::error::InvalidValue {
                 context: c.into(),
                 field: "furniture_kinds",
                 value: "[]".into(),
                 expected: "at least one kind when furniture_count allows furniture",
-            });
+            }));
         }
         if self.furniture_count[0] > self.furniture_count[1] || self.furniture_count[1] > 64 {
-            return Err(SceneError::InvalidValue {
+            return Err(SceneError::InvalidValue(crate::error::InvalidValue {
                 context: c.into(),
                 field: "furniture_count",
                 value: format!("{:?}", self.furniture_count),
                 expected: "ordered, at most 64",
-            });
+            }));
         }
         check_range(c, "mic_gain_db", self.mic_gain_db, 0.0, 20.0, "0..20 dB")?;
         check_range(

@@ -1,6 +1,7 @@
 //! Scene sampling: determinism, serialisation round trips, and the dynamic robot's path
 //! staying in free space, over many seeds.
 
+use sneak_scenes::error::InvalidValue;
 use sneak_scenes::{
     Furniture, FurnitureKind, MicLayout, MotionKind, Scene, SceneConfig, SceneError,
     StretchGeometry,
@@ -59,10 +60,10 @@ fn config_round_trips_and_rejects_unknown_fields() {
     assert_eq!(partial.motion.kind, MotionKind::Dynamic);
     assert!(matches!(
         SceneConfig::from_toml_str("length_m = [5.0, 4.0]\n", "bad.toml"),
-        Err(SceneError::InvalidValue {
+        Err(SceneError::InvalidValue(InvalidValue {
             field: "length_m",
             ..
-        })
+        }))
     ));
 }
 
@@ -195,4 +196,26 @@ fn a_user_layout_file_replaces_presets_and_errors_name_the_file() {
         "{msg}"
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A layout's pattern names and the simulator's named patterns are one table.
+#[test]
+fn every_pattern_is_the_simulators_pattern_of_the_same_name() {
+    use sneak_scenes::Pattern;
+    for p in [
+        Pattern::Omni,
+        Pattern::Subcardioid,
+        Pattern::Cardioid,
+        Pattern::Supercardioid,
+        Pattern::Hypercardioid,
+        Pattern::Figure8,
+    ] {
+        assert_eq!(
+            sneak_sim::Directivity::from_name(p.name()),
+            Some(p.to_sim()),
+            "{p:?}"
+        );
+        assert_eq!(p.omni_weight(), p.to_sim().p);
+    }
+    assert_eq!(sneak_sim::Directivity::from_name("shotgun"), None);
 }

@@ -32,6 +32,25 @@ impl Directivity {
     /// p = 0 (bidirectional).
     pub const FIGURE8: Directivity = Directivity { p: 0.0 };
 
+    /// The named patterns, by the lowercase names layout and RIR files use (the one table of
+    /// them: `sneak-scenes`' `Pattern` and `sneak-gen rir` read it).
+    pub const NAMED: [(&'static str, Directivity); 6] = [
+        ("omni", Directivity::OMNI),
+        ("subcardioid", Directivity::SUBCARDIOID),
+        ("cardioid", Directivity::CARDIOID),
+        ("supercardioid", Directivity::SUPERCARDIOID),
+        ("hypercardioid", Directivity::HYPERCARDIOID),
+        ("figure8", Directivity::FIGURE8),
+    ];
+
+    /// The pattern called `name` in [`Directivity::NAMED`], if any.
+    pub fn from_name(name: &str) -> Option<Directivity> {
+        Self::NAMED
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, d)| *d)
+    }
+
     /// Gain for `cos_theta` = cos of the angle between look vector and arrival direction.
     #[inline]
     pub fn gain(&self, cos_theta: f64) -> f64 {

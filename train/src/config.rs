@@ -149,12 +149,39 @@ impl Default for LossConfig {
     }
 }
 
+/// The learning rate over a run.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum LrSchedule {
+    /// `optim.lr` throughout (the original code).
+    #[default]
+    Constant,
+    /// Cosine annealing from `optim.lr` to 0 over all steps of the run (Loshchilov & Hutter,
+    /// SGDR, ICLR 2017, without restarts): the last epochs take small steps, so the final
+    /// weights are not one noisy step's.
+    Cosine,
+}
+
+impl LrSchedule {
+    /// The rate at `progress` ∈ [0, 1] of the run (epochs done, fractional) for peak `lr`.
+    pub fn rate(self, lr: f64, progress: f64) -> f64 {
+        match self {
+            LrSchedule::Constant => lr,
+            LrSchedule::Cosine => {
+                0.5 * lr * (1.0 + (std::f64::consts::PI * progress.clamp(0.0, 1.0)).cos())
+            }
+        }
+    }
+}
+
 /// Optimisation settings.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(default, deny_unknown_fields)]
 pub struct OptimConfig {
-    /// Adam learning rate (1e-4).
+    /// Adam learning rate (1e-4); the peak rate under a schedule.
     pub lr: f64,
+    /// How the learning rate moves over the run: `constant` (the original) or `cosine`.
+    pub lr_schedule: LrSchedule,
     /// Coupled L2 weight decay, as torch Adam's `weight_decay` (1e-3).
     pub weight_decay: f32,
     /// Training batch size (40). The last partial batch is dropped, as in the original.
@@ -179,6 +206,7 @@ impl Default for OptimConfig {
     fn default() -> Self {
         OptimConfig {
             lr: 1e-4,
+            lr_schedule: LrSchedule::Constant,
             weight_decay: 1e-3,
             batch_size: 40,
             test_batch_size: 16,
@@ -308,6 +336,19 @@ impl ExperimentConfig {
 mod tests {
     use super::*;
     use crate::model::ModelKind;
+
+    #[test]
+    fn cosine_schedule_runs_from_the_peak_to_zero() {
+        let c = LrSchedule::Cosine;
+        assert_eq!(c.rate(1e-3, 0.0), 1e-3);
+        assert!((c.rate(1e-3, 0.5) - 5e-4).abs() < 1e-12);
+        assert!(c.rate(1e-3, 1.0).abs() < 1e-15);
+        assert!(c.rate(1e-3, 0.3) > c.rate(1e-3, 0.7));
+        assert_eq!(LrSchedule::Constant.rate(1e-3, 0.9), 1e-3);
+        let o: OptimConfig = toml::from_str("lr_schedule = \"cosine\"").unwrap();
+        assert_eq!(o.lr_schedule, LrSchedule::Cosine);
+        assert!(toml::from_str::<OptimConfig>("lr_schedule = \"step\"").is_err());
+    }
 
     #[test]
     fn empty_toml_is_the_paper_config() {

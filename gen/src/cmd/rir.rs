@@ -336,16 +336,15 @@ fn pattern(key: &str, name: Option<&str>, p: Option<f64>) -> Result<Directivity>
         (Some(_), Some(_)) => bail!("{key}: give either `pattern` or `p`, not both"),
         (None, Some(p)) => Directivity { p },
         (None, None) => Directivity::OMNI,
-        (Some(n), None) => match n {
-            "omni" => Directivity::OMNI,
-            "subcardioid" => Directivity::SUBCARDIOID,
-            "cardioid" => Directivity::CARDIOID,
-            "supercardioid" => Directivity::SUPERCARDIOID,
-            "hypercardioid" => Directivity::HYPERCARDIOID,
-            "figure8" => Directivity::FIGURE8,
-            other => bail!(
-                "{key}.pattern = {other:?}: expected omni, subcardioid, cardioid, supercardioid, hypercardioid or figure8"
-            ),
+        (Some(n), None) => match Directivity::from_name(n) {
+            Some(d) => d,
+            None => {
+                let names: Vec<&str> = Directivity::NAMED.iter().map(|(n, _)| *n).collect();
+                bail!(
+                    "{key}.pattern = {n:?}: expected one of {}",
+                    names.join(", ")
+                )
+            }
         },
     })
 }

@@ -77,7 +77,7 @@ impl Epochs<'_> {
             (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
         let mut wait = 0.0f64;
         let mut tw = Instant::now();
-        for hb in loader {
+        for (b, hb) in loader.enumerate() {
             let mut hb = hb?;
             wait += tw.elapsed().as_secs_f64();
             let (x, e) = eval::batch_tensors(&mut hb, device);
@@ -105,7 +105,8 @@ impl Epochs<'_> {
             s_pres += l.presence.clone().into_scalar::<f32>() as f64;
             n += 1;
             let grads = GradientsParams::from_grads(l.total.backward(), &net);
-            net = optim.step(o.lr, net, grads);
+            let progress = (epoch as f64 + b as f64 / n_batches as f64) / o.epochs.max(1) as f64;
+            net = optim.step(o.lr_schedule.rate(o.lr, progress), net, grads);
             state.steps += 1;
             bar.set_message(format!(
                 "loss {:.4} (angle {:.0} px)",
