@@ -1,7 +1,7 @@
 //! `sneak-gen`: the command line over the `sneak-gen` library.
 //!
 //! Each subcommand lives in `cmd/<name>.rs` with its own clap `Args` and a `run` function;
-//! this file only dispatches and prints the error chain.
+//! this file only dispatches; `sneak-cli` prints the error and picks the exit status (README).
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -32,18 +32,8 @@ enum Command {
     Layouts(cmd::layouts::Args),
 }
 
-/// Rust ignores SIGPIPE, so `println!` into a closed pipe (`sneak-… | head`) panics. Restore the
-/// default action: the process ends quietly, as Unix tools do.
-fn restore_sigpipe() {
-    #[cfg(unix)]
-    // SAFETY: called first in `main`, before any other thread exists; SIG_DFL is a valid action.
-    unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
-    }
-}
-
 fn main() -> ExitCode {
-    restore_sigpipe();
+    sneak_cli::restore_sigpipe();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Generate(a) => cmd::generate::run(a),
@@ -55,20 +45,5 @@ fn main() -> ExitCode {
         Command::Plot(a) => cmd::plot::run(a),
         Command::Layouts(a) => cmd::layouts::run(a),
     };
-    match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            let mut shown = e.to_string();
-            for cause in e.chain().skip(1) {
-                // thiserror messages often embed their source already; print it once.
-                let c = cause.to_string();
-                if !shown.contains(&c) {
-                    eprintln!("  caused by: {c}");
-                    shown = c;
-                }
-            }
-            ExitCode::FAILURE
-        }
-    }
+    sneak_cli::finish(result)
 }

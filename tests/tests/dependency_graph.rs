@@ -16,6 +16,7 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
     ("sneak-scenes", &[("sneak-sim", None)]),
     ("sneak-footsteps", &[("sneak-scenes", None)]),
     ("sneak-plot", &[]),
+    ("sneak-cli", &[]),
     (
         "sneak-gen",
         &[
@@ -23,11 +24,16 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
             ("sneak-scenes", None),
             ("sneak-footsteps", None),
             ("sneak-plot", None),
+            ("sneak-cli", None),
         ],
     ),
     (
         "sneak-train",
-        &[("sneak-plot", None), ("sneak-gen", Some("ablate"))],
+        &[
+            ("sneak-plot", None),
+            ("sneak-cli", None),
+            ("sneak-gen", Some("ablate")),
+        ],
     ),
     (
         "sneak-tests",

@@ -1,7 +1,7 @@
 //! `sneak-train`: parses arguments and calls the library. See `docs/train.md`.
 //!
 //! Each subcommand lives in `cmd/<name>.rs` with its clap `Args` and a `run` function; this
-//! file only dispatches and prints the error.
+//! file only dispatches; `sneak-cli` prints the error and picks the exit status (README).
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -76,23 +76,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     }
 }
 
-/// Rust ignores SIGPIPE, so `println!` into a closed pipe (`sneak-… | head`) panics. Restore the
-/// default action: the process ends quietly, as Unix tools do.
-fn restore_sigpipe() {
-    #[cfg(unix)]
-    // SAFETY: called first in `main`, before any other thread exists; SIG_DFL is a valid action.
-    unsafe {
-        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
-    }
-}
-
 fn main() -> ExitCode {
-    restore_sigpipe();
-    match run(Cli::parse()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }
-    }
+    sneak_cli::restore_sigpipe();
+    sneak_cli::finish(run(Cli::parse()))
 }

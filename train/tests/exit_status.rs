@@ -1,0 +1,35 @@
+//! The exit-status policy of README ("Errors and exit status"), shared with sneak-gen through
+//! `sneak-cli`: 0 done, 1 failed after parsing (with an `error:` report), 2 unparsable command line.
+
+use std::process::Command;
+
+fn sneak_train(args: &[&str]) -> (Option<i32>, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_sneak-train"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn failures_exit_1_with_a_report_and_usage_errors_exit_2() {
+    let (code, err) = sneak_train(&["info", "--model", "small"]);
+    assert_eq!(code, Some(0), "{err}");
+    let (code, err) = sneak_train(&[
+        "baselines",
+        "--data",
+        "/nonexistent/sneak-dataset",
+        "--test-room",
+        "r",
+        "--subsample",
+        "1",
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.starts_with("error: "), "{err}");
+    assert!(err.contains("/nonexistent/sneak-dataset"), "{err}");
+    let (code, err) = sneak_train(&["pretrain", "--no-such-flag"]);
+    assert_eq!(code, Some(2), "{err}");
+}
