@@ -1,6 +1,6 @@
 //! Footstep events: where and when each foot hits the floor.
 
-use crate::style::Style;
+use crate::Style;
 use serde::{Deserialize, Serialize};
 
 /// Which foot.

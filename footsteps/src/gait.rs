@@ -6,8 +6,8 @@
 //! variability 2–4 % CV. `loud` is a stomping normal walk (slightly faster cadence), `still`
 //! stands about 5 s, then takes one or two slow short steps.
 
+use crate::Style;
 use crate::error::{WalkError, check, check_span};
-use crate::style::Style;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 

@@ -39,7 +39,6 @@ pub mod events;
 pub mod gait;
 pub mod path;
 pub mod sound;
-pub mod style;
 pub mod walk;
 pub mod waypoints;
 
@@ -47,6 +46,7 @@ pub use error::WalkError;
 pub use events::{Foot, Footstep, sound_floor};
 pub use gait::{GaitConfig, GaitTable};
 pub use path::{PathSample, Trajectory};
-pub use style::Style;
+/// The walking styles as the dataset spells them (defined in `sneak-format`).
+pub use sneak_format::{Style, UnknownStyle};
 pub use walk::{Walk, WalkConfig, plan_walk, plan_walk_with};
 pub use waypoints::{AroundRobot, Waypoints};

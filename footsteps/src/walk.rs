@@ -9,11 +9,11 @@
 //! margin so that a person standing in the path of the driving robot steps away in time.
 //! If an attempt gets boxed in, the planner restarts from a new start with a new sub-seed.
 
+use crate::Style;
 use crate::error::{WalkError, check, check_span};
 use crate::events::{Foot, Footstep};
 use crate::gait::{GaitConfig, GaitTable, StepSampler, uniform};
 use crate::path::{PathSample, Trajectory};
-use crate::style::Style;
 use crate::waypoints::Waypoints;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};

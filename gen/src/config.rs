@@ -4,7 +4,6 @@
 //! exactly [`GenConfig::default()`] (tested). Unknown keys anywhere are errors that name the key.
 
 use crate::dataset::RobotState;
-use crate::dataset::names::check_name_field;
 use crate::error::{GenError, Result};
 use crate::noise::{AmbientConfig, EgoConfig, PointSourcesConfig, PoweredConfig};
 use crate::placement::PlacementConfig;
@@ -307,6 +306,10 @@ impl GenConfig {
 
     /// Checks every field; errors name the field and value.
     pub fn validate(&self) -> Result<()> {
+        let check_name_field = |field: &str, value: &str| {
+            sneak_format::check_name_field(value)
+                .map_err(|e| GenError::field(field, format!("{value:?}"), e.why))
+        };
         check_name_field("date", &self.date)?;
         check_name_field("room_prefix", &self.room_prefix)?;
         let positive = |field: &str, v: f64| {

@@ -69,6 +69,9 @@ pub enum GenError {
     /// The acoustic simulation rejected its input (from `sneak-sim`).
     #[error("simulation: {0}")]
     Sim(String),
+    /// A dataset file could not be read or written (from `sneak-format`; names the file).
+    #[error(transparent)]
+    Format(#[from] sneak_format::FormatError),
     /// Anything else that is the caller's fault, described in words.
     #[error("{0}")]
     Invalid(String),

@@ -5,11 +5,11 @@ use crate::config::{FS_HZ, GenConfig};
 use crate::dataset::finish::{Manifest, finish};
 use crate::dataset::writer::{marker_path, read_marker, write_recording};
 use crate::error::{GenError, Result};
-use crate::io::write_atomic;
 use crate::plan::{Recording, in_shard, plan};
 use crate::render::{Renderer, layout_json};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
+use sneak_format::{copy_atomic, write_atomic};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::Instant;
@@ -93,7 +93,7 @@ fn prepare_out(out: &Path, cfg_text: &str, resume: bool) -> Result<()> {
     }
     std::fs::create_dir_all(out.join("meta").join("recordings"))
         .map_err(|e| GenError::io(out, e))?;
-    write_atomic(&stored, cfg_text.as_bytes())
+    Ok(write_atomic(&stored, cfg_text.as_bytes())?)
 }
 
 /// Deletes the temporary files (`.*.partial`) a killed run left behind.
@@ -224,22 +224,9 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<Manifest> {
             continue; // reported by finish() with the list of missing recordings
         };
         for (rel, _) in &marker.files {
-            copy_file(&dir.join(rel), &out.join(rel))?;
+            copy_atomic(&dir.join(rel), &out.join(rel))?;
         }
-        copy_file(&marker_path(dir, rec), &marker_path(out, rec))?;
+        copy_atomic(&marker_path(dir, rec), &marker_path(out, rec))?;
     }
     finish(out, &cfg, &all)
-}
-
-/// Copies one file atomically (hard link when the file system allows, else a copy).
-fn copy_file(from: &Path, to: &Path) -> Result<()> {
-    if let Some(parent) = to.parent() {
-        std::fs::create_dir_all(parent).map_err(|e| GenError::io(parent, e))?;
-    }
-    let tmp = crate::io::partial_name(to);
-    let _ = std::fs::remove_file(&tmp);
-    if std::fs::hard_link(from, &tmp).is_err() {
-        std::fs::copy(from, &tmp).map_err(|e| GenError::io(from, e))?;
-    }
-    std::fs::rename(&tmp, to).map_err(|e| GenError::io(to, e))
 }

@@ -14,7 +14,11 @@ use std::process::Command;
 const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
     ("sneak-sim", &[]),
     ("sneak-scenes", &[("sneak-sim", None)]),
-    ("sneak-footsteps", &[("sneak-scenes", None)]),
+    ("sneak-format", &[]),
+    (
+        "sneak-footsteps",
+        &[("sneak-scenes", None), ("sneak-format", None)],
+    ),
     ("sneak-plot", &[]),
     (
         "sneak-gen",
@@ -22,12 +26,17 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
             ("sneak-sim", None),
             ("sneak-scenes", None),
             ("sneak-footsteps", None),
+            ("sneak-format", None),
             ("sneak-plot", None),
         ],
     ),
     (
         "sneak-train",
-        &[("sneak-plot", None), ("sneak-gen", Some("ablate"))],
+        &[
+            ("sneak-format", None),
+            ("sneak-plot", None),
+            ("sneak-gen", Some("ablate")),
+        ],
     ),
     (
         "sneak-tests",
@@ -35,6 +44,7 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
             ("sneak-sim", None),
             ("sneak-scenes", None),
             ("sneak-footsteps", None),
+            ("sneak-format", None),
             ("sneak-gen", None),
             ("sneak-train", None),
         ],
@@ -169,4 +179,17 @@ fn the_trainer_builds_without_the_generator_by_default_and_the_workspace_tests_a
         features.contains(&"ablate"),
         "sneak-tests must enable sneak-train/ablate (found {features:?})"
     );
+}
+
+/// sneak-format is the dataset format's one home: a leaf (no workspace dependency, checked
+/// above) nested at `gen/format/`, so the top level keeps the design's crates.
+#[test]
+fn the_format_crate_is_a_leaf_nested_in_gen() {
+    let m = metadata();
+    let pkgs = packages(&m);
+    let manifest = pkgs["sneak-format"]["manifest_path"]
+        .as_str()
+        .expect("manifest_path")
+        .replace('\\', "/");
+    assert!(manifest.ends_with("/gen/format/Cargo.toml"), "{manifest}");
 }

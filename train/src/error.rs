@@ -14,14 +14,10 @@ pub enum Error {
         /// The underlying error.
         source: std::io::Error,
     },
-    /// A WAV file could not be read or written.
-    #[error("{path}: WAV error: {source}")]
-    Wav {
-        /// The file.
-        path: PathBuf,
-        /// The underlying error.
-        source: hound::Error,
-    },
+    /// A dataset file (table, clip name, WAV) could not be read or written (from
+    /// `sneak-format`; names the file, row, column or value).
+    #[error(transparent)]
+    Format(#[from] sneak_format::FormatError),
     /// A WAV file has the wrong shape or rate.
     #[error("{path}: {what}")]
     WavShape {
@@ -29,18 +25,6 @@ pub enum Error {
         path: PathBuf,
         /// What is wrong, with the value found.
         what: String,
-    },
-    /// A WAV file holds a NaN or infinite sample.
-    #[error("{path}: sample at frame {frame}, channel {channel} is {value}: audio must be finite")]
-    NonFinite {
-        /// The file.
-        path: PathBuf,
-        /// Frame index from the file's start.
-        frame: usize,
-        /// Channel index.
-        channel: usize,
-        /// The sample.
-        value: f32,
     },
     /// A CSV file could not be parsed.
     #[error("{path}: CSV error: {source}")]

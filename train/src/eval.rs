@@ -108,7 +108,9 @@ fn metrics(items: &[(&Clip, &Prediction)]) -> BucketMetrics {
     if m.n_person > 0 {
         m.mae_deg = Some(sd / m.n_person as f64);
         m.mae_px_truncated = Some(spx / m.n_person as f64);
-        m.mae_deg_truncated = m.mae_px_truncated.map(|v| v / 4.0);
+        m.mae_deg_truncated = m
+            .mae_px_truncated
+            .map(|v| v / sneak_format::label::PX_PER_DEG);
     }
     if m.n_depth > 0 {
         m.near_far_acc = Some(nd_ok as f64 / m.n_depth as f64);

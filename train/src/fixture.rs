@@ -18,6 +18,7 @@ use crate::error::{Error, Result};
 use crate::layout::Layout;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use sneak_format::PANORAMA_WIDTH_PX;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -141,7 +142,7 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
     mk(&dir.join("empty"))?;
     cfg.layout
         .save_json(&dir.join("meta").join("layout.json"))?;
-    let mut csv = String::from("path,person,centerpoint_x,depth,emptycond,classes\n");
+    let mut csv = String::from(sneak_format::DATA_CSV_HEADER);
     let mut rows = 0;
     let date = "20240101";
     for (ri, room) in cfg.rooms.iter().enumerate() {
@@ -169,7 +170,12 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
             let (pf, x, depth, class) = match person {
                 Some((theta, r, loud, class)) => {
                     add_steps(rng, &mut ch, &cfg.layout, theta, r, loud);
-                    (1, 1440.0 * theta / (2.0 * std::f64::consts::PI), r, class)
+                    (
+                        1,
+                        PANORAMA_WIDTH_PX * theta / (2.0 * std::f64::consts::PI),
+                        r,
+                        class,
+                    )
                 }
                 None => (0, 1800.0, -1.0, 0.0),
             };
@@ -220,7 +226,7 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
     }
     let p = dir.join("data.csv");
     std::fs::write(&p, csv).map_err(Error::io(&p))?;
-    let mut aug = String::from("path,length\n");
+    let mut aug = String::from(sneak_format::EMPTY_AUG_CSV_HEADER);
     for k in 0..2 {
         let n = 24 * CLIP_SAMPLES;
         let mut ch = background(&mut rng, 10 + k, k == 1, mics, n, 0);

@@ -11,10 +11,13 @@
 //! `look_elevation_deg` (as sneak-gen writes them; used to find the layout's symmetries,
 //! [`crate::symmetry`]) are optional; other fields are ignored. Looked up, in order: the
 //! `--layout FILE` flag (`data.layout`), `DIR/meta/layout.json`, `DIR/layout.json`,
-//! `DIR/layout.toml`.
+//! `DIR/layout.toml`. The file schema is `sneak-format`'s [`LayoutFile`] (what sneak-gen
+//! writes); [`Layout`] keeps the fields the trainer uses.
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
+use sneak_format::FormatError;
+use sneak_format::layout::LayoutFile;
 use std::path::{Path, PathBuf};
 
 /// One mic.
@@ -43,28 +46,46 @@ pub struct Layout {
     pub mics: Vec<Mic>,
 }
 
+impl From<LayoutFile> for Layout {
+    /// The fields the trainer uses (the pattern name and frame string are dropped).
+    fn from(l: LayoutFile) -> Self {
+        Layout {
+            name: l.name,
+            mics: l
+                .mics
+                .into_iter()
+                .map(|m| Mic {
+                    position: m.position,
+                    p: m.p,
+                    look_azimuth_deg: m.look_azimuth_deg,
+                    look_elevation_deg: m.look_elevation_deg,
+                })
+                .collect(),
+        }
+    }
+}
+
 impl Layout {
-    /// Reads a layout file (JSON unless the extension is `.toml`).
+    /// Reads a layout file (JSON unless the extension is `.toml`) through `sneak-format`'s
+    /// schema ([`LayoutFile`]).
     pub fn load(path: &Path) -> Result<Layout> {
         let text = std::fs::read_to_string(path).map_err(Error::io(path))?;
-        let l: Layout = if path.extension().is_some_and(|e| e == "toml") {
-            toml::from_str(&text).map_err(|e| Error::Config {
-                path: path.into(),
-                msg: e.to_string(),
-            })?
+        let config_err = |msg: String| Error::Config {
+            path: path.into(),
+            msg,
+        };
+        let l: LayoutFile = if path.extension().is_some_and(|e| e == "toml") {
+            toml::from_str(&text).map_err(|e| config_err(e.to_string()))?
         } else {
-            serde_json::from_str(&text).map_err(|e| Error::Config {
-                path: path.into(),
-                msg: e.to_string(),
+            LayoutFile::from_json(&text, path).map_err(|e| match e {
+                FormatError::Json { msg, .. } => config_err(msg),
+                e => Error::Format(e),
             })?
         };
         if l.mics.is_empty() {
-            return Err(Error::Config {
-                path: path.into(),
-                msg: "`mics` is empty".into(),
-            });
+            return Err(config_err("`mics` is empty".into()));
         }
-        Ok(l)
+        Ok(Layout::from(l))
     }
 
     /// Finds the layout of a dataset: `explicit`, else the first of `meta/layout.json`,

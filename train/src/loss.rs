@@ -17,7 +17,7 @@ use burn::tensor::Tensor;
 use std::f32::consts::PI;
 
 /// Pixels per radian of the 1440-px panorama.
-pub const PX_PER_RAD: f32 = 1440.0 / (2.0 * PI);
+pub const PX_PER_RAD: f32 = sneak_format::label::PANORAMA_WIDTH_PX_F32 / (2.0 * PI);
 
 /// The loss terms of one batch.
 #[derive(Clone, Debug)]

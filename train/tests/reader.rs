@@ -43,14 +43,14 @@ fn split_subsample_and_still_semantics() {
     assert!(
         test.clips
             .iter()
-            .all(|c| c.meta.movement != Movement::Still)
+            .all(|c| c.meta.movement() != Movement::Still)
     );
     let persons: Vec<_> = test.clips.iter().filter(|c| c.person).collect();
     let expected: Vec<String> = rows
         .iter()
         .filter(|c| c.meta.room == "room-b" && c.person)
         .step_by(2)
-        .filter(|c| c.meta.movement != Movement::Still)
+        .filter(|c| c.meta.movement() != Movement::Still)
         .map(|c| c.path.clone())
         .collect();
     assert_eq!(
@@ -67,7 +67,11 @@ fn split_subsample_and_still_semantics() {
         ..cfg.clone()
     };
     let (_, t2) = data::split(rows.clone(), &keep).unwrap();
-    assert!(t2.clips.iter().any(|c| c.meta.movement == Movement::Still));
+    assert!(
+        t2.clips
+            .iter()
+            .any(|c| c.meta.movement() == Movement::Still)
+    );
     // Unknown room is an error naming it.
     let bad = DataConfig {
         test_rooms: vec!["nowhere".into()],

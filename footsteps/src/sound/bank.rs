@@ -5,10 +5,9 @@ use super::error::{Result, SoundError};
 use crate::Style;
 use rand::{Rng, RngExt};
 use rubato::audioadapter_buffers::direct::InterleavedSlice;
-use rubato::{
-    Async, Fft, FixedAsync, FixedSync, Resampler, SincInterpolationParameters, WindowFunction,
-};
+use rubato::{Async, FixedAsync, Resampler, SincInterpolationParameters, WindowFunction};
 use serde::{Deserialize, Serialize};
+use sneak_format::FormatError;
 use std::path::{Path, PathBuf};
 
 /// How a [`SampleBank`] turns a recording into a step.
@@ -65,15 +64,12 @@ impl BankConfig {
     }
 }
 
-/// Lowest sample rate accepted in a footstep WAV file (Hz). Below it a short file stands for
-/// hours of audio, and resampling it to the bank's rate takes minutes and gigabytes.
-pub const MIN_WAV_RATE_HZ: u32 = 1_000;
+/// Lowest sample rate accepted in a footstep WAV file (Hz): the resampler's
+/// ([`sneak_format::resample::MIN_RATE_HZ`]). Below it a short file stands for hours of audio,
+/// and resampling it to the bank's rate takes minutes and gigabytes.
+pub const MIN_WAV_RATE_HZ: u32 = sneak_format::resample::MIN_RATE_HZ;
 /// Highest sample rate accepted in a footstep WAV file (Hz); rubato's FFT sizes grow with it.
-pub const MAX_WAV_RATE_HZ: u32 = 768_000;
-/// Largest accepted |sample| in a footstep WAV file: 10⁴ (80 dB above full scale). Larger
-/// values are not audio (a corrupt or mis-scaled float file); they overflow rubato's FFT to
-/// NaN (which panics inside rubato) and the Pa scaling of a draw to inf.
-pub const MAX_ABS_SAMPLE: f32 = 1e4;
+pub const MAX_WAV_RATE_HZ: u32 = sneak_format::resample::MAX_RATE_HZ;
 
 /// One recording, at the bank's rate, in digital units (full scale 1.0).
 #[derive(Clone, Debug)]
@@ -265,86 +261,67 @@ fn load_folder(dir: &Path, fs_hz: f64) -> Result<Vec<Clip>> {
         .collect()
 }
 
-/// Reads one mono WAV (8/16/24/32-bit integer or 32-bit float) and resamples it to `fs_hz`
-/// with rubato's FFT resampler (`Fft`, BlackmanHarris2 window; its delay is trimmed, so
-/// the output lines up with the input and has `ceil(len · fs_hz / rate)` samples). Integer
-/// samples are scaled to ±1 full scale. The file's rate must lie in
-/// [`MIN_WAV_RATE_HZ`]..=[`MAX_WAV_RATE_HZ`] and every sample finite and within
-/// ±[`MAX_ABS_SAMPLE`].
+/// Reads one mono WAV (8/16/24/32-bit integer or 32-bit float) with sneak-format's reader and
+/// resamples it to `fs_hz` with its FFT resampler ([`sneak_format::resample::resample`]; its
+/// delay is trimmed, so the output lines up with the input and has `ceil(len · fs_hz / rate)`
+/// samples). Integer samples are scaled to ±1 full scale. The file's rate must lie in
+/// [`MIN_WAV_RATE_HZ`]..=[`MAX_WAV_RATE_HZ`] and every sample be finite and within
+/// ±[`sneak_format::wav::MAX_ABS_SAMPLE`].
 ///
 /// - Allocates: the samples.
 pub fn read_wav_mono(path: &Path, fs_hz: f64) -> Result<Vec<f32>> {
     check_rate(fs_hz)?;
-    let wav_err = |source| SoundError::Wav {
-        path: path.to_path_buf(),
-        source,
-    };
-    let mut reader = hound::WavReader::open(path).map_err(wav_err)?;
-    let spec = reader.spec();
-    if spec.channels != 1 {
+    let p = || path.to_path_buf();
+    let info = sneak_format::wav_info(path).map_err(|e| SoundError::Wav {
+        path: p(),
+        source: Box::new(e),
+    })?;
+    if info.channels != 1 {
         return Err(SoundError::NotMono {
-            path: path.to_path_buf(),
-            channels: spec.channels,
+            path: p(),
+            channels: u16::try_from(info.channels).unwrap_or(u16::MAX),
         });
     }
-    if !(MIN_WAV_RATE_HZ..=MAX_WAV_RATE_HZ).contains(&spec.sample_rate) {
+    if !(MIN_WAV_RATE_HZ..=MAX_WAV_RATE_HZ).contains(&info.sample_rate) {
         return Err(SoundError::WavRate {
-            path: path.to_path_buf(),
-            rate_hz: spec.sample_rate,
+            path: p(),
+            rate_hz: info.sample_rate,
         });
     }
-    let samples: Vec<f32> = match spec.sample_format {
-        hound::SampleFormat::Float => reader
-            .samples::<f32>()
-            .collect::<std::result::Result<_, _>>()
-            .map_err(wav_err)?,
-        hound::SampleFormat::Int => {
-            let scale = 1.0 / (1u64 << (spec.bits_per_sample.clamp(1, 32) - 1)) as f32;
-            reader
-                .samples::<i32>()
-                .map(|s| s.map(|v| v as f32 * scale))
-                .collect::<std::result::Result<_, _>>()
-                .map_err(wav_err)?
-        }
-    };
-    if samples.is_empty() {
-        return Err(SoundError::EmptyWav {
-            path: path.to_path_buf(),
-        });
-    }
-    if let Some(index) = samples.iter().position(|v| !v.is_finite()) {
-        return Err(SoundError::NonFiniteWav {
-            path: path.to_path_buf(),
-            index,
-            value: samples[index],
-        });
-    }
-    if let Some(index) = samples.iter().position(|v| v.abs() > MAX_ABS_SAMPLE) {
-        return Err(SoundError::SampleOutOfRange {
-            path: path.to_path_buf(),
-            index,
-            value: samples[index],
-        });
-    }
-    let rate = spec.sample_rate as usize;
-    let target = fs_hz as usize;
+    let audio = sneak_format::read_wav(path).map_err(|e| match e {
+        FormatError::EmptyWav { .. } => SoundError::EmptyWav { path: p() },
+        FormatError::NonFinite { frame, value, .. } => SoundError::NonFiniteWav {
+            path: p(),
+            index: frame,
+            value,
+        },
+        FormatError::OutOfRange { frame, value, .. } => SoundError::SampleOutOfRange {
+            path: p(),
+            index: frame,
+            value,
+        },
+        e => SoundError::Wav {
+            path: p(),
+            source: Box::new(e),
+        },
+    })?;
+    let rate = audio.sample_rate;
+    let samples = audio.channels.into_iter().next().unwrap_or_default();
+    // check_rate made fs_hz a whole number of Hz in 8000..=384000.
+    let target = fs_hz as u32;
     if rate == target {
         return Ok(samples);
     }
-    let res_err = |source: Box<dyn std::error::Error + Send + Sync>| SoundError::Resample {
-        path: path.to_path_buf(),
-        from_hz: rate as f64,
-        to_hz: fs_hz,
-        source,
-    };
-    let mut resampler = Fft::<f32>::new(rate, target, 1024, 1, FixedSync::Both)
-        .map_err(|e| res_err(Box::new(e)))?;
-    let input =
-        InterleavedSlice::new(&samples[..], 1, samples.len()).map_err(|e| res_err(Box::new(e)))?;
-    let out = resampler
-        .process_all(&input, samples.len(), None)
-        .map_err(|e| res_err(Box::new(e)))?;
-    Ok(out.take_data())
+    let mut out =
+        sneak_format::resample::resample(&[samples], rate, target, path).map_err(|e| {
+            SoundError::Resample {
+                path: p(),
+                from_hz: f64::from(rate),
+                to_hz: fs_hz,
+                source: Box::new(e),
+            }
+        })?;
+    Ok(out.pop().unwrap_or_default())
 }
 
 /// Plays `x` `2^(semitones/12)` times faster (higher and shorter) with rubato's asynchronous

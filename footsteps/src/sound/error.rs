@@ -53,9 +53,9 @@ pub enum SoundError {
     Wav {
         /// The file.
         path: PathBuf,
-        /// hound's error.
+        /// The reader's error (it names the file and what is wrong), boxed: it is large.
         #[source]
-        source: hound::Error,
+        source: Box<sneak_format::FormatError>,
     },
     /// A WAV file has more than one channel where a mono footstep is expected.
     #[error("WAV file {} has {channels} channels; footstep samples must be mono", path.display())]
@@ -93,7 +93,7 @@ pub enum SoundError {
         /// Its value.
         value: f32,
     },
-    /// A WAV file holds a sample beyond ±[`MAX_ABS_SAMPLE`](super::bank::MAX_ABS_SAMPLE).
+    /// A WAV file holds a sample beyond ±[`MAX_ABS_SAMPLE`](sneak_format::wav::MAX_ABS_SAMPLE).
     #[error(
         "WAV file {} has sample {index} = {value:e}: beyond ±1e4 (full scale is 1), the file is corrupt or mis-scaled",
         path.display()

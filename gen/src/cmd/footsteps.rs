@@ -157,8 +157,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     for i in 0..plan.args.count {
         let x = plan.render(i);
         let path = out.join(plan.file_name(i));
-        let bytes = sneak_gen::io::wav_bytes_f32(std::slice::from_ref(&x), FS_HZ)?;
-        sneak_gen::io::write_atomic(&path, &bytes)
+        let bytes = sneak_format::wav::wav_bytes_f32(std::slice::from_ref(&x), FS_HZ)?;
+        sneak_format::write_atomic(&path, &bytes)
             .with_context(|| format!("writing {}", path.display()))?;
         let d = x.len() as f64 / f64::from(FS_HZ);
         min_s = min_s.min(d);

@@ -28,7 +28,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if a.file.exists() && !a.force {
         bail!("{} exists; pass --force to overwrite it", a.file.display());
     }
-    sneak_gen::io::write_atomic(&a.file, default_config_text().as_bytes())?;
+    sneak_format::write_atomic(&a.file, default_config_text().as_bytes())?;
     println!("wrote {}", a.file.display());
     Ok(())
 }

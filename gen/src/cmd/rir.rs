@@ -161,28 +161,14 @@ fn progress(work: f64, what: &'static str, steps: Option<usize>) -> indicatif::P
     bar
 }
 
+/// Writes the RIRs as a 32-bit float WAV, one channel per mic, atomically (sneak-format).
 fn write_wav(path: &Path, set: &RirSet) -> Result<()> {
     if set.fs.fract() != 0.0 || set.fs < 1.0 || set.fs > u32::MAX as f64 {
         bail!("fs = {} Hz: a WAV needs a whole number of Hz", set.fs);
     }
-    let spec = hound::WavSpec {
-        channels: set.n_channels() as u16,
-        sample_rate: set.fs as u32,
-        bits_per_sample: 32,
-        sample_format: hound::SampleFormat::Float,
-    };
-    let tmp = path.with_extension("wav.tmp");
-    let mut w = hound::WavWriter::create(&tmp, spec)
-        .with_context(|| format!("creating {}", tmp.display()))?;
-    for i in 0..set.len() {
-        for r in &set.rirs {
-            w.write_sample(r.samples[i])?;
-        }
-    }
-    w.finalize()
-        .with_context(|| format!("writing {}", tmp.display()))?;
-    std::fs::rename(&tmp, path)
-        .with_context(|| format!("renaming {} to {}", tmp.display(), path.display()))?;
+    let channels: Vec<Vec<f32>> = set.rirs.iter().map(|r| r.samples.clone()).collect();
+    let bytes = sneak_format::wav::wav_bytes_f32(&channels, set.fs as u32)?;
+    sneak_format::write_atomic(path, &bytes)?;
     Ok(())
 }
 

@@ -4,9 +4,12 @@ use crate::config::GenConfig;
 use crate::dataset::record::Marker;
 use crate::dataset::writer::{read_marker, sha256_hex};
 use crate::error::{GenError, Result};
-use crate::io::write_atomic;
 use crate::plan::{Recording, RecordingKind};
 use serde::Serialize;
+use sneak_format::{
+    CLIPS_CSV_HEADER, ClipsRow, DATA_CSV_HEADER, EMPTY_AUG_CSV_HEADER, EmptyAugRow, write_atomic,
+    write_data_row,
+};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -66,14 +69,11 @@ pub fn collect_markers(out: &Path, plan: &[Recording]) -> Result<Vec<Marker>> {
 pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifest> {
     let markers = collect_markers(out, plan)?;
     let mut files: BTreeMap<String, String> = BTreeMap::new();
-    let mut data = String::from("path,person,centerpoint_x,depth,emptycond,classes\n");
-    let mut clips_csv = String::from(
-        "path,recording,start_s,theta_rad,r_m,person_x_m,person_y_m,robot_x_m,robot_y_m,robot_yaw_rad,footsteps,pnr_db,ego_db,scene_id,participant\n",
-    );
-    let mut aug = String::from("path,length\n");
+    let mut data = String::from(DATA_CSV_HEADER);
+    let mut clips_csv = String::from(CLIPS_CSV_HEADER);
+    let mut aug = String::from(EMPTY_AUG_CSV_HEADER);
     let mut buckets: BTreeMap<String, usize> = BTreeMap::new();
     let (mut n_clips, mut n_cond, mut audio_s) = (0usize, 0usize, 0.0f64);
-    let opt = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
     for m in &markers {
         audio_s += m.recording.length_s;
         for (p, h) in &m.files {
@@ -81,12 +81,11 @@ pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifes
         }
         if let RecordingKind::EmptyCond { .. } = m.recording.kind {
             n_cond += 1;
-            let _ = writeln!(
-                aug,
-                "{}.wav,{}",
-                m.info.emptycond,
-                m.emptycond_length_s.unwrap_or(0.0)
-            );
+            EmptyAugRow {
+                path: format!("{}.wav", m.info.emptycond),
+                length: m.emptycond_length_s.unwrap_or(0.0),
+            }
+            .write_line(&mut aug);
             continue;
         }
         let bucket = match m.recording.kind {
@@ -97,29 +96,26 @@ pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifes
         *buckets.entry(bucket).or_default() += m.clips.len();
         for c in &m.clips {
             n_clips += 1;
-            let l = &c.label;
-            let _ = writeln!(
-                data,
-                "{},{},{},{},{},{}",
-                c.path, l.person, l.centerpoint_x, l.depth, l.emptycond, l.classes
-            );
-            let [rx, ry, ryaw] = c.robot_pose;
-            let _ = writeln!(
-                clips_csv,
-                "{},{},{},{},{},{},{},{rx},{ry},{ryaw},{},{},{},{},{}",
-                c.path,
-                m.recording.index,
-                c.start_s,
-                opt(c.theta_rad),
-                opt(c.r_m),
-                opt(c.person_xy_m.map(|p| p[0])),
-                opt(c.person_xy_m.map(|p| p[1])),
-                c.footsteps,
-                opt(m.info.pnr_db),
-                opt(m.info.ego_db),
-                m.info.scene_id,
-                m.info.participant.clone().unwrap_or_default(),
-            );
+            write_data_row(&mut data, &c.path, &c.label);
+            let [robot_x_m, robot_y_m, robot_yaw_rad] = c.robot_pose;
+            ClipsRow {
+                path: c.path.clone(),
+                recording: m.recording.index,
+                start_s: c.start_s,
+                theta_rad: c.theta_rad,
+                r_m: c.r_m,
+                person_x_m: c.person_xy_m.map(|p| p[0]),
+                person_y_m: c.person_xy_m.map(|p| p[1]),
+                robot_x_m,
+                robot_y_m,
+                robot_yaw_rad,
+                footsteps: c.footsteps,
+                pnr_db: m.info.pnr_db,
+                ego_db: m.info.ego_db,
+                scene_id: m.info.scene_id.clone(),
+                participant: m.info.participant.clone(),
+            }
+            .write_line(&mut clips_csv);
         }
     }
     for (rel, text) in [

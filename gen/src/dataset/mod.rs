@@ -9,11 +9,14 @@
 //! OUT/manifest.json                 config, seed, version, counts, content hashes — written last
 //! ```
 
+//!
+//! The format itself — names, labels, row schemas, WAV encoding, atomic writes — is the
+//! `sneak-format` crate (`gen/format/`); this module writes recordings through it.
+
 pub mod finish;
-pub mod labels;
-pub mod names;
 pub mod record;
 pub mod writer;
 
-pub use labels::{ClipLabel, centerpoint_x, robot_frame_azimuth};
-pub use names::{ClipName, RobotState};
+pub use sneak_format::{
+    ClipLabel, ClipName, PANORAMA_WIDTH_PX, RobotState, centerpoint_x, robot_frame_azimuth,
+};

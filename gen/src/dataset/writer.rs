@@ -9,11 +9,10 @@
 
 use crate::dataset::record::{Marker, Rendered};
 use crate::error::{GenError, Result};
-use crate::io::{
-    interleave_f32_le, wav_bytes_f32, wav_header_f32, write_atomic, write_atomic_parts,
-};
 use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind};
 use sha2::{Digest, Sha256};
+use sneak_format::wav::{interleave_f32_le, wav_bytes_f32, wav_header_f32};
+use sneak_format::{write_atomic, write_atomic_parts};
 use std::fmt::Write as _;
 use std::path::Path;
 

@@ -6,7 +6,9 @@
 mod png;
 pub mod spread;
 
-use crate::error::{GenError, Result};
+use crate::error::Result;
+use sneak_format::label::azimuth_deg;
+use sneak_format::{ClipName, PANORAMA_WIDTH_PX, read_clips_csv, read_data_csv};
 use spread::{RoomSpread, const_front_error_deg, median, room_spreads};
 use std::collections::BTreeMap;
 use std::fmt;
@@ -54,76 +56,24 @@ impl Inspection {
     }
 }
 
-/// Reads `dir/data.csv` (and `dir/meta/clips.csv` when present).
+/// Reads `dir/data.csv` (and `dir/meta/clips.csv` when present), through `sneak-format`'s
+/// readers: every path must be a clip name, every person row's label a number.
 pub fn inspect(dir: &Path) -> Result<Inspection> {
-    let data = dir.join("data.csv");
-    let mut rdr = csv::Reader::from_path(&data).map_err(|e| GenError::Output {
-        path: data.clone(),
-        reason: format!("cannot read: {e}"),
-    })?;
-    let headers = rdr
-        .headers()
-        .map_err(|e| GenError::Output {
-            path: data.clone(),
-            reason: e.to_string(),
-        })?
-        .clone();
-    let col = |name: &str| {
-        headers
-            .iter()
-            .position(|h| h == name)
-            .ok_or_else(|| GenError::Output {
-                path: data.clone(),
-                reason: format!(
-                    "has no `{name}` column (columns: {:?})",
-                    headers.iter().collect::<Vec<_>>()
-                ),
-            })
-    };
-    let (c_path, c_person, c_x, c_depth) = (
-        col("path")?,
-        col("person")?,
-        col("centerpoint_x")?,
-        col("depth")?,
-    );
+    let rows = read_data_csv::<f64>(&dir.join("data.csv"))?;
     let mut ins = Inspection {
         theta_hist: vec![0; (360.0 / THETA_BIN_DEG) as usize],
         r_hist: vec![0; (R_MAX_M / R_BIN_M) as usize],
         ..Default::default()
     };
-    for (i, row) in rdr.records().enumerate() {
-        let row = row.map_err(|e| GenError::Output {
-            path: data.clone(),
-            reason: format!("row {}: {e}", i + 2),
-        })?;
-        let path = &row[c_path];
-        let fields: Vec<&str> = path.split('_').collect();
-        let bucket = match fields.len() {
-            7 => format!("{}_{}", fields[3], fields[4]),
-            6 => format!("empty_{}", fields[3]),
-            n => {
-                return Err(GenError::Output {
-                    path: data.clone(),
-                    reason: format!(
-                        "row {}: path {path:?} has {n} '_'-fields (expected 7 or 6)",
-                        i + 2
-                    ),
-                });
-            }
-        };
+    for row in rows {
+        let bucket = row.name.bucket();
         *ins.buckets.entry(bucket.clone()).or_default() += 1;
-        let room = fields.get(1).map(|r| r.to_string()).unwrap_or_default();
+        let room = row.name.room;
         *ins.rooms.entry(room.clone()).or_default() += 1;
-        let num = |c: usize, name: &str| -> Result<f64> {
-            row[c].trim().parse::<f64>().map_err(|_| GenError::Output {
-                path: data.clone(),
-                reason: format!("row {}: `{name}` = {:?} is not a number", i + 2, &row[c]),
-            })
-        };
-        if num(c_person, "person")? >= 0.5 {
-            let x = num(c_x, "centerpoint_x")?;
-            if (0.0..1440.0).contains(&x) {
-                let deg = x / 4.0;
+        if row.person {
+            let x = row.centerpoint_x;
+            if (0.0..PANORAMA_WIDTH_PX).contains(&x) {
+                let deg = azimuth_deg(x);
                 let b = (deg / THETA_BIN_DEG) as usize;
                 let last = ins.theta_hist.len() - 1;
                 ins.theta_hist[b.min(last)] += 1;
@@ -135,7 +85,7 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
                 e.0 += const_front_error_deg(deg);
                 e.1 += 1;
             }
-            let d = num(c_depth, "depth")?;
+            let d = row.depth;
             if d >= 0.0 {
                 ins.depths_m.push(d);
                 ins.room_depths_m.entry(room).or_default().push(d);
@@ -145,20 +95,19 @@ pub fn inspect(dir: &Path) -> Result<Inspection> {
             }
         }
     }
-    let clips = dir.join("meta").join("clips.csv");
-    if let Ok(mut rdr) = csv::Reader::from_path(&clips) {
+    // Our datasets only: one person-to-noise ratio per recording.
+    if let Ok(clips) = read_clips_csv(&dir.join("meta").join("clips.csv")) {
         let mut seen = std::collections::BTreeSet::new();
-        let h = rdr.headers().cloned().unwrap_or_default();
-        let idx = |n: &str| h.iter().position(|x| x == n);
-        if let (Some(cp), Some(cr), Some(cn)) = (idx("path"), idx("recording"), idx("pnr_db")) {
-            for row in rdr.records().flatten() {
-                let Ok(pnr) = row[cn].parse::<f64>() else {
-                    continue;
-                };
-                if seen.insert(row[cr].to_string()) {
-                    let style = row[cp].split('_').nth(3).unwrap_or("?").to_string();
-                    ins.pnr_db.entry(style).or_default().push(pnr);
-                }
+        for row in clips {
+            let Some(pnr) = row.pnr_db else {
+                continue;
+            };
+            if seen.insert(row.recording) {
+                let style = row
+                    .path
+                    .parse::<ClipName>()
+                    .map_or_else(|_| "?".to_string(), |n| n.movement().to_string());
+                ins.pnr_db.entry(style).or_default().push(pnr);
             }
         }
     }

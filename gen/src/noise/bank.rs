@@ -1,9 +1,9 @@
 //! Recorded multichannel noise: empty-room recordings or the robot driving in an empty room.
 
 use crate::error::{GenError, Result};
-use crate::io::read_wav;
-use crate::resample::resample;
 use rand::{Rng, RngExt};
+use sneak_format::read_wav;
+use sneak_format::resample::resample;
 use std::path::{Path, PathBuf};
 
 /// A folder of recorded multichannel WAVs, resampled to the generator's rate.
@@ -49,13 +49,13 @@ impl NoiseBank {
                     expected: n_mics,
                 });
             }
-            if audio.frames() < fs_hz as usize / 10 {
+            if audio.len() < fs_hz as usize / 10 {
                 return Err(GenError::BadWav {
                     path: p,
-                    reason: format!("only {} frames; at least 0.1 s is needed", audio.frames()),
+                    reason: format!("only {} frames; at least 0.1 s is needed", audio.len()),
                 });
             }
-            recordings.push(resample(&audio.channels, audio.fs_hz, fs_hz, &p)?);
+            recordings.push(resample(&audio.channels, audio.sample_rate, fs_hz, &p)?);
             names.push(
                 p.file_name()
                     .map(|n| n.to_string_lossy().into_owned())
@@ -100,7 +100,7 @@ impl NoiseBank {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::io::{wav_bytes_f32, write_atomic};
+    use sneak_format::{wav::wav_bytes_f32, write_atomic};
 
     #[test]
     fn errors_name_the_folder_or_file() {

@@ -85,37 +85,24 @@ pub struct Renderer {
 
 /// `meta/layout.json`: the mic positions in the robot frame, for the trainer's baselines.
 pub fn layout_json(r: &Renderer) -> Result<String> {
-    #[derive(serde::Serialize)]
-    struct M {
-        position: [f64; 3],
-        pattern: &'static str,
-        p: f64,
-        look_azimuth_deg: f64,
-        look_elevation_deg: f64,
-    }
-    #[derive(serde::Serialize)]
-    struct L<'a> {
-        name: &'a str,
-        frame: &'static str,
-        mics: Vec<M>,
-    }
-    let l = L {
-        name: &r.layout.name,
-        frame: "robot: x forward, y left, z up (m); azimuth counter-clockwise from forward (deg)",
+    use sneak_format::layout::{LayoutFile, LayoutMic, ROBOT_FRAME};
+    let l = LayoutFile {
+        name: Some(r.layout.name.clone()),
+        frame: Some(ROBOT_FRAME.into()),
         mics: r
             .layout
             .mics
             .iter()
-            .map(|m| M {
+            .map(|m| LayoutMic {
                 position: m.position_m,
-                pattern: m.pattern.name(),
-                p: m.pattern.omni_weight(),
-                look_azimuth_deg: m.look_azimuth_deg,
-                look_elevation_deg: m.look_elevation_deg,
+                pattern: Some(m.pattern.name().into()),
+                p: Some(m.pattern.omni_weight()),
+                look_azimuth_deg: Some(m.look_azimuth_deg),
+                look_elevation_deg: Some(m.look_elevation_deg),
             })
             .collect(),
     };
-    serde_json::to_string_pretty(&l).map_err(|e| GenError::Invalid(e.to_string()))
+    Ok(l.to_json())
 }
 
 fn scene_err(e: impl std::fmt::Display) -> GenError {

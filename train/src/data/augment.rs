@@ -5,7 +5,7 @@ use super::{CLIP_SAMPLES, profile_of_recording};
 use crate::audio;
 use crate::error::{Error, Result};
 use crate::featurizer::Featurizer;
-use std::collections::HashMap;
+use sneak_format::read_empty_aug_csv;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -25,42 +25,20 @@ impl AugBank {
         if !path.is_file() {
             return Ok(None);
         }
-        let mut rdr = csv::Reader::from_path(&path).map_err(|source| Error::Csv {
-            path: path.clone(),
-            source,
-        })?;
         let mut files = Vec::new();
-        for (r, rec) in rdr.deserialize::<HashMap<String, String>>().enumerate() {
-            let rec = rec.map_err(|source| Error::Csv {
-                path: path.clone(),
-                source,
-            })?;
-            let bad = |f: &str, v: &str, why: &str| Error::Field {
-                path: path.clone(),
-                row: r + 1,
-                field: f.into(),
-                value: v.into(),
-                why: why.into(),
-            };
-            let p = rec
-                .get("path")
-                .ok_or_else(|| bad("path", "", "column missing"))?;
-            let l = rec
-                .get("length")
-                .ok_or_else(|| bad("length", "", "column missing"))?;
-            let len: f64 = l
-                .trim()
-                .parse()
-                .map_err(|_| bad("length", l, "not a number"))?;
+        for (r, row) in read_empty_aug_csv(&path)?.into_iter().enumerate() {
+            let (p, len) = (row.path, row.length);
             if len < 23.0 {
-                return Err(bad(
-                    "length",
-                    l,
-                    "augmentation files need >= 23 s (20 s profile + a clip + 1 s)",
-                ));
+                return Err(Error::Field {
+                    path: path.clone(),
+                    row: r + 1,
+                    field: "length".into(),
+                    value: len.to_string(),
+                    why: "augmentation files need >= 23 s (20 s profile + a clip + 1 s)".into(),
+                });
             }
-            let wav = empty_dir.join(p.trim());
-            let (ch, _, _) = audio::wav_info(&wav)?;
+            let wav = empty_dir.join(p);
+            let ch = audio::wav_info(&wav)?.channels;
             if ch != mics {
                 return Err(Error::WavShape {
                     path: wav,

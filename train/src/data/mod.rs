@@ -18,7 +18,8 @@
 //!   = (1−w)·room profile + w·file profile (mean of its first 20 one-second chunks). Unlike the
 //!   original, the mix goes into a fresh buffer, so the cached room profile never drifts.
 //!
-//! One file per job: [`parse_path`] names, [`read_csv`] the table, [`split`], [`read_clip`]
+//! The format (clip names, the `data.csv` and `empty_aug.csv` schemas, WAV) is
+//! `sneak-format`'s, read through it. One file per job: [`read_csv`] the table, [`split`], [`read_clip`]
 //! audio, [`profile_of_recording`] background profiles, [`AugBank`] augmentation material,
 //! [`ClipSet`] prepared sides, [`make_batch`] batches, [`epoch_order`]/[`aug_seed`] the seed
 //! scheme, [`Loader`] the background loader.
@@ -28,7 +29,6 @@ mod batch;
 mod clipset;
 mod loader;
 mod order;
-mod path;
 mod profile;
 mod split;
 mod table;
@@ -39,12 +39,10 @@ pub use batch::{HostBatch, make_batch};
 pub use clipset::{ClipSet, Item};
 pub use loader::Loader;
 pub use order::{aug_seed, epoch_order};
-pub use path::{Movement, PathMeta, parse_path};
 pub use profile::profile_of_recording;
+pub use sneak_format::{ClipName, Movement};
 pub use split::{SplitSide, prepare_side, split};
 pub use table::{Clip, read_csv, rooms};
 pub use wav::{dataset_mics, read_clip};
 
 pub use crate::audio::CLIP_SAMPLES;
-/// Panorama width of `centerpoint_x`: 1440 px = 360°.
-pub const PANO_WIDTH: f32 = 1440.0;

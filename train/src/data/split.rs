@@ -17,7 +17,7 @@ pub struct SplitSide {
 pub fn prepare_side(rows: Vec<Clip>, cfg: &DataConfig) -> SplitSide {
     let (persons, empties): (Vec<Clip>, Vec<Clip>) = rows
         .into_iter()
-        .partition(|c| c.meta.movement != Movement::Empty);
+        .partition(|c| c.meta.movement() != Movement::Empty);
     let persons: Vec<Clip> = persons.into_iter().step_by(cfg.subsample.max(1)).collect();
     let empties: Vec<Clip> = empties
         .into_iter()
@@ -31,7 +31,7 @@ pub fn prepare_side(rows: Vec<Clip>, cfg: &DataConfig) -> SplitSide {
     let mut clips = persons;
     clips.extend(empties);
     if cfg.drop_still {
-        clips.retain(|c| c.meta.movement != Movement::Still);
+        clips.retain(|c| c.meta.movement() != Movement::Still);
     }
     SplitSide { clips, pos_weight }
 }

@@ -25,5 +25,5 @@ pub fn dataset_mics(data_dir: &Path, clips: &[Clip]) -> Result<usize> {
         .first()
         .ok_or_else(|| Error::Empty("no clips".into()))?;
     let p = data_dir.join(&c.path).join("audio.wav");
-    Ok(audio::wav_info(&p)?.0)
+    Ok(audio::wav_info(&p)?.channels)
 }

@@ -45,8 +45,8 @@ Targets (--target all runs every one, splitting --inputs by fixed weights):
               MicLayout::from_toml_str, world_mics, and the TOML round trip.
   wav         noise and footstep WAVs: valid float/PCM files at various rates and channel
               counts, then mutated (truncated, header fields and bytes flipped, NaN/inf
-              samples, wrong sizes); read by sneak_gen::io::read_wav, NoiseBank::load,
-              sneak_train::audio::{wav_info, read_wav}, sneak_footsteps::sound::read_wav_mono
+              samples, wrong sizes); read by sneak_format::{read_wav, wav_info}, NoiseBank::load,
+              sneak_footsteps::sound::read_wav_mono
               and SampleBank::load + draw.
   dataset     the trainer's dataset reader: a folder with a mutated data.csv
               (sneak_train::data::read_csv), its clips (read_clip) and, sometimes, a mutated

@@ -326,27 +326,19 @@ pub(crate) fn run_wav(rng: &mut Rng, calls: &mut Calls, dir: &Path) {
     if std::fs::write(&path, &bytes).is_err() {
         return;
     }
-    calls.probe(
-        "sneak_gen::io::read_wav",
-        || match sneak_gen::io::read_wav(&path) {
+    // The one WAV reader (sneak-format): sneak-gen, sneak-train and the sample bank read through it.
+    calls.probe("sneak_format::read_wav", || {
+        match sneak_format::read_wav(&path) {
             Ok(a) => check_channels(&a.channels),
             Err(e) => err(&e),
-        },
-    );
-    calls.probe(
-        "sneak_train::audio::wav_info",
-        || match sneak_train::audio::wav_info(&path) {
+        }
+    });
+    calls.probe("sneak_format::wav_info", || {
+        match sneak_format::wav_info(&path) {
             Ok(_) => Res::Ok,
             Err(e) => err(&e),
-        },
-    );
-    calls.probe(
-        "sneak_train::audio::read_wav",
-        || match sneak_train::audio::read_wav(&path) {
-            Ok(a) => check_channels(&a.channels),
-            Err(e) => err(&e),
-        },
-    );
+        }
+    });
     let fs = *pick(rng, &[44100.0, 44100.0, 48000.0, 16000.0]);
     calls.probe("sneak_footsteps::sound::read_wav_mono", || {
         match sneak_footsteps::sound::read_wav_mono(&path, fs) {

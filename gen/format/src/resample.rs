@@ -1,21 +1,23 @@
-//! Sample-rate conversion of whole multichannel recordings, through rubato's FFT resampler.
+//! Sample-rate conversion of whole multichannel recordings, through rubato's FFT resampler:
+//! the one wrapper (recorded noise in sneak-gen, recorded footsteps in sneak-footsteps).
 
-use crate::error::{GenError, Result};
+use crate::error::{FormatError, Result};
 use rubato::audioadapter_buffers::direct::SequentialSliceOfVecs;
 use rubato::{Fft, FixedSync, Resampler};
 use std::path::Path;
 
-/// Lowest source rate [`resample`] accepts (Hz). Below it a short file stands for hours of
-/// audio: a 16 KB WAV at 1 Hz took 20 s and 1.4 GB to resample to 44.1 kHz.
+/// Lowest rate [`resample`] accepts (Hz). Below it a short file stands for hours of audio: a
+/// 16 KB WAV at 1 Hz took 20 s and 1.4 GB to resample to 44.1 kHz.
 pub const MIN_RATE_HZ: u32 = 1_000;
-/// Highest source rate [`resample`] accepts (Hz); rubato's FFT sizes grow with it.
+/// Highest rate [`resample`] accepts (Hz); rubato's FFT sizes grow with it.
 pub const MAX_RATE_HZ: u32 = 768_000;
 
 /// Resamples `channels` (equal lengths) from `from_hz` to `to_hz`; a no-op copy when equal.
 /// Both rates must lie in [`MIN_RATE_HZ`]..=[`MAX_RATE_HZ`].
 ///
-/// Uses rubato's synchronous FFT resampler (fixed ratio, BlackmanHarris² anti-aliasing) with
-/// its start-up delay trimmed, so sample 0 stays at t = 0. `path` names the source in errors.
+/// Uses rubato's synchronous FFT resampler (fixed ratio, 1024-frame chunks, BlackmanHarris²
+/// anti-aliasing) with its start-up delay trimmed, so sample 0 stays at t = 0; the output has
+/// `ceil(len · to_hz / from_hz)` frames. `path` names the source in errors.
 pub fn resample(
     channels: &[Vec<f32>],
     from_hz: u32,
@@ -25,17 +27,21 @@ pub fn resample(
     if from_hz == to_hz {
         return Ok(channels.to_vec());
     }
-    let bad = |reason: String| GenError::BadWav {
-        path: path.to_path_buf(),
-        reason,
-    };
     for (what, hz) in [("source", from_hz), ("target", to_hz)] {
         if !(MIN_RATE_HZ..=MAX_RATE_HZ).contains(&hz) {
-            return Err(bad(format!(
-                "{what} sample rate {hz} Hz is outside {MIN_RATE_HZ}..={MAX_RATE_HZ} Hz"
-            )));
+            return Err(FormatError::Rate {
+                path: path.to_path_buf(),
+                what,
+                hz,
+            });
         }
     }
+    let bad = |reason: String| FormatError::Resample {
+        path: path.to_path_buf(),
+        from_hz,
+        to_hz,
+        reason,
+    };
     let n_ch = channels.len();
     let frames = channels.first().map_or(0, Vec::len);
     let mut rs = Fft::<f32>::new(
@@ -45,16 +51,16 @@ pub fn resample(
         n_ch,
         FixedSync::Input,
     )
-    .map_err(|e| bad(format!("cannot resample {from_hz} Hz to {to_hz} Hz: {e}")))?;
+    .map_err(|e| bad(e.to_string()))?;
     let input = SequentialSliceOfVecs::new(channels, n_ch, frames)
-        .map_err(|e| bad(format!("resampler input: {e}")))?;
+        .map_err(|e| bad(format!("input: {e}")))?;
     let out_len = rs.process_all_needed_output_len(frames);
     let mut out = vec![vec![0.0f32; out_len]; n_ch];
     let (_, produced) = {
         let mut output = SequentialSliceOfVecs::new_mut(&mut out, n_ch, out_len)
-            .map_err(|e| bad(format!("resampler output: {e}")))?;
+            .map_err(|e| bad(format!("output: {e}")))?;
         rs.process_all_into_buffer(&input, &mut output, frames, None)
-            .map_err(|e| bad(format!("resampling failed: {e}")))?
+            .map_err(|e| bad(e.to_string()))?
     };
     for ch in out.iter_mut() {
         ch.truncate(produced);
