@@ -14,7 +14,11 @@ use std::process::Command;
 const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
     ("sneak-sim", &[]),
     ("sneak-scenes", &[("sneak-sim", None)]),
-    ("sneak-footsteps", &[("sneak-scenes", None)]),
+    ("sneak-format", &[]),
+    (
+        "sneak-footsteps",
+        &[("sneak-scenes", None), ("sneak-format", None)],
+    ),
     ("sneak-plot", &[]),
     ("sneak-cli", &[]),
     (
@@ -23,6 +27,7 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
             ("sneak-sim", None),
             ("sneak-scenes", None),
             ("sneak-footsteps", None),
+            ("sneak-format", None),
             ("sneak-plot", None),
             ("sneak-cli", None),
         ],
@@ -30,6 +35,7 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
     (
         "sneak-train",
         &[
+            ("sneak-format", None),
             ("sneak-plot", None),
             ("sneak-cli", None),
             ("sneak-gen", Some("ablate")),
@@ -41,6 +47,7 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
             ("sneak-sim", None),
             ("sneak-scenes", None),
             ("sneak-footsteps", None),
+            ("sneak-format", None),
             ("sneak-gen", None),
             ("sneak-train", None),
         ],
@@ -175,4 +182,17 @@ fn the_trainer_builds_without_the_generator_by_default_and_the_workspace_tests_a
         features.contains(&"ablate"),
         "sneak-tests must enable sneak-train/ablate (found {features:?})"
     );
+}
+
+/// sneak-format is the dataset format's one home: a leaf (no workspace dependency, checked
+/// above) nested at `gen/format/`, so the top level keeps the design's crates.
+#[test]
+fn the_format_crate_is_a_leaf_nested_in_gen() {
+    let m = metadata();
+    let pkgs = packages(&m);
+    let manifest = pkgs["sneak-format"]["manifest_path"]
+        .as_str()
+        .expect("manifest_path")
+        .replace('\\', "/");
+    assert!(manifest.ends_with("/gen/format/Cargo.toml"), "{manifest}");
 }
