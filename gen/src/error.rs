@@ -63,12 +63,27 @@ pub enum GenError {
         /// Why.
         reason: String,
     },
-    /// The scene or walk could not be built (from `sneak-scenes` / `sneak-footsteps`).
+    /// The scene, layout or robot motion could not be built (from `sneak-scenes`).
     #[error("scene: {0}")]
-    Scene(String),
+    Scene(#[from] sneak_scenes::SceneError),
+    /// No walk could be planned (from `sneak-footsteps`).
+    #[error("walk: {0}")]
+    Walk(#[from] sneak_footsteps::WalkError),
+    /// The footstep sound could not be set up (from `sneak-footsteps`; names the file).
+    #[error("footstep sound: {0}")]
+    Sound(#[from] sneak_footsteps::sound::SoundError),
     /// The acoustic simulation rejected its input (from `sneak-sim`).
     #[error("simulation: {0}")]
-    Sim(String),
+    Sim(#[from] sneak_sim::SimError),
+    /// Room `room` could not be built. Its first failure is cached and handed to every thread
+    /// that asks for the room, so it is kept as its message.
+    #[error("room {room}: {reason}")]
+    Room {
+        /// Room index.
+        room: usize,
+        /// The first failure's message (with its causes).
+        reason: String,
+    },
     /// A dataset file could not be read or written (from `sneak-format`; names the file).
     #[error(transparent)]
     Format(#[from] sneak_format::FormatError),

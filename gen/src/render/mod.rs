@@ -105,28 +105,15 @@ pub fn layout_json(r: &Renderer) -> Result<String> {
     Ok(l.to_json())
 }
 
-fn scene_err(e: impl std::fmt::Display) -> GenError {
-    GenError::Scene(e.to_string())
-}
-
-fn sim_err(e: impl std::fmt::Display) -> GenError {
-    GenError::Sim(e.to_string())
-}
-
 impl Renderer {
     /// Checks the config and loads the layout and any recorded banks (errors name the file).
     pub fn new(cfg: &GenConfig) -> Result<Self> {
         cfg.validate()?;
-        let layout = MicLayout::load(&cfg.scene.layout, &sneak_scenes::StretchGeometry::RE1)
-            .map_err(scene_err)?;
+        let layout = MicLayout::load(&cfg.scene.layout, &sneak_scenes::StretchGeometry::RE1)?;
         let n_mics = layout.len();
         let steps = match &cfg.sources.footstep_dir {
-            Some(dir) => {
-                FootstepSource::Bank(SampleBank::load(dir, FS_HZ as f64).map_err(scene_err)?)
-            }
-            None => FootstepSource::Synth(
-                FootstepSynth::new(cfg.sound.clone(), FS_HZ as f64).map_err(scene_err)?,
-            ),
+            Some(dir) => FootstepSource::Bank(SampleBank::load(dir, FS_HZ as f64)?),
+            None => FootstepSource::Synth(FootstepSynth::new(cfg.sound.clone(), FS_HZ as f64)?),
         };
         let noise_bank = cfg
             .sources
@@ -160,7 +147,10 @@ impl Renderer {
         self.rooms[k]
             .get_or_init(|| self.build_room(k).map_err(|e| e.to_string()))
             .as_ref()
-            .map_err(|e| GenError::Scene(format!("room {k}: {e}")))
+            .map_err(|reason| GenError::Room {
+                room: k,
+                reason: reason.clone(),
+            })
     }
 
     fn build_room(&self, k: usize) -> Result<RoomContext> {
@@ -168,7 +158,7 @@ impl Renderer {
         let mut scene_cfg = self.cfg.scene.clone();
         scene_cfg.motion.kind = sneak_scenes::MotionKind::Static;
         let scene_seed = derive(seed, Stream::Scene, &[k as u64]);
-        let scene = Scene::sample(&scene_cfg, scene_seed).map_err(scene_err)?;
+        let scene = Scene::sample(&scene_cfg, scene_seed)?;
         let mut nrng = rng(seed, Stream::RoomNoise, &[k as u64]);
         let ambient = AmbientNoise::draw(&self.cfg.noise.ambient, &mut nrng);
         let ego = EgoNoise::draw(&self.cfg.noise.ego, &mut nrng);
@@ -301,8 +291,7 @@ impl Renderer {
                     fs,
                     rirs: Vec::new(),
                 };
-                compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs)
-                    .map_err(sim_err)?;
+                compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs)?;
                 let onset = (step.onset_s * fs).round() as usize;
                 info.footsteps.push(StepInfo {
                     onset_s: step.onset_s,
@@ -315,7 +304,7 @@ impl Renderer {
                     rirs,
                 });
             }
-            person_audio = render_events(&events, n_mics, frames).map_err(sim_err)?;
+            person_audio = render_events(&events, n_mics, frames)?;
             let p_person = mean_power(&person_audio);
             let pnr_db = cfg.noise.pnr_db.get(style).draw(&mut rng);
             let gain = if p_person > 0.0 {

@@ -6,7 +6,7 @@
 //! walk's stratified start sector (a wall right there), is replaced by the next try's; the
 //! result depends on the seed alone.
 
-use super::{POSE_TRIES, Renderer, RoomContext, scene_err};
+use super::{POSE_TRIES, Renderer, RoomContext};
 use crate::dataset::RobotState;
 use crate::error::Result;
 use crate::placement::{PosePer, draw_robot_pose, start_direction};
@@ -113,8 +113,10 @@ impl Renderer {
         if let Some((scene, walk)) = fallback {
             return Ok((scene, Some(walk)));
         }
-        Err(scene_err(
-            last_err.map_or_else(String::new, |e| e.to_string()),
+        // Every try either returned, kept a fallback or failed to plan: the last failure says why.
+        Err(last_err.map_or_else(
+            || crate::error::GenError::Invalid("no walk could be placed".into()),
+            crate::error::GenError::from,
         ))
     }
 
@@ -140,7 +142,7 @@ impl Renderer {
                     &mc,
                     rng,
                 )
-                .map_err(scene_err)
+                .map_err(crate::error::GenError::from)
             }
         }
     }

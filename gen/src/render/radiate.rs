@@ -7,7 +7,7 @@
 //! the robot moves 0.5 m per block; for a source on the body the direct path, which
 //! dominates, is fixed to the body anyway.
 
-use super::{Renderer, sim_err, sim_mics};
+use super::{Renderer, sim_mics};
 use crate::config::FS_HZ;
 use crate::error::Result;
 use sneak_scenes::{RobotPose, Scene};
@@ -100,13 +100,13 @@ impl Renderer {
                 fs,
                 rirs: Vec::new(),
             };
-            compute_rir_into(&mut ws, &room, &src, &mics, &opts, &mut rirs).map_err(sim_err)?;
+            compute_rir_into(&mut ws, &room, &src, &mics, &opts, &mut rirs)?;
             events.push(Event {
                 onset: lo,
                 signal,
                 rirs,
             });
         }
-        render_events(&events, self.n_mics(), frames).map_err(sim_err)
+        render_events(&events, self.n_mics(), frames).map_err(crate::error::GenError::from)
     }
 }
