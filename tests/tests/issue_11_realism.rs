@@ -4,7 +4,8 @@
 //! A short default-config dataset with the default seed's 4 rooms (scenes depend only on seed
 //! and room index; 0.5 min of person recordings per room, every style and robot state): every
 //! room's person-clip azimuths must fall in all four quadrants, and the person-clip depth
-//! median must lie in [1.5, 1.9] m (measured 1.84 m; other seeds' rooms give 1.5–1.9 m, see
+//! median must lie in [1.5, 1.9] m (measured 1.64 m since the furnished rooms and the turned robot;
+//! other seeds' rooms give 1.44–2.26 m, see
 //! docs/realism.md). With the pre-issue placement (one robot
 //! pose per room, waypoints anywhere on the floor) the same check fails: the depth median
 //! comes out far above 1.9 m, which the second test shows.
