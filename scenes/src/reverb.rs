@@ -46,36 +46,18 @@ pub const C_M_S: f64 = 343.0;
 const K60: f64 = 24.0 * std::f64::consts::LN_10;
 
 impl RoomSpec {
-    /// Volume, m³.
-    pub fn volume_m3(&self) -> f64 {
-        self.size_m.iter().product()
-    }
-
-    /// Areas of the six surfaces in `sneak_sim` order (x0, x1, y0, y1, floor, ceiling), m².
-    pub fn surface_areas_m2(&self) -> [f64; 6] {
-        let [x, y, z] = self.size_m;
-        [y * z, y * z, x * z, x * z, x * y, x * y]
-    }
-
     /// Sabine reverberation time per octave band (125 Hz … 8 kHz), seconds, of the surfaces
     /// as the simulator sees them (materials plus furnishing), at `c_m_s`.
     pub fn sabine_rt60_s(&self, c_m_s: f64) -> [f64; 7] {
-        let a = self.absorption_area_m2();
-        a.map(|ab| K60 * self.volume_m3() / (c_m_s * ab))
+        sneak_sim::rt60::sabine(&self.to_sim(), c_m_s).0
     }
 
     /// Mid-frequency Sabine T60 (s): from the absorption area averaged over [`MID_BANDS`].
     pub fn sabine_rt60_mid_s(&self, c_m_s: f64) -> f64 {
-        let a = self.absorption_area_m2();
+        let room = self.to_sim();
+        let a = absorption_area_m2(&room);
         let mid = MID_BANDS.iter().map(|&b| a[b]).sum::<f64>() / MID_BANDS.len() as f64;
-        K60 * self.volume_m3() / (c_m_s * mid)
-    }
-
-    /// Equivalent absorption area per band, m² (Σ_s S_s α'_s).
-    fn absorption_area_m2(&self) -> [f64; 7] {
-        let areas = self.surface_areas_m2();
-        let alpha = self.surface_absorption();
-        std::array::from_fn(|b| areas.iter().zip(&alpha).map(|(s, a)| s * a[b]).sum())
+        K60 * room.volume() / (c_m_s * mid)
     }
 
     /// The furnishing fractions (per band, [`FURNISHING_SHAPE`] scaled) that bring this room's
@@ -85,11 +67,12 @@ impl RoomSpec {
         let bare = RoomSpec {
             furnishing: [0.0; 7],
             ..self.clone()
-        };
-        let area: f64 = self.surface_areas_m2().iter().sum();
-        let a_bare = bare.absorption_area_m2();
+        }
+        .to_sim();
+        let area = bare.surface();
+        let a_bare = absorption_area_m2(&bare);
         let mean = |v: &[f64; 7]| MID_BANDS.iter().map(|&b| v[b]).sum::<f64>() / 2.0;
-        let target = K60 * self.volume_m3() / (C_M_S * rt60_s);
+        let target = K60 * bare.volume() / (C_M_S * rt60_s);
         // The level of f at the mid bands, from the mean-area Sabine equation; the shape is
         // normalised to 1 there so that the solve is exact for the mean of the two bands
         // whenever the bare α is about equal in them.
@@ -100,6 +83,18 @@ impl RoomSpec {
         }
         FURNISHING_SHAPE.map(|w| (f_mid * w / shape_mid).min(MAX_FURNISHING))
     }
+}
+
+/// Equivalent absorption area per band, m² (Σ_s S_s α_s over the simulator room's walls).
+fn absorption_area_m2(room: &sneak_sim::Room) -> [f64; 7] {
+    let areas = room.wall_areas();
+    std::array::from_fn(|b| {
+        areas
+            .iter()
+            .zip(&room.walls)
+            .map(|(s, w)| s * w.bands().0[b])
+            .sum()
+    })
 }
 
 #[cfg(test)]
