@@ -10,6 +10,7 @@ use crate::placement::PlacementConfig;
 use crate::range::Span;
 use serde::{Deserialize, Serialize};
 use sneak_footsteps::Style;
+use sneak_format::{SampleFormat, Storage};
 use sneak_footsteps::WalkConfig;
 use sneak_footsteps::sound::SynthConfig;
 use sneak_scenes::SceneConfig;
@@ -76,6 +77,12 @@ pub struct GenConfig {
     pub robot_states: Vec<RobotState>,
     /// Speed of sound (m/s).
     pub c_m_s: f64,
+    /// The recorder's resolution: every sample of every recording is rounded to this grid
+    /// (`pcm16`: steps of 2^-15, saturating at full scale, as a 16-bit recorder delivers).
+    pub sample_format: SampleFormat,
+    /// How the audio is stored: `clips` (the Robot Kidnapper layout, float32 clip folders) or
+    /// `compact` (one WAV per recording in `sample_format` plus a clip index).
+    pub storage: Storage,
     /// Where the robot stands and where people walk relative to it.
     pub placement: PlacementConfig,
     /// Levels and character of everything that is not the person.
@@ -264,6 +271,8 @@ impl Default for GenConfig {
             styles: Style::ALL.to_vec(),
             robot_states: RobotState::ALL.to_vec(),
             c_m_s: 343.0,
+            sample_format: SampleFormat::Pcm16,
+            storage: Storage::Clips,
             placement: PlacementConfig::default(),
             noise: NoiseConfig::default(),
             sources: SourcesConfig::default(),

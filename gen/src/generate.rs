@@ -161,7 +161,7 @@ pub fn generate(cfg: &GenConfig, opts: &GenerateOptions) -> Result<Summary> {
     let done_audio = Mutex::new(0.0f64);
     todo.par_iter().try_for_each(|rec| -> Result<()> {
         let rendered = renderer.render(rec)?;
-        let b = write_recording(&opts.out, FS_HZ, &rendered)?;
+        let b = write_recording(&opts.out, FS_HZ, cfg.storage, cfg.sample_format, &rendered)?;
         *bytes.lock().unwrap_or_else(|p| p.into_inner()) += b;
         let mut d = done_audio.lock().unwrap_or_else(|p| p.into_inner());
         *d += rec.length_s;

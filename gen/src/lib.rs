@@ -16,6 +16,7 @@ pub mod noise;
 pub mod placement;
 pub mod plan;
 pub mod plot;
+pub mod preset;
 pub mod range;
 pub mod render;
 pub mod seeds;

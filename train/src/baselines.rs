@@ -285,11 +285,12 @@ pub fn run_on(
     seed: u64,
 ) -> Result<Vec<EvalReport>> {
     let cands = oracle_candidates(layout);
+    let store = data::ClipStore::open(&cfg.data_dir)?;
     let per: Vec<[Prediction; 4]> = clips
         .par_iter()
         .enumerate()
         .map(|(i, c)| {
-            let a = data::read_clip(&cfg.data_dir, &c.path)?;
+            let a = store.read(&c.path)?;
             let phat = Phat::new(&a.channels);
             let mut rng =
                 ChaCha8Rng::seed_from_u64(seed ^ (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));

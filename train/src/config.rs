@@ -245,6 +245,8 @@ pub struct ExperimentConfig {
     pub optim: OptimConfig,
     /// Fine-tuning.
     pub finetune: FinetuneConfig,
+    /// Streamed training data (`sneak-train pretrain --generate`), instead of `data.data_dir`.
+    pub generate: Option<crate::stream::GenerateConfig>,
     /// The run folder (checkpoints, curves, reports).
     pub out: PathBuf,
     /// Show a progress bar (only drawn on a terminal).
@@ -277,6 +279,9 @@ impl ExperimentConfig {
     /// Checks ranges; errors name the setting.
     pub fn validate(&self) -> Result<()> {
         self.model.validate()?;
+        if let Some(g) = &self.generate {
+            g.validate()?;
+        }
         let d = &self.data;
         if d.subsample == 0 {
             return Err(Error::invalid(

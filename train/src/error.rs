@@ -18,6 +18,10 @@ pub enum Error {
     /// `sneak-format`; names the file, row, column or value).
     #[error(transparent)]
     Format(#[from] sneak_format::FormatError),
+    /// The generator failed (streaming, ablations; names the config field, file or room).
+    #[cfg(feature = "generate")]
+    #[error("sneak-gen: {0}")]
+    Generate(#[from] sneak_gen::GenError),
     /// A WAV file has the wrong shape or rate.
     #[error("{path}: {what}")]
     WavShape {

@@ -53,6 +53,7 @@ pub mod plot;
 pub mod predict;
 pub mod run;
 pub mod srp;
+pub mod stream;
 pub mod symmetry;
 #[cfg(test)]
 mod test_signals;

@@ -27,8 +27,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Cmd {
-    /// Train from scratch (e.g. on synthetic data), holding out --test-room.
-    Pretrain(cmd::train_args::TrainArgs),
+    /// Train from scratch on a dataset (holding out --test-room) or on streamed rooms (--generate).
+    Pretrain(cmd::pretrain::Args),
     /// Continue training a run (--init) on other (e.g. recorded) data with its own settings (or
     /// --config): lr ÷ 10 and 10 epochs unless given.
     Finetune(cmd::finetune::Args),

@@ -44,6 +44,32 @@ pub fn write_data_row(out: &mut String, path: &str, l: &ClipLabel) {
     );
 }
 
+impl ClipLabel {
+    /// The row clip `path` labelled `self` reads back as from `data.csv`: every number goes
+    /// through its written text, so a clip handed over in memory (streaming) carries the
+    /// same `F` values as the same clip read from the table. Errors when `path` is not a
+    /// clip name or a number does not parse as `F`.
+    pub fn record<F: Float>(&self, path: &str) -> Result<DataRecord<F>>
+    where
+        F::Err: fmt::Display,
+    {
+        let here = Path::new("<in memory>");
+        let num = |field: &str, v: f64| number::<F>(here, 0, field, &v.to_string());
+        let name: ClipName = path
+            .parse()
+            .map_err(|e: crate::NameError| field_err(here, 0, "path", path, e.why))?;
+        Ok(DataRecord {
+            path: path.to_string(),
+            name,
+            person: self.person == 1,
+            centerpoint_x: num("centerpoint_x", self.centerpoint_x)?,
+            depth: num("depth", self.depth)?,
+            emptycond: self.emptycond.clone(),
+            classes: num("classes", f64::from(self.classes))?,
+        })
+    }
+}
+
 /// One row of `data.csv` as read, labels in `F` (`f64`, or `f32` as the trainer keeps them).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DataRecord<F> {

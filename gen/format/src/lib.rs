@@ -10,10 +10,14 @@
 //! OUT/meta/layout.json              the mic positions in the robot frame
 //! ```
 //!
+//! The compact form (`storage = "compact"`, [`compact`]) replaces the clip folders by one WAV
+//! per recording, `OUT/recordings/NNNNN.wav`, and the clip index `OUT/recordings/index.csv`
+//! (clip → recording file and first frame); every other file is as above.
+//!
 //! One concept per module: [`class`] (styles, robot state, movement as the dataset spells
 //! them), [`name`] (clip folder names), [`label`] (panorama column ↔ azimuth), the row
 //! schemas [`data_csv`], [`clips_csv`], [`empty_aug`] and [`layout`], [`wav`] (the one float
-//! WAV reader and encoder), [`atomic`] (files that appear whole or not at all) and
+//! WAV reader and encoder), [`sample`] (the recorder's resolution), [`compact`] (the clip index), [`atomic`] (files that appear whole or not at all) and
 //! [`resample`] (the one rubato wrapper). A leaf: it depends on no other workspace crate.
 //! Errors ([`FormatError`]) name the file, row, column or value.
 
@@ -22,6 +26,7 @@
 pub mod atomic;
 pub mod class;
 pub mod clips_csv;
+pub mod compact;
 pub mod data_csv;
 pub mod empty_aug;
 pub mod error;
@@ -29,17 +34,20 @@ pub mod label;
 pub mod layout;
 pub mod name;
 pub mod resample;
+pub mod sample;
 mod table;
 pub mod wav;
 
 pub use atomic::{copy_atomic, partial_name, write_atomic, write_atomic_parts};
 pub use class::{Movement, RobotState, Style, UnknownStyle};
 pub use clips_csv::{CLIPS_CSV_HEADER, ClipsRow, read_clips_csv};
+pub use compact::{CLIP_INDEX, CLIP_INDEX_HEADER, ClipIndexRow, Storage, is_compact, read_clip_index, recording_wav};
 pub use data_csv::{ClipLabel, DATA_CSV_HEADER, DataRecord, read_data_csv, write_data_row};
 pub use empty_aug::{EMPTY_AUG_CSV_HEADER, EmptyAugRow, read_empty_aug_csv};
 pub use error::{FormatError, Result};
 pub use label::{PANORAMA_WIDTH_PX, centerpoint_x, robot_frame_azimuth};
 pub use layout::{LayoutFile, LayoutMic};
 pub use name::{ClipName, NameError, check_name_field};
+pub use sample::SampleFormat;
 pub use table::Float;
 pub use wav::{Audio, WavInfo, read_wav, read_wav_range, wav_info, write_wav};

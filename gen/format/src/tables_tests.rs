@@ -51,6 +51,13 @@ fn data_rows_round_trip_in_both_precisions() {
         r32[0].centerpoint_x,
         "719.123456789012".parse::<f32>().unwrap()
     );
+    // A label handed over in memory reads as the written row does, in either precision.
+    let paths = [rows[0].path.clone(), rows[1].path.clone()];
+    for (i, l) in [&person, &empty].into_iter().enumerate() {
+        assert_eq!(l.record::<f32>(&paths[i]).unwrap(), r32[i]);
+        assert_eq!(l.record::<f64>(&paths[i]).unwrap(), rows[i]);
+    }
+    assert!(person.record::<f32>("not a clip name").is_err());
 }
 
 #[test]

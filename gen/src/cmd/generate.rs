@@ -1,54 +1,11 @@
 //! `sneak-gen generate`: render a dataset.
 
 use anyhow::Context;
-use clap::ValueEnum;
 use sneak_gen::config::GenConfig;
 use sneak_gen::generate::{GenerateOptions, generate};
+use sneak_gen::preset::Preset;
+use sneak_format::Storage;
 use std::path::PathBuf;
-
-/// Built-in starting points for a config.
-#[derive(Clone, Copy, Debug, ValueEnum)]
-pub enum Preset {
-    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 12 s on 2 cores once built.
-    Default,
-    /// 2 rooms x 0.8 min: seconds; for smoke runs.
-    Tiny,
-    /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
-    Large,
-    /// 64 rooms x 0.4 min (+ a quarter of that empty), ~5.5 GB: many short recordings in
-    /// widely drawn rooms, for pretraining (train/configs/transfer.toml). Room size, materials,
-    /// furniture, noise levels, participants and robot pose are drawn per room or recording as
-    /// by default; the mid-frequency T60 over 0.2-1.2 s (default 0.2-1.0 s).
-    Pretrain,
-}
-
-impl Preset {
-    fn config(self) -> GenConfig {
-        let mut c = GenConfig::default();
-        match self {
-            Preset::Default => {}
-            Preset::Tiny => {
-                c.rooms = 2;
-                c.minutes = 0.8;
-                c.empty_fraction = 0.25;
-                c.emptycond_s = 23.0;
-            }
-            Preset::Large => {
-                c.rooms = 8;
-                c.minutes = 10.0;
-                c.max_take_s = 60.0;
-            }
-            Preset::Pretrain => {
-                c.rooms = 64;
-                c.minutes = 0.4;
-                c.empty_fraction = 0.25;
-                c.emptycond_s = 23.0;
-                c.scene.rt60_s = [0.2, 1.2];
-            }
-        }
-        c
-    }
-}
 
 /// Arguments of `sneak-gen generate`.
 #[derive(clap::Args, Debug)]
@@ -118,6 +75,12 @@ pub struct Args {
         long_help = "Number of shards. Shard I renders recordings I, I+N, I+2N, ... into its own folder; `sneak-gen merge` joins the folders into the dataset an unsharded run writes, byte for byte. Defaults from SLURM_ARRAY_TASK_COUNT, else 1."
     )]
     pub num_shards: Option<usize>,
+    /// Store one WAV per recording plus a clip index instead of the clip folders.
+    #[arg(
+        long,
+        long_help = "Store the compact form: one WAV per recording (OUT/recordings/NNNNN.wav, in the config's sample_format, 16-bit by default) plus the clip index OUT/recordings/index.csv, instead of a float32 folder per 1-s clip. About a fifth of the bytes; sneak-train reads it like the clip folders (same samples, same features); the original code needs the clip folders. Same as storage = \"compact\" in the config."
+    )]
+    pub compact: bool,
     /// Finish a killed run in OUT (same config); the result equals an uninterrupted run.
     #[arg(long)]
     pub resume: bool,
@@ -152,6 +115,9 @@ pub fn effective_config(a: &Args) -> anyhow::Result<GenConfig> {
     }
     if let Some(v) = a.seed {
         cfg.seed = v;
+    }
+    if a.compact {
+        cfg.storage = Storage::Compact;
     }
     if let Some(v) = &a.layout {
         cfg.scene.layout = v.clone();

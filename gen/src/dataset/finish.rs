@@ -2,12 +2,12 @@
 
 use crate::config::GenConfig;
 use crate::dataset::record::Marker;
-use crate::dataset::writer::{read_marker, sha256_hex};
+use crate::dataset::writer::{clip_frames, read_marker, sha256_hex};
 use crate::error::{GenError, Result};
 use crate::plan::{Recording, RecordingKind};
 use serde::Serialize;
 use sneak_format::{
-    CLIPS_CSV_HEADER, ClipsRow, DATA_CSV_HEADER, EMPTY_AUG_CSV_HEADER, EmptyAugRow, write_atomic,
+    CLIP_INDEX, CLIP_INDEX_HEADER, CLIPS_CSV_HEADER, ClipIndexRow, Storage, recording_wav, ClipsRow, DATA_CSV_HEADER, EMPTY_AUG_CSV_HEADER, EmptyAugRow, write_atomic,
     write_data_row,
 };
 use std::collections::BTreeMap;
@@ -72,6 +72,8 @@ pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifes
     let mut data = String::from(DATA_CSV_HEADER);
     let mut clips_csv = String::from(CLIPS_CSV_HEADER);
     let mut aug = String::from(EMPTY_AUG_CSV_HEADER);
+    let mut index = String::from(CLIP_INDEX_HEADER);
+    let (_, hop) = clip_frames(crate::config::FS_HZ);
     let mut buckets: BTreeMap<String, usize> = BTreeMap::new();
     let (mut n_clips, mut n_cond, mut audio_s) = (0usize, 0usize, 0.0f64);
     for m in &markers {
@@ -94,9 +96,15 @@ pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifes
             RecordingKind::EmptyCond { .. } => unreachable!("handled above"),
         };
         *buckets.entry(bucket).or_default() += m.clips.len();
-        for c in &m.clips {
+        for (k, c) in m.clips.iter().enumerate() {
             n_clips += 1;
             write_data_row(&mut data, &c.path, &c.label);
+            ClipIndexRow {
+                path: c.path.clone(),
+                wav: recording_wav(m.recording.index),
+                start_frame: k * hop,
+            }
+            .write_line(&mut index);
             let [robot_x_m, robot_y_m, robot_yaw_rad] = c.robot_pose;
             ClipsRow {
                 path: c.path.clone(),
@@ -118,11 +126,15 @@ pub fn finish(out: &Path, cfg: &GenConfig, plan: &[Recording]) -> Result<Manifes
             .write_line(&mut clips_csv);
         }
     }
-    for (rel, text) in [
+    let mut tables = vec![
         ("data.csv", &data),
         ("empty/empty_aug.csv", &aug),
         ("meta/clips.csv", &clips_csv),
-    ] {
+    ];
+    if cfg.storage == Storage::Compact {
+        tables.push((CLIP_INDEX, &index));
+    }
+    for (rel, text) in tables {
         write_atomic(&out.join(rel), text.as_bytes())?;
         files.insert(rel.to_string(), sha256_hex(text.as_bytes()));
     }

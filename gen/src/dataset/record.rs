@@ -85,6 +85,9 @@ pub struct RecordingInfo {
     /// `OCTAVE_BANDS_HZ`), with the robot at its start pose: for studies by T60.
     #[serde(default)]
     pub rt60_s: Vec<f64>,
+    /// Samples that saturated at the sample format's full scale (all channels).
+    #[serde(default)]
+    pub clipped_samples: usize,
     /// The `emptycond` key its clips point to.
     pub emptycond: String,
     /// Which noise source was used (`synth` or a recorded file name).

@@ -11,7 +11,9 @@ use crate::dataset::record::{Marker, Rendered};
 use crate::error::{GenError, Result};
 use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind};
 use sha2::{Digest, Sha256};
-use sneak_format::wav::{interleave_f32_le, wav_bytes_f32, wav_header_f32};
+use sneak_format::sample::wav_bytes;
+use sneak_format::wav::{interleave_f32_le, wav_header_f32};
+use sneak_format::{SampleFormat, Storage, recording_wav};
 use sneak_format::{write_atomic, write_atomic_parts};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -29,6 +31,15 @@ fn hex(digest: &[u8]) -> String {
     s
 }
 
+/// (clip length, clip hop) in frames at `fs_hz`: clip `k` of a recording is frames
+/// `[k·hop, k·hop + len)`.
+pub fn clip_frames(fs_hz: u32) -> (usize, usize) {
+    (
+        (CLIP_S * fs_hz as f64).round() as usize,
+        (CLIP_HOP_S * fs_hz as f64).round() as usize,
+    )
+}
+
 /// Path of a recording's marker under `out`.
 pub fn marker_path(out: &Path, rec: &Recording) -> std::path::PathBuf {
     out.join("meta").join("recordings").join(rec.marker_name())
@@ -41,12 +52,28 @@ pub fn read_marker(out: &Path, rec: &Recording) -> Option<Marker> {
     (m.recording == *rec).then_some(m)
 }
 
-/// Writes one rendered recording (its files, then its marker). Returns bytes written.
-pub fn write_recording(out: &Path, fs_hz: u32, r: &Rendered) -> Result<u64> {
+/// Writes one rendered recording (its files, then its marker) in `storage`: float32 clip
+/// folders, or — compact — the whole recording once in `format`. Returns bytes written.
+pub fn write_recording(
+    out: &Path,
+    fs_hz: u32,
+    storage: Storage,
+    format: SampleFormat,
+    r: &Rendered,
+) -> Result<u64> {
     let mut files = Vec::new();
     let mut bytes_written = 0u64;
-    let clip_len = (CLIP_S * fs_hz as f64).round() as usize;
-    let hop = (CLIP_HOP_S * fs_hz as f64).round() as usize;
+    let (clip_len, hop) = clip_frames(fs_hz);
+    let frames = r.audio.iter().map(Vec::len).min().unwrap_or(0);
+    if let Some(k) = r.clips.len().checked_sub(1)
+        && frames < k * hop + clip_len
+    {
+        return Err(GenError::Invalid(format!(
+            "recording {} is {frames} samples long; clip {k} needs {}",
+            r.recording.index,
+            k * hop + clip_len
+        )));
+    }
     let mut emptycond_length_s = None;
     // Never write a NaN or infinity: the readers refuse them, and a dataset with one is
     // silently poisoned for every consumer. Inputs are validated, so this is a bug guard.
@@ -59,31 +86,37 @@ pub fn write_recording(out: &Path, fs_hz: u32, r: &Rendered) -> Result<u64> {
             )));
         }
     }
+    // The clip folders are float32 (the layout's encoding); the compact form stores the
+    // recorder's format, which holds the same (quantised) numbers.
+    let file_format = match storage {
+        Storage::Clips => SampleFormat::Float32,
+        Storage::Compact => format,
+    };
     match r.recording.kind {
         RecordingKind::EmptyCond { .. } => {
             let rel = format!("empty/{}.wav", r.info.emptycond);
-            let bytes = wav_bytes_f32(&r.audio, fs_hz)?;
+            let bytes = wav_bytes(&r.audio, fs_hz, file_format)?;
             write_atomic(&out.join(&rel), &bytes)?;
             bytes_written += bytes.len() as u64;
             files.push((rel, sha256_hex(&bytes)));
             emptycond_length_s = Some(r.audio[0].len() as f64 / fs_hz as f64);
         }
+        _ if storage == Storage::Compact => {
+            let rel = recording_wav(r.recording.index);
+            let bytes = wav_bytes(&r.audio, fs_hz, file_format)?;
+            write_atomic(&out.join(&rel), &bytes)?;
+            bytes_written += bytes.len() as u64;
+            files.push((rel, sha256_hex(&bytes)));
+        }
         _ => {
             // Clips overlap 4×: interleave the recording once and write each clip as the
             // shared header plus its slice of the interleaved bytes.
-            let frames = r.audio.iter().map(Vec::len).min().unwrap_or(0);
             let n_ch = r.audio.len();
             let data = interleave_f32_le(&r.audio);
             let header = wav_header_f32(n_ch, clip_len, fs_hz)?;
             for (k, clip) in r.clips.iter().enumerate() {
                 let start = k * hop;
                 let end = start + clip_len;
-                if frames < end {
-                    return Err(GenError::Invalid(format!(
-                        "recording {} is {frames} samples long; clip {k} needs {end}",
-                        r.recording.index,
-                    )));
-                }
                 let slice = &data[start * n_ch * 4..end * n_ch * 4];
                 let rel = format!("{}/audio.wav", clip.path);
                 write_atomic_parts(&out.join(&rel), &[&header, slice])?;

@@ -9,8 +9,10 @@
 //! 3. the dry person signal is scaled to the drawn person-to-noise ratio against the room
 //!    noise (diffuse field plus directional point sources, unit power together), then room
 //!    noise, the switched-on robot's fans and electronics (always), its driving noise (when
-//!    driving) and mic self-noise are added, the per-mic gains applied, and the sum scaled to
-//!    a fixed recording level.
+//!    driving) and mic self-noise are added, the per-mic gains applied, the sum scaled to
+//!    a fixed recording level and rounded to the recorder's resolution (`sample_format`,
+//!    16-bit by default: the room noise sits near −50 dBFS, the rounding error at −101 dBFS,
+//!    11 dB under the mic self-noise).
 //!
 //! The robot's pose is drawn per recording ([`crate::placement`]) unless the config keeps one
 //! per room; walks follow the config's waypoint rule.
@@ -331,7 +333,7 @@ impl Renderer {
         // --- sum, mic self-noise, mic gains, level ------------------------------------------
         let sensor = 10f64.powf(cfg.noise.sensor_db / 20.0);
         let gains: Vec<f64> = scene.world_mics_at(0.0).iter().map(|m| m.gain).collect();
-        let audio: Vec<Vec<f32>> = mix
+        let mut audio: Vec<Vec<f32>> = mix
             .into_iter()
             .zip(person_audio)
             .zip(gains)
@@ -346,6 +348,12 @@ impl Renderer {
                     .collect()
             })
             .collect();
+        // The recorder's resolution: the same numbers whether stored as float32 clips or as
+        // a compact PCM recording (sneak_format::sample).
+        info.clipped_samples = audio
+            .iter_mut()
+            .map(|c| cfg.sample_format.quantize(c))
+            .sum();
 
         // --- labels -------------------------------------------------------------------------
         let clips = self.label_clips(rec, &scene, person.as_ref(), &info);

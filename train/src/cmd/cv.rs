@@ -17,6 +17,9 @@ pub struct Args {
 /// Runs the subcommand.
 pub fn run(a: Args) -> Result<()> {
     let c = a.train.config()?;
+    if c.generate.is_some() {
+        anyhow::bail!("cv holds out each room of a dataset folder in turn: pass --data DIR, not a [generate] section");
+    }
     let avg = cv::cross_validate(&c, &a.rooms, &a.train.opts())?;
     println!("{}", avg.to_markdown());
     println!("written: {}", c.out.join("cv.md").display());

@@ -28,7 +28,9 @@ pub fn run(a: Args) -> Result<()> {
     // Its data folders and held-out rooms are the pretraining set's, not these.
     base.data.empty_dir = None;
     base.data.test_rooms.clear();
-    let c = a.train.config_over(base)?;
+    // Fine-tuning reads a dataset folder, even after a streamed pretraining run.
+    base.generate = None;
+    let c = a.train.checked(a.train.config_over(base)?)?;
     let opts = FinetuneOptions {
         freeze_encoder: a.freeze_encoder,
         resume: a.train.resume,

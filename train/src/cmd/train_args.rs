@@ -24,9 +24,10 @@ pub fn parse_features(s: &str) -> std::result::Result<FeatureKind, String> {
 /// Training flags; each overrides the TOML config (--config), whose defaults are the paper's.
 #[derive(Args)]
 pub struct TrainArgs {
-    /// Dataset root (holds data.csv).
+    /// Dataset root (holds data.csv; clip folders or the compact form). Required unless the
+    /// config or `pretrain --generate` streams the data.
     #[arg(long, value_name = "DIR")]
-    pub data: PathBuf,
+    pub data: Option<PathBuf>,
     /// Empty-room folder (default DIR/empty).
     #[arg(long, value_name = "DIR")]
     pub empty_dir: Option<PathBuf>,
@@ -83,7 +84,17 @@ pub struct TrainArgs {
 impl TrainArgs {
     /// The experiment config: `--config` (else the defaults) with the flags applied.
     pub fn config(&self) -> Result<ExperimentConfig> {
-        self.config_over(ExperimentConfig::default())
+        self.checked(self.config_over(ExperimentConfig::default())?)
+    }
+
+    /// `c`, if it has data to train on: `--data`, or a `[generate]` section (streaming).
+    pub fn checked(&self, c: ExperimentConfig) -> Result<ExperimentConfig> {
+        if self.data.is_none() && c.generate.is_none() {
+            anyhow::bail!(
+                "--data DIR is required (the dataset folder; `pretrain --generate` streams rooms instead)"
+            );
+        }
+        Ok(c)
     }
 
     /// The experiment config: `--config` if given, else `base`, with the flags applied.
@@ -92,7 +103,9 @@ impl TrainArgs {
             Some(p) => ExperimentConfig::load(p)?,
             None => base,
         };
-        c.data.data_dir = self.data.clone();
+        if let Some(d) = &self.data {
+            c.data.data_dir = d.clone();
+        }
         if self.empty_dir.is_some() {
             c.data.empty_dir = self.empty_dir.clone();
         }

@@ -2,7 +2,7 @@
 //! layout symmetries, a feature cache), and the [`Item`]s it prepares.
 
 use super::profile::mean_into;
-use super::{AugBank, CLIP_SAMPLES, Clip, profile_of_recording, read_clip};
+use super::{AugBank, CLIP_SAMPLES, Clip, ClipStore, profile_of_recording};
 use crate::audio;
 use crate::config::DataConfig;
 use crate::error::{Error, Result};
@@ -13,13 +13,12 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
-use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 /// A split side made ready for batching: profiles computed, augmentation loaded, feature cache.
 pub struct ClipSet {
-    /// Dataset root.
-    pub data_dir: PathBuf,
+    /// Where the clips' audio is.
+    pub store: ClipStore,
     /// The clips.
     pub clips: Vec<Clip>,
     /// The features, bound to the rig.
@@ -65,6 +64,7 @@ impl ClipSet {
     ) -> Result<ClipSet> {
         let mics = featurizer.mics;
         let shape = featurizer.shape();
+        let store = ClipStore::open(&cfg.data_dir)?;
         let empty_dir = cfg.empty_dir();
         let mut keys: Vec<String> = clips.iter().map(|c| c.emptycond.clone()).collect();
         keys.sort();
@@ -106,7 +106,7 @@ impl ClipSet {
                 let maps = chosen
                     .par_iter()
                     .map_init(Stft::new, |stft, p| {
-                        Ok(featurizer.compute(&read_clip(&cfg.data_dir, p)?.channels, stft))
+                        Ok(featurizer.compute(&store.read(p)?.channels, stft))
                     })
                     .collect::<Result<Vec<_>>>()?;
                 let mut acc = vec![0.0; shape.len()];
@@ -130,7 +130,7 @@ impl ClipSet {
             None
         };
         Ok(ClipSet {
-            data_dir: cfg.data_dir.clone(),
+            store,
             clips,
             featurizer: featurizer.clone(),
             symmetries: if augment { symmetries } else { Vec::new() },
@@ -142,6 +142,50 @@ impl ClipSet {
             aug_w: cfg.empty_w,
             cache: Mutex::new((HashMap::new(), 0)),
             cache_budget: cfg.cache_mb * 1024 * 1024,
+        })
+    }
+
+    /// A set of clips whose features were computed as they were rendered (streaming): every
+    /// feature map stays in memory, no audio is read. `features[i]` belongs to `clips[i]`;
+    /// `profiles` must hold every clip's `emptycond` key. `symmetries` as in [`ClipSet::new`]
+    /// (empty for a held-out side).
+    pub fn from_features(
+        clips: Vec<Clip>,
+        features: Vec<Arc<Vec<f32>>>,
+        profiles: HashMap<String, Arc<Vec<f32>>>,
+        featurizer: &Featurizer,
+        symmetries: Vec<Symmetry>,
+    ) -> Result<ClipSet> {
+        let shape = featurizer.shape();
+        if features.len() != clips.len() || features.iter().any(|f| f.len() != shape.len()) {
+            return Err(Error::Numeric(format!(
+                "{} feature maps for {} clips (each must hold {} values)",
+                features.len(),
+                clips.len(),
+                shape.len()
+            )));
+        }
+        if let Some(c) = clips.iter().find(|c| !profiles.contains_key(&c.emptycond)) {
+            return Err(Error::Empty(format!(
+                "clip {}: no background profile for its key {:?}",
+                c.path, c.emptycond
+            )));
+        }
+        let bytes = features.iter().map(|f| f.len() * 4).sum();
+        let cache = features.into_iter().enumerate().collect();
+        Ok(ClipSet {
+            store: ClipStore::Streamed,
+            clips,
+            featurizer: featurizer.clone(),
+            symmetries,
+            tta: Vec::new(),
+            shape,
+            profiles,
+            aug: None,
+            aug_prob: 0.0,
+            aug_w: 0.0,
+            cache: Mutex::new((cache, bytes)),
+            cache_budget: bytes,
         })
     }
 
@@ -220,7 +264,7 @@ impl ClipSet {
                 let s = rng.random_range(20..len.saturating_sub(2).max(21));
                 let mut e = audio::read_wav_range(path, s * CLIP_SAMPLES, Some(CLIP_SAMPLES))?
                     .window(0, CLIP_SAMPLES);
-                let mut a = read_clip(&self.data_dir, &clip.path)?;
+                let mut a = self.store.read(&clip.path)?;
                 audio::normalize_rms(&mut a.channels);
                 audio::normalize_rms(&mut e.channels);
                 let w = self.aug_w;
@@ -248,10 +292,10 @@ impl ClipSet {
         {
             return Ok((s.clone(), room_profile));
         }
-        let a = read_clip(&self.data_dir, &clip.path)?;
+        let a = self.store.read(&clip.path)?;
         if a.n_channels() != self.featurizer.mics {
             return Err(Error::WavShape {
-                path: self.data_dir.join(&clip.path).join("audio.wav"),
+                path: self.store.locate(&clip.path)?.0,
                 what: format!(
                     "{} channels, the dataset has {}",
                     a.n_channels(),

@@ -43,6 +43,6 @@ pub use profile::profile_of_recording;
 pub use sneak_format::{ClipName, Movement};
 pub use split::{SplitSide, prepare_side, split};
 pub use table::{Clip, read_csv, rooms};
-pub use wav::{dataset_mics, read_clip};
+pub use wav::{ClipStore, dataset_mics, read_clip};
 
 pub use crate::audio::CLIP_SAMPLES;

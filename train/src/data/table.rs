@@ -36,7 +36,16 @@ pub fn read_csv(data_dir: &Path, depth_threshold: f32) -> Result<Vec<Clip>> {
     if rows.is_empty() {
         return Err(Error::Empty(format!("{}: no data rows", path.display())));
     }
-    let clip = |r: DataRecord<f32>| {
+    Ok(rows
+        .into_iter()
+        .map(|r| Clip::from_record(r, depth_threshold))
+        .collect())
+}
+
+impl Clip {
+    /// The clip of one `data.csv` row: θ from `centerpoint_x`, the near/far label from
+    /// `depth` at `depth_threshold` (m).
+    pub fn from_record(r: DataRecord<f32>, depth_threshold: f32) -> Clip {
         let (person, depth) = (r.person, r.depth);
         let far = if !person || depth < 0.0 {
             -1.0
@@ -60,8 +69,7 @@ pub fn read_csv(data_dir: &Path, depth_threshold: f32) -> Result<Vec<Clip>> {
             emptycond: r.emptycond,
             class: r.classes,
         }
-    };
-    Ok(rows.into_iter().map(clip).collect())
+    }
 }
 
 /// Rooms present, sorted.

@@ -55,6 +55,12 @@ pub(super) fn init_from(net: Net, init: &Path, spec: &NetSpec, mics: usize) -> R
     load_weights(net, &weights_path(init))
 }
 
+/// Epochs a checkpoint says are done (0 without a readable state; [`resume`] reports a bad
+/// one). A fresh stream starts rendering at that epoch's rooms.
+pub(super) fn epochs_done(ckpt: &Path) -> usize {
+    read_json::<State>(&ckpt.join("state.json")).map_or(0, |s| s.epochs_done)
+}
+
 /// Continues from `ckpt` when it holds a state: (state, weights, optimiser) as saved; else a
 /// fresh state and `net`, `optim` unchanged. A state that cannot be read is an error.
 pub(super) fn resume(

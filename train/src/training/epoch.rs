@@ -18,8 +18,6 @@ use std::time::Instant;
 pub(super) struct Epochs<'a> {
     /// The run's config (`optim` schedule, `loss` weights).
     pub cfg: &'a ExperimentConfig,
-    /// The training side.
-    pub set: &'a Arc<ClipSet>,
     /// The training device (autodiff).
     pub device: &'a Device,
     /// Presence pos_weight.
@@ -29,16 +27,16 @@ pub(super) struct Epochs<'a> {
 }
 
 impl Epochs<'_> {
-    /// Trains epoch `epoch` (0-based); counts the steps in `state.steps`.
+    /// Trains epoch `epoch` (0-based) on `train_set`; counts the steps in `state.steps`.
     pub(super) fn run(
         &self,
+        train_set: &Arc<ClipSet>,
         epoch: usize,
         mut net: Net,
         optim: &mut ModuleOptimizer,
         state: &mut State,
     ) -> Result<(Net, EpochRow)> {
-        let (cfg, train_set, device, pos_weight) =
-            (self.cfg, self.set, self.device, self.pos_weight);
+        let (cfg, device, pos_weight) = (self.cfg, self.device, self.pos_weight);
         let o = &cfg.optim;
         let order = data::epoch_order(train_set.len(), o.seed, epoch, true);
         let augment = (train_set.aug.is_some() || !train_set.symmetries.is_empty())

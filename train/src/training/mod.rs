@@ -79,14 +79,17 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     let out = cfg.out.clone();
     let ckpt = out.join("checkpoint");
     std::fs::create_dir_all(&ckpt).map_err(Error::io(&ckpt))?;
-    let sets::Sets {
-        all_rooms,
-        mics,
-        featurizer,
-        pos_weight,
-        train: train_set,
-        test: test_set,
-    } = sets::prepare(cfg, &out)?;
+    let tty = std::io::stderr().is_terminal() && cfg.progress && !opts.quiet;
+    // Where a resumed run continues: a fresh stream starts rendering at that epoch's rooms.
+    let first_epoch = if opts.resume {
+        checkpoint::epochs_done(&ckpt)
+    } else {
+        0
+    };
+    let mut data = sets::prepare(cfg, &out, first_epoch, tty)?;
+    let (mics, pos_weight) = (data.mics, data.pos_weight);
+    let featurizer = data.featurizer.clone();
+    let test_set = data.test.clone();
 
     let spec = NetSpec::for_shape(cfg.model.clone(), featurizer.shape());
     let device = crate::backend::train_device();
@@ -104,12 +107,13 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         net = net.freeze_encoder();
     }
     cfg.save_json(&out.join("config.json"))?;
-    let test_rooms = cfg.data.test_rooms.clone();
+    let test_rooms = data.test_rooms.clone();
     let meta = RunMeta {
         spec: spec.clone(),
         features: cfg.features.kind,
         pos_weight,
-        train_rooms: all_rooms
+        train_rooms: data
+            .all_rooms
             .iter()
             .filter(|r| !test_rooms.contains(r))
             .cloned()
@@ -117,10 +121,8 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         test_rooms: test_rooms.clone(),
     };
     write_json(&out.join("net.json"), &meta)?;
-    let tty = std::io::stderr().is_terminal() && cfg.progress && !opts.quiet;
     let epochs = epoch::Epochs {
         cfg,
-        set: &train_set,
         device: &device,
         pos_weight,
         tty,
@@ -141,8 +143,10 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             pos_weight,
         )
     };
+    let mut train_set = data.train.clone();
     for epoch in state.epochs_done..o.epochs {
-        let (trained, mut row) = epochs.run(epoch, net, &mut optim, &mut state)?;
+        train_set = data.side_for(epoch, first_epoch)?;
+        let (trained, mut row) = epochs.run(&train_set, epoch, net, &mut optim, &mut state)?;
         net = trained;
         let last_epoch = epoch + 1 == o.epochs;
         if let Some(ts) = &test_set {
@@ -166,6 +170,9 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
                 row.data_wait_s,
                 row.seconds
             );
+            if let Some(line) = data.status_line() {
+                eprintln!("  {line}");
+            }
         }
         state.history.push(row);
         state.epochs_done = epoch + 1;

@@ -1,5 +1,6 @@
-//! What a training run reads: the dataset split into a training and a test [`ClipSet`], with
-//! the features bound to the rig and the layout's symmetries.
+//! What a training run reads: a training and a test [`ClipSet`], with the features bound to
+//! the rig and the layout's symmetries — split from the dataset folder, or streamed from the
+//! generator (`[generate]`, [`crate::stream`]).
 
 use crate::config::ExperimentConfig;
 use crate::data::{self, ClipSet};
@@ -10,23 +11,61 @@ use std::sync::Arc;
 
 /// The two sides of a run's data, ready for batching.
 pub(super) struct Sets {
-    /// Every room of `data.csv`, sorted.
+    /// Every training room (and, for a dataset folder, held-out room), sorted.
     pub all_rooms: Vec<String>,
+    /// The held-out rooms (names as the test side's clips spell them).
+    pub test_rooms: Vec<String>,
     /// Mics of the dataset.
     pub mics: usize,
     /// The features, bound to the rig.
     pub featurizer: Featurizer,
     /// Presence pos_weight: the config's, else the training side's n_empty / n_person.
     pub pos_weight: f32,
-    /// The training side (augmented).
+    /// The first epoch's training side (augmented).
     pub train: Arc<ClipSet>,
     /// The held-out side (None when no room is held out), with its test-time symmetries.
     pub test: Option<Arc<ClipSet>>,
+    /// The stream the later epochs' sides come from, when streaming.
+    #[cfg(feature = "generate")]
+    pub stream: Option<crate::stream::Stream>,
 }
 
-/// Reads and splits the config's dataset; writes `out/layout.json` when the features use a
-/// layout, so that the run keeps the rig it was trained for.
-pub(super) fn prepare(cfg: &ExperimentConfig, out: &Path) -> Result<Sets> {
+impl Sets {
+    /// The training side of epoch `epoch` (after the first): the same side, or — for a fresh
+    /// stream — the next epoch's rooms.
+    pub fn side_for(&mut self, epoch: usize, first: usize) -> Result<Arc<ClipSet>> {
+        #[cfg(feature = "generate")]
+        if epoch > first
+            && let Some(s) = &mut self.stream
+        {
+            return Ok(s.next_side()?.0);
+        }
+        let _ = (epoch, first);
+        Ok(self.train.clone())
+    }
+
+    /// A progress line about the data source (streams only).
+    pub fn status_line(&self) -> Option<String> {
+        #[cfg(feature = "generate")]
+        if let Some(s) = &self.stream {
+            return Some(s.status_line());
+        }
+        None
+    }
+}
+
+/// Reads and splits the config's dataset, or starts its stream (epochs `first_epoch..`);
+/// writes `out/layout.json` when the features use a layout, so that the run keeps the rig it
+/// was trained for.
+pub(super) fn prepare(
+    cfg: &ExperimentConfig,
+    out: &Path,
+    first_epoch: usize,
+    progress: bool,
+) -> Result<Sets> {
+    if cfg.generate.is_some() {
+        return prepare_stream(cfg, out, first_epoch, progress);
+    }
     let rows = data::read_csv(&cfg.data.data_dir, cfg.data.depth_threshold)?;
     let all_rooms = data::rooms(&rows);
     let (train_side, test_side) = data::split(rows, &cfg.data)?;
@@ -60,10 +99,53 @@ pub(super) fn prepare(cfg: &ExperimentConfig, out: &Path) -> Result<Sets> {
     };
     Ok(Sets {
         all_rooms,
+        test_rooms: cfg.data.test_rooms.clone(),
         mics,
         featurizer,
         pos_weight,
         train,
         test,
+        #[cfg(feature = "generate")]
+        stream: None,
     })
+}
+
+#[cfg(feature = "generate")]
+fn prepare_stream(
+    cfg: &ExperimentConfig,
+    out: &Path,
+    first_epoch: usize,
+    progress: bool,
+) -> Result<Sets> {
+    let mut s = crate::stream::start(cfg, first_epoch, progress)?;
+    s.layout.save_json(&out.join("layout.json"))?;
+    let (train, pw) = s.stream.next_side()?;
+    if train.is_empty() {
+        return Err(Error::Empty("the streamed rooms gave no training clips".into()));
+    }
+    let (test, test_rooms) = match s.test {
+        Some((set, rooms)) => (Some(Arc::new(set)), rooms),
+        None => (None, Vec::new()),
+    };
+    Ok(Sets {
+        all_rooms: s.train_rooms,
+        test_rooms,
+        mics: s.mics,
+        featurizer: s.featurizer,
+        pos_weight: cfg.loss.cls_pos_weight.unwrap_or(pw),
+        train,
+        test,
+        stream: Some(s.stream),
+    })
+}
+
+#[cfg(not(feature = "generate"))]
+fn prepare_stream(_: &ExperimentConfig, _: &Path, _: usize, _: bool) -> Result<Sets> {
+    Err(Error::invalid(
+        "generate",
+        "set",
+        "this sneak-train was built without the `generate` feature (it links the generator, \
+         sneak-gen); rebuild with `--features generate`, e.g. \
+         `cargo install --path train --features generate`",
+    ))
 }

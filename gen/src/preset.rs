@@ -1,0 +1,88 @@
+//! Built-in starting points for a config ([`Preset`]): what `sneak-gen generate --preset` and
+//! `sneak-train pretrain --generate PRESET` start from.
+
+use crate::config::GenConfig;
+use serde::{Deserialize, Serialize};
+
+/// A named config.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Preset {
+    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 12 s on 2 cores once built.
+    Default,
+    /// 2 rooms x 0.8 min: seconds; for smoke runs.
+    Tiny,
+    /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
+    Large,
+    /// 64 rooms x 0.4 min (+ a quarter of that empty), ~5.5 GB: many short recordings in
+    /// widely drawn rooms, for pretraining (train/configs/transfer.toml). Room size, materials,
+    /// furniture, noise levels, participants and robot pose are drawn per room or recording as
+    /// by default; the mid-frequency T60 over 0.2-1.2 s (default 0.2-1.0 s).
+    Pretrain,
+}
+
+impl Preset {
+    /// Every preset.
+    pub const ALL: [Preset; 4] = [
+        Preset::Default,
+        Preset::Tiny,
+        Preset::Large,
+        Preset::Pretrain,
+    ];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Default => "default",
+            Preset::Tiny => "tiny",
+            Preset::Large => "large",
+            Preset::Pretrain => "pretrain",
+        }
+    }
+
+    /// The preset by name.
+    pub fn from_name(s: &str) -> Option<Preset> {
+        Preset::ALL.into_iter().find(|p| p.name() == s)
+    }
+
+    /// The config it stands for.
+    pub fn config(self) -> GenConfig {
+        let mut c = GenConfig::default();
+        match self {
+            Preset::Default => {}
+            Preset::Tiny => {
+                c.rooms = 2;
+                c.minutes = 0.8;
+                c.empty_fraction = 0.25;
+                c.emptycond_s = 23.0;
+            }
+            Preset::Large => {
+                c.rooms = 8;
+                c.minutes = 10.0;
+                c.max_take_s = 60.0;
+            }
+            Preset::Pretrain => {
+                c.rooms = 64;
+                c.minutes = 0.4;
+                c.empty_fraction = 0.25;
+                c.emptycond_s = 23.0;
+                c.scene.rt60_s = [0.2, 1.2];
+            }
+        }
+        c
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_is_valid_and_found_by_name() {
+        for p in Preset::ALL {
+            p.config().validate().unwrap();
+            assert_eq!(Preset::from_name(p.name()), Some(p));
+        }
+        assert_eq!(Preset::from_name("huge"), None);
+    }
+}

@@ -1,0 +1,27 @@
+//! Streaming: training on rooms that sneak-gen renders on a background thread, straight
+//! into the loader, without writing them (`sneak-train pretrain --generate`, `[generate]`).
+//!
+//! A room is rendered ([`Generator::render_room`]: the recordings `sneak-gen generate` writes
+//! for the same config and seed, cut into the same clips), reduced to its clips' feature maps
+//! and background profiles ([`pool::featurize`]), and dropped: memory holds features, never
+//! a dataset's audio. The pool ([`Pool`]) is fixed (rendered once, every epoch goes over it)
+//! or fresh (new rooms every epoch; the next epoch's render while this one trains, at most
+//! `prefetch_rooms` ahead). Held-out rooms are a fixed generated set or a dataset folder.
+//! Everything is a function of the seeds: rooms are rendered and consumed in plan order.
+//!
+//! Only [`config`] is compiled without the `generate` feature (so configs parse and say
+//! what to rebuild); the rest links sneak-gen.
+
+pub mod config;
+#[cfg(feature = "generate")]
+pub mod pool;
+#[cfg(feature = "generate")]
+pub mod render;
+#[cfg(feature = "generate")]
+mod start;
+
+pub use config::{GenerateConfig, Pool};
+#[cfg(feature = "generate")]
+pub use render::{Generator, RoomAudio};
+#[cfg(feature = "generate")]
+pub use start::{Stream, Streamed, generator_configs, start};

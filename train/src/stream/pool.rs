@@ -1,0 +1,169 @@
+//! Rooms rendered on a background thread into feature maps ([`Producer`]), and the training
+//! sides built from them ([`side_of_rooms`]).
+
+use super::render::{Generator, RoomAudio};
+use crate::config::DataConfig;
+use crate::data::{CLIP_SAMPLES, Clip, ClipSet, prepare_side, profile_of_recording};
+use crate::error::{Error, Result};
+use crate::features::Stft;
+use crate::featurizer::Featurizer;
+use crate::symmetry::Symmetry;
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, sync_channel};
+use std::time::Instant;
+
+/// A rendered room reduced to what training keeps: clips, their features, background profiles.
+pub struct RoomFeatures {
+    /// Room index in the generator config.
+    pub room: usize,
+    /// Clips in `data.csv` order.
+    pub clips: Vec<Clip>,
+    /// `features[i]` belongs to `clips[i]`.
+    pub features: Vec<Arc<Vec<f32>>>,
+    /// `emptycond` key → background profile (as [`ClipSet::new`] computes it from the file).
+    pub profiles: Vec<(String, Arc<Vec<f32>>)>,
+    /// Seconds this room took to render and featurise (wall).
+    pub seconds: f64,
+}
+
+/// Computes a rendered room's features and background profiles.
+pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeatures> {
+    let mics = featurizer.mics;
+    let bad = |what: String| Error::WavShape {
+        path: format!("<streamed room {}>", room.room).into(),
+        what,
+    };
+    if let Some((c, a)) = room.clips.iter().find(|(_, a)| a.len() != mics) {
+        return Err(bad(format!(
+            "clip {} has {} channels, the features are for {mics}",
+            c.path,
+            a.len()
+        )));
+    }
+    let features = room
+        .clips
+        .par_iter()
+        .map_init(Stft::new, |stft, (_, a)| Arc::new(featurizer.compute(a, stft)))
+        .collect();
+    let mut profiles = Vec::new();
+    for (key, a) in &room.emptycond {
+        let n = a.len() / CLIP_SAMPLES;
+        if n == 0 || a.n_channels() != mics {
+            return Err(bad(format!(
+                "background {key}: {} channels × {} frames",
+                a.n_channels(),
+                a.len()
+            )));
+        }
+        profiles.push((key.clone(), Arc::new(profile_of_recording(a, n, featurizer))));
+    }
+    Ok(RoomFeatures {
+        room: room.room,
+        clips: room.clips.into_iter().map(|(c, _)| c).collect(),
+        features,
+        profiles,
+        seconds: 0.0,
+    })
+}
+
+/// Renders rooms `rooms` of `generator`, in that order, on a background thread, at most
+/// `ahead` finished rooms waiting: memory stays bounded whatever the trainer's pace.
+pub struct Producer {
+    rx: Option<Receiver<Result<RoomFeatures>>>,
+    stop: Arc<AtomicBool>,
+    handle: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Producer {
+    /// Starts rendering.
+    pub fn spawn(
+        generator: Arc<Generator>,
+        rooms: Vec<usize>,
+        featurizer: Featurizer,
+        depth_threshold: f32,
+        ahead: usize,
+    ) -> Producer {
+        let (tx, rx) = sync_channel(ahead.max(1));
+        let stop = Arc::new(AtomicBool::new(false));
+        let stopped = stop.clone();
+        let handle = std::thread::spawn(move || {
+            for k in rooms {
+                if stopped.load(Ordering::Relaxed) {
+                    return;
+                }
+                let t0 = Instant::now();
+                let r = generator
+                    .render_room(k, depth_threshold)
+                    .and_then(|room| featurize(room, &featurizer))
+                    .map(|mut f| {
+                        f.seconds = t0.elapsed().as_secs_f64();
+                        f
+                    });
+                let failed = r.is_err();
+                if tx.send(r).is_err() || failed {
+                    return;
+                }
+            }
+        });
+        Producer {
+            rx: Some(rx),
+            stop,
+            handle: Some(handle),
+        }
+    }
+
+    /// The next room (blocks until it is rendered).
+    pub fn next_room(&self) -> Result<RoomFeatures> {
+        self.rx
+            .as_ref()
+            .and_then(|rx| rx.recv().ok())
+            .unwrap_or_else(|| {
+                Err(Error::Empty(
+                    "the room generator stopped before the last room".into(),
+                ))
+            })
+    }
+}
+
+impl Drop for Producer {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        drop(self.rx.take()); // a send blocked on a full channel now fails
+        if let Some(h) = self.handle.take() {
+            let _ = h.join();
+        }
+    }
+}
+
+/// One side of a split made of whole rendered rooms: the rooms' clips in order through the
+/// written dataset's subsampling and filtering ([`prepare_side`]), with their features.
+/// Returns the side and its n_empty / n_person.
+pub fn side_of_rooms(
+    rooms: Vec<RoomFeatures>,
+    cfg: &DataConfig,
+    featurizer: &Featurizer,
+    symmetries: Vec<Symmetry>,
+) -> Result<(ClipSet, f32)> {
+    let mut clips = Vec::new();
+    let mut by_path: HashMap<String, Arc<Vec<f32>>> = HashMap::new();
+    let mut profiles = HashMap::new();
+    for r in rooms {
+        for (c, f) in r.clips.into_iter().zip(r.features) {
+            by_path.insert(c.path.clone(), f);
+            clips.push(c);
+        }
+        profiles.extend(r.profiles);
+    }
+    let side = prepare_side(clips, cfg);
+    let features = side
+        .clips
+        .iter()
+        .map(|c| by_path.remove(&c.path))
+        .collect::<Option<Vec<_>>>()
+        .ok_or_else(|| Error::Empty("a streamed clip path appears twice".into()))?;
+    let set = ClipSet::from_features(side.clips, features, profiles, featurizer, symmetries)?;
+    Ok((set, side.pos_weight))
+}

@@ -1,0 +1,263 @@
+//! Starting a stream ([`start`]): the generator configs of the training and held-out rooms,
+//! the rig's features, the held-out side, and the [`Stream`] that hands out training sides.
+
+use super::pool::{Producer, RoomFeatures, side_of_rooms};
+use super::render::Generator;
+use super::{GenerateConfig, Pool};
+use crate::config::{DataConfig, ExperimentConfig};
+use crate::data::{self, ClipSet};
+use crate::error::{Error, Result};
+use crate::featurizer::{self, Featurizer};
+use crate::layout::Layout;
+use crate::symmetry::Symmetry;
+use sneak_gen::config::GenConfig;
+use sneak_gen::preset::Preset;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// The generator configs of a stream: (training rooms, held-out rooms when generated).
+/// A fresh pool's training config has `epochs × rooms_per_epoch` rooms.
+pub fn generator_configs(
+    g: &GenerateConfig,
+    epochs: usize,
+) -> Result<(GenConfig, Option<GenConfig>)> {
+    let mut c = match &g.config {
+        Some(p) => GenConfig::load(p)?,
+        None => Preset::from_name(&g.preset)
+            .ok_or_else(|| {
+                Error::invalid(
+                    "generate.preset",
+                    &g.preset,
+                    "is not a sneak-gen preset (default, tiny, large, pretrain)",
+                )
+            })?
+            .config(),
+    };
+    if let Some(s) = g.seed {
+        c.seed = s;
+    }
+    match g.pool {
+        Pool::Fixed => c.rooms = g.rooms.unwrap_or(c.rooms),
+        Pool::Fresh => c.rooms = epochs.max(1) * g.rooms_per_epoch,
+    }
+    c.validate()?;
+    let test = (g.test_data.is_none() && g.test_rooms > 0)
+        .then(|| {
+            let mut t = c.clone();
+            t.seed = g.test_seed;
+            t.rooms = g.test_rooms;
+            t.room_prefix = "heldout".into();
+            t.validate().map(|_| t)
+        })
+        .transpose()?;
+    Ok((c, test))
+}
+
+/// Counts for progress lines.
+#[derive(Clone, Debug, Default)]
+pub struct StreamStats {
+    /// Rooms rendered so far (training side).
+    pub rooms: usize,
+    /// Clips rendered so far.
+    pub clips: usize,
+    /// Seconds the background thread spent rendering and featurising them.
+    pub render_s: f64,
+}
+
+/// Hands out the training side of each epoch.
+pub struct Stream {
+    producer: Producer,
+    generator: Arc<Generator>,
+    pool: Pool,
+    per_epoch: usize,
+    data: DataConfig,
+    featurizer: Featurizer,
+    symmetries: Vec<Symmetry>,
+    fixed: Option<(Arc<ClipSet>, f32)>,
+    progress: bool,
+    /// What has been rendered so far.
+    pub stats: StreamStats,
+    started: Instant,
+}
+
+/// What [`start`] returns.
+pub struct Streamed {
+    /// The epochs' training sides.
+    pub stream: Stream,
+    /// The rig's layout (the run keeps it as `layout.json`).
+    pub layout: Layout,
+    /// The features, bound to the rig.
+    pub featurizer: Featurizer,
+    /// Mics.
+    pub mics: usize,
+    /// Every training room's name, in order.
+    pub train_rooms: Vec<String>,
+    /// The held-out side and its rooms.
+    pub test: Option<(ClipSet, Vec<String>)>,
+}
+
+/// Starts rendering the training rooms of epochs `first_epoch..` on a background thread and
+/// builds the held-out side (generated rooms are rendered here, before training starts).
+pub fn start(cfg: &ExperimentConfig, first_epoch: usize, progress: bool) -> Result<Streamed> {
+    let g = cfg.generate.as_ref().ok_or_else(|| {
+        Error::invalid("generate", "none", "streaming needs a [generate] section")
+    })?;
+    if cfg.data.empty_aug && cfg.data.empty_aug_prob > 0.0 {
+        return Err(Error::invalid(
+            "data.empty_aug",
+            true,
+            "remixes clip audio with empty-room recordings, but streamed clips keep only their \
+             features; set data.empty_aug = false (or --no-aug)",
+        ));
+    }
+    let (train_cfg, test_cfg) = generator_configs(g, cfg.optim.epochs)?;
+    let generator = Arc::new(Generator::new(train_cfg)?);
+    let layout = generator.layout()?;
+    let mics = layout.mics.len();
+    let (featurizer, symmetries, _) =
+        featurizer::for_data(&cfg.features, &cfg.data, mics, Some(layout.clone()))?;
+    let tta = featurizer::tta(&cfg.model, &featurizer, Some(&layout));
+    let thr = cfg.data.depth_threshold;
+
+    let test = match (&g.test_data, test_cfg) {
+        (Some(dir), _) => Some(test_side_of_folder(cfg, dir, &featurizer, mics, &tta)?),
+        (None, Some(tc)) => {
+            let tg = Arc::new(Generator::new(tc)?);
+            let names = (0..tg.rooms()).map(|k| tg.room_name(k)).collect();
+            let p = Producer::spawn(tg.clone(), (0..tg.rooms()).collect(), featurizer.clone(), thr, 2);
+            let rooms = (0..tg.rooms())
+                .map(|_| p.next_room())
+                .collect::<Result<Vec<_>>>()?;
+            let (set, _) = side_of_rooms(rooms, &cfg.data, &featurizer, Vec::new())?;
+            Some((set.with_tta(tta), names))
+        }
+        (None, None) => None,
+    };
+
+    let (per_epoch, order): (usize, Vec<usize>) = match g.pool {
+        Pool::Fixed => (generator.rooms(), (0..generator.rooms()).collect()),
+        Pool::Fresh => (
+            g.rooms_per_epoch,
+            (first_epoch * g.rooms_per_epoch..generator.rooms()).collect(),
+        ),
+    };
+    let train_rooms = (0..generator.rooms()).map(|k| generator.room_name(k)).collect();
+    let producer = Producer::spawn(
+        generator.clone(),
+        order,
+        featurizer.clone(),
+        thr,
+        g.prefetch_rooms,
+    );
+    Ok(Streamed {
+        stream: Stream {
+            producer,
+            generator,
+            pool: g.pool,
+            per_epoch,
+            data: cfg.data.clone(),
+            featurizer: featurizer.clone(),
+            symmetries,
+            fixed: None,
+            progress,
+            stats: StreamStats::default(),
+            started: Instant::now(),
+        },
+        layout,
+        featurizer,
+        mics,
+        train_rooms,
+        test,
+    })
+}
+
+/// The held-out side read from a dataset folder: rooms `data.test_rooms` of it, all if empty.
+fn test_side_of_folder(
+    cfg: &ExperimentConfig,
+    dir: &std::path::Path,
+    featurizer: &Featurizer,
+    mics: usize,
+    tta: &[Symmetry],
+) -> Result<(ClipSet, Vec<String>)> {
+    let mut d = cfg.data.clone();
+    d.data_dir = dir.to_path_buf();
+    d.empty_dir = None;
+    let rows = data::read_csv(dir, d.depth_threshold)?;
+    if d.test_rooms.is_empty() {
+        d.test_rooms = data::rooms(&rows);
+    }
+    let (_, side) = data::split(rows, &d)?;
+    if side.clips.is_empty() {
+        return Err(Error::invalid(
+            "generate.test_data",
+            dir.display(),
+            "has no clips in the held-out rooms after subsampling",
+        ));
+    }
+    let found = data::dataset_mics(dir, &side.clips)?;
+    if found != mics {
+        return Err(Error::invalid(
+            "generate.test_data",
+            dir.display(),
+            &format!("has {found} channels; the generated rig has {mics} mics"),
+        ));
+    }
+    let set = ClipSet::new(&d, side.clips, featurizer, Vec::new(), false)?.with_tta(tta.to_vec());
+    Ok((set, d.test_rooms))
+}
+
+impl Stream {
+    /// The training side of the next epoch and its n_empty / n_person: a fixed pool's rooms
+    /// (rendered on the first call, kept), or a fresh pool's next `rooms_per_epoch` rooms.
+    /// Blocks until they are rendered.
+    pub fn next_side(&mut self) -> Result<(Arc<ClipSet>, f32)> {
+        if let Some(f) = &self.fixed {
+            return Ok(f.clone());
+        }
+        let bar = if self.progress {
+            indicatif::ProgressBar::new(self.per_epoch as u64)
+        } else {
+            indicatif::ProgressBar::hidden()
+        };
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "rendering rooms [{bar:30}] {pos}/{len} {msg} ETA {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+            .progress_chars("=> "),
+        );
+        let mut rooms: Vec<RoomFeatures> = Vec::with_capacity(self.per_epoch);
+        for _ in 0..self.per_epoch {
+            let r = self.producer.next_room()?;
+            self.stats.rooms += 1;
+            self.stats.clips += r.clips.len();
+            self.stats.render_s += r.seconds;
+            rooms.push(r);
+            bar.set_message(format!("{:.0} clips/s", self.clips_per_s()));
+            bar.inc(1);
+        }
+        bar.finish_and_clear();
+        let (set, pw) = side_of_rooms(rooms, &self.data, &self.featurizer, self.symmetries.clone())?;
+        let side = (Arc::new(set), pw);
+        if self.pool == Pool::Fixed {
+            self.fixed = Some(side.clone());
+        }
+        Ok(side)
+    }
+
+    /// Clips rendered per second of the stream's life.
+    pub fn clips_per_s(&self) -> f64 {
+        self.stats.clips as f64 / self.started.elapsed().as_secs_f64().max(1e-9)
+    }
+
+    /// One line for the epoch log: rooms rendered of how many, clips/s.
+    pub fn status_line(&self) -> String {
+        format!(
+            "streamed {} of {} rooms, {} clips ({:.0} clips/s)",
+            self.stats.rooms,
+            self.generator.rooms(),
+            self.stats.clips,
+            self.clips_per_s()
+        )
+    }
+}
