@@ -2,7 +2,7 @@
 //! `cargo metadata` (offline, no resolution), every workspace crate depends on exactly the
 //! workspace crates listed here, the optional ones only through the named feature, and no
 //! dev- or build-dependency points between workspace crates. Adding a dependency that goes the
-//! wrong way (sim on scenes, train on the generator outside `ablate`, …) fails this test; a
+//! wrong way (sim on scenes, train on the generator outside `generate`, …) fails this test; a
 //! deliberate change updates the table here and the drawing in ARCHITECTURE.md together.
 
 use serde_json::Value;
@@ -38,7 +38,7 @@ const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
             ("sneak-format", None),
             ("sneak-plot", None),
             ("sneak-cli", None),
-            ("sneak-gen", Some("ablate")),
+            ("sneak-gen", Some("generate")),
         ],
     ),
     (
@@ -162,9 +162,15 @@ fn the_trainer_builds_without_the_generator_by_default_and_the_workspace_tests_a
         .map(|v| v.iter().filter_map(Value::as_str).collect())
         .unwrap_or_default();
     assert!(
-        !default.contains(&"ablate"),
+        !default.contains(&"ablate") && !default.contains(&"generate"),
         "sneak-train's default features {default:?} must not link the generator"
     );
+    // `ablate` renders its datasets through the streaming feature's link to the generator.
+    let ablate: Vec<&str> = train["features"]["ablate"]
+        .as_array()
+        .map(|v| v.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_default();
+    assert_eq!(ablate, ["generate"], "sneak-train's ablate feature");
     // `cargo test --workspace` unifies features: the tests crate switching `ablate` on is what
     // builds and runs the trainer's ablate tests there.
     let tests = pkgs["sneak-tests"];

@@ -161,3 +161,51 @@ fn a_fixed_streamed_pool_trains_exactly_as_its_written_dataset() {
     assert_eq!(ha.len(), 3, "header + 2 epochs: {ha:?}");
     assert_eq!(ha, hb, "epoch, step and training losses");
 }
+
+#[test]
+fn a_rolling_window_moves_on_by_its_new_rooms_each_epoch() {
+    let tmp = tempfile::tempdir().unwrap();
+    let gen_toml = tmp.path().join("rooms.toml");
+    std::fs::write(&gen_toml, toml::to_string(&rooms()).unwrap()).unwrap();
+    let mut exp = ExperimentConfig::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../train/configs/transfer.toml"),
+    )
+    .unwrap();
+    exp.optim.epochs = 3;
+    exp.generate = Some(GenerateConfig {
+        config: Some(gen_toml),
+        pool: Pool::Rolling,
+        rooms: Some(2),
+        rooms_per_epoch: 1,
+        test_rooms: 0,
+        ..Default::default()
+    });
+    let mut s = sneak_train::stream::start(&exp, 0, false).unwrap();
+    assert_eq!(s.train_rooms.len(), 2 + 2 * 1, "W + (epochs - 1)·k rooms");
+    let rooms_of = |set: &ClipSet| {
+        let mut r: Vec<String> = set.clips.iter().map(|c| c.meta.room.clone()).collect();
+        r.sort();
+        r.dedup();
+        r
+    };
+    let mut stft = Stft::new();
+    let mut prev: Option<std::sync::Arc<ClipSet>> = None;
+    for e in 0..3 {
+        let (set, _) = s.stream.next_side().unwrap();
+        assert_eq!(
+            rooms_of(&set),
+            [format!("synth-{e:02}"), format!("synth-{:02}", e + 1)],
+            "epoch {e}"
+        );
+        // The room both windows share is kept, not rendered again: the same feature maps.
+        if let Some(p) = &prev {
+            let shared = format!("synth-{e:02}");
+            let j = p.clips.iter().position(|c| c.meta.room == shared).unwrap();
+            let old = p.item(j, None, &mut stft).unwrap().spec;
+            let now = set.item(0, None, &mut stft).unwrap().spec;
+            assert!(std::sync::Arc::ptr_eq(&old, &now), "epoch {e}: {shared} kept");
+        }
+        prev = Some(set);
+    }
+    assert_eq!(s.stream.stats.rooms, 4);
+}

@@ -13,7 +13,8 @@ fn parse_pool(s: &str) -> std::result::Result<Pool, String> {
     match s {
         "fixed" => Ok(Pool::Fixed),
         "fresh" => Ok(Pool::Fresh),
-        _ => Err(format!("unknown pool {s:?}: use fixed or fresh")),
+        "rolling" => Ok(Pool::Rolling),
+        _ => Err(format!("unknown pool {s:?}: use fixed, fresh or rolling")),
     }
 }
 
@@ -34,13 +35,14 @@ pub struct Args {
     /// (default, tiny, large, pretrain) or a sneak-gen config file.
     #[arg(long, value_name = "PRESET|FILE")]
     pub generate: Option<String>,
-    /// fixed: the config's rooms, rendered once, every epoch over them; fresh: new rooms every epoch.
+    /// fixed: the config's rooms, rendered once, every epoch over them; fresh: --rooms-per-epoch
+    /// new rooms every epoch; rolling: a window of --rooms rooms, --rooms-per-epoch replaced each epoch.
     #[arg(long, value_parser = parse_pool)]
     pub pool: Option<Pool>,
-    /// Rooms of a fixed pool (overrides the generator config's `rooms`).
+    /// Rooms of a fixed pool or a rolling window (overrides the generator config's `rooms`).
     #[arg(long, value_name = "N")]
     pub rooms: Option<usize>,
-    /// New rooms per epoch of a fresh pool.
+    /// New rooms per epoch of a fresh pool or a rolling window.
     #[arg(long, value_name = "N")]
     pub rooms_per_epoch: Option<usize>,
     /// The data seed of the streamed rooms (overrides the generator config's `seed`).

@@ -4,10 +4,13 @@
 //! A room is rendered ([`Generator::render_room`]: the recordings `sneak-gen generate` writes
 //! for the same config and seed, cut into the same clips), reduced to its clips' feature maps
 //! and background profiles ([`pool::featurize`]), and dropped: memory holds features, never
-//! a dataset's audio. The pool ([`Pool`]) is fixed (rendered once, every epoch goes over it)
-//! or fresh (new rooms every epoch; the next epoch's render while this one trains, at most
-//! `prefetch_rooms` ahead). Held-out rooms are a fixed generated set or a dataset folder.
-//! Everything is a function of the seeds: rooms are rendered and consumed in plan order.
+//! a dataset's audio. The pool ([`Pool`]) is a window of W rooms that moves on by k rooms an
+//! epoch: fixed (k = 0: rendered once, every epoch goes over it), fresh (k = W: new rooms
+//! every epoch) or rolling (0 < k < W). Rendering runs ahead of the trainer by at most
+//! `prefetch_rooms` rooms, on threads of lower priority (`render_nice`), so the next rooms
+//! render mostly in whatever CPU an epoch leaves idle. Held-out rooms are a fixed generated set or a dataset
+//! folder. Everything is a function of the seeds: rooms are rendered and consumed in plan
+//! order, whatever the threads' pace.
 //!
 //! Only [`config`] is compiled without the `generate` feature (so configs parse and say
 //! what to rebuild); the rest links sneak-gen.
@@ -24,4 +27,4 @@ pub use config::{GenerateConfig, Pool};
 #[cfg(feature = "generate")]
 pub use render::{Generator, RoomAudio};
 #[cfg(feature = "generate")]
-pub use start::{Stream, Streamed, generator_configs, start};
+pub use start::{Stream, StreamConfigs, Streamed, generator_configs, start};

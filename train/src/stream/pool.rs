@@ -69,6 +69,20 @@ pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeature
     })
 }
 
+/// Lowers the calling thread's scheduling priority to niceness `nice`: rendering then yields
+/// to the trainer's threads while an epoch trains, and runs at full speed while the trainer
+/// waits for it. Only the timing changes; what is rendered is a function of the seed alone.
+fn lower_priority(nice: i32) {
+    #[cfg(target_os = "linux")]
+    // SAFETY: setpriority only reads its arguments; on Linux `who = 0` with PRIO_PROCESS is
+    // the calling thread. A failure (not permitted) leaves the priority as it was.
+    unsafe {
+        libc::setpriority(libc::PRIO_PROCESS, 0, nice);
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = nice;
+}
+
 /// Renders rooms `rooms` of `generator`, in that order, on a background thread, at most
 /// `ahead` finished rooms waiting: memory stays bounded whatever the trainer's pace.
 pub struct Producer {
@@ -78,14 +92,22 @@ pub struct Producer {
 }
 
 impl Producer {
-    /// Starts rendering.
+    /// Starts rendering on `threads` worker threads (unset: one per core) of niceness `nice`.
     pub fn spawn(
         generator: Arc<Generator>,
         rooms: Vec<usize>,
         featurizer: Featurizer,
         depth_threshold: f32,
         ahead: usize,
-    ) -> Producer {
+        threads: Option<usize>,
+        nice: i32,
+    ) -> Result<Producer> {
+        let workers = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.unwrap_or(0))
+            .thread_name(|i| format!("sneak-render-{i}"))
+            .start_handler(move |_| lower_priority(nice))
+            .build()
+            .map_err(|e| Error::Numeric(format!("cannot start the render threads: {e}")))?;
         let (tx, rx) = sync_channel(ahead.max(1));
         let stop = Arc::new(AtomicBool::new(false));
         let stopped = stop.clone();
@@ -95,9 +117,9 @@ impl Producer {
                     return;
                 }
                 let t0 = Instant::now();
-                let r = generator
-                    .render_room(k, depth_threshold)
-                    .and_then(|room| featurize(room, &featurizer))
+                let r = workers
+                    .install(|| generator.render_room(k, depth_threshold))
+                    .and_then(|room| workers.install(|| featurize(room, &featurizer)))
                     .map(|mut f| {
                         f.seconds = t0.elapsed().as_secs_f64();
                         f
@@ -108,11 +130,11 @@ impl Producer {
                 }
             }
         });
-        Producer {
+        Ok(Producer {
             rx: Some(rx),
             stop,
             handle: Some(handle),
-        }
+        })
     }
 
     /// The next room (blocks until it is rendered).
@@ -141,8 +163,8 @@ impl Drop for Producer {
 /// One side of a split made of whole rendered rooms: the rooms' clips in order through the
 /// written dataset's subsampling and filtering ([`prepare_side`]), with their features.
 /// Returns the side and its n_empty / n_person.
-pub fn side_of_rooms(
-    rooms: Vec<RoomFeatures>,
+pub fn side_of_rooms<'a>(
+    rooms: impl IntoIterator<Item = &'a RoomFeatures>,
     cfg: &DataConfig,
     featurizer: &Featurizer,
     symmetries: Vec<Symmetry>,
@@ -151,11 +173,11 @@ pub fn side_of_rooms(
     let mut by_path: HashMap<String, Arc<Vec<f32>>> = HashMap::new();
     let mut profiles = HashMap::new();
     for r in rooms {
-        for (c, f) in r.clips.into_iter().zip(r.features) {
-            by_path.insert(c.path.clone(), f);
-            clips.push(c);
+        for (c, f) in r.clips.iter().zip(&r.features) {
+            by_path.insert(c.path.clone(), f.clone());
+            clips.push(c.clone());
         }
-        profiles.extend(r.profiles);
+        profiles.extend(r.profiles.iter().cloned());
     }
     let side = prepare_side(clips, cfg);
     let features = side

@@ -3,7 +3,7 @@
 
 use super::pool::{Producer, RoomFeatures, side_of_rooms};
 use super::render::Generator;
-use super::{GenerateConfig, Pool};
+use super::GenerateConfig;
 use crate::config::{DataConfig, ExperimentConfig};
 use crate::data::{self, ClipSet};
 use crate::error::{Error, Result};
@@ -15,12 +15,20 @@ use sneak_gen::preset::Preset;
 use std::sync::Arc;
 use std::time::Instant;
 
-/// The generator configs of a stream: (training rooms, held-out rooms when generated).
-/// A fresh pool's training config has `epochs × rooms_per_epoch` rooms.
-pub fn generator_configs(
-    g: &GenerateConfig,
-    epochs: usize,
-) -> Result<(GenConfig, Option<GenConfig>)> {
+/// What a stream renders: the training rooms' config, the held-out rooms' (when generated)
+/// and the pool's window.
+pub struct StreamConfigs {
+    /// Every room the run will see, [`GenerateConfig::total_rooms`] (a fresh pool's:
+    /// `epochs × rooms_per_epoch`).
+    pub train: GenConfig,
+    /// The generated held-out rooms (`heldout-NN`, seed `test_seed`), unless `test_data`.
+    pub test: Option<GenConfig>,
+    /// (rooms per epoch W, new rooms per epoch k), [`GenerateConfig::window`].
+    pub window: (usize, usize),
+}
+
+/// The generator configs of a stream of `epochs` epochs.
+pub fn generator_configs(g: &GenerateConfig, epochs: usize) -> Result<StreamConfigs> {
     let mut c = match &g.config {
         Some(p) => GenConfig::load(p)?,
         None => Preset::from_name(&g.preset)
@@ -36,10 +44,8 @@ pub fn generator_configs(
     if let Some(s) = g.seed {
         c.seed = s;
     }
-    match g.pool {
-        Pool::Fixed => c.rooms = g.rooms.unwrap_or(c.rooms),
-        Pool::Fresh => c.rooms = epochs.max(1) * g.rooms_per_epoch,
-    }
+    let window = g.window(c.rooms);
+    c.rooms = g.total_rooms(c.rooms, epochs.max(1));
     c.validate()?;
     let test = (g.test_data.is_none() && g.test_rooms > 0)
         .then(|| {
@@ -50,7 +56,11 @@ pub fn generator_configs(
             t.validate().map(|_| t)
         })
         .transpose()?;
-    Ok((c, test))
+    Ok(StreamConfigs {
+        train: c,
+        test,
+        window,
+    })
 }
 
 /// Counts for progress lines.
@@ -64,16 +74,20 @@ pub struct StreamStats {
     pub render_s: f64,
 }
 
-/// Hands out the training side of each epoch.
+/// Hands out the training side of each epoch: the rooms of its window, rendered in order.
 pub struct Stream {
     producer: Producer,
     generator: Arc<Generator>,
-    pool: Pool,
-    per_epoch: usize,
+    /// Rooms per window (W) and new rooms per epoch (k).
+    window: (usize, usize),
+    /// The current window's rooms, oldest first, and the index of the first.
+    rooms: std::collections::VecDeque<RoomFeatures>,
+    first_room: usize,
     data: DataConfig,
     featurizer: Featurizer,
     symmetries: Vec<Symmetry>,
-    fixed: Option<(Arc<ClipSet>, f32)>,
+    /// The last side built, reused while the window does not move (k = 0).
+    last: Option<(Arc<ClipSet>, f32)>,
     progress: bool,
     /// What has been rendered so far.
     pub stats: StreamStats,
@@ -110,8 +124,8 @@ pub fn start(cfg: &ExperimentConfig, first_epoch: usize, progress: bool) -> Resu
              features; set data.empty_aug = false (or --no-aug)",
         ));
     }
-    let (train_cfg, test_cfg) = generator_configs(g, cfg.optim.epochs)?;
-    let generator = Arc::new(Generator::new(train_cfg)?);
+    let configs = generator_configs(g, cfg.optim.epochs)?;
+    let generator = Arc::new(Generator::new(configs.train)?);
     let layout = generator.layout()?;
     let mics = layout.mics.len();
     let (featurizer, symmetries, _) =
@@ -119,46 +133,52 @@ pub fn start(cfg: &ExperimentConfig, first_epoch: usize, progress: bool) -> Resu
     let tta = featurizer::tta(&cfg.model, &featurizer, Some(&layout));
     let thr = cfg.data.depth_threshold;
 
-    let test = match (&g.test_data, test_cfg) {
+    let test = match (&g.test_data, configs.test) {
         (Some(dir), _) => Some(test_side_of_folder(cfg, dir, &featurizer, mics, &tta)?),
         (None, Some(tc)) => {
             let tg = Arc::new(Generator::new(tc)?);
             let names = (0..tg.rooms()).map(|k| tg.room_name(k)).collect();
-            let p = Producer::spawn(tg.clone(), (0..tg.rooms()).collect(), featurizer.clone(), thr, 2);
+            let p = Producer::spawn(
+                tg.clone(),
+                (0..tg.rooms()).collect(),
+                featurizer.clone(),
+                thr,
+                2,
+                g.render_threads,
+                g.render_nice,
+            )?;
             let rooms = (0..tg.rooms())
                 .map(|_| p.next_room())
                 .collect::<Result<Vec<_>>>()?;
-            let (set, _) = side_of_rooms(rooms, &cfg.data, &featurizer, Vec::new())?;
+            let (set, _) = side_of_rooms(&rooms, &cfg.data, &featurizer, Vec::new())?;
             Some((set.with_tta(tta), names))
         }
         (None, None) => None,
     };
 
-    let (per_epoch, order): (usize, Vec<usize>) = match g.pool {
-        Pool::Fixed => (generator.rooms(), (0..generator.rooms()).collect()),
-        Pool::Fresh => (
-            g.rooms_per_epoch,
-            (first_epoch * g.rooms_per_epoch..generator.rooms()).collect(),
-        ),
-    };
+    let window = configs.window;
+    let first_room = first_epoch * window.1;
     let train_rooms = (0..generator.rooms()).map(|k| generator.room_name(k)).collect();
     let producer = Producer::spawn(
         generator.clone(),
-        order,
+        (first_room..generator.rooms()).collect(),
         featurizer.clone(),
         thr,
         g.prefetch_rooms,
-    );
+        g.render_threads,
+        g.render_nice,
+    )?;
     Ok(Streamed {
         stream: Stream {
             producer,
             generator,
-            pool: g.pool,
-            per_epoch,
+            window,
+            rooms: std::collections::VecDeque::new(),
+            first_room,
             data: cfg.data.clone(),
             featurizer: featurizer.clone(),
             symmetries,
-            fixed: None,
+            last: None,
             progress,
             stats: StreamStats::default(),
             started: Instant::now(),
@@ -207,15 +227,22 @@ fn test_side_of_folder(
 }
 
 impl Stream {
-    /// The training side of the next epoch and its n_empty / n_person: a fixed pool's rooms
-    /// (rendered on the first call, kept), or a fresh pool's next `rooms_per_epoch` rooms.
-    /// Blocks until they are rendered.
+    /// The training side of the next epoch and its n_empty / n_person: the window moved on
+    /// by k rooms (the first call fills it). Blocks until its rooms are rendered.
     pub fn next_side(&mut self) -> Result<(Arc<ClipSet>, f32)> {
-        if let Some(f) = &self.fixed {
-            return Ok(f.clone());
+        let (w, k) = self.window;
+        if let Some(last) = &self.last {
+            if k == 0 {
+                return Ok(last.clone());
+            }
+            for _ in 0..k.min(self.rooms.len()) {
+                self.rooms.pop_front();
+            }
+            self.first_room += k;
         }
+        let missing = w - self.rooms.len();
         let bar = if self.progress {
-            indicatif::ProgressBar::new(self.per_epoch as u64)
+            indicatif::ProgressBar::new(missing as u64)
         } else {
             indicatif::ProgressBar::hidden()
         };
@@ -226,22 +253,25 @@ impl Stream {
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
             .progress_chars("=> "),
         );
-        let mut rooms: Vec<RoomFeatures> = Vec::with_capacity(self.per_epoch);
-        for _ in 0..self.per_epoch {
+        for _ in 0..missing {
             let r = self.producer.next_room()?;
+            debug_assert_eq!(r.room, self.first_room + self.rooms.len());
             self.stats.rooms += 1;
             self.stats.clips += r.clips.len();
             self.stats.render_s += r.seconds;
-            rooms.push(r);
+            self.rooms.push_back(r);
             bar.set_message(format!("{:.0} clips/s", self.clips_per_s()));
             bar.inc(1);
         }
         bar.finish_and_clear();
-        let (set, pw) = side_of_rooms(rooms, &self.data, &self.featurizer, self.symmetries.clone())?;
+        let (set, pw) = side_of_rooms(
+            self.rooms.iter(),
+            &self.data,
+            &self.featurizer,
+            self.symmetries.clone(),
+        )?;
         let side = (Arc::new(set), pw);
-        if self.pool == Pool::Fixed {
-            self.fixed = Some(side.clone());
-        }
+        self.last = Some(side.clone());
         Ok(side)
     }
 
