@@ -9,11 +9,13 @@ fn preset(name: &str) -> Layout {
     let l = MicLayout::load(name, &StretchGeometry::RE1).expect(name);
     Layout {
         name: Some(l.name.clone()),
+        frame: None,
         mics: l
             .mics
             .iter()
             .map(|m| Mic {
                 position: m.position_m,
+                pattern: None,
                 p: Some(m.pattern.omni_weight()),
                 look_azimuth_deg: Some(m.look_azimuth_deg),
                 look_elevation_deg: Some(m.look_elevation_deg),

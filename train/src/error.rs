@@ -30,28 +30,6 @@ pub enum Error {
         /// What is wrong, with the value found.
         what: String,
     },
-    /// A CSV file could not be parsed.
-    #[error("{path}: CSV error: {source}")]
-    Csv {
-        /// The file.
-        path: PathBuf,
-        /// The underlying error.
-        source: csv::Error,
-    },
-    /// A CSV field holds a value that cannot be used.
-    #[error("{path}, row {row}, column `{field}`: bad value {value:?}: {why}")]
-    Field {
-        /// The file.
-        path: PathBuf,
-        /// 1-based data row (header excluded).
-        row: usize,
-        /// Column name.
-        field: String,
-        /// The offending value.
-        value: String,
-        /// Why it is rejected.
-        why: String,
-    },
     /// A config file (TOML or JSON) could not be parsed.
     #[error("{path}: config error: {msg}")]
     Config {

@@ -277,6 +277,7 @@ mod tests {
         assert!(e.to_string().contains("layout"), "{e}");
         let one = Layout {
             name: None,
+            frame: None,
             mics: vec![Layout::square4(0.1, 1.0).mics[0].clone()],
         };
         let e = Featurizer::new(&cfg(FeatureKind::GccPhat), 1, Some(&one)).unwrap_err();

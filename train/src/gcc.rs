@@ -341,6 +341,7 @@ mod tests {
     fn one_mic_has_no_pairs_and_an_empty_feature() {
         let l = Layout {
             name: None,
+            frame: None,
             mics: vec![Layout::square4(0.1, 1.0).mics[0].clone()],
         };
         let g = PairGeometry::from_layout(&l, 44_100.0, 343.0);

@@ -227,6 +227,7 @@ mod tests {
     fn mic(x: f64, y: f64, z: f64, look_deg: Option<f64>) -> Mic {
         Mic {
             position: [x, y, z],
+            pattern: None,
             p: look_deg.map(|_| 0.5),
             look_azimuth_deg: look_deg,
             look_elevation_deg: look_deg.map(|_| 0.0),
@@ -234,7 +235,11 @@ mod tests {
     }
 
     fn layout(mics: Vec<Mic>) -> Layout {
-        Layout { name: None, mics }
+        Layout {
+            name: None,
+            frame: None,
+            mics,
+        }
     }
 
     fn stretch4() -> Layout {

@@ -12,7 +12,7 @@
 
 use crate::error::{FormatError, Result};
 use serde::{Deserialize, Serialize};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The `frame` string sneak-gen writes.
 pub const ROBOT_FRAME: &str =
@@ -53,17 +53,11 @@ pub struct LayoutFile {
 impl LayoutFile {
     /// Parses layout JSON; `path` names the source in errors. A layout without mics is refused.
     pub fn from_json(text: &str, path: &Path) -> Result<LayoutFile> {
-        let l: LayoutFile = serde_json::from_str(text).map_err(|e| FormatError::Json {
+        let l = serde_json::from_str(text).map_err(|e| FormatError::Json {
             path: path.to_path_buf(),
             msg: e.to_string(),
         })?;
-        if l.mics.is_empty() {
-            return Err(FormatError::Json {
-                path: path.to_path_buf(),
-                msg: "`mics` is empty".into(),
-            });
-        }
-        Ok(l)
+        with_mics(l, path)
     }
 
     /// Reads a layout JSON file.
@@ -75,6 +69,75 @@ impl LayoutFile {
     /// The file's text as sneak-gen writes it (pretty JSON, fields in declaration order).
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a layout of strings and floats serializes")
+    }
+
+    /// Reads a layout file: TOML when the extension is `.toml` (same keys), JSON otherwise.
+    pub fn load(path: &Path) -> Result<LayoutFile> {
+        if path.extension().is_none_or(|e| e != "toml") {
+            return LayoutFile::read(path);
+        }
+        let text = std::fs::read_to_string(path).map_err(|e| FormatError::io(path, e))?;
+        let l = toml::from_str(&text).map_err(|e| FormatError::Json {
+            path: path.to_path_buf(),
+            msg: format!("(TOML) {e}"),
+        })?;
+        with_mics(l, path)
+    }
+
+    /// Finds a dataset's layout: `explicit`, else the first of `meta/layout.json`,
+    /// `layout.json`, `layout.toml` under `data_dir`; `Ok(None)` when there is none.
+    pub fn find(data_dir: &Path, explicit: Option<&Path>) -> Result<Option<(LayoutFile, PathBuf)>> {
+        if let Some(p) = explicit {
+            return Ok(Some((LayoutFile::load(p)?, p.to_path_buf())));
+        }
+        for rel in ["meta/layout.json", "layout.json", "layout.toml"] {
+            let p = data_dir.join(rel);
+            if p.is_file() {
+                return Ok(Some((LayoutFile::load(&p)?, p)));
+            }
+        }
+        Ok(None)
+    }
+
+    /// Writes the layout as JSON ([`LayoutFile::to_json`]), atomically.
+    pub fn save_json(&self, path: &Path) -> Result<()> {
+        crate::atomic::write_atomic(path, self.to_json().as_bytes())
+    }
+
+    /// Four omni mics on a square of half-side `h` m at height `z` m (front-left, front-right,
+    /// back-left, back-right): the shape of a Stretch-mounted 4-mic array, for tests and
+    /// fixtures.
+    pub fn square4(h: f64, z: f64) -> LayoutFile {
+        let p = [[h, h, z], [h, -h, z], [-h, h, z], [-h, -h, z]];
+        LayoutFile {
+            name: Some(format!("square4-{h}")),
+            frame: None,
+            mics: p.iter().map(|&position| LayoutMic::at(position)).collect(),
+        }
+    }
+}
+
+/// `l`, unless it has no mics (an error naming `path`).
+fn with_mics(l: LayoutFile, path: &Path) -> Result<LayoutFile> {
+    if l.mics.is_empty() {
+        return Err(FormatError::Json {
+            path: path.to_path_buf(),
+            msg: "`mics` is empty".into(),
+        });
+    }
+    Ok(l)
+}
+
+impl LayoutMic {
+    /// A mic at `position` (m, robot frame) with nothing else known.
+    pub fn at(position: [f64; 3]) -> LayoutMic {
+        LayoutMic {
+            position,
+            pattern: None,
+            p: None,
+            look_azimuth_deg: None,
+            look_elevation_deg: None,
+        }
     }
 }
 

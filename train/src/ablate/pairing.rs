@@ -2,6 +2,7 @@
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
+use sneak_format::read_clips_csv;
 use std::path::Path;
 
 /// The result of comparing two datasets' `meta/clips.csv`.
@@ -20,56 +21,36 @@ impl PairCheck {
     }
 }
 
-/// Compares `a/meta/clips.csv` with `b/meta/clips.csv` column by column: clip paths, the person's
-/// and robot's positions, azimuth, range, footstep count, person-to-noise and self-noise draws,
-/// scene and participant. Errors when the files cannot be read or have different rows.
+/// Compares `a/meta/clips.csv` with `b/meta/clips.csv` column by column (read through
+/// `sneak-format`'s schema): clip paths, the person's and robot's positions, azimuth, range,
+/// footstep count, person-to-noise and self-noise draws, scene and participant. Errors when
+/// the files cannot be read or have different rows.
 pub fn check_paired(a: &Path, b: &Path) -> Result<PairCheck> {
-    let read = |d: &Path| -> Result<(Vec<String>, Vec<Vec<String>>)> {
-        let p = d.join("meta").join("clips.csv");
-        let mut r = csv::Reader::from_path(&p).map_err(|source| Error::Csv {
-            path: p.clone(),
-            source,
-        })?;
-        let h = r
-            .headers()
-            .map_err(|source| Error::Csv {
-                path: p.clone(),
-                source,
-            })?
-            .iter()
-            .map(String::from)
-            .collect();
-        let mut rows = Vec::new();
-        for rec in r.records() {
-            rows.push(
-                rec.map_err(|source| Error::Csv {
-                    path: p.clone(),
-                    source,
-                })?
-                .iter()
-                .map(String::from)
-                .collect(),
-            );
-        }
-        Ok((h, rows))
+    let read = |d: &Path| -> Result<Vec<serde_json::Map<String, serde_json::Value>>> {
+        let rows = read_clips_csv(&d.join("meta").join("clips.csv"))?;
+        rows.iter()
+            .map(|r| match serde_json::to_value(r) {
+                Ok(serde_json::Value::Object(m)) => Ok(m),
+                _ => Err(Error::Numeric("a clips.csv row is not a record".into())),
+            })
+            .collect()
     };
-    let (ha, ra) = read(a)?;
-    let (hb, rb) = read(b)?;
-    if ha != hb || ra.len() != rb.len() {
+    let (ra, rb) = (read(a)?, read(b)?);
+    if ra.len() != rb.len() {
         return Err(Error::Empty(format!(
-            "{} and {} are not paired: {} vs {} clips (or different columns)",
+            "{} and {} are not paired: {} vs {} clips",
             a.display(),
             b.display(),
             ra.len(),
             rb.len()
         )));
     }
-    let mut diff = Vec::new();
-    for (j, col) in ha.iter().enumerate() {
-        if ra.iter().zip(&rb).any(|(x, y)| x.get(j) != y.get(j)) {
-            diff.push(col.clone());
-        }
-    }
+    let columns: Vec<&String> = ra.first().map(|m| m.keys().collect()).unwrap_or_default();
+    let diff = columns
+        .into_iter()
+        .filter(|col| ra.iter().zip(&rb).any(|(x, y)| x.get(*col) != y.get(*col)))
+        .cloned()
+        .collect();
     Ok(PairCheck {
         clips: ra.len(),
         differing_columns: diff,

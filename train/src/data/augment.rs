@@ -29,13 +29,14 @@ impl AugBank {
         for (r, row) in read_empty_aug_csv(&path)?.into_iter().enumerate() {
             let (p, len) = (row.path, row.length);
             if len < 23.0 {
-                return Err(Error::Field {
+                return Err(sneak_format::FormatError::Field {
                     path: path.clone(),
                     row: r + 1,
                     field: "length".into(),
                     value: len.to_string(),
                     why: "augmentation files need >= 23 s (20 s profile + a clip + 1 s)".into(),
-                });
+                }
+                .into());
             }
             let wav = empty_dir.join(p);
             let ch = audio::wav_info(&wav)?.channels;

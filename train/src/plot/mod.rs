@@ -68,9 +68,12 @@ pub struct EpochRow {
 }
 
 fn csv_error(path: &Path) -> impl Fn(csv::Error) -> Error + '_ {
-    move |source| Error::Csv {
-        path: path.into(),
-        source,
+    move |source| {
+        sneak_format::FormatError::Csv {
+            path: path.into(),
+            source,
+        }
+        .into()
     }
 }
 

@@ -7,7 +7,6 @@ use crate::error::{Error, Result};
 use crate::layout::Layout;
 use rayon::prelude::*;
 use sneak_format::Audio;
-use sneak_format::layout::LayoutFile;
 use sneak_gen::config::{FS_HZ, GenConfig};
 use sneak_gen::dataset::writer::clip_frames;
 use sneak_gen::plan::{Recording, RecordingKind, plan};
@@ -74,10 +73,7 @@ impl Generator {
     /// The rig's mic layout, as `meta/layout.json` of the written dataset holds it.
     pub fn layout(&self) -> Result<Layout> {
         let json = layout_json(&self.renderer)?;
-        Ok(Layout::from(LayoutFile::from_json(
-            &json,
-            Path::new("<generator layout>"),
-        )?))
+        Ok(Layout::from_json(&json, Path::new("<generator layout>"))?)
     }
 
     /// Renders room `k`'s recordings (in parallel) and cuts them into clips; labels read as
