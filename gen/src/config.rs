@@ -10,9 +10,9 @@ use crate::placement::PlacementConfig;
 use crate::range::Span;
 use serde::{Deserialize, Serialize};
 use sneak_footsteps::Style;
-use sneak_format::{SampleFormat, Storage};
 use sneak_footsteps::WalkConfig;
 use sneak_footsteps::sound::SynthConfig;
+use sneak_format::{SampleFormat, Storage};
 use sneak_scenes::SceneConfig;
 use std::path::{Path, PathBuf};
 

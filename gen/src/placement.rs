@@ -162,14 +162,17 @@ impl PlacementConfig {
 /// 64-room set one narrow sector). `None` without the option or for a single recording.
 pub fn start_direction(
     cfg: &PlacementConfig,
-    rooms: usize,
-    takes: usize,
-    combos: usize,
+    grid: TakeGrid,
     room: usize,
     take: usize,
     combo: usize,
     u: f64,
 ) -> Option<(f64, bool)> {
+    let TakeGrid {
+        rooms,
+        takes,
+        combos,
+    } = grid;
     let n = rooms * takes;
     if !cfg.stratify_start || n < 2 {
         return None;
@@ -179,6 +182,18 @@ pub fn start_direction(
     let s = ((a * i) % n + combo * n / combos.max(1)) % n;
     let az = (s as f64 + u) * 180.0 / n as f64 + 180.0 * (s % 2) as f64;
     Some((az, combo.is_multiple_of(2)))
+}
+
+/// How a dataset's person takes are laid out: rooms × takes per bucket × buckets (combos of
+/// style and robot state), for [`start_direction`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TakeGrid {
+    /// Rooms of the dataset.
+    pub rooms: usize,
+    /// Takes per room and bucket.
+    pub takes: usize,
+    /// Buckets (style × robot state).
+    pub combos: usize,
 }
 
 /// The integer nearest `n · (√5 − 1)/2` (at least 1) that is coprime with `n`.
@@ -264,6 +279,14 @@ mod tests {
         );
     }
 
+    fn grid(rooms: usize, takes: usize, combos: usize) -> TakeGrid {
+        TakeGrid {
+            rooms,
+            takes,
+            combos,
+        }
+    }
+
     #[test]
     fn a_buckets_starts_balance_the_constant_front_oracle() {
         let cfg = PlacementConfig::default();
@@ -271,7 +294,7 @@ mod tests {
             let starts: Vec<f64> = (0..4)
                 .flat_map(|room| (0..2).map(move |take| (room, take)))
                 .map(|(room, take)| {
-                    start_direction(&cfg, 4, 2, 6, room, take, combo, u)
+                    start_direction(&cfg, grid(4, 2, 6), room, take, combo, u)
                         .unwrap()
                         .0
                 })
@@ -294,7 +317,7 @@ mod tests {
             stratify_start: false,
             ..PlacementConfig::default()
         };
-        assert_eq!(start_direction(&off, 4, 2, 6, 1, 0, 3, 0.5), None);
+        assert_eq!(start_direction(&off, grid(4, 2, 6), 1, 0, 3, 0.5), None);
     }
 
     /// Many rooms: each bucket stays a permutation of the slots, and each room's buckets start
@@ -309,9 +332,7 @@ mod tests {
                     .map(|i| {
                         let a = start_direction(
                             &cfg,
-                            rooms,
-                            takes,
-                            combos,
+                            grid(rooms, takes, combos),
                             i / takes,
                             i % takes,
                             combo,
@@ -333,9 +354,16 @@ mod tests {
                 let mut quadrants = [false; 4];
                 for combo in 0..combos {
                     for take in 0..takes {
-                        let a = start_direction(&cfg, rooms, takes, combos, room, take, combo, 0.3)
-                            .unwrap()
-                            .0;
+                        let a = start_direction(
+                            &cfg,
+                            grid(rooms, takes, combos),
+                            room,
+                            take,
+                            combo,
+                            0.3,
+                        )
+                        .unwrap()
+                        .0;
                         quadrants[(a.rem_euclid(360.0) / 90.0) as usize] = true;
                     }
                 }

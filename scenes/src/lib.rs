@@ -28,6 +28,8 @@
 //! assert_eq!(scene.world_mics_at(0.0).len(), 4);
 //! ```
 #![deny(missing_docs)]
+// `!(x >= lo)` is how the validators reject NaN along with values out of range.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod acoustics;
 pub mod error;

@@ -251,8 +251,8 @@ pub fn compute_rir_into(
             ws.air.extend((0..=n_buf).map(|i| {
                 let r = (i as f64 - delay).max(0.0) * step;
                 let mut a = [0.0f32; 8];
-                for b in 0..N_BANDS {
-                    a[b] = (-0.5 * AIR_ATTENUATION_20C.0[b] * r).exp() as f32;
+                for (ab, att) in a.iter_mut().zip(&AIR_ATTENUATION_20C.0[..N_BANDS]) {
+                    *ab = (-0.5 * att * r).exp() as f32;
                 }
                 a
             }));

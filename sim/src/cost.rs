@@ -130,8 +130,8 @@ fn lattice_bound(size: [f64; 3], r: f64) -> f64 {
 pub(crate) fn mean_position(mics: &[Mic]) -> [f64; 3] {
     let mut c = [0.0; 3];
     for m in mics {
-        for a in 0..3 {
-            c[a] += m.position[a];
+        for (ca, pa) in c.iter_mut().zip(m.position) {
+            *ca += pa;
         }
     }
     let k = mics.len().max(1) as f64;

@@ -26,6 +26,8 @@
 //! assert!((rir.direct_delay_samples - 274.553).abs() < 1e-3);
 //! ```
 #![deny(missing_docs)]
+// `!(x >= lo)` is how the validators reject NaN along with values out of range.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod band;
 mod compute;

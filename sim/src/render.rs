@@ -122,10 +122,10 @@ impl Convolver {
         }
         // realfft wants exactly real DC (and Nyquist) bins; rounding leaves ~1e-8 there.
         self.spec[0].im = 0.0;
-        if nfft % 2 == 0 {
-            if let Some(l) = self.spec.last_mut() {
-                l.im = 0.0;
-            }
+        if nfft.is_multiple_of(2)
+            && let Some(l) = self.spec.last_mut()
+        {
+            l.im = 0.0;
         }
         let _ = inv.process_with_scratch(&mut self.spec, &mut self.time, &mut self.scratch);
         out.extend_from_slice(&self.time[..len]);

@@ -148,13 +148,13 @@ fn render_slab_body(
                         continue;
                     }
                     let mut img = [ex.coord, ey.coord, ez.coord];
-                    if let Some((d, seed)) = ctx.jitter {
-                        if order > 0 {
-                            let key = image_key(seed, ex, ey, ez);
-                            img[0] += d * unit_signed(key);
-                            img[1] += d * unit_signed(splitmix64(key));
-                            img[2] += d * unit_signed(splitmix64(splitmix64(key)));
-                        }
+                    if let Some((d, seed)) = ctx.jitter
+                        && order > 0
+                    {
+                        let key = image_key(seed, ex, ey, ez);
+                        img[0] += d * unit_signed(key);
+                        img[1] += d * unit_signed(splitmix64(key));
+                        img[2] += d * unit_signed(splitmix64(splitmix64(key)));
                     }
                     col.px.push(img[0]);
                     col.py.push(img[1]);

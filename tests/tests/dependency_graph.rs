@@ -10,8 +10,11 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 use std::process::Command;
 
-/// (crate, [(workspace dependency, the feature that enables it; None = always)]).
-const EXPECTED: &[(&str, &[(&str, Option<&str>)])] = &[
+/// A workspace dependency and the feature that enables it (None = always).
+type Edge = (&'static str, Option<&'static str>);
+
+/// (crate, its workspace dependencies).
+const EXPECTED: &[(&str, &[Edge])] = &[
     ("sneak-sim", &[]),
     ("sneak-scenes", &[("sneak-sim", None)]),
     ("sneak-format", &[]),

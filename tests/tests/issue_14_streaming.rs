@@ -28,7 +28,11 @@ fn bytes_under(dir: &Path) -> u64 {
     for e in std::fs::read_dir(dir).unwrap() {
         let e = e.unwrap();
         let m = e.metadata().unwrap();
-        n += if m.is_dir() { bytes_under(&e.path()) } else { m.len() };
+        n += if m.is_dir() {
+            bytes_under(&e.path())
+        } else {
+            m.len()
+        };
     }
     n
 }
@@ -51,7 +55,12 @@ fn streamed_clips_equal_the_written_ones_sample_for_sample() {
         for (clip, audio) in &room.clips {
             let w = sneak_format::read_wav(&dir.join(&clip.path).join("audio.wav")).unwrap();
             assert_eq!(&w.channels, audio, "clip {}", clip.path);
-            assert_eq!(Some(clip), written.get(&clip.path), "label of {}", clip.path);
+            assert_eq!(
+                Some(clip),
+                written.get(&clip.path),
+                "label of {}",
+                clip.path
+            );
             n += 1;
         }
         assert_eq!(room.emptycond.len(), cfg.robot_states.len());
@@ -67,8 +76,10 @@ fn streamed_clips_equal_the_written_ones_sample_for_sample() {
 fn the_compact_form_holds_the_same_samples_and_features_in_under_30_percent() {
     let tmp = tempfile::tempdir().unwrap();
     // One room of the default preset (the yardstick: its 4 rooms measure 23 %).
-    let mut cfg = GenConfig::default();
-    cfg.rooms = 1;
+    let mut cfg = GenConfig {
+        rooms: 1,
+        ..Default::default()
+    };
     let clips_dir = tmp.path().join("clips");
     generate(&cfg, &sneak_tests::opts(&clips_dir)).unwrap();
     cfg.storage = Storage::Compact;
@@ -83,7 +94,10 @@ fn the_compact_form_holds_the_same_samples_and_features_in_under_30_percent() {
         std::fs::read(compact_dir.join("data.csv")).unwrap()
     );
     let (a, b) = (bytes_under(&clips_dir), bytes_under(&compact_dir));
-    eprintln!("clip folders {a} bytes, compact {b} bytes ({:.1} %)", 100.0 * b as f64 / a as f64);
+    eprintln!(
+        "clip folders {a} bytes, compact {b} bytes ({:.1} %)",
+        100.0 * b as f64 / a as f64
+    );
     assert!(b * 10 <= a * 3, "compact {b} bytes vs clip folders {a}");
 
     // What training reads: every clip's features and background profile, from either form.
@@ -93,7 +107,9 @@ fn the_compact_form_holds_the_same_samples_and_features_in_under_30_percent() {
     .unwrap();
     exp.data.data_dir = clips_dir.clone();
     let clips = read_csv(&clips_dir, 1.7).unwrap();
-    let layout = sneak_train::layout::Layout::find(&clips_dir, None).unwrap().map(|l| l.0);
+    let layout = sneak_train::layout::Layout::find(&clips_dir, None)
+        .unwrap()
+        .map(|l| l.0);
     let (feat, _, _) =
         sneak_train::featurizer::for_data(&exp.features, &exp.data, 4, layout).unwrap();
     let from_clips = ClipSet::new(&exp.data, clips.clone(), &feat, Vec::new(), false).unwrap();
@@ -181,7 +197,7 @@ fn a_rolling_window_moves_on_by_its_new_rooms_each_epoch() {
         ..Default::default()
     });
     let mut s = sneak_train::stream::start(&exp, 0, false).unwrap();
-    assert_eq!(s.train_rooms.len(), 2 + 2 * 1, "W + (epochs - 1)·k rooms");
+    assert_eq!(s.train_rooms.len(), 4, "W + (epochs - 1)·k = 2 + 2·1 rooms");
     let rooms_of = |set: &ClipSet| {
         let mut r: Vec<String> = set.clips.iter().map(|c| c.meta.room.clone()).collect();
         r.sort();
@@ -203,7 +219,10 @@ fn a_rolling_window_moves_on_by_its_new_rooms_each_epoch() {
             let j = p.clips.iter().position(|c| c.meta.room == shared).unwrap();
             let old = p.item(j, None, &mut stft).unwrap().spec;
             let now = set.item(0, None, &mut stft).unwrap().spec;
-            assert!(std::sync::Arc::ptr_eq(&old, &now), "epoch {e}: {shared} kept");
+            assert!(
+                std::sync::Arc::ptr_eq(&old, &now),
+                "epoch {e}: {shared} kept"
+            );
         }
         prev = Some(set);
     }

@@ -68,7 +68,11 @@ pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result
     for i in 0..=steps.max(1) {
         let x = Tensor::<5>::random(dims(batch), Distribution::Normal(0.0, 1.0), &device);
         let e = Tensor::<5>::random(dims(batch), Distribution::Normal(0.0, 1.0), &device);
-        let th = Tensor::<1>::random([batch], Distribution::Uniform(0.0, 6.28), &device);
+        let th = Tensor::<1>::random(
+            [batch],
+            Distribution::Uniform(0.0, std::f64::consts::TAU),
+            &device,
+        );
         let ones = Tensor::<1>::ones([batch], &device);
         let t0 = Instant::now();
         let out = net.forward(x, e);

@@ -83,12 +83,12 @@ fn metrics(items: &[(&Clip, &Prediction)]) -> BucketMetrics {
             sd += d;
             spx += (d.to_radians() * PX_PER_RAD as f64).trunc();
         }
-        if c.far >= 0.0 {
-            if let Some(l) = p.far_logit {
-                m.n_depth += 1;
-                if (l > 0.0) == (c.far > 0.5) {
-                    nd_ok += 1;
-                }
+        if c.far >= 0.0
+            && let Some(l) = p.far_logit
+        {
+            m.n_depth += 1;
+            if (l > 0.0) == (c.far > 0.5) {
+                nd_ok += 1;
             }
         }
         if let Some(l) = p.presence_logit {
@@ -290,12 +290,10 @@ fn to_vec(t: Tensor<1>) -> Result<Vec<f32>> {
 pub fn predict_set(
     net: &Net,
     set: Arc<ClipSet>,
-    batch: usize,
-    drop_last: bool,
-    device: &Device,
-    loss_cfg: &crate::config::LossConfig,
-    pos_weight: f32,
+    o: &EvalOptions,
 ) -> Result<(Vec<Prediction>, f64)> {
+    let (batch, drop_last, device) = (o.batch, o.drop_last, o.device);
+    let (loss_cfg, pos_weight) = (o.loss, o.pos_weight);
     let order: Vec<usize> = (0..set.len()).collect();
     let mut preds = vec![None; set.len()];
     let (mut lsum, mut nb) = (0.0, 0usize);
@@ -394,27 +392,30 @@ pub fn forward_symmetrized(
     Ok((theta, far, pres))
 }
 
+/// How a set is run through a network for evaluation.
+#[derive(Clone, Copy)]
+pub struct EvalOptions<'a> {
+    /// Clips per batch.
+    pub batch: usize,
+    /// Drop a partial last batch (the original's `drop_last`).
+    pub drop_last: bool,
+    /// Where the network runs.
+    pub device: &'a Device,
+    /// The loss reported beside the metrics.
+    pub loss: &'a crate::config::LossConfig,
+    /// Presence pos_weight of that loss.
+    pub pos_weight: f32,
+}
+
 /// Evaluates a network on a set: the report of [`EvalReport::from_predictions`] plus the loss.
 pub fn evaluate_net(
     name: &str,
     net: &Net,
     set: Arc<ClipSet>,
     test_rooms: &[String],
-    batch: usize,
-    drop_last: bool,
-    device: &Device,
-    loss_cfg: &crate::config::LossConfig,
-    pos_weight: f32,
+    o: &EvalOptions,
 ) -> Result<EvalReport> {
-    let (preds, l) = predict_set(
-        net,
-        set.clone(),
-        batch,
-        drop_last,
-        device,
-        loss_cfg,
-        pos_weight,
-    )?;
+    let (preds, l) = predict_set(net, set.clone(), o)?;
     let clips = &set.clips[..preds.len()];
     let mut r = EvalReport::from_predictions(name, test_rooms, clips, &preds);
     r.loss = Some(l);
@@ -458,10 +459,12 @@ pub fn evaluate(
         &loaded.net.valid(),
         set,
         &dcfg.test_rooms,
-        batch,
-        drop_last,
-        &device,
-        &loaded.config.loss,
-        loaded.pos_weight,
+        &EvalOptions {
+            batch,
+            drop_last,
+            device: &device,
+            loss: &loaded.config.loss,
+            pos_weight: loaded.pos_weight,
+        },
     )
 }

@@ -100,7 +100,7 @@ impl Featurizer {
         };
         let srp = match (cfg.kind, &gcc, layout) {
             (FeatureKind::SrpPhat, Some(g), Some(l)) => {
-                if !(8..=720).contains(&cfg.azimuths) || cfg.azimuths % 8 != 0 {
+                if !(8..=720).contains(&cfg.azimuths) || !cfg.azimuths.is_multiple_of(8) {
                     return Err(Error::invalid(
                         "features.azimuths",
                         cfg.azimuths,

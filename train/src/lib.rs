@@ -25,6 +25,8 @@
 //! assert_eq!(trainable_params(&net), 8_374_472);
 //! ```
 #![deny(missing_docs)]
+// `!(x >= lo)` is how the validators reject NaN along with values out of range.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod audio;
 pub mod backend;

@@ -63,7 +63,11 @@ pub fn is_compact(root: &Path) -> bool {
 /// Reads a clip index. Errors name the file, row, column and value.
 pub fn read_clip_index(path: &Path) -> Result<Vec<ClipIndexRow>> {
     let mut t = Table::open(path)?;
-    let (cp, cw, cs) = (t.column("path")?, t.column("wav")?, t.column("start_frame")?);
+    let (cp, cw, cs) = (
+        t.column("path")?,
+        t.column("wav")?,
+        t.column("start_frame")?,
+    );
     let file = t.path.clone();
     let mut out = Vec::new();
     for r in t.rows() {
@@ -81,9 +85,9 @@ pub fn read_clip_index(path: &Path) -> Result<Vec<ClipIndexRow>> {
                 "must be a file under the dataset root".into(),
             ));
         }
-        let start_frame = s.parse::<usize>().map_err(|_| {
-            field_err(&file, row, "start_frame", s, "is not a frame number".into())
-        })?;
+        let start_frame = s
+            .parse::<usize>()
+            .map_err(|_| field_err(&file, row, "start_frame", s, "is not a frame number".into()))?;
         out.push(ClipIndexRow {
             path: p.to_string(),
             wav: w.to_string(),

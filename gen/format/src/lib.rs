@@ -41,7 +41,10 @@ pub mod wav;
 pub use atomic::{copy_atomic, partial_name, write_atomic, write_atomic_parts};
 pub use class::{Movement, RobotState, Style, UnknownStyle};
 pub use clips_csv::{CLIPS_CSV_HEADER, ClipsRow, read_clips_csv};
-pub use compact::{CLIP_INDEX, CLIP_INDEX_HEADER, ClipIndexRow, Storage, is_compact, read_clip_index, recording_wav};
+pub use compact::{
+    CLIP_INDEX, CLIP_INDEX_HEADER, ClipIndexRow, Storage, is_compact, read_clip_index,
+    recording_wav,
+};
 pub use data_csv::{ClipLabel, DATA_CSV_HEADER, DataRecord, read_data_csv, write_data_row};
 pub use empty_aug::{EMPTY_AUG_CSV_HEADER, EmptyAugRow, read_empty_aug_csv};
 pub use error::{FormatError, Result};

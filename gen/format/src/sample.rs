@@ -154,7 +154,10 @@ mod tests {
             if fmt == SampleFormat::Float32 {
                 assert_eq!(clipped, 0);
             } else {
-                assert!(clipped > 0, "{fmt}: channel 2 reaches 1.5, beyond full scale");
+                assert!(
+                    clipped > 0,
+                    "{fmt}: channel 2 reaches 1.5, beyond full scale"
+                );
             }
             let p = dir.path().join(format!("{fmt}.wav"));
             std::fs::write(&p, wav_bytes(&ch, 44_100, fmt).unwrap()).unwrap();

@@ -1,10 +1,10 @@
 //! `sneak-gen generate`: render a dataset.
 
 use anyhow::Context;
+use sneak_format::Storage;
 use sneak_gen::config::GenConfig;
 use sneak_gen::generate::{GenerateOptions, generate};
 use sneak_gen::preset::Preset;
-use sneak_format::Storage;
 use std::path::PathBuf;
 
 /// Arguments of `sneak-gen generate`.

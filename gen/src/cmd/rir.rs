@@ -268,6 +268,8 @@ struct RoomCase {
 }
 
 /// One α, six per-wall α, one 7-band vector for all walls, or six 7-band vectors.
+// Parsed once per case file and converted at once: the size of the largest variant is moot.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
 enum AbsorptionCase {

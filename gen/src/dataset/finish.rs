@@ -7,8 +7,8 @@ use crate::error::{GenError, Result};
 use crate::plan::{Recording, RecordingKind};
 use serde::Serialize;
 use sneak_format::{
-    CLIP_INDEX, CLIP_INDEX_HEADER, CLIPS_CSV_HEADER, ClipIndexRow, Storage, recording_wav, ClipsRow, DATA_CSV_HEADER, EMPTY_AUG_CSV_HEADER, EmptyAugRow, write_atomic,
-    write_data_row,
+    CLIP_INDEX, CLIP_INDEX_HEADER, CLIPS_CSV_HEADER, ClipIndexRow, ClipsRow, DATA_CSV_HEADER,
+    EMPTY_AUG_CSV_HEADER, EmptyAugRow, Storage, recording_wav, write_atomic, write_data_row,
 };
 use std::collections::BTreeMap;
 use std::fmt::Write as _;

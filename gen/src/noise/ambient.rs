@@ -143,6 +143,8 @@ impl AmbientNoise {
         // edges and interpolated; below, where the high-pass and HVAC bump are, every bin.
         let exact_below = (1000.0 / df) as usize;
         let (mut band_start, mut a0, mut da) = (0usize, 0.0f64, 0.0f64);
+        // `k` is the bin: it sets the frequency, the band and the column of every spectrum.
+        #[allow(clippy::needless_range_loop)]
         for k in 1..bins - 1 {
             if k == 1 || k >= band_start + band_bins {
                 band_start = k;

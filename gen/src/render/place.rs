@@ -9,7 +9,7 @@
 use super::{POSE_TRIES, Renderer, RoomContext};
 use crate::dataset::RobotState;
 use crate::error::Result;
-use crate::placement::{PosePer, draw_robot_pose, start_direction};
+use crate::placement::{PosePer, TakeGrid, draw_robot_pose, start_direction};
 use crate::plan::{Recording, RecordingKind, combos, takes_per_combo};
 use crate::seeds::{Stream, derive, rng};
 use rand::RngExt;
@@ -36,9 +36,11 @@ impl Renderer {
                     let u = rng(cfg.seed, Stream::Bucket, &[c as u64]).random::<f64>();
                     start_direction(
                         &cfg.placement,
-                        cfg.rooms,
-                        takes_per_combo(cfg),
-                        combos(cfg).len(),
+                        TakeGrid {
+                            rooms: cfg.rooms,
+                            takes: takes_per_combo(cfg),
+                            combos: combos(cfg).len(),
+                        },
                         rec.room,
                         rec.take as usize,
                         c,

@@ -64,7 +64,7 @@ impl FdKernel {
     /// Builds the table for `taps` taps (≥ 2).
     pub fn new(taps: usize) -> Self {
         let taps = taps.max(2);
-        let (half, offset) = if taps % 2 == 0 {
+        let (half, offset) = if taps.is_multiple_of(2) {
             (taps as isize / 2 - 1, 0.0)
         } else {
             ((taps as isize - 1) / 2, 0.5)

@@ -37,11 +37,13 @@ impl AblateConfig {
     /// `small` model on `logmag-ipd` features, lr from the budget, gradient clipping 1, every
     /// person clip (subsample 1), evaluation only at the end.
     pub fn new(out: PathBuf, layouts: &[&str], budget: Budget) -> AblateConfig {
-        let mut g = GenConfig::default();
-        g.max_take_s = 10.0;
-        g.empty_fraction = 0.25;
-        g.emptycond_s = 23.0;
-        g.participants_per_room = 1;
+        let g = GenConfig {
+            max_take_s: 10.0,
+            empty_fraction: 0.25,
+            emptycond_s: 23.0,
+            participants_per_room: 1,
+            ..Default::default()
+        };
         let mut train = ExperimentConfig::default();
         train.model.kind = ModelKind::Small;
         train.features.kind = FeatureKind::LogmagIpd;

@@ -18,7 +18,9 @@ pub struct Args {
 pub fn run(a: Args) -> Result<()> {
     let c = a.train.config()?;
     if c.generate.is_some() {
-        anyhow::bail!("cv holds out each room of a dataset folder in turn: pass --data DIR, not a [generate] section");
+        anyhow::bail!(
+            "cv holds out each room of a dataset folder in turn: pass --data DIR, not a [generate] section"
+        );
     }
     let avg = cv::cross_validate(&c, &a.rooms, &a.train.opts())?;
     println!("{}", avg.to_markdown());

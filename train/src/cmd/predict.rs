@@ -37,7 +37,7 @@ pub fn run(a: Args) -> Result<()> {
         repeat,
         json,
     } = a;
-    if !(hop > 0.0) {
+    if hop.is_nan() || hop <= 0.0 {
         bail!("--hop must be positive, got {hop}");
     }
     let r = predict::predict_file(

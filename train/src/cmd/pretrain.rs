@@ -20,14 +20,16 @@ fn parse_pool(s: &str) -> std::result::Result<Pool, String> {
 
 /// Arguments of `sneak-train pretrain`.
 #[derive(ClapArgs)]
-#[command(after_long_help = "Streaming (needs a build with `--features generate`):\n  \
+#[command(
+    after_long_help = "Streaming (needs a build with `--features generate`):\n  \
 sneak-train pretrain --generate pretrain --config train/configs/transfer.toml --out RUN\n  \
 sneak-train pretrain --generate gen.toml --pool fresh --rooms-per-epoch 50 --test-data T --out RUN\n\n\
 With --generate no dataset is written: each room is rendered by sneak-gen's library on a \
 background thread (the same samples `sneak-gen generate` writes for that config and seed), \
 reduced to its clips' features and background profiles, and dropped. Held out: 4 generated \
 rooms (heldout-00..03, seed generate.test_seed) or --test-data DIR (its --test-room rooms, \
-all if none). The [generate] section of --config sets the same keys.")]
+all if none). The [generate] section of --config sets the same keys."
+)]
 pub struct Args {
     #[command(flatten)]
     pub train: TrainArgs,

@@ -37,9 +37,14 @@ pub struct ClipSet {
     pub aug_prob: f32,
     /// Augmentation mixing weight.
     pub aug_w: f32,
-    cache: Mutex<(HashMap<usize, Arc<Vec<f32>>>, usize)>,
+    cache: Mutex<FeatureCache>,
     cache_budget: usize,
 }
+
+/// One clip's feature map (or a background profile), shared.
+type Features = Arc<Vec<f32>>;
+/// Feature maps by clip index, and the bytes they hold.
+type FeatureCache = (HashMap<usize, Features>, usize);
 
 /// One prepared example.
 #[derive(Clone, Debug)]
@@ -249,7 +254,7 @@ impl ClipSet {
         i: usize,
         aug_seed: Option<u64>,
         stft: &mut Stft,
-    ) -> Result<(Arc<Vec<f32>>, Arc<Vec<f32>>)> {
+    ) -> Result<(Features, Features)> {
         let clip = &self.clips[i];
         let room_profile = self
             .profiles

@@ -50,6 +50,8 @@ use burn::module::{Module, Param};
 use burn::tensor::Tensor;
 
 /// Either network.
+// One value per run, moved rarely: boxing the large variants would buy nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Module, Debug)]
 pub enum Net {
     /// The original.

@@ -111,7 +111,7 @@ impl PaperNet {
             ),
             (
                 "learned back-sub CNN + linear",
-                self.backsub.as_ref().map_or(0, |b| trainable_params(b)),
+                self.backsub.as_ref().map_or(0, trainable_params),
             ),
         ]
     }

@@ -72,7 +72,7 @@ impl SmallNet {
         vec![
             (
                 "back-sub weights (per mic)",
-                self.bs_w.as_ref().map_or(0, |p| trainable_params(p)),
+                self.bs_w.as_ref().map_or(0, trainable_params),
             ),
             ("conv blocks", trainable_params(&self.blocks)),
             ("fc1", trainable_params(&self.fc1)),

@@ -147,8 +147,16 @@ mod tests {
         assert_eq!((g.window(64), g.total_rooms(64, 20)), ((8, 8), 160));
         g.pool = Pool::Rolling;
         g.rooms = Some(32);
-        assert_eq!((g.window(64), g.total_rooms(64, 20)), ((32, 8), 32 + 19 * 8));
+        assert_eq!(
+            (g.window(64), g.total_rooms(64, 20)),
+            ((32, 8), 32 + 19 * 8)
+        );
         g.rooms_per_epoch = 33;
-        assert!(g.validate().unwrap_err().to_string().contains("rolling window"));
+        assert!(
+            g.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("rolling window")
+        );
     }
 }

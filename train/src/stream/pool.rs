@@ -46,7 +46,9 @@ pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeature
     let features = room
         .clips
         .par_iter()
-        .map_init(Stft::new, |stft, (_, a)| Arc::new(featurizer.compute(a, stft)))
+        .map_init(Stft::new, |stft, (_, a)| {
+            Arc::new(featurizer.compute(a, stft))
+        })
         .collect();
     let mut profiles = Vec::new();
     for (key, a) in &room.emptycond {
@@ -58,7 +60,10 @@ pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeature
                 a.len()
             )));
         }
-        profiles.push((key.clone(), Arc::new(profile_of_recording(a, n, featurizer))));
+        profiles.push((
+            key.clone(),
+            Arc::new(profile_of_recording(a, n, featurizer)),
+        ));
     }
     Ok(RoomFeatures {
         room: room.room,

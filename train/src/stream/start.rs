@@ -1,9 +1,9 @@
 //! Starting a stream ([`start`]): the generator configs of the training and held-out rooms,
 //! the rig's features, the held-out side, and the [`Stream`] that hands out training sides.
 
+use super::GenerateConfig;
 use super::pool::{Producer, RoomFeatures, side_of_rooms};
 use super::render::Generator;
-use super::GenerateConfig;
 use crate::config::{DataConfig, ExperimentConfig};
 use crate::data::{self, ClipSet};
 use crate::error::{Error, Result};
@@ -158,7 +158,9 @@ pub fn start(cfg: &ExperimentConfig, first_epoch: usize, progress: bool) -> Resu
 
     let window = configs.window;
     let first_room = first_epoch * window.1;
-    let train_rooms = (0..generator.rooms()).map(|k| generator.room_name(k)).collect();
+    let train_rooms = (0..generator.rooms())
+        .map(|k| generator.room_name(k))
+        .collect();
     let producer = Producer::spawn(
         generator.clone(),
         (first_room..generator.rooms()).collect(),

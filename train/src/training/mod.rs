@@ -136,11 +136,13 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             &net.valid(),
             ts.clone(),
             &test_rooms,
-            o.test_batch_size,
-            false,
-            &eval_device,
-            &cfg.loss,
-            pos_weight,
+            &eval::EvalOptions {
+                batch: o.test_batch_size,
+                drop_last: false,
+                device: &eval_device,
+                loss: &cfg.loss,
+                pos_weight,
+            },
         )
     };
     let mut train_set = data.train.clone();
@@ -149,13 +151,13 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         let (trained, mut row) = epochs.run(&train_set, epoch, net, &mut optim, &mut state)?;
         net = trained;
         let last_epoch = epoch + 1 == o.epochs;
-        if let Some(ts) = &test_set {
-            if o.eval_every_epoch || last_epoch {
-                let r = evaluate("epoch", &net, ts)?;
-                row.test_loss = r.loss.unwrap_or(f64::NAN);
-                row.test_mae_deg = r.overall.mae_deg.unwrap_or(f64::NAN);
-                row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
-            }
+        if let Some(ts) = &test_set
+            && (o.eval_every_epoch || last_epoch)
+        {
+            let r = evaluate("epoch", &net, ts)?;
+            row.test_loss = r.loss.unwrap_or(f64::NAN);
+            row.test_mae_deg = r.overall.mae_deg.unwrap_or(f64::NAN);
+            row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
         }
         if !opts.quiet {
             eprintln!(

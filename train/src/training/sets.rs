@@ -121,7 +121,9 @@ fn prepare_stream(
     s.layout.save_json(&out.join("layout.json"))?;
     let (train, pw) = s.stream.next_side()?;
     if train.is_empty() {
-        return Err(Error::Empty("the streamed rooms gave no training clips".into()));
+        return Err(Error::Empty(
+            "the streamed rooms gave no training clips".into(),
+        ));
     }
     let (test, test_rooms) = match s.test {
         Some((set, rooms)) => (Some(Arc::new(set)), rooms),

@@ -49,11 +49,7 @@ impl Calls {
 /// Class and message of a typed error: the Debug variant name, then the Display text.
 pub(crate) fn err<E: std::fmt::Debug + std::fmt::Display>(e: &E) -> Res {
     let dbg = format!("{e:?}");
-    let class: String = dbg
-        .split(|c: char| c == '{' || c == '(' || c == ' ')
-        .next()
-        .unwrap_or("?")
-        .to_string();
+    let class: String = dbg.split(['{', '(', ' ']).next().unwrap_or("?").to_string();
     Res::Err(class, e.to_string())
 }
 
