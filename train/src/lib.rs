@@ -53,6 +53,7 @@ pub mod fixture;
 pub mod loss;
 pub mod plot;
 pub mod predict;
+pub mod progress;
 pub mod run;
 pub mod srp;
 pub mod stream;

@@ -243,17 +243,10 @@ impl Stream {
             self.first_room += k;
         }
         let missing = w - self.rooms.len();
-        let bar = if self.progress {
-            indicatif::ProgressBar::new(missing as u64)
-        } else {
-            indicatif::ProgressBar::hidden()
-        };
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "rendering rooms [{bar:30}] {pos}/{len} {msg} ETA {eta}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
+        let bar = crate::progress::bar(
+            missing,
+            self.progress,
+            "rendering rooms [{bar:30}] {pos}/{len} {msg} ETA {eta}",
         );
         for _ in 0..missing {
             let r = self.producer.next_room()?;

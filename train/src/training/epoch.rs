@@ -57,17 +57,10 @@ impl Epochs<'_> {
                 o.batch_size
             )));
         }
-        let bar = if self.tty {
-            indicatif::ProgressBar::new(n_batches as u64)
-        } else {
-            indicatif::ProgressBar::hidden()
-        };
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "epoch {prefix} [{bar:30}] {pos}/{len} {msg} ETA {eta}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-            .progress_chars("=> "),
+        let bar = crate::progress::bar(
+            n_batches,
+            self.tty,
+            "epoch {prefix} [{bar:30}] {pos}/{len} {msg} ETA {eta}",
         );
         bar.set_prefix(format!("{}/{}", epoch + 1, o.epochs));
         let t0 = Instant::now();
