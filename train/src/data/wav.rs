@@ -73,7 +73,9 @@ impl ClipStore {
     }
 }
 
-/// Reads one clip's audio from the dataset at `data_dir` (either form).
+/// Reads one clip's audio from the dataset at `data_dir` (either form). Opens the store on
+/// every call (for the compact form: reads its index); to read many clips, hold a
+/// [`ClipStore`].
 pub fn read_clip(data_dir: &Path, clip_path: &str) -> Result<Audio> {
     ClipStore::open(data_dir)?.read(clip_path)
 }

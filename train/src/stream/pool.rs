@@ -13,7 +13,6 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, sync_channel};
-use std::time::Instant;
 
 /// A rendered room reduced to what training keeps: clips, their features, background profiles.
 pub struct RoomFeatures {
@@ -25,8 +24,6 @@ pub struct RoomFeatures {
     pub features: Vec<Arc<Vec<f32>>>,
     /// `emptycond` key → background profile (as [`ClipSet::new`] computes it from the file).
     pub profiles: Vec<(String, Arc<Vec<f32>>)>,
-    /// Seconds this room took to render and featurise (wall).
-    pub seconds: f64,
 }
 
 /// Computes a rendered room's features and background profiles.
@@ -70,7 +67,6 @@ pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeature
         clips: room.clips.into_iter().map(|(c, _)| c).collect(),
         features,
         profiles,
-        seconds: 0.0,
     })
 }
 
@@ -121,14 +117,11 @@ impl Producer {
                 if stopped.load(Ordering::Relaxed) {
                     return;
                 }
-                let t0 = Instant::now();
-                let r = workers
-                    .install(|| generator.render_room(k, depth_threshold))
-                    .and_then(|room| workers.install(|| featurize(room, &featurizer)))
-                    .map(|mut f| {
-                        f.seconds = t0.elapsed().as_secs_f64();
-                        f
-                    });
+                let r = workers.install(|| {
+                    generator
+                        .render_room(k, depth_threshold)
+                        .and_then(|room| featurize(room, &featurizer))
+                });
                 let failed = r.is_err();
                 if tx.send(r).is_err() || failed {
                     return;

@@ -70,8 +70,6 @@ pub struct StreamStats {
     pub rooms: usize,
     /// Clips rendered so far.
     pub clips: usize,
-    /// Seconds the background thread spent rendering and featurising them.
-    pub render_s: f64,
 }
 
 /// Hands out the training side of each epoch: the rooms of its window, rendered in order.
@@ -253,7 +251,6 @@ impl Stream {
             debug_assert_eq!(r.room, self.first_room + self.rooms.len());
             self.stats.rooms += 1;
             self.stats.clips += r.clips.len();
-            self.stats.render_s += r.seconds;
             self.rooms.push_back(r);
             bar.set_message(format!("{:.0} clips/s", self.clips_per_s()));
             bar.inc(1);
