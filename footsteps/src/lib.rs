@@ -16,7 +16,8 @@
 //!
 //! Sound: [`sound`] synthesises the waveform of each footstep (the generator combines the
 //! two). From upstream this crate takes `sneak-scenes` (scenes, free-space queries through
-//! parry3d, seed derivation) and `Style` is shared by both halves.
+//! parry3d); its random streams are named in [`seed`] (the workspace scheme, `sneak-seed`), and
+//! `Style` is shared by both halves.
 //!
 //! ```
 //! use sneak_footsteps::{plan_walk, Style, WalkConfig};
@@ -38,6 +39,7 @@ pub mod error;
 pub mod events;
 pub mod gait;
 pub mod path;
+pub mod seed;
 pub mod sound;
 pub mod walk;
 pub mod waypoints;

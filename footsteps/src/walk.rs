@@ -18,11 +18,8 @@ use crate::waypoints::Waypoints;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use sneak_scenes::motion::wrap_pi;
-use sneak_scenes::{FloorPlan, Scene, rng_for};
+use sneak_scenes::{FloorPlan, Scene};
 use std::f64::consts::PI;
-
-/// RNG stream id of walk planning (see `sneak_scenes::seed`).
-pub const WALK_STREAM: u64 = 100;
 
 /// Extra distance kept from the distance limits while standing, metres: the robot covers
 /// it in about one second, time enough to take a step away.
@@ -211,7 +208,7 @@ pub fn plan_walk_with(
     let mut last_stuck = 0.0;
     let mut started = false;
     for attempt in 0..cfg.max_attempts.max(1) {
-        let mut rng = rng_for(seed, &[WALK_STREAM, walker, attempt as u64]);
+        let mut rng = sneak_seed::rng(seed, crate::seed::WALK, &[walker, attempt as u64]);
         let Some(start) = ctx.sample_start(&mut rng) else {
             continue;
         };

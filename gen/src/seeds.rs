@@ -1,64 +1,65 @@
-//! Seed derivation: one master seed, an independent portable stream per thing drawn.
+//! The generator's random streams, in the workspace's one seed scheme ([`sneak_seed`]): every
+//! draw of a dataset comes from `rng(seed, TAG, path)`, the config's master seed, one of the tags
+//! below and a path of indices (room, recording, …). Streams depend on nothing else — not on the
+//! order in which recordings are rendered or the thread that renders them — which is what makes
+//! the output bit-identical at any thread count and equal between sharded and unsharded runs,
+//! and lets `sneak-train --generate` render one room alone.
 //!
-//! Every random draw in a dataset comes from a `ChaCha8Rng` seeded by [`derive`] from the
-//! master seed and a path of tags (what is being drawn, room index, recording index, …). The
-//! streams do not depend on the order in which recordings are rendered or on the thread that
-//! renders them, which is what makes the output bit-identical at any thread count and equal
-//! between sharded and unsharded runs.
+//! Paths: `room` is the room index k, `rec` the recording's index in the plan. A walk's gait and
+//! path draws use `sneak_footsteps::seed::WALK` under the seed [`WALK`] gives, and a footstep's
+//! sound is `sneak_footsteps::sound::step_rng(seed, rec, step)` — the dataset's master seed, the
+//! recording as the walker — so `sneak-gen footsteps --seed S --walker REC` renders the same dry
+//! steps.
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+pub use sneak_seed::{Tag, derive, rng};
 
-/// What a derived stream is used for; the discriminant is part of the seed path.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u64)]
-pub enum Stream {
-    /// The room's scene (size, materials, furniture, mic gains).
-    Scene = 1,
-    /// The room's noise character (ambient and robot self-noise).
-    RoomNoise = 2,
-    /// The room's participants (shoes, gait scale).
-    Participants = 3,
-    /// Everything inside one recording (robot path, walk, steps, noise samples, PNR).
-    Recording = 4,
-    /// What the recordings of one bucket (style × robot state) share across rooms: the
-    /// offset of their stratified start directions.
-    Bucket = 5,
-}
+/// The room's scene (size, materials, furniture, mic gains): the scene seed. Path `[room]`.
+pub const SCENE: Tag = Tag::new("gen/scene");
+/// The room's noise character (ambient and robot self-noise, noise files). Path `[room]`.
+pub const ROOM_NOISE: Tag = Tag::new("gen/room-noise");
+/// The room's powered-robot fans (spectra, levels). Path `[room]`.
+pub const POWERED_NOISE: Tag = Tag::new("gen/powered-noise");
+/// The room's stationary point sources (kind, place, level). Path `[room]`.
+pub const NOISE_SOURCES: Tag = Tag::new("gen/noise-sources");
+/// The room's participants (shoes). Path `[room]`.
+pub const PARTICIPANTS: Tag = Tag::new("gen/participants");
+/// What the recordings of one bucket (style × robot state) share across rooms: the offset of
+/// their stratified start directions. Path `[bucket]`.
+pub const BUCKET: Tag = Tag::new("gen/bucket");
+/// One recording's own draws: robot motion, PNR, room and self-noise signals. Path `[rec]`.
+pub const RECORDING: Tag = Tag::new("gen/recording");
+/// The robot's pose of a recording, per placement try. Path `[rec, try]`.
+pub const ROBOT_POSE: Tag = Tag::new("gen/robot-pose");
+/// The seed of a recording's walk, per placement try. Path `[rec, try]`.
+pub const WALK: Tag = Tag::new("gen/walk");
+/// The RIR of footstep `step` (diffuse tail, randomized images). Path `[rec, step]`.
+pub const STEP_RIR: Tag = Tag::new("gen/step-rir");
+/// The dry signal of the room's stationary sources in a recording. Path `[rec]`.
+pub const SOURCE_SIGNAL: Tag = Tag::new("gen/source-signal");
+/// The RIR of stationary source `j` over block `k` of a recording. Path `[rec, j, k]`.
+pub const SOURCE_RIR: Tag = Tag::new("gen/source-rir");
+/// The powered fans' level and signals in a recording. Path `[rec]`.
+pub const FAN_SIGNAL: Tag = Tag::new("gen/fan-signal");
+/// The RIR of fan `f` (0 base, 1 head) over block `k`. Path `[rec, f, k]`.
+pub const FAN_RIR: Tag = Tag::new("gen/fan-rir");
+/// The RIR of the driving robot's self-noise over block `k`. Path `[rec, k]`.
+pub const EGO_RIR: Tag = Tag::new("gen/ego-rir");
 
-/// SplitMix64's finaliser (Steele, Lea & Flood, "Fast splittable pseudorandom number
-/// generators", OOPSLA 2014): a bijective 64-bit mix with good avalanche.
-fn mix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
-/// The seed for `stream` under `master` at `path` (e.g. `[room, recording]`).
-pub fn derive(master: u64, stream: Stream, path: &[u64]) -> u64 {
-    let mut h = mix(master ^ mix(stream as u64));
-    for &p in path {
-        h = mix(h ^ mix(p.wrapping_add(0x5851_F42D_4C95_7F2D)));
-    }
-    h
-}
-
-/// A ChaCha8 generator for `stream` at `path`.
-pub fn rng(master: u64, stream: Stream, path: &[u64]) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(derive(master, stream, path))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn paths_and_streams_give_distinct_seeds() {
-        let a = derive(1, Stream::Recording, &[0, 1]);
-        assert_ne!(a, derive(1, Stream::Recording, &[1, 0]));
-        assert_ne!(a, derive(1, Stream::Scene, &[0, 1]));
-        assert_ne!(a, derive(2, Stream::Recording, &[0, 1]));
-        assert_eq!(a, derive(1, Stream::Recording, &[0, 1]));
-    }
-}
+/// Every tag of this crate (checked for clashes across the workspace).
+pub const TAGS: &[Tag] = &[
+    SCENE,
+    ROOM_NOISE,
+    POWERED_NOISE,
+    NOISE_SOURCES,
+    PARTICIPANTS,
+    BUCKET,
+    RECORDING,
+    ROBOT_POSE,
+    WALK,
+    STEP_RIR,
+    SOURCE_SIGNAL,
+    SOURCE_RIR,
+    FAN_SIGNAL,
+    FAN_RIR,
+    EGO_RIR,
+];

@@ -23,29 +23,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
+mod draw;
 mod pixels;
+pub use draw::{DrawResult, register_font};
 pub use pixels::{dark_pixels, render_rgb};
-
-/// DejaVu Sans (see `assets/fonts/README.md` for its origin and licence).
-static DEJAVU_SANS: &[u8] = include_bytes!(concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../assets/fonts/DejaVuSans.ttf"
-));
-
-/// Registers the embedded font as plotters' `sans-serif` once per process (thread-safe).
-/// [`write_png`] and [`render_rgb`] call it; call it yourself before drawing elsewhere.
-pub fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        // The bytes are a valid TrueType file, so registration cannot fail; a failure would
-        // only mean text renders blank, never a panic.
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            plotters::style::FontStyle::Normal,
-            DEJAVU_SANS,
-        );
-    });
-}
 
 // Sizes are even: plotters 0.3.7 places each glyph at `trunc(size / 2 + top)`, which for an
 // odd size rounds glyphs above and below the half-size line in opposite directions, so dots
@@ -68,9 +49,6 @@ pub const PALETTE: [RGBColor; 8] = [
 ];
 /// Reference lines (chance, uniform): dashed in this grey.
 pub const REFERENCE: RGBAColor = RGBAColor(0, 0, 0, 0.55);
-
-/// What drawing functions return: plotters' errors boxed (their types differ per backend).
-pub type DrawResult<T = ()> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 /// Why a PNG was not written.
 #[derive(Debug, thiserror::Error)]

@@ -1,7 +1,7 @@
 //! Drawing into memory and counting text pixels: how the plot tests check that a figure's
 //! text (titles, labels, key numbers) was drawn where it belongs.
 
-use crate::DrawResult;
+use crate::draw::{DrawResult, register_font};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -10,7 +10,7 @@ pub fn render_rgb(
     size: (u32, u32),
     draw: impl FnOnce(&DrawingArea<BitMapBackend<'_>, Shift>) -> DrawResult,
 ) -> DrawResult<Vec<u8>> {
-    crate::register_font();
+    register_font();
     let mut buf = vec![0u8; (size.0 * size.1 * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();

@@ -19,7 +19,7 @@
 //!   ([`Scene::sample`]), serialisable to TOML/JSON and back.
 //!
 //! From upstream this crate takes `sneak-sim`'s room, occluder and mic types (see
-//! [`acoustics`]), parry3d for collision queries, and rand/rand_chacha for seeded draws.
+//! [`acoustics`]), parry3d for collision queries, and the workspace seed scheme (`sneak-seed`, [`seed`]) for seeded draws.
 //!
 //! ```
 //! use sneak_scenes::{Scene, SceneConfig};
@@ -51,4 +51,3 @@ pub use motion::{MotionConfig, MotionKind, MotionLeg, RobotMotion};
 pub use robot::{BodyPart, RobotPose, StretchGeometry};
 pub use room::{Furniture, FurnitureKind, OccluderBox, RoomSpec};
 pub use scene::{Scene, SceneConfig};
-pub use seed::{derive_seed, rng_for};

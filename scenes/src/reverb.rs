@@ -35,9 +35,7 @@ pub const MID_BANDS: [usize; 2] = [2, 3];
 /// tables), so furnished rooms ring longest in the bass, as measured rooms do.
 pub const FURNISHING_SHAPE: [f64; 7] = [0.35, 0.6, 0.9, 1.1, 1.15, 1.15, 1.15];
 
-/// The largest furnishing fraction of any band (a room would need more to reach its target
-/// only if it were tiny and the target very short).
-pub const MAX_FURNISHING: f64 = 0.9;
+pub use crate::room::MAX_FURNISHING;
 
 /// Speed of sound used for the target (m/s); the T60 is a room property drawn before any
 /// simulation config exists, and 343 m/s is the default everywhere downstream.

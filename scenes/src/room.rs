@@ -3,7 +3,12 @@
 use crate::error::{Result, SceneError, check_range};
 use crate::geometry::{FloorPlan, Rect2};
 use crate::material::Material;
+
 use serde::{Deserialize, Serialize};
+
+/// The largest furnishing fraction of any band ([`crate::reverb`]; a room would need more to
+/// reach its target only if it were tiny and the target very short).
+pub const MAX_FURNISHING: f64 = 0.9;
 
 /// Kinds of furniture; each has a typical size range, an occluding part and a transmission.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -192,14 +197,7 @@ impl RoomSpec {
                 "furnishing[5]",
                 "furnishing[6]",
             ][b];
-            check_range(
-                "room",
-                field,
-                *f,
-                0.0,
-                crate::reverb::MAX_FURNISHING,
-                "0..0.9",
-            )?;
+            check_range("room", field, *f, 0.0, MAX_FURNISHING, "0..0.9")?;
         }
         for (i, f) in self.furniture.iter().enumerate() {
             let ctx = format!("furniture {i} ({})", f.kind.name());

@@ -8,7 +8,7 @@ use crate::material::{Material, Surface};
 use crate::motion::{MotionConfig, MotionKind, RobotMotion};
 use crate::robot::{RobotPose, StretchGeometry};
 use crate::room::{Furniture, FurnitureKind, OccluderBox, RoomSpec};
-use crate::seed::{rng_for, stream, uniform};
+use crate::seed::{self, uniform};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -216,7 +216,7 @@ impl Scene {
         cfg.validate()?;
         let robot = StretchGeometry::RE1;
         let layout = MicLayout::load(&cfg.layout, &robot)?;
-        let mut rng = rng_for(seed, &[stream::ROOM]);
+        let mut rng = sneak_seed::rng(seed, seed::ROOM, &[]);
         let size_m = [
             uniform(&mut rng, cfg.length_m),
             uniform(&mut rng, cfg.width_m),
@@ -244,7 +244,7 @@ impl Scene {
         };
         if cfg.rt60_s != [0.0, 0.0] {
             // Its own stream, so that the target leaves every other draw of the room as it was.
-            let mut rng = rng_for(seed, &[stream::REVERB]);
+            let mut rng = sneak_seed::rng(seed, seed::REVERB, &[]);
             let [lo, hi] = cfg.rt60_s.map(f64::ln);
             let target_s = uniform(&mut rng, [lo, hi]).exp();
             room.furnishing = room.furnishing_for_rt60(target_s);
@@ -252,7 +252,7 @@ impl Scene {
 
         // Robot start: a uniformly drawn spot of the robot's free space. If the furniture
         // leaves none (or no room for a person), drop furniture until it does.
-        let mut rng = rng_for(seed, &[stream::ROBOT]);
+        let mut rng = sneak_seed::rng(seed, seed::ROBOT, &[]);
         let robot_clear = cfg.motion.centre_clearance_m(&robot);
         let start = loop {
             let plan = room.floor_plan();
@@ -291,7 +291,7 @@ impl Scene {
             }
         };
 
-        let mut rng = rng_for(seed, &[stream::MICS]);
+        let mut rng = sneak_seed::rng(seed, seed::MICS, &[]);
         let n = layout.len();
         let g = cfg.mic_gain_db;
         let j = cfg.mic_position_jitter_m;

@@ -18,9 +18,8 @@ use crate::details::crossover::Crossover;
 use crate::details::fdelay::FdKernel;
 use crate::details::hpf;
 use crate::details::image::{AxisImage, axis_images, slab_bounds};
-use crate::details::tail::DecayMoments;
-use crate::details::tail_noise::TailNoise;
 use crate::error::{Result, SimError};
+use crate::hybrid::TailPlan;
 use crate::mic::Mic;
 use crate::options::{HighPass, RirOptions};
 use crate::rir::{Rir, RirSet};
@@ -28,7 +27,7 @@ use crate::room::Room;
 use crate::slab::{Ctx, MicCtx, render_slab};
 use crate::source::Source;
 use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// Slabs for the broadband (1-lane) render.
 const SLABS_SCALAR: usize = 8;
@@ -165,6 +164,10 @@ pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -
 }
 
 /// Like [`compute_rir`], reusing `ws` and the sample buffers already in `out`.
+///
+/// Three steps: [`Extent::of`] decides how far the images reach; [`render_images`] sums them
+/// into one buffer per mic (slabs in parallel, reduced in a fixed order); [`finish_mic`] turns
+/// each mic's buffer into its RIR (crossover, the hybrid tail of [`crate::hybrid`], high-pass).
 pub fn compute_rir_into(
     ws: &mut RirWorkspace,
     room: &Room,
@@ -174,48 +177,132 @@ pub fn compute_rir_into(
     out: &mut RirSet,
 ) -> Result<()> {
     validate(room, source, mics, opts)?;
+    out.fs = opts.fs;
     if mics.is_empty() {
         // Nothing to render. The work estimate counts image × mic pairs, so it is 0 here;
         // enumerating the images anyway took 14 s for a 0.7 × 0.12 × 0.3 m room
         // (sneak-fuzz, rir seed 9 input 5261).
-        out.fs = opts.fs;
         out.rirs.clear();
         return Ok(());
     }
-    let n = opts.n_samples();
-    let fs_over_c = opts.fs / opts.c;
-    let delay = opts.convention.delay_samples(opts.fd_taps);
-    let amp0 = opts.convention.amplitude();
-    let freq_dep = opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
-    let lanes = if freq_dep { 8 } else { 1 };
-
-    // Images stop at the end of the RIR, or at the hybrid transition.
-    let t_end = match opts.hybrid {
-        Some(h) => (h.transition_s * opts.fs).min(n as f64),
-        None => n as f64,
-    };
-    // Samples the images can reach: all of them, or in hybrid mode the transition plus the
-    // kernel's half-width (the tail is added later, straight into the output).
-    let n_buf = match opts.hybrid {
-        Some(_) => (t_end.ceil().max(0.0) as usize + opts.fd_taps / 2 + 2).min(n),
-        None => n,
-    };
-    let cost = RirCost::estimate(room, source, mics, opts);
-    let (center, radius) = (cost.center_m, cost.radius_m);
-    let jitter = opts
-        .random_ism
-        .map(|r| (r.max_displacement_m, r.seed))
-        .filter(|r| r.0 > 0.0);
-    // The slab partition only needs a rough size (the volume ratio; the work budget was
-    // checked in `validate` with a rigorous bound). Kept as is: it fixes the summation order.
-    let mut est =
-        4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
-    if let Some(o) = opts.max_order {
-        // Images of order ≤ N: 1 + 2N(2N² + 3N + 4)/3 (the L1 "diamond").
-        let o = o as f64;
-        est = est.min((1.0 + 2.0 * o * (2.0 * o * o + 3.0 * o + 4.0) / 3.0) * mics.len() as f64);
+    let ext = Extent::of(room, source, mics, opts);
+    render_images(ws, &ext, room, source, mics, opts);
+    out.rirs.resize_with(mics.len(), || Rir {
+        fs: opts.fs,
+        samples: Vec::new(),
+        direct_delay_samples: 0.0,
+    });
+    let tail = opts.hybrid.map(|h| {
+        let images = (ext.t_end, ext.lanes, ext.delay);
+        TailPlan::new(room, source, opts, images, ext.freq_dep, h.seed)
+    });
+    let RirWorkspace {
+        slabs,
+        lanes,
+        crossover,
+        ..
+    } = ws;
+    let acc = &slabs[0];
+    let per_mic = ext.n_buf * ext.lanes;
+    for (m, (rir, mic)) in out.rirs.iter_mut().zip(mics).enumerate() {
+        let buf = &acc[m * per_mic..(m + 1) * per_mic];
+        finish_mic(
+            rir,
+            m,
+            mic,
+            buf,
+            (lanes, crossover),
+            &ext,
+            source,
+            opts,
+            tail.as_ref(),
+        );
     }
+    Ok(())
+}
 
+/// How far the images of one call reach and how they are stored, from the options alone.
+struct Extent {
+    /// Output length (samples).
+    n: usize,
+    /// Samples the images can reach: all of them, or in hybrid mode the transition plus the
+    /// kernel's half-width (the tail is added later, straight into the output).
+    n_buf: usize,
+    /// Arrival time (samples) past which images stop: the end, or the hybrid transition.
+    t_end: f64,
+    /// fs / c (samples per metre).
+    fs_over_c: f64,
+    /// The convention's delay (samples).
+    delay: f64,
+    /// Whether walls, air or options make the response band-dependent (8 lanes).
+    freq_dep: bool,
+    /// 1 (broadband) or 8 (seven bands + padding).
+    lanes: usize,
+    /// Centre (m) and radius (m) of the sphere of images kept.
+    center: [f64; 3],
+    radius: f64,
+    /// Rough image × mic count, for the slab count only.
+    est: f64,
+}
+
+impl Extent {
+    fn of(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -> Extent {
+        let n = opts.n_samples();
+        let freq_dep =
+            opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
+        let t_end = match opts.hybrid {
+            Some(h) => (h.transition_s * opts.fs).min(n as f64),
+            None => n as f64,
+        };
+        let n_buf = match opts.hybrid {
+            Some(_) => (t_end.ceil().max(0.0) as usize + opts.fd_taps / 2 + 2).min(n),
+            None => n,
+        };
+        let cost = RirCost::estimate(room, source, mics, opts);
+        let radius = cost.radius_m;
+        // The slab partition only needs a rough size (the volume ratio; the work budget was
+        // checked in `validate` with a rigorous bound). Kept as is: it fixes the summation order.
+        let mut est =
+            4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) / room.volume() * mics.len() as f64;
+        if let Some(o) = opts.max_order {
+            // Images of order ≤ N: 1 + 2N(2N² + 3N + 4)/3 (the L1 "diamond").
+            let o = o as f64;
+            est =
+                est.min((1.0 + 2.0 * o * (2.0 * o * o + 3.0 * o + 4.0) / 3.0) * mics.len() as f64);
+        }
+        Extent {
+            n,
+            n_buf,
+            t_end,
+            fs_over_c: opts.fs / opts.c,
+            delay: opts.convention.delay_samples(opts.fd_taps),
+            freq_dep,
+            lanes: if freq_dep { 8 } else { 1 },
+            center: cost.center_m,
+            radius,
+            est,
+        }
+    }
+}
+
+/// Sums every image into `ws.slabs[0]`: `mics × n_buf × lanes` floats, mic-major.
+fn render_images(
+    ws: &mut RirWorkspace,
+    ext: &Extent,
+    room: &Room,
+    source: &Source,
+    mics: &[Mic],
+    opts: &RirOptions,
+) {
+    let Extent {
+        n_buf,
+        fs_over_c,
+        delay,
+        lanes,
+        center,
+        radius,
+        ..
+    } = *ext;
     if ws.kernel.as_ref().is_none_or(|k| k.taps != opts.fd_taps) {
         ws.kernel = Some(FdKernel::shared(opts.fd_taps));
     }
@@ -239,27 +326,10 @@ pub fn compute_rir_into(
             .collect()
     };
     let (gx, gy, gz) = (gains(&ws.xs, 0), gains(&ws.ys, 1), gains(&ws.zs, 2));
-
-    // Air attenuation by arrival sample (all mics share r = (τ − delay) c / fs); one-sample
-    // resolution is a relative error below m c / (2 fs) ≈ 2e-6 at 8 kHz.
     if opts.air_absorption {
-        // Depends on (length, delay, fs/c) only: rebuilt only when one of them changes.
-        let key = [n_buf as u64, delay.to_bits(), fs_over_c.to_bits()];
-        if ws.air_key != Some(key) {
-            ws.air.clear();
-            let step = 1.0 / fs_over_c;
-            ws.air.extend((0..=n_buf).map(|i| {
-                let r = (i as f64 - delay).max(0.0) * step;
-                let mut a = [0.0f32; 8];
-                for (ab, att) in a.iter_mut().zip(&AIR_ATTENUATION_20C.0[..N_BANDS]) {
-                    *ab = (-0.5 * att * r).exp() as f32;
-                }
-                a
-            }));
-            ws.air_key = Some(key);
-        }
+        air_table(ws, n_buf, delay, fs_over_c);
     }
-
+    let amp0 = opts.convention.amplitude();
     let ctx = Ctx {
         ys: &ws.ys,
         zs: &ws.zs,
@@ -287,9 +357,12 @@ pub fn compute_rir_into(
         n: n_buf,
         fs_over_c,
         delay,
-        tau_max: t_end,
-        max_order: opts.max_order.unwrap_or(u32::MAX),
-        jitter,
+        tau_max: ext.t_end,
+        max_order,
+        jitter: opts
+            .random_ism
+            .map(|r| (r.max_displacement_m, r.seed))
+            .filter(|r| r.0 > 0.0),
         kernel: &kernel,
         room,
         air: if opts.air_absorption { &ws.air } else { &[] },
@@ -298,14 +371,12 @@ pub fn compute_rir_into(
 
     // Fewer slabs for small image sets (e.g. hybrid): less buffer zeroing and reduction. The
     // count depends only on the geometry, never on the thread count.
-    let k = ((est / 100_000.0).ceil() as usize).clamp(
-        2,
-        if lanes == 1 {
-            SLABS_SCALAR
-        } else {
-            SLABS_BANDS
-        },
-    );
+    let max_slabs = if lanes == 1 {
+        SLABS_SCALAR
+    } else {
+        SLABS_BANDS
+    };
+    let k = ((ext.est / 100_000.0).ceil() as usize).clamp(2, max_slabs);
     slab_bounds(&ws.xs, center[0], ctx.r2, k, &mut ws.bounds);
     let per_slab = mics.len() * n_buf * lanes;
     ws.slabs.resize_with(k, Vec::new);
@@ -319,155 +390,80 @@ pub fn compute_rir_into(
 
     // Fixed-order reduction into slab 0.
     let (first, rest) = ws.slabs.split_at_mut(1);
-    let acc = &mut first[0];
-    acc.par_chunks_mut(4096).enumerate().for_each(|(c, chunk)| {
-        let off = c * 4096;
-        for other in rest.iter() {
-            let len = chunk.len();
-            for (a, b) in chunk.iter_mut().zip(&other[off..off + len]) {
-                *a += *b;
+    first[0]
+        .par_chunks_mut(4096)
+        .enumerate()
+        .for_each(|(c, chunk)| {
+            let off = c * 4096;
+            for other in rest.iter() {
+                let len = chunk.len();
+                for (a, b) in chunk.iter_mut().zip(&other[off..off + len]) {
+                    *a += *b;
+                }
             }
-        }
-    });
-
-    // Output buffers.
-    out.fs = opts.fs;
-    out.rirs.resize_with(mics.len(), || Rir {
-        fs: opts.fs,
-        samples: Vec::new(),
-        direct_delay_samples: 0.0,
-    });
-    let tail = opts.hybrid.map(|h| {
-        let refl: [[f64; N_BANDS]; 6] =
-            std::array::from_fn(|w| room.walls[w].bands().map(|a| 1.0 - a).0);
-        let air = if opts.air_absorption {
-            AIR_ATTENUATION_20C.0
-        } else {
-            [0.0; N_BANDS]
-        };
-        let start = (t_end.ceil().max(0.0) as usize).min(n);
-        // The model also covers a 20 ms calibration window before the transition.
-        let wstart = start.saturating_sub((0.02 * opts.fs) as usize);
-        let bands = if freq_dep { N_BANDS } else { 1 };
-        let key: Vec<u64> = room
-            .size
-            .iter()
-            .chain(refl.iter().flatten())
-            .chain(air.iter())
-            .chain([opts.c, opts.fs].iter())
-            .map(|v| v.to_bits())
-            .chain([wstart as u64, n as u64, bands as u64])
-            .collect();
-        let moments = shared_decay(&key, || {
-            DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands)
         });
-        (moments, h.seed, start)
-    });
-    let src_gain = source
-        .unit_look()
-        .map_or(1.0, |(d, _)| d.diffuse_energy_gain());
-    let src_p = source.unit_look().map_or(1.0, |(d, _)| d.p);
-    let tail_scale = 4.0 * std::f64::consts::PI * opts.c / (room.volume() * opts.fs) * src_gain;
-    // Mean pulse-train level per metre of path: 4π A p p_s c / (V fs).
-    let mean_scale = 4.0 * std::f64::consts::PI * opts.c / (room.volume() * opts.fs) * src_p;
-    let r_of = |i: usize| ((i as f64 - delay) / fs_over_c).max(0.0);
-
-    for (m, (rir, mic)) in out.rirs.iter_mut().zip(mics).enumerate() {
-        rir.fs = opts.fs;
-        rir.direct_delay_samples = dist(mic.position, s) * fs_over_c + delay;
-        rir.samples.clear();
-        rir.samples.resize(n, 0.0);
-        let buf = &acc[m * n_buf * lanes..(m + 1) * n_buf * lanes];
-        // The images: one lane as is, or the bands recombined by the crossover (whose
-        // zero-phase ringing, ≈ ±20 ms, may run past the last image).
-        if lanes == 1 {
-            rir.samples[..n_buf].copy_from_slice(buf);
-        } else {
-            ws.lanes.clear();
-            ws.lanes
-                .extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
-            if ws
-                .crossover
-                .as_ref()
-                .is_none_or(|c| !c.fits(n_buf, opts.fs))
-            {
-                ws.crossover = Some(Crossover::new(n_buf, opts.fs));
-            }
-            if let Some(cx) = ws.crossover.as_mut() {
-                let end = (n_buf + CROSSOVER_RING).min(n);
-                cx.apply(&ws.lanes, &mut rir.samples[..end]);
-            }
-        }
-        if let Some((tm, seed, start)) = &tail {
-            let look = mic.look();
-            let p = mic.directivity.p;
-            let scale = tail_scale * (amp0 * mic.gain).powi(2);
-            let mscale = mean_scale * amp0 * mic.gain * p;
-            let direct_end = (rir.direct_delay_samples + opts.fd_taps as f64 / 2.0 + 1.0) as usize;
-            let w0 = tm.start().max(direct_end);
-            let bank = TailNoise::shared(opts.fs, n, m);
-            let offset = bank.offset(*seed, m);
-            let out_tail = &mut rir.samples[*start..];
-            for b in 0..tm.bands() {
-                let mean = |i: usize| mscale * r_of(i) * tm.mean_decay(i, b);
-                // Level calibration: the lattice's pulses are not a Poisson train (room
-                // modes make the low end cluster), so match the exact ISM's variance in the
-                // 20 ms before the transition; the decay shape stays the model's.
-                let (mut vi, mut vm) = (0.0, 0.0);
-                for i in w0..*start {
-                    vi += (buf[i * lanes + b] as f64 - mean(i)).powi(2);
-                    vm += scale * tm.energy(i, b, p, &look);
-                }
-                let k = if *start >= w0 + 64 && vm > 0.0 && vi > 0.0 {
-                    (vi / vm).clamp(0.25, 8.0)
-                } else {
-                    1.0
-                };
-                let band = (tm.bands() > 1).then_some(b);
-                bank.add_enveloped(band, offset, out_tail, |j| {
-                    (k * scale * tm.energy(start + j, b, p, &look)).sqrt() as f32
-                });
-            }
-            // The mean pulse level is smooth (≪ 125 Hz): only the lowest band passes it.
-            let mean0 = |i: usize| mscale * r_of(i) * tm.mean_decay(i, 0);
-            for (q, chunk) in out_tail.chunks_mut(64).enumerate() {
-                let i0 = start + 64 * q;
-                let (m0, m1) = (mean0(i0), mean0(i0 + chunk.len() - 1));
-                let d = (m1 - m0) / (chunk.len() as f64 - 1.0).max(1.0);
-                for (t, o) in chunk.iter_mut().enumerate() {
-                    *o += (m0 + d * t as f64) as f32;
-                }
-            }
-        }
-        if opts.high_pass == HighPass::AllenBerkley {
-            hpf::allen_berkley(&mut rir.samples, opts.fs);
-        }
-    }
-    Ok(())
 }
 
-/// A process-wide cache of the last few hybrid-tail decay models (a pure function of `key`:
-/// room and options only), so every source rendered in one room, on any thread or workspace,
-/// shares one computation. Built outside the lock: models of different rooms build in parallel.
-fn shared_decay(key: &[u64], build: impl FnOnce() -> DecayMoments) -> Arc<DecayMoments> {
-    type Cache = Vec<(Vec<u64>, Arc<DecayMoments>)>;
-    static CACHE: Mutex<Cache> = Mutex::new(Vec::new());
-    let hit = CACHE
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .iter()
-        .find(|(k, _)| k == key)
-        .map(|(_, m)| m.clone());
-    if let Some(m) = hit {
-        return m;
+/// Air attenuation by arrival sample into `ws.air` (all mics share r = (τ − delay) c / fs);
+/// one-sample resolution is a relative error below m c / (2 fs) ≈ 2e-6 at 8 kHz. Depends on
+/// (length, delay, fs/c) only: rebuilt only when one of them changes.
+fn air_table(ws: &mut RirWorkspace, n_buf: usize, delay: f64, fs_over_c: f64) {
+    let key = [n_buf as u64, delay.to_bits(), fs_over_c.to_bits()];
+    if ws.air_key == Some(key) {
+        return;
     }
-    let m = Arc::new(build());
-    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-    if cache.len() >= 32 {
-        cache.remove(0);
+    ws.air.clear();
+    let step = 1.0 / fs_over_c;
+    ws.air.extend((0..=n_buf).map(|i| {
+        let r = (i as f64 - delay).max(0.0) * step;
+        let mut a = [0.0f32; 8];
+        for (ab, att) in a.iter_mut().zip(&AIR_ATTENUATION_20C.0[..N_BANDS]) {
+            *ab = (-0.5 * att * r).exp() as f32;
+        }
+        a
+    }));
+    ws.air_key = Some(key);
+}
+
+/// Mic `m`'s RIR from its image buffer `buf` (`n_buf × lanes`): one lane as is, or the bands
+/// recombined by the crossover (whose zero-phase ringing, ≈ ±20 ms, may run past the last
+/// image); then the hybrid tail and the high-pass.
+#[allow(clippy::too_many_arguments)] // one mic's share of the call: each argument is one input
+fn finish_mic(
+    rir: &mut Rir,
+    m: usize,
+    mic: &Mic,
+    buf: &[f32],
+    (lanes, crossover): (&mut Vec<[f32; 8]>, &mut Option<Crossover>),
+    ext: &Extent,
+    source: &Source,
+    opts: &RirOptions,
+    tail: Option<&TailPlan>,
+) {
+    let (n, n_buf) = (ext.n, ext.n_buf);
+    rir.fs = opts.fs;
+    rir.direct_delay_samples = dist(mic.position, source.position) * ext.fs_over_c + ext.delay;
+    rir.samples.clear();
+    rir.samples.resize(n, 0.0);
+    if ext.lanes == 1 {
+        rir.samples[..n_buf].copy_from_slice(buf);
+    } else {
+        lanes.clear();
+        lanes.extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
+        if crossover.as_ref().is_none_or(|c| !c.fits(n_buf, opts.fs)) {
+            *crossover = Some(Crossover::new(n_buf, opts.fs));
+        }
+        if let Some(cx) = crossover.as_mut() {
+            let end = (n_buf + CROSSOVER_RING).min(n);
+            cx.apply(lanes, &mut rir.samples[..end]);
+        }
     }
-    cache.push((key.to_vec(), m.clone()));
-    m
+    if let Some(t) = tail {
+        t.add(rir, m, mic, buf, opts);
+    }
+    if opts.high_pass == HighPass::AllenBerkley {
+        hpf::allen_berkley(&mut rir.samples, opts.fs);
+    }
 }
 
 #[cfg(test)]

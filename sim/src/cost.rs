@@ -17,16 +17,12 @@
 //! The work unit is one multiply-add of a kernel tap into one band lane: images × mics ×
 //! taps × lanes, plus the per-sample costs (buffers, crossover, the hybrid tail's bands).
 //! At ≈ 1–2·10⁹ units/s per core (measured in BENCHMARKS.md), the default budget
-//! [`DEFAULT_WORK_BUDGET`] is a few minutes on two cores.
+//! [`DEFAULT_WORK_BUDGET`](crate::DEFAULT_WORK_BUDGET) is a few minutes on two cores.
 
 use crate::mic::Mic;
 use crate::options::RirOptions;
 use crate::room::Room;
 use crate::source::Source;
-
-/// Default [`RirOptions::work_budget`]: 5·10¹¹ tap-lane operations (a few minutes on two
-/// cores; the full 0.5-s anchor room costs ≈ 10⁹).
-pub const DEFAULT_WORK_BUDGET: f64 = 5.0e11;
 
 /// Largest accepted [`RirCost::memory_bytes`]: 4 GiB, a sixth of this project's 24-GiB machines.
 pub const MAX_MEMORY_BYTES: f64 = 4.0 * 1024.0 * 1024.0 * 1024.0;

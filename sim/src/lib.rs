@@ -34,6 +34,7 @@ mod compute;
 mod cost;
 pub mod details;
 mod error;
+mod hybrid;
 mod mic;
 mod occluder;
 mod options;
@@ -41,6 +42,7 @@ pub mod render;
 mod rir;
 mod room;
 pub mod rt60;
+pub mod seed;
 mod slab;
 mod source;
 
@@ -49,12 +51,13 @@ pub use compute::{
     MIN_SOURCE_MIC_DISTANCE_M, RirJob, RirWorkspace, compute_rir, compute_rir_batch,
     compute_rir_into, validate,
 };
-pub use cost::{DEFAULT_WORK_BUDGET, MAX_MEMORY_BYTES, RirCost};
+pub use cost::{MAX_MEMORY_BYTES, RirCost};
 pub use error::{Result, SimError};
 pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};
 pub use occluder::Occluder;
 pub use options::{
-    Convention, HighPass, Hybrid, MAX_C_M_S, MAX_SAMPLES, MIN_C_M_S, RandomIsm, RirOptions,
+    Convention, DEFAULT_WORK_BUDGET, HighPass, Hybrid, MAX_C_M_S, MAX_SAMPLES, MIN_C_M_S,
+    RandomIsm, RirOptions,
 };
 pub use rir::{Rir, RirSet};
 pub use room::{MAX_ROOM_SIZE_M, MIN_ROOM_SIZE_M, Room, WALL_NAMES};

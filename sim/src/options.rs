@@ -2,6 +2,10 @@
 
 use crate::error::{Result, SimError, finite, positive};
 
+/// Default [`RirOptions::work_budget`]: 5·10¹¹ tap-lane operations (a few minutes on two
+/// cores; the full 0.5-s anchor room costs ≈ 10⁹; the cost model is in `cost.rs`).
+pub const DEFAULT_WORK_BUDGET: f64 = 5.0e11;
+
 /// Amplitude and time origin of an arrival of path length r (m) after n reflections.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Convention {
@@ -116,7 +120,7 @@ impl Default for RirOptions {
             random_ism: None,
             hybrid: None,
             frequency_dependent: false,
-            work_budget: crate::cost::DEFAULT_WORK_BUDGET,
+            work_budget: DEFAULT_WORK_BUDGET,
         }
     }
 }

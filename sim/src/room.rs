@@ -48,15 +48,6 @@ impl Room {
         }
     }
 
-    /// A shoebox whose uniform broadband absorption gives the Sabine reverberation time
-    /// `rt60` (s) at sound speed `c` (m/s): α = 24 ln(10) V / (c S T60)
-    /// (see [`crate::rt60::absorption_for_rt60_sabine`]). Errors if the room is too large
-    /// for that RT60 (α > 1).
-    pub fn from_rt60_sabine(size: [f64; 3], rt60: f64, c: f64) -> Result<Self> {
-        let a = crate::rt60::absorption_for_rt60_sabine(size, rt60, c)?;
-        Ok(Room::shoebox(size, a))
-    }
-
     /// Volume V = Lx Ly Lz (m³).
     pub fn volume(&self) -> f64 {
         self.size[0] * self.size[1] * self.size[2]

@@ -135,3 +135,14 @@ pub fn measure(rir: &[f32], fs: f64) -> Decay {
         t30: fit(&edc, fs, -5.0, -35.0),
     }
 }
+
+impl Room {
+    /// A shoebox whose uniform broadband absorption gives the Sabine reverberation time
+    /// `rt60` (s) at sound speed `c` (m/s): α = 24 ln(10) V / (c S T60)
+    /// (see [`absorption_for_rt60_sabine`]). Errors if the room is too large for that RT60
+    /// (α > 1). (Here, beside the formula it inverts, rather than in `room.rs`.)
+    pub fn from_rt60_sabine(size: [f64; 3], rt60: f64, c: f64) -> Result<Self> {
+        let a = absorption_for_rt60_sabine(size, rt60, c)?;
+        Ok(Room::shoebox(size, a))
+    }
+}

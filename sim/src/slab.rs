@@ -9,8 +9,9 @@
 
 use crate::band::N_BANDS;
 use crate::details::fdelay::FdKernel;
-use crate::details::image::{AxisImage, splitmix64, unit_signed};
+use crate::details::image::{AxisImage, unit_signed};
 use crate::room::Room;
+use sneak_seed::mix;
 /// Per-mic constants of the inner loop.
 #[derive(Clone, Copy)]
 pub(crate) struct MicCtx {
@@ -153,8 +154,8 @@ fn render_slab_body(
                     {
                         let key = image_key(seed, ex, ey, ez);
                         img[0] += d * unit_signed(key);
-                        img[1] += d * unit_signed(splitmix64(key));
-                        img[2] += d * unit_signed(splitmix64(splitmix64(key)));
+                        img[1] += d * unit_signed(mix(key));
+                        img[2] += d * unit_signed(mix(mix(key)));
                     }
                     col.px.push(img[0]);
                     col.py.push(img[1]);
@@ -232,7 +233,7 @@ fn render_slab_body(
 #[inline]
 fn image_key(seed: u64, ex: &AxisImage, ey: &AxisImage, ez: &AxisImage) -> u64 {
     let k = |e: &AxisImage| ((e.m as i64 as u64) << 1) | e.q as u64;
-    splitmix64(seed ^ splitmix64(k(ex) ^ splitmix64(k(ey) ^ splitmix64(k(ez)))))
+    sneak_seed::derive(seed, crate::seed::RANDOM_ISM, &[k(ex), k(ey), k(ez)])
 }
 
 /// Views an `n × 8` float buffer as `n` lanes of 8.

@@ -15,12 +15,17 @@ type Edge = (&'static str, Option<&'static str>);
 
 /// (crate, its workspace dependencies).
 const EXPECTED: &[(&str, &[Edge])] = &[
-    ("sneak-sim", &[]),
-    ("sneak-scenes", &[("sneak-sim", None)]),
+    ("sneak-seed", &[]),
+    ("sneak-sim", &[("sneak-seed", None)]),
+    ("sneak-scenes", &[("sneak-sim", None), ("sneak-seed", None)]),
     ("sneak-format", &[]),
     (
         "sneak-footsteps",
-        &[("sneak-scenes", None), ("sneak-format", None)],
+        &[
+            ("sneak-scenes", None),
+            ("sneak-format", None),
+            ("sneak-seed", None),
+        ],
     ),
     ("sneak-plot", &[]),
     ("sneak-cli", &[]),
@@ -33,6 +38,7 @@ const EXPECTED: &[(&str, &[Edge])] = &[
             ("sneak-format", None),
             ("sneak-plot", None),
             ("sneak-cli", None),
+            ("sneak-seed", None),
         ],
     ),
     (
@@ -41,6 +47,7 @@ const EXPECTED: &[(&str, &[Edge])] = &[
             ("sneak-format", None),
             ("sneak-plot", None),
             ("sneak-cli", None),
+            ("sneak-seed", None),
             ("sneak-gen", Some("generate")),
         ],
     ),
@@ -53,6 +60,7 @@ const EXPECTED: &[(&str, &[Edge])] = &[
             ("sneak-format", None),
             ("sneak-gen", None),
             ("sneak-train", None),
+            ("sneak-seed", None),
         ],
     ),
 ];

@@ -1,12 +1,11 @@
 //! Issue 11: generated rooms have the recorded dataset's label statistics — people all around
 //! the robot in every room, at a median distance of about 1.7 m (Yang et al. 2024, Fig. 3b).
 //!
-//! A short default-config dataset with the default seed's 4 rooms (scenes depend only on seed
-//! and room index; 0.5 min of person recordings per room, every style and robot state): every
-//! room's person-clip azimuths must fall in all four quadrants, and the person-clip depth
-//! median must lie in [1.5, 1.9] m (measured 1.64 m since the furnished rooms and the turned robot;
-//! other seeds' rooms give 1.44–2.26 m, see
-//! docs/realism.md). With the pre-issue placement (one robot
+//! Short default-config datasets of 4 rooms for seeds 1–3 (scenes depend only on seed and room
+//! index; 0.5 min of person recordings per room, every style and robot state): every room's
+//! person-clip azimuths must fall in all four quadrants, and the person-clip depth median over
+//! the 12 rooms must lie in [1.5, 1.9] m (one 4-room draw alone moves ±0.2 m with the seed,
+//! see docs/realism.md). With the pre-issue placement (one robot
 //! pose per room, waypoints anywhere on the floor) the same check fails: the depth median
 //! comes out far above 1.9 m, which the second test shows.
 
@@ -28,25 +27,32 @@ fn small(seed: u64) -> GenConfig {
 
 #[test]
 fn every_room_has_people_all_around_at_the_recorded_distances() {
-    let tmp = tempfile::tempdir().unwrap();
-    let cfg = small(1);
-    generate(&cfg, &sneak_tests::opts(tmp.path())).unwrap();
-    let ins = inspect(tmp.path()).unwrap();
-    eprintln!("{ins}");
-    let spreads = ins.room_spreads();
-    assert_eq!(spreads.len(), cfg.rooms, "{spreads:?}");
-    for r in &spreads {
-        assert!(
-            r.quadrants.iter().all(|&n| n > 0),
-            "room {} misses a quadrant: {:?}",
-            r.room,
-            r.quadrants
-        );
+    // A 4-room draw's median moves ±0.2 m with the seed (1.5–1.95 m over seeds 1–4): pool three
+    // seeds' rooms so that the bound tests the placement, not one draw.
+    let mut depths = Vec::new();
+    for seed in 1..=3 {
+        let tmp = tempfile::tempdir().unwrap();
+        let cfg = small(seed);
+        generate(&cfg, &sneak_tests::opts(tmp.path())).unwrap();
+        let ins = inspect(tmp.path()).unwrap();
+        let spreads = ins.room_spreads();
+        assert_eq!(spreads.len(), cfg.rooms, "{spreads:?}");
+        for r in &spreads {
+            assert!(
+                r.quadrants.iter().all(|&n| n > 0),
+                "seed {seed}, room {} misses a quadrant: {:?}",
+                r.room,
+                r.quadrants
+            );
+        }
+        eprintln!("seed {seed}: depth median {:.2} m", ins.depth_median_m());
+        depths.extend(ins.depths_m);
     }
-    let median = ins.depth_median_m();
+    depths.sort_by(f64::total_cmp);
+    let median = depths[depths.len() / 2];
     assert!(
         (1.5..=1.9).contains(&median),
-        "person-clip depth median {median:.2} m outside [1.5, 1.9]"
+        "person-clip depth median {median:.2} m (12 rooms) outside [1.5, 1.9]"
     );
 }
 

@@ -25,7 +25,7 @@ use crate::error::{Error, Result};
 use crate::eval::{EvalReport, Prediction};
 use crate::fixture::SPEED_OF_SOUND;
 use crate::layout::Layout;
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use realfft::RealFftPlanner;
@@ -292,8 +292,7 @@ pub fn run_on(
         .map(|(i, c)| {
             let a = store.read(&c.path)?;
             let phat = Phat::new(&a.channels);
-            let mut rng =
-                ChaCha8Rng::seed_from_u64(seed ^ (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+            let mut rng = sneak_seed::rng(seed, crate::seeds::CHANCE, &[i as u64]);
             let coin = |r: &mut ChaCha8Rng| if r.random::<bool>() { 1.0 } else { -1.0 };
             let uni = Prediction {
                 theta: rng.random::<f64>() * 2.0 * PI,
@@ -331,6 +330,7 @@ pub fn run_on(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::SeedableRng;
 
     /// A broadband source at a known azimuth, delayed per mic as a far-field plane wave.
     fn plane_wave(l: &Layout, theta: f64) -> Vec<Vec<f32>> {

@@ -246,7 +246,7 @@ pub struct ExperimentConfig {
     /// Fine-tuning.
     pub finetune: FinetuneConfig,
     /// Streamed training data (`sneak-train pretrain --generate`), instead of `data.data_dir`.
-    pub generate: Option<crate::stream::GenerateConfig>,
+    pub generate: Option<crate::stream::config::GenerateConfig>,
     /// The run folder (checkpoints, curves, reports).
     pub out: PathBuf,
     /// Show a progress bar (only drawn on a terminal).

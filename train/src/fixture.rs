@@ -16,7 +16,7 @@ use crate::audio::{self, Audio, SAMPLE_RATE};
 use crate::data::CLIP_SAMPLES;
 use crate::error::{Error, Result};
 use crate::layout::Layout;
-use rand::{RngExt, SeedableRng};
+use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use sneak_format::PANORAMA_WIDTH_PX;
 use std::fmt::Write as _;
@@ -136,7 +136,7 @@ fn add_steps(
 /// Writes the fixture dataset into `dir` (created). Returns the number of `data.csv` rows.
 pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
     let mics = cfg.layout.mics.len();
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let mut rng = sneak_seed::rng(cfg.seed, crate::seeds::FIXTURE, &[]);
     let mk = |p: &Path| std::fs::create_dir_all(p).map_err(Error::io(p));
     mk(&dir.join("meta"))?;
     mk(&dir.join("empty"))?;

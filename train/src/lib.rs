@@ -55,6 +55,7 @@ pub mod plot;
 pub mod predict;
 pub mod progress;
 pub mod run;
+pub mod seeds;
 pub mod srp;
 pub mod stream;
 pub mod symmetry;

@@ -62,16 +62,15 @@ mod error;
 pub mod filter;
 mod material;
 mod rustle;
-mod seed;
 mod source;
 mod synth;
 
+pub use crate::seed::{rustle_rng, step_rng};
 pub use analysis::{P_REF_PA, band_energy, db_spl_to_pa, pa_to_db_spl};
 pub use bank::{BankConfig, SampleBank, read_wav_mono};
 pub use config::{StyleMix, SynthConfig};
 pub use error::{Result, SoundError};
 pub use material::{Floor, Shoe};
 pub use rustle::clothing_rustle;
-pub use seed::{rustle_rng, step_rng};
 pub use source::FootstepSource;
 pub use synth::FootstepSynth;

@@ -52,10 +52,10 @@ pub enum FormatError {
         /// The sample.
         value: f32,
     },
-    /// A WAV file holds a sample beyond ±[`MAX_ABS_SAMPLE`](crate::wav::MAX_ABS_SAMPLE).
+    /// A WAV file holds a sample beyond ±[`MAX_ABS_SAMPLE`](crate::limits::MAX_ABS_SAMPLE).
     #[error(
         "WAV file {path}: sample {frame} of channel {channel} is {value:e}: beyond ±{max:e} (full scale is 1), the file is corrupt or mis-scaled",
-        max = crate::wav::MAX_ABS_SAMPLE
+        max = crate::limits::MAX_ABS_SAMPLE
     )]
     OutOfRange {
         /// The file.
@@ -70,8 +70,8 @@ pub enum FormatError {
     /// A sample rate outside what [`resample`](crate::resample::resample) accepts.
     #[error(
         "WAV file {path}: {what} sample rate {hz} Hz is outside {min}..={max} Hz",
-        min = crate::resample::MIN_RATE_HZ,
-        max = crate::resample::MAX_RATE_HZ
+        min = crate::limits::MIN_RATE_HZ,
+        max = crate::limits::MAX_RATE_HZ
     )]
     Rate {
         /// The file whose audio is resampled.

@@ -32,6 +32,7 @@ pub mod empty_aug;
 pub mod error;
 pub mod label;
 pub mod layout;
+pub mod limits;
 pub mod name;
 pub mod resample;
 pub mod sample;

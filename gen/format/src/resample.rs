@@ -6,11 +6,7 @@ use rubato::audioadapter_buffers::direct::SequentialSliceOfVecs;
 use rubato::{Fft, FixedSync, Resampler};
 use std::path::Path;
 
-/// Lowest rate [`resample`] accepts (Hz). Below it a short file stands for hours of audio: a
-/// 16 KB WAV at 1 Hz took 20 s and 1.4 GB to resample to 44.1 kHz.
-pub const MIN_RATE_HZ: u32 = 1_000;
-/// Highest rate [`resample`] accepts (Hz); rubato's FFT sizes grow with it.
-pub const MAX_RATE_HZ: u32 = 768_000;
+pub use crate::limits::{MAX_RATE_HZ, MIN_RATE_HZ};
 
 /// Resamples `channels` (equal lengths) from `from_hz` to `to_hz`; a no-op copy when equal.
 /// Both rates must lie in [`MIN_RATE_HZ`]..=[`MAX_RATE_HZ`].

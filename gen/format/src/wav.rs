@@ -13,10 +13,7 @@ use std::path::Path;
 /// The sample rate of the Robot Kidnapper layout, Hz.
 pub const SAMPLE_RATE: u32 = 44_100;
 
-/// Largest accepted |sample| in a WAV file read here: 10⁴ (80 dB above full scale). Larger
-/// values are not audio (a corrupt or mis-scaled float file) and overflow a resampler's FFT
-/// to NaN.
-pub const MAX_ABS_SAMPLE: f32 = 1e4;
+pub use crate::limits::MAX_ABS_SAMPLE;
 
 /// Channel-major multichannel audio.
 #[derive(Clone, Debug, PartialEq)]

@@ -3,8 +3,9 @@
 //!
 //! Two stages, as ripgrep does: [`Args`] records what was typed; [`Plan::from_args`] builds the
 //! footstep source (validating the sample bank, if any) before any file exists; [`run`] then
-//! renders step `i` from `step_rng(seed, 0, i)` and writes it atomically (temporary name, then
-//! rename) as mono float32 WAV at 44.1 kHz, in Pa at 1 m, not normalised.
+//! renders step `i` from `step_rng(seed, walker, i)` — the stream a dataset of seed `seed` uses
+//! for step `i` of recording `walker` — and writes it atomically (temporary name, then rename) as
+//! mono float32 WAV at 44.1 kHz, in Pa at 1 m, not normalised.
 
 use anyhow::Context;
 use sneak_footsteps::Style;
@@ -24,7 +25,9 @@ const FS_HZ: u32 = 44_100;
     long_about = "Write N dry footstep sounds, one step per mono float32 WAV at 44.1 kHz, \
     for listening and analysis. Samples are sound pressure in Pa at 1 m, free field, at the level \
     the synthesis gives them (not normalised), so that styles, floors and shoes compare. Step i is \
-    drawn from its own RNG (seed, walker 0, step i), so any step can be regenerated alone."
+    drawn from its own RNG (seed, walker, step i), so any step can be regenerated alone; with a \
+    dataset's seed, a recording index as --walker and that recording's style, floor and shoe \
+    (meta/recordings/NNNNN.json), these are the dry steps the dataset rendered."
 )]
 pub struct Args {
     /// Walking style: still, sneaky, normal or loud.
@@ -71,17 +74,30 @@ pub struct Args {
             1 to 100000."
     )]
     pub count: u32,
-    /// Master seed; step i uses the RNG derived from (seed, walker 0, i).
+    /// Master seed; step i uses the RNG derived from (seed, walker, i).
     #[arg(
         short = 'x',
         long,
         default_value_t = 0,
         value_name = "SEED",
-        long_help = "Master seed. Step i is rendered from step_rng(SEED, 0, i), a ChaCha8 stream \
-            keyed by the seed, the walker and the step index: the same seed gives the same \
+        long_help = "Master seed. Step i is rendered from step_rng(SEED, WALKER, i), a ChaCha8 \
+            stream keyed by the seed, the walker and the step index (sneak-seed's scheme, tag \
+            footsteps/step-sound): the same seed gives the same \
             bytes, and step i does not depend on --count."
     )]
     pub seed: u64,
+    /// Walker index: a dataset's recording index.
+    #[arg(
+        short = 'w',
+        long,
+        default_value_t = 0,
+        value_name = "WALKER",
+        long_help = "Who walks: step i of walker W is the same draw in every tool. In a dataset the \
+            walker is the recording index (NNNNN of meta/recordings/NNNNN.json), so --seed = the \
+            dataset's seed, --walker = the index, and the recording's style, floor and shoe (its \
+            JSON) give exactly the dataset's dry steps (their peaks are its footsteps[i].dry_peak)."
+    )]
+    pub walker: u64,
     /// Output folder (created if missing).
     #[arg(
         short = 'o',
@@ -143,7 +159,7 @@ impl Plan {
             a.style,
             a.floor,
             a.shoe,
-            &mut step_rng(a.seed, 0, u64::from(i)),
+            &mut step_rng(a.seed, a.walker, u64::from(i)),
         )
     }
 }

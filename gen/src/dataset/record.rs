@@ -3,6 +3,7 @@
 use crate::dataset::ClipLabel;
 use crate::plan::Recording;
 use serde::{Deserialize, Serialize};
+use sneak_footsteps::sound::{Floor, Shoe};
 
 /// A rendered recording: the audio plus everything needed to label and describe it.
 #[derive(Clone, Debug)]
@@ -94,6 +95,11 @@ pub struct RecordingInfo {
     pub noise_source: String,
     /// Which self-noise source was used, if any.
     pub self_noise_source: Option<String>,
+    /// The floor the person's steps sound on, for person recordings.
+    pub floor: Option<Floor>,
+    /// The participant's shoes, for person recordings. With the floor, the style, the dataset's
+    /// seed and the recording index as walker, `sneak-gen footsteps` renders the same dry steps.
+    pub shoe: Option<Shoe>,
     /// Footsteps of the recording.
     pub footsteps: Vec<StepInfo>,
 }

@@ -18,23 +18,23 @@
 //! per room; walks follow the config's waypoint rule.
 
 mod noise_mix;
+mod person;
 mod place;
 mod radiate;
 
 use crate::config::{FS_HZ, GenConfig};
-use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, StepInfo, TrackPoint};
+use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, TrackPoint};
 use crate::dataset::{ClipLabel, ClipName, centerpoint_x, robot_frame_azimuth};
 use crate::error::{GenError, Result};
 use crate::noise::{AmbientNoise, EgoNoise, NoiseBank, PointSource, PoweredNoise, draw_sources};
 use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind, emptycond_key};
-use crate::seeds::{Stream, derive, rng};
+use crate::seeds::{self, derive, rng};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 use sneak_footsteps::Walk;
 use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, Shoe};
 use sneak_scenes::{MicLayout, Scene};
-use sneak_sim::render::{Event, render_events};
-use sneak_sim::{Hybrid, Mic, RirOptions, RirSet, RirWorkspace, Room, Source, compute_rir_into};
+use sneak_sim::{Hybrid, Mic, RirOptions, Room};
 use std::sync::OnceLock;
 
 /// RMS of the room noise in the written files (≈ −50 dBFS), the same for every recording so
@@ -159,9 +159,9 @@ impl Renderer {
         let seed = self.cfg.seed;
         let mut scene_cfg = self.cfg.scene.clone();
         scene_cfg.motion.kind = sneak_scenes::MotionKind::Static;
-        let scene_seed = derive(seed, Stream::Scene, &[k as u64]);
+        let scene_seed = derive(seed, seeds::SCENE, &[k as u64]);
         let scene = Scene::sample(&scene_cfg, scene_seed)?;
-        let mut nrng = rng(seed, Stream::RoomNoise, &[k as u64]);
+        let mut nrng = rng(seed, seeds::ROOM_NOISE, &[k as u64]);
         let ambient = AmbientNoise::draw(&self.cfg.noise.ambient, &mut nrng);
         let ego = EgoNoise::draw(&self.cfg.noise.ego, &mut nrng);
         let ego_db = self.cfg.noise.ego_db.draw(&mut nrng);
@@ -170,7 +170,7 @@ impl Renderer {
         // New draws take their own sub-streams, so each can be switched off alone.
         let powered = PoweredNoise::draw(
             &self.cfg.noise.powered,
-            &mut rng(seed, Stream::RoomNoise, &[k as u64, 1]),
+            &mut rng(seed, seeds::POWERED_NOISE, &[k as u64]),
         );
         let sources = if self.noise_bank.is_some() {
             Vec::new() // recorded rooms carry their own sources
@@ -181,10 +181,10 @@ impl Renderer {
                 scene.room.size_m,
                 ambient.hum_hz,
                 &|p| plan.point_free(p, 0.02),
-                &mut rng(seed, Stream::RoomNoise, &[k as u64, 2]),
+                &mut rng(seed, seeds::NOISE_SOURCES, &[k as u64]),
             )
         };
-        let mut prng = rng(seed, Stream::Participants, &[k as u64]);
+        let mut prng = rng(seed, seeds::PARTICIPANTS, &[k as u64]);
         let shoes = [Shoe::HardSole, Shoe::Sneaker, Shoe::Socks];
         let participants = (0..self.cfg.participants_per_room)
             .map(|p| {
@@ -252,7 +252,7 @@ impl Renderer {
         let cfg = &self.cfg;
         let fs = FS_HZ as f64;
         let frames = (rec.length_s * fs).round() as usize;
-        let mut rng = rng(cfg.seed, Stream::Recording, &[rec.index as u64]);
+        let mut rng = rng(cfg.seed, seeds::RECORDING, &[rec.index as u64]);
         let robot_state = rec.kind.robot();
         let (scene, person) = self.place(ctx, rec)?;
         let n_mics = self.n_mics();
@@ -266,60 +266,12 @@ impl Renderer {
             emptycond: emptycond_key(&cfg.date, &rec.room_name, robot_state),
             ..RecordingInfo::default()
         };
-        let mut person_audio = vec![vec![0.0f32; frames]; n_mics];
-        if let (RecordingKind::Person { style, .. }, Some(walk)) = (rec.kind, person.as_ref()) {
-            let pidx = rec.participant.unwrap_or(0) % ctx.participants.len().max(1);
-            let (pid, shoe) = ctx.participants[pidx].clone();
-            let tail_seed = derive(cfg.seed, Stream::Recording, &[rec.index as u64, 1]);
-            let mut ws = RirWorkspace::new();
-            let mut events = Vec::with_capacity(walk.footsteps.len());
-            for (i, step) in walk.footsteps.iter().enumerate() {
-                let mut srng = crate::seeds::rng(
-                    cfg.seed,
-                    Stream::Recording,
-                    &[rec.index as u64, 2, i as u64],
-                );
-                let signal = self.steps.step(style, ctx.floor, shoe, &mut srng);
-                let pose = scene.robot_pose_at(step.onset_s);
-                let room = scene.sim_room(pose);
-                let mics = sim_mics(&scene, step.onset_s);
-                let opts = self.rir_options(&room, tail_seed ^ i as u64);
-                let source = Source::omni([
-                    step.position_m[0],
-                    step.position_m[1],
-                    step.position_m[2].max(0.01),
-                ]);
-                let mut rirs = RirSet {
-                    fs,
-                    rirs: Vec::new(),
-                };
-                compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs)?;
-                let onset = (step.onset_s * fs).round() as usize;
-                info.footsteps.push(StepInfo {
-                    onset_s: step.onset_s,
-                    position_m: step.position_m,
-                    dry_peak: signal.iter().fold(0.0f32, |m, v| m.max(v.abs())),
-                });
-                events.push(Event {
-                    onset,
-                    signal,
-                    rirs,
-                });
+        let person_audio = match (rec.kind, person.as_ref()) {
+            (RecordingKind::Person { .. }, Some(walk)) => {
+                self.person(ctx, rec, &scene, walk, &mut info, &mut rng)?
             }
-            person_audio = render_events(&events, n_mics, frames)?;
-            let p_person = mean_power(&person_audio);
-            let pnr_db = cfg.noise.pnr_db.get(style).draw(&mut rng);
-            let gain = if p_person > 0.0 {
-                (10f64.powf(pnr_db / 10.0) / p_person).sqrt()
-            } else {
-                0.0
-            };
-            for ch in person_audio.iter_mut() {
-                ch.iter_mut().for_each(|v| *v = (*v as f64 * gain) as f32);
-            }
-            info.pnr_db = Some(pnr_db);
-            info.participant = Some(pid);
-        }
+            _ => vec![vec![0.0f32; frames]; n_mics],
+        };
 
         // --- room noise, the robot's own noise -------------------------------------------
         let mut mix = self.room_noise(ctx, rec, &scene, frames, &mut info, &mut rng)?;
@@ -357,17 +309,7 @@ impl Renderer {
 
         // --- labels -------------------------------------------------------------------------
         let clips = self.label_clips(rec, &scene, person.as_ref(), &info);
-        let track = (0..=((rec.length_s / 0.1) as usize))
-            .map(|f| {
-                let t = f as f64 * 0.1;
-                let pose = scene.robot_pose_at(t);
-                TrackPoint {
-                    t_s: t,
-                    person_xy_m: person.as_ref().map(|w| w.position_at(t)),
-                    robot_pose: [pose.x_m, pose.y_m, pose.yaw_rad],
-                }
-            })
-            .collect();
+        let track = track(&scene, person.as_ref(), rec.length_s);
         Ok(Rendered {
             recording: rec.clone(),
             audio,
@@ -458,6 +400,21 @@ impl Renderer {
             })
             .collect()
     }
+}
+
+/// The DCASE-style geometry every 100 ms: the person's floor position and the robot's pose.
+fn track(scene: &Scene, person: Option<&Walk>, length_s: f64) -> Vec<TrackPoint> {
+    (0..=((length_s / 0.1) as usize))
+        .map(|f| {
+            let t = f as f64 * 0.1;
+            let pose = scene.robot_pose_at(t);
+            TrackPoint {
+                t_s: t,
+                person_xy_m: person.map(|w| w.position_at(t)),
+                robot_pose: [pose.x_m, pose.y_m, pose.yaw_rad],
+            }
+        })
+        .collect()
 }
 
 /// Scene mics as simulator mics, with unit gain: the per-mic gains are applied after mixing,

@@ -16,7 +16,7 @@ use crate::dataset::record::RecordingInfo;
 use crate::error::Result;
 use crate::noise::powered::{BASE_FAN_M, HEAD_FAN_M};
 use crate::plan::Recording;
-use crate::seeds::{Stream, derive};
+use crate::seeds::{self, derive, rng as seeded};
 use rand_chacha::ChaCha8Rng;
 use sneak_scenes::Scene;
 
@@ -62,11 +62,11 @@ impl Renderer {
             return Ok(room);
         }
         let idx = rec.index as u64;
-        let mut srng = crate::seeds::rng(cfg.seed, Stream::Recording, &[idx, 7]);
+        let mut srng = seeded(cfg.seed, seeds::SOURCE_SIGNAL, &[idx]);
         for (j, src) in ctx.sources.iter().enumerate() {
             let dry = src.spectrum.render(frames, fs, &mut srng);
-            let tail = derive(cfg.seed, Stream::Recording, &[idx, 8, j as u64]);
-            let wet = self.radiate(scene, &dry, Mount::Room(src.position_m), tail)?;
+            let rir_seed = |k| derive(cfg.seed, seeds::SOURCE_RIR, &[idx, j as u64, k]);
+            let wet = self.radiate(scene, &dry, Mount::Room(src.position_m), &rir_seed)?;
             // Level is power at the mics re the diffuse field (unit power before the sum).
             add_scaled(&mut room, &normalise_power(wet), db_gain(src.level_db));
             info.room_sources.push(format!(
@@ -102,15 +102,15 @@ impl Renderer {
             return Ok(out);
         }
         if cfg.noise.powered.enabled {
-            let mut prng = crate::seeds::rng(cfg.seed, Stream::Recording, &[idx, 6]);
+            let mut prng = seeded(cfg.seed, seeds::FAN_SIGNAL, &[idx]);
             let level_db = cfg.noise.powered_db.draw(&mut prng);
             let base = ctx.powered.base.render(frames, fs, &mut prng);
             let mut head = ctx.powered.head.render(frames, fs, &mut prng);
             let g = db_gain(ctx.powered.head_db) as f32;
             head.iter_mut().for_each(|v| *v *= g);
-            let tail = |k: u64| derive(cfg.seed, Stream::Recording, &[idx, 9, k]);
-            let mut wet = self.radiate(scene, &base, Mount::Robot(BASE_FAN_M), tail(0))?;
-            let head_wet = self.radiate(scene, &head, Mount::Robot(HEAD_FAN_M), tail(1))?;
+            let fan_seed = |fan: u64| move |k| derive(cfg.seed, seeds::FAN_RIR, &[idx, fan, k]);
+            let mut wet = self.radiate(scene, &base, Mount::Robot(BASE_FAN_M), &fan_seed(0))?;
+            let head_wet = self.radiate(scene, &head, Mount::Robot(HEAD_FAN_M), &fan_seed(1))?;
             add_scaled(&mut wet, &head_wet, 1.0);
             add_scaled(&mut out, &normalise_power(wet), db_gain(level_db));
             info.powered_db = Some(level_db);
@@ -120,8 +120,8 @@ impl Renderer {
                 .map(|i| scene.robot_speed_at(i as f64 / fs))
                 .collect();
             let dry = ctx.ego.render(&fs_speed, fs, rng);
-            let tail = derive(cfg.seed, Stream::Recording, &[idx, 4]);
-            let wet = self.radiate(scene, &dry, Mount::Robot(EGO_SOURCE_M), tail)?;
+            let rir_seed = |k| derive(cfg.seed, seeds::EGO_RIR, &[idx, k]);
+            let wet = self.radiate(scene, &dry, Mount::Robot(EGO_SOURCE_M), &rir_seed)?;
             let wet = if mean_power(&wet) > 0.0 {
                 normalise_power(wet)
             } else {

@@ -11,7 +11,7 @@ use crate::dataset::RobotState;
 use crate::error::Result;
 use crate::placement::{PosePer, TakeGrid, draw_robot_pose, start_direction};
 use crate::plan::{Recording, RecordingKind, combos, takes_per_combo};
-use crate::seeds::{Stream, derive, rng};
+use crate::seeds::{self, derive, rng};
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use sneak_footsteps::{Walk, plan_walk_with};
@@ -33,7 +33,7 @@ impl Renderer {
                 .iter()
                 .position(|&c| c == (style, robot))
                 .and_then(|c| {
-                    let u = rng(cfg.seed, Stream::Bucket, &[c as u64]).random::<f64>();
+                    let u = rng(cfg.seed, seeds::BUCKET, &[c as u64]).random::<f64>();
                     start_direction(
                         &cfg.placement,
                         TakeGrid {
@@ -54,7 +54,7 @@ impl Renderer {
         let mut last_err = None;
         let mut fallback = None;
         for t in 0..tries {
-            let mut prng = rng(cfg.seed, Stream::Recording, &[idx, 5, t]);
+            let mut prng = rng(cfg.seed, seeds::ROBOT_POSE, &[idx, t]);
             let start = if per_recording {
                 draw_robot_pose(
                     &ctx.scene,
@@ -72,11 +72,7 @@ impl Renderer {
             let RecordingKind::Person { style, .. } = rec.kind else {
                 return Ok((scene, None));
             };
-            let walk_seed = if t == 0 {
-                derive(cfg.seed, Stream::Recording, &[idx, 3])
-            } else {
-                derive(cfg.seed, Stream::Recording, &[idx, 3, t])
-            };
+            let walk_seed = derive(cfg.seed, seeds::WALK, &[idx, t]);
             let plan = |sector: Option<([f64; 2], bool)>| {
                 let waypoints = cfg
                     .placement
@@ -303,7 +299,7 @@ mod tests {
                     duration_s: 4.0,
                     ..MotionConfig::default()
                 };
-                let mut rng = sneak_scenes::rng_for(seed, &[99]);
+                let mut rng = sneak_seed::rng(seed, sneak_seed::Tag::new("test/robot-pose"), &[]);
                 scene.motion = RobotMotion::plan_dynamic(
                     &scene.floor_plan(),
                     &scene.robot,

@@ -34,13 +34,13 @@ impl Mount {
 
 impl Renderer {
     /// `dry` radiated from `mount` to every mic of `scene` (one channel per mic, same length
-    /// as `dry`). `tail_seed` seeds the diffuse tails (block k uses `tail_seed ^ k`).
+    /// as `dry`). `rir_seed(k)` seeds block k's RIR (diffuse tail, randomized images).
     pub(crate) fn radiate(
         &self,
         scene: &Scene,
         dry: &[f32],
         mount: Mount,
-        tail_seed: u64,
+        rir_seed: &dyn Fn(u64) -> u64,
     ) -> Result<Vec<Vec<f32>>> {
         let fs = FS_HZ as f64;
         let frames = dry.len();
@@ -95,7 +95,7 @@ impl Renderer {
             };
             let mics = sim_mics(scene, centre_s);
             let src = Source::omni(at);
-            let opts = self.rir_options(&room, tail_seed ^ k as u64);
+            let opts = self.rir_options(&room, rir_seed(k as u64));
             let mut rirs = RirSet {
                 fs,
                 rirs: Vec::new(),

@@ -95,16 +95,6 @@ pub fn slab_bounds(xs: &[AxisImage], center: f64, r2: f64, k: usize, out: &mut V
     out[k] = n;
 }
 
-/// SplitMix64: a counter-based hash used for seeded, order-independent draws.
-#[inline]
-pub fn splitmix64(mut x: u64) -> u64 {
-    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = x;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 /// Uniform draw in [−1, 1) from a hash.
 #[inline]
 pub fn unit_signed(h: u64) -> f64 {

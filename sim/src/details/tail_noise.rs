@@ -16,9 +16,8 @@
 
 use crate::band::N_BANDS;
 use crate::details::crossover::band_weight;
-use crate::details::image::splitmix64;
+use crate::seed::{TAIL_BANK, TAIL_OFFSET};
 use rand::RngExt;
-use rand::SeedableRng;
 use realfft::RealFftPlanner;
 use std::sync::{Arc, Mutex};
 
@@ -56,9 +55,7 @@ impl TailNoise {
 
     /// Builds the bank of mic index `mic` with `len` samples (a power of two) at `fs` Hz.
     pub fn new(fs: f64, len: usize, mic: usize) -> Self {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(splitmix64(
-            BANK_SEED ^ splitmix64(mic as u64 + 1),
-        ));
+        let mut rng = sneak_seed::rng(BANK_SEED, TAIL_BANK, &[mic as u64]);
         // Box–Muller: two unit normals per pair of uniforms.
         let mut white = Vec::with_capacity(len + 1);
         while white.len() < len {
@@ -143,7 +140,7 @@ impl TailNoise {
 
     /// The start offset that seed `seed` gives mic `m`: uniform over the period.
     pub fn offset(&self, seed: u64, m: usize) -> usize {
-        (splitmix64(seed ^ splitmix64(m as u64 + 1)) % self.len() as u64) as usize
+        (sneak_seed::derive(seed, TAIL_OFFSET, &[m as u64]) % self.len() as u64) as usize
     }
 
     /// Adds `seq[(offset + j) mod len] · env(j)` to `out[j]` for every j; `env` is evaluated

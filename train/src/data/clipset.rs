@@ -8,9 +8,9 @@ use crate::config::DataConfig;
 use crate::error::{Error, Result};
 use crate::features::{FeatureShape, Stft};
 use crate::featurizer::Featurizer;
+use crate::seeds;
 use crate::symmetry::Symmetry;
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use rand::RngExt;
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
 use std::sync::{Arc, Mutex};
@@ -233,7 +233,7 @@ impl ClipSet {
         };
         if let (Some(seed), false) = (aug_seed, self.symmetries.is_empty()) {
             // A stream of its own: switching symmetries on leaves the empty-room draws as they were.
-            let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5A4D_4D45_5452_5953);
+            let mut rng = sneak_seed::rng(seed, seeds::SYMMETRY, &[]);
             let sym = &self.symmetries[rng.random_range(0..self.symmetries.len())];
             if !sym.is_identity() {
                 item.spec = Arc::new(self.featurizer.permute(&item.spec, sym));
@@ -262,7 +262,7 @@ impl ClipSet {
             .cloned()
             .ok_or_else(|| Error::Empty(format!("no profile for key {:?}", clip.emptycond)))?;
         if let (Some(seed), Some(bank)) = (aug_seed, self.aug.as_ref()) {
-            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut rng = sneak_seed::rng(seed, seeds::EMPTY_MIX, &[]);
             if rng.random::<f32>() < self.aug_prob {
                 let j = rng.random_range(0..bank.files.len());
                 let (path, len) = &bank.files[j];

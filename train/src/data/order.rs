@@ -1,15 +1,15 @@
-//! The training loop's seed scheme for data: the order of each epoch ([`epoch_order`]) and the
-//! per-item augmentation seed ([`aug_seed`]).
+//! The data side of the training loop's random streams ([`crate::seeds`]): the order of each
+//! epoch ([`epoch_order`]) and the per-item augmentation seed ([`aug_seed`]).
 
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use crate::seeds::{AUGMENT, EPOCH_ORDER};
+use rand::RngExt;
 
-/// The order of one epoch: a ChaCha8 shuffle seeded by (seed, epoch) when `shuffle`.
+/// The order of one epoch: a Fisher–Yates shuffle drawn from the stream [`EPOCH_ORDER`] at
+/// `[epoch]` when `shuffle`.
 pub fn epoch_order(n: usize, seed: u64, epoch: usize, shuffle: bool) -> Vec<usize> {
     let mut v: Vec<usize> = (0..n).collect();
     if shuffle {
-        let mut rng =
-            ChaCha8Rng::seed_from_u64(seed ^ (epoch as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let mut rng = sneak_seed::rng(seed, EPOCH_ORDER, &[epoch as u64]);
         for i in (1..n).rev() {
             let j = rng.random_range(0..=i);
             v.swap(i, j);
@@ -18,14 +18,11 @@ pub fn epoch_order(n: usize, seed: u64, epoch: usize, shuffle: bool) -> Vec<usiz
     v
 }
 
-/// Per-item augmentation seed: a mix of (seed, epoch, clip index).
+/// Per-item augmentation seed: the stream [`AUGMENT`] at `[epoch, clip index]`; the item's
+/// draws ([`EMPTY_MIX`](crate::seeds::EMPTY_MIX), [`SYMMETRY`](crate::seeds::SYMMETRY)) are
+/// sub-streams of it.
 pub fn aug_seed(seed: u64, epoch: usize, index: usize) -> u64 {
-    let mut x = seed
-        ^ 0xD1B5_4A32_D192_ED03u64.wrapping_mul(epoch as u64 + 1)
-        ^ (index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    x ^= x >> 31;
-    x = x.wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    x ^ (x >> 29)
+    sneak_seed::derive(seed, AUGMENT, &[epoch as u64, index as u64])
 }
 
 #[cfg(test)]

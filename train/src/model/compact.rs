@@ -15,7 +15,8 @@
 //! sin and cos are not clamped (the paper's clamp to ±1 stops the gradient when both
 //! saturate); the loss reads only their angle, or their distance to the unit vector.
 
-use super::{Output, split_heads_unclamped};
+use super::Output;
+use super::heads::split_heads_unclamped;
 use burn::module::Module;
 use burn::nn::conv::{Conv1d, Conv1dConfig};
 use burn::nn::{

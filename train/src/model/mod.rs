@@ -23,14 +23,17 @@
 //!
 //! One file per job: [`ModelKind`]/[`ModelConfig`] (`config`), [`NetSpec`] (`spec`), the heads
 //! ([`Output`]), shared blocks (`layers`), one file per network ([`PaperNet`], [`SmallNet`],
-//! [`CompactNet`], [`CircularNet`]); this file holds [`Net`] and [`trainable_params`].
+//! [`CompactNet`], [`CircularNet`]); [`Net`] (`net`) and
+//! [`trainable_params`] (`params`).
 
 mod circular;
 mod compact;
 mod config;
 mod heads;
 mod layers;
+mod net;
 mod paper;
+mod params;
 mod small;
 mod spec;
 #[cfg(test)]
@@ -40,86 +43,9 @@ pub use circular::CircularNet;
 pub use compact::CompactNet;
 pub use config::{ModelConfig, ModelKind};
 pub use heads::Output;
-use heads::split_heads_unclamped;
 pub use layers::{Aspp, ConvBn, ConvBnRelu};
+pub use net::Net;
 pub use paper::{BackSub, PaperNet};
+pub use params::trainable_params;
 pub use small::SmallNet;
 pub use spec::{MAX_MICS, MAX_PARAMS, NetSpec};
-
-use burn::module::{Module, Param};
-use burn::tensor::Tensor;
-
-/// Either network.
-// One value per run, moved rarely: boxing the large variants would buy nothing.
-#[allow(clippy::large_enum_variant)]
-#[derive(Module, Debug)]
-pub enum Net {
-    /// The original.
-    Paper(PaperNet),
-    /// Ours.
-    Small(SmallNet),
-    /// Ours, over GCC-PHAT.
-    Compact(CompactNet),
-    /// Ours, over SRP-PHAT maps.
-    Circular(CircularNet),
-}
-
-impl Net {
-    /// Forward pass; `spec`, `profile`: `[B, M, C, F, T]`.
-    pub fn forward(&self, spec: Tensor<5>, profile: Tensor<5>) -> Output {
-        match self {
-            Net::Paper(n) => n.forward(spec, profile),
-            Net::Small(n) => n.forward(spec, profile),
-            Net::Compact(n) => n.forward(spec, profile),
-            Net::Circular(n) => n.forward(spec, profile),
-        }
-    }
-
-    /// Freezes the per-mic encoder and the background-subtraction branch (fine-tuning).
-    pub fn freeze_encoder(self) -> Net {
-        match self {
-            Net::Paper(n) => Net::Paper(n.freeze_encoder()),
-            Net::Small(n) => Net::Small(n.freeze_encoder()),
-            Net::Compact(n) => Net::Compact(n.freeze_encoder()),
-            Net::Circular(n) => Net::Circular(n.freeze_encoder()),
-        }
-    }
-
-    /// Named parameter counts of the top-level parts, for `info`.
-    pub fn parts(&self) -> Vec<(&'static str, usize)> {
-        match self {
-            Net::Paper(n) => n.parts(),
-            Net::Small(n) => n.parts(),
-            Net::Compact(n) => n.parts(),
-            Net::Circular(n) => n.parts(),
-        }
-    }
-}
-/// Counts learnable parameters, as torch's `sum(p.numel() for p in m.parameters())`: burn's
-/// `num_params` also counts BatchNorm running means and variances (`RunningState` buffers),
-/// which this skips by their field names (`running_mean`, `running_var`).
-pub fn trainable_params<M: Module>(m: &M) -> usize {
-    struct V {
-        stack: Vec<String>,
-        n: usize,
-    }
-    impl burn::module::ModuleVisitor for V {
-        fn enter_module(&mut self, name: &str, _container_type: &str) {
-            self.stack.push(name.to_string());
-        }
-        fn exit_module(&mut self, _name: &str, _container_type: &str) {
-            self.stack.pop();
-        }
-        fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
-            if !self.stack.last().is_some_and(|s| s.starts_with("running_")) {
-                self.n += param.lazy_shape().num_elements();
-            }
-        }
-    }
-    let mut v = V {
-        stack: Vec::new(),
-        n: 0,
-    };
-    m.visit(&mut v);
-    v.n
-}

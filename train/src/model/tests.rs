@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::features::FeatureKind;
+use burn::module::Module;
 use burn::tensor::{Device, Tensor};
 
 fn spec(kind: ModelKind, mics: usize) -> NetSpec {

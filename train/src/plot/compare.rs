@@ -4,9 +4,9 @@
 
 use super::compare_panels as panels;
 use super::series::{CompareSeries, fill};
-use super::{DrawResult, LABEL_PX, TITLE_PX};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use sneak_plot::{DrawResult, LABEL_PX, TITLE_PX};
 
 /// Size of the comparison PNG (px).
 pub const COMPARE_SIZE: (u32, u32) = (1500, 940);
@@ -20,7 +20,7 @@ pub fn draw_compare<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    super::register_font();
+    sneak_plot::register_font();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", TITLE_PX + 4))?;
     let (w, h) = root.dim_in_pixel();

@@ -1,11 +1,12 @@
 //! The two charts of the comparison figure: MAE per bucket and MAE per epoch.
 
 use super::curves::{chance_line, epoch_axis, mae_mesh};
+use super::metrics::{CHANCE_DEG, best};
 use super::series::{CompareSeries, SeriesKind, chart_buckets, colour, fill};
-use super::{CHANCE_DEG, DrawResult, LABEL_PX, TITLE_PX, best};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use sneak_plot::{DrawResult, LABEL_PX, TITLE_PX};
 
 /// Grouped bars: one group per bucket (names under it), one bar per series.
 pub(super) fn bars<DB: DrawingBackend>(

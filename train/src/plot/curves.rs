@@ -1,10 +1,11 @@
 //! `curves.png`: loss per epoch (train and held-out) and held-out angular MAE per epoch.
 
-use super::{CHANCE_DEG, DrawResult, EpochRow, LABEL_PX, PALETTE, TITLE_PX, legend};
+use super::metrics::{CHANCE_DEG, EpochRow, best, mae_curve};
 use crate::error::Result;
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
+use sneak_plot::{DrawResult, LABEL_PX, PALETTE, TITLE_PX, legend};
 use std::path::Path;
 
 /// A chart with f64 axes (epochs × degrees, or losses).
@@ -39,7 +40,7 @@ pub fn draw_curves<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    super::register_font();
+    sneak_plot::register_font();
     root.fill(&WHITE)?;
     let (w, _) = root.dim_in_pixel();
     let (l, r) = root.split_horizontally(w / 2);
@@ -82,8 +83,8 @@ where
     }
     legend(&mut c, SeriesLabelPosition::UpperRight)?;
 
-    let mae = super::mae_curve(rows);
-    let best = super::best(&mae);
+    let mae = mae_curve(rows);
+    let best = best(&mae);
     let title = match best {
         Some((ep, v)) => format!("Held-out MAE: best {v:.1}° at epoch {ep:.0}"),
         None => "Held-out MAE: not evaluated (eval_every_epoch off)".to_string(),

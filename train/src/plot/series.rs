@@ -1,9 +1,10 @@
 //! The series of the comparison figure ([`CompareSeries`]: a run or a baseline with its report
 //! and curve), the buckets it charts and each series' colour.
 
-use super::{PALETTE, best};
+use super::metrics::best;
 use crate::eval::EvalReport;
 use plotters::prelude::*;
+use sneak_plot::PALETTE;
 
 /// A trained run or a classical baseline.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,10 +1,10 @@
 //! Helpers of the plot tests: render into a buffer, count text pixels, write twice.
 
-use super::DrawResult;
 use crate::error::Result;
 use crate::eval::{BucketMetrics, EvalReport};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use sneak_plot::DrawResult;
 use std::path::Path;
 
 fn metrics(mae: f64) -> BucketMetrics {

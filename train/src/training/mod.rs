@@ -112,9 +112,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         spec: spec.clone(),
         features: cfg.features.kind,
         pos_weight,
-        train_rooms: data
-            .all_rooms
-            .iter()
+        train_rooms: (data.all_rooms.iter())
             .filter(|r| !test_rooms.contains(r))
             .cloned()
             .collect(),
@@ -160,18 +158,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
             row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
         }
         if !opts.quiet {
-            eprintln!(
-                "epoch {}/{}: train loss {:.4} (angle {:.0} px), test MAE {:.1}°, presence acc {:.3}, {:.1} samples/s ({:.1} s of {:.1} s waiting for data)",
-                epoch + 1,
-                o.epochs,
-                row.train_loss,
-                row.train_angle_px,
-                row.test_mae_deg,
-                row.test_presence_acc,
-                row.samples_per_s,
-                row.data_wait_s,
-                row.seconds
-            );
+            eprintln!("{}", epoch_line(&row, epoch, o.epochs));
             if let Some(line) = data.status_line() {
                 eprintln!("  {line}");
             }
@@ -184,16 +171,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     }
     save_net(&net, &out.join("model.bpk"))?;
     let test = match &test_set {
-        Some(ts) => {
-            let name = out
-                .file_name()
-                .map_or("run".into(), |s| s.to_string_lossy().to_string());
-            let r = evaluate(&name, &net, ts)?;
-            write_json(&out.join("eval.json"), &r)?;
-            std::fs::write(out.join("eval.md"), r.to_markdown())
-                .map_err(Error::io(out.join("eval.md")))?;
-            Some(r)
-        }
+        Some(ts) => Some(write_eval(&out, evaluate(&run_name(&out), &net, ts)?)?),
         None => None,
     };
     let summary = RunSummary {
@@ -209,4 +187,34 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     };
     write_json(&out.join("summary.json"), &summary)?;
     Ok(summary)
+}
+
+/// The per-epoch progress line.
+fn epoch_line(row: &EpochRow, epoch: usize, epochs: usize) -> String {
+    format!(
+        "epoch {}/{}: train loss {:.4} (angle {:.0} px), test MAE {:.1}°, presence acc {:.3}, {:.1} samples/s ({:.1} s of {:.1} s waiting for data)",
+        epoch + 1,
+        epochs,
+        row.train_loss,
+        row.train_angle_px,
+        row.test_mae_deg,
+        row.test_presence_acc,
+        row.samples_per_s,
+        row.data_wait_s,
+        row.seconds
+    )
+}
+
+/// The run's name in reports: its folder's name.
+fn run_name(out: &std::path::Path) -> String {
+    out.file_name()
+        .map_or("run".into(), |s| s.to_string_lossy().to_string())
+}
+
+/// Writes the final held-out report as `eval.json` and `eval.md`.
+fn write_eval(out: &std::path::Path, r: EvalReport) -> Result<EvalReport> {
+    write_json(&out.join("eval.json"), &r)?;
+    let md = out.join("eval.md");
+    std::fs::write(&md, r.to_markdown()).map_err(Error::io(&md))?;
+    Ok(r)
 }
