@@ -53,8 +53,8 @@ fn a_source_on_a_mic_is_refused_naming_the_source_and_the_mic() {
     assert!(!ok);
     assert!(
         stderr.contains("case.toml")
-            && stderr.contains("source.position")
-            && stderr.contains("mics[0].position"),
+            && stderr.contains("source.position_m")
+            && stderr.contains("mics[0].position_m"),
         "{stderr}"
     );
     assert!(!wav.exists() && !wav.with_extension("wav.tmp").exists());

@@ -27,10 +27,10 @@ impl WorldMic {
     /// The simulator's mic (position m, look azimuth/elevation rad, linear gain).
     pub fn to_sim(&self) -> Mic {
         Mic {
-            position: self.position_m,
+            position_m: self.position_m,
             directivity: self.pattern.to_sim(),
-            azimuth: self.azimuth_rad,
-            elevation: self.elevation_rad,
+            azimuth_rad: self.azimuth_rad,
+            elevation_rad: self.elevation_rad,
             gain: self.gain,
         }
     }
@@ -52,7 +52,7 @@ impl RoomSpec {
     /// The simulator's room with only the furniture as occluders.
     pub fn to_sim(&self) -> Room {
         Room {
-            size: self.size_m,
+            size_m: self.size_m,
             walls: self
                 .surface_absorption()
                 .map(|a| Absorption::Bands(Bands(a))),
@@ -110,7 +110,7 @@ mod tests {
                 assert_eq!(room.occluders.len(), scene.room.furniture.len() + 3);
                 for (i, m) in scene.sim_mics_at(t).iter().enumerate() {
                     m.validate("mic").unwrap();
-                    room.check_point(&format!("mic {i}"), m.position).unwrap();
+                    room.check_point(&format!("mic {i}"), m.position_m).unwrap();
                 }
             }
         }

@@ -33,7 +33,7 @@ proptest! {
         let room = scene.sim_room_at(t_s);
         room.validate().unwrap();
         for (i, m) in scene.sim_mics_at(t_s).iter().enumerate() {
-            prop_assert!(room.check_point("mic", m.position).is_ok(), "mic {} at {:?}", i, m.position);
+            prop_assert!(room.check_point("mic", m.position_m).is_ok(), "mic {} at {:?}", i, m.position_m);
         }
         let back = Scene::from_toml_str(&scene.to_toml_string().unwrap(), "rt").unwrap();
         prop_assert_eq!(back, scene);

@@ -70,7 +70,7 @@ fn ism(c: &mut Criterion) {
     for (name, room, opts) in cases {
         let mut ws = RirWorkspace::new();
         let mut out = RirSet {
-            fs: opts.fs,
+            fs_hz: opts.fs_hz,
             rirs: Vec::new(),
         };
         g.bench_function(name, |b| {

@@ -104,9 +104,9 @@ fn main() {
                     stats.push((
                         ncc,
                         b.energy() / a.energy(),
-                        db.t20 - da.t20,
-                        db.t30 - da.t30,
-                        db.edt - da.edt,
+                        db.t20_s - da.t20_s,
+                        db.t30_s - da.t30_s,
+                        db.edt_s - da.edt_s,
                     ));
                 }
             }

@@ -142,7 +142,7 @@ fn main() {
             }
             let mut ws = RirWorkspace::new();
             let mut out = RirSet {
-                fs: opts.fs,
+                fs_hz: opts.fs_hz,
                 rirs: Vec::new(),
             };
             let (med, min, cpu) = pool.install(|| {

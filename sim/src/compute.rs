@@ -91,7 +91,7 @@ pub fn compute_rir(
 ) -> Result<RirSet> {
     let mut ws = RirWorkspace::new();
     let mut out = RirSet {
-        fs: opts.fs,
+        fs_hz: opts.fs_hz,
         rirs: Vec::new(),
     };
     compute_rir_into(&mut ws, room, source, mics, opts, &mut out)?;
@@ -103,7 +103,7 @@ pub fn compute_rir_batch(jobs: &[RirJob<'_>], opts: &RirOptions) -> Result<Vec<R
     jobs.par_iter()
         .map_init(RirWorkspace::new, |ws, job| {
             let mut out = RirSet {
-                fs: opts.fs,
+                fs_hz: opts.fs_hz,
                 rirs: Vec::new(),
             };
             compute_rir_into(ws, job.room, &job.source, job.mics, opts, &mut out).map(|_| out)
@@ -117,16 +117,16 @@ pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -
     opts.validate()?;
     room.validate()?;
     source.validate()?;
-    room.check_point("source.position", source.position)?;
+    room.check_point("source.position_m", source.position_m)?;
     for (i, m) in mics.iter().enumerate() {
         m.validate(&format!("mics[{i}]"))?;
-        room.check_point(&format!("mics[{i}].position"), m.position)?;
-        let d = dist(m.position, source.position);
+        room.check_point(&format!("mics[{i}].position_m"), m.position_m)?;
+        let d = dist(m.position_m, source.position_m);
         if d < MIN_SOURCE_MIC_DISTANCE_M {
             return Err(SimError::SourceAtMic {
-                source_position: source.position,
+                source_position: source.position_m,
                 mic: i,
-                mic_position: m.position,
+                mic_position: m.position_m,
                 distance_m: d,
                 min_m: MIN_SOURCE_MIC_DISTANCE_M,
             });
@@ -137,7 +137,7 @@ pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -
         return Err(SimError::TooLarge {
             field: format!(
                 "estimated work ({:.3e} images x {} mics x {} taps x {} lanes + {} samples; \
-                 from opts.length_s, opts.fs, opts.c, room.size, mics)",
+                 from opts.length_s, opts.fs_hz, opts.c_m_s, room.size_m, mics)",
                 cost.images,
                 mics.len(),
                 cost.fd_taps,
@@ -151,7 +151,7 @@ pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -
     if !(cost.memory_bytes <= MAX_MEMORY_BYTES) {
         return Err(SimError::TooLarge {
             field: format!(
-                "estimated memory in bytes ({} mics x {} samples x {} lanes; from opts.length_s, opts.fs, mics)",
+                "estimated memory in bytes ({} mics x {} samples x {} lanes; from opts.length_s, opts.fs_hz, mics)",
                 mics.len(),
                 cost.samples,
                 cost.lanes
@@ -177,7 +177,7 @@ pub fn compute_rir_into(
     out: &mut RirSet,
 ) -> Result<()> {
     validate(room, source, mics, opts)?;
-    out.fs = opts.fs;
+    out.fs_hz = opts.fs_hz;
     if mics.is_empty() {
         // Nothing to render. The work estimate counts image × mic pairs, so it is 0 here;
         // enumerating the images anyway took 14 s for a 0.7 × 0.12 × 0.3 m room
@@ -188,7 +188,7 @@ pub fn compute_rir_into(
     let ext = Extent::of(room, source, mics, opts);
     render_images(ws, &ext, room, source, mics, opts);
     out.rirs.resize_with(mics.len(), || Rir {
-        fs: opts.fs,
+        fs_hz: opts.fs_hz,
         samples: Vec::new(),
         direct_delay_samples: 0.0,
     });
@@ -251,7 +251,7 @@ impl Extent {
         let freq_dep =
             opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
         let t_end = match opts.hybrid {
-            Some(h) => (h.transition_s * opts.fs).min(n as f64),
+            Some(h) => (h.transition_s * opts.fs_hz).min(n as f64),
             None => n as f64,
         };
         let n_buf = match opts.hybrid {
@@ -274,7 +274,7 @@ impl Extent {
             n,
             n_buf,
             t_end,
-            fs_over_c: opts.fs / opts.c,
+            fs_over_c: opts.fs_hz / opts.c_m_s,
             delay: opts.convention.delay_samples(opts.fd_taps),
             freq_dep,
             lanes: if freq_dep { 8 } else { 1 },
@@ -310,11 +310,32 @@ fn render_images(
         .kernel
         .clone()
         .unwrap_or_else(|| FdKernel::shared(opts.fd_taps));
-    let s = source.position;
+    let s = source.position_m;
     let max_order = opts.max_order.unwrap_or(u32::MAX);
-    axis_images(s[0], room.size[0], center[0], radius, max_order, &mut ws.xs);
-    axis_images(s[1], room.size[1], center[1], radius, max_order, &mut ws.ys);
-    axis_images(s[2], room.size[2], center[2], radius, max_order, &mut ws.zs);
+    axis_images(
+        s[0],
+        room.size_m[0],
+        center[0],
+        radius,
+        max_order,
+        &mut ws.xs,
+    );
+    axis_images(
+        s[1],
+        room.size_m[1],
+        center[1],
+        radius,
+        max_order,
+        &mut ws.ys,
+    );
+    axis_images(
+        s[2],
+        room.size_m[2],
+        center[2],
+        radius,
+        max_order,
+        &mut ws.zs,
+    );
     let beta: Vec<Bands> = room.walls.iter().map(|w| w.reflection()).collect();
     let gains = |list: &[AxisImage], a: usize| -> Vec<[f64; N_BANDS]> {
         list.iter()
@@ -344,7 +365,7 @@ fn render_images(
         mics: mics
             .iter()
             .map(|m| MicCtx {
-                pos: m.position,
+                pos: m.position_m,
                 look: m.look(),
                 p: m.directivity.p,
                 amp: amp0 * m.gain,
@@ -441,8 +462,8 @@ fn finish_mic(
     tail: Option<&TailPlan>,
 ) {
     let (n, n_buf) = (ext.n, ext.n_buf);
-    rir.fs = opts.fs;
-    rir.direct_delay_samples = dist(mic.position, source.position) * ext.fs_over_c + ext.delay;
+    rir.fs_hz = opts.fs_hz;
+    rir.direct_delay_samples = dist(mic.position_m, source.position_m) * ext.fs_over_c + ext.delay;
     rir.samples.clear();
     rir.samples.resize(n, 0.0);
     if ext.lanes == 1 {
@@ -450,8 +471,11 @@ fn finish_mic(
     } else {
         lanes.clear();
         lanes.extend(buf.chunks_exact(8).map(|c| std::array::from_fn(|l| c[l])));
-        if crossover.as_ref().is_none_or(|c| !c.fits(n_buf, opts.fs)) {
-            *crossover = Some(Crossover::new(n_buf, opts.fs));
+        if crossover
+            .as_ref()
+            .is_none_or(|c| !c.fits(n_buf, opts.fs_hz))
+        {
+            *crossover = Some(Crossover::new(n_buf, opts.fs_hz));
         }
         if let Some(cx) = crossover.as_mut() {
             let end = (n_buf + CROSSOVER_RING).min(n);
@@ -462,7 +486,7 @@ fn finish_mic(
         t.add(rir, m, mic, buf, opts);
     }
     if opts.high_pass == HighPass::AllenBerkley {
-        hpf::allen_berkley(&mut rir.samples, opts.fs);
+        hpf::allen_berkley(&mut rir.samples, opts.fs_hz);
     }
 }
 
@@ -477,8 +501,8 @@ mod tests {
     fn no_mics_gives_an_empty_set_without_enumerating_images() {
         let room = Room::shoebox([0.7155, 0.1198, 0.3013], 0.136);
         let opts = RirOptions {
-            fs: 96_000.0,
-            c: 1049.5,
+            fs_hz: 96_000.0,
+            c_m_s: 1049.5,
             length_s: 0.2795,
             fd_taps: 124,
             work_budget: 2e7,

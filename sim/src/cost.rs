@@ -67,21 +67,21 @@ impl RirCost {
             opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
         let lanes = if freq_dep { 8 } else { 1 };
         let t_end = match opts.hybrid {
-            Some(h) => (h.transition_s * opts.fs).min(n as f64),
+            Some(h) => (h.transition_s * opts.fs_hz).min(n as f64),
             None => n as f64,
         };
         // The exact expression the renderer culls with (`compute_rir_into` reads radius_m).
-        let r_max = ((t_end - delay) / (opts.fs / opts.c)).max(0.0);
+        let r_max = ((t_end - delay) / (opts.fs_hz / opts.c_m_s)).max(0.0);
         let center = mean_position(mics);
         let spread = mics
             .iter()
-            .map(|m| dist(m.position, center))
+            .map(|m| dist(m.position_m, center))
             .fold(0.0, f64::max);
         let jitter = opts
             .random_ism
             .map_or(0.0, |r| r.max_displacement_m.max(0.0) * 3f64.sqrt());
         let radius_m = r_max + spread + jitter + 1e-9;
-        let mut images = lattice_bound(room.size, radius_m);
+        let mut images = lattice_bound(room.size_m, radius_m);
         if let Some(o) = opts.max_order {
             let o = o as f64;
             images = images.min(1.0 + 2.0 * o * (2.0 * o * o + 3.0 * o + 4.0) / 3.0);
@@ -126,7 +126,7 @@ fn lattice_bound(size: [f64; 3], r: f64) -> f64 {
 pub(crate) fn mean_position(mics: &[Mic]) -> [f64; 3] {
     let mut c = [0.0; 3];
     for m in mics {
-        for (ca, pa) in c.iter_mut().zip(m.position) {
+        for (ca, pa) in c.iter_mut().zip(m.position_m) {
             *ca += pa;
         }
     }

@@ -1,7 +1,7 @@
 //! The one error type of the crate.
 
 /// Everything that can go wrong in `sneak-sim`. Every variant names the offending field
-/// (as a path such as `mics[2].position[0]`) and its value, so a message is actionable
+/// (as a path such as `mics[2].position_m[0]`) and its value, so a message is actionable
 /// without a debugger.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -9,7 +9,7 @@ pub enum SimError {
     /// A scalar field is out of its valid range (non-finite, non-positive, outside [0, 1]...).
     #[error("invalid {field} = {value}: {reason}")]
     InvalidField {
-        /// Path of the field, e.g. `room.size[1]`.
+        /// Path of the field, e.g. `room.size_m[1]`.
         field: String,
         /// The rejected value.
         value: f64,
@@ -19,7 +19,7 @@ pub enum SimError {
     /// A point (source or mic) lies outside the shoebox `[0, Lx] × [0, Ly] × [0, Lz]`.
     #[error("{field} = {position:?} m is outside the room of size {size:?} m")]
     OutsideRoom {
-        /// Path of the field, e.g. `mics[0].position`.
+        /// Path of the field, e.g. `mics[0].position_m`.
         field: String,
         /// The rejected position (m).
         position: [f64; 3],
@@ -29,7 +29,7 @@ pub enum SimError {
     /// A point (source or mic) lies inside an occluder.
     #[error("{field} = {position:?} m is inside room.occluders[{occluder}]")]
     InsideOccluder {
-        /// Path of the field, e.g. `source.position`.
+        /// Path of the field, e.g. `source.position_m`.
         field: String,
         /// The rejected position (m).
         position: [f64; 3],
@@ -39,7 +39,7 @@ pub enum SimError {
     /// The source is closer to a mic than [`crate::MIN_SOURCE_MIC_DISTANCE_M`]: the point
     /// source's 1/r law diverges and the direct path would land on sample 0.
     #[error(
-        "source.position = {source_position:?} m is {distance_m:.3e} m from mics[{mic}].position = {mic_position:?} m; \
+        "source.position_m = {source_position:?} m is {distance_m:.3e} m from mics[{mic}].position_m = {mic_position:?} m; \
          a source must be at least {min_m} m from every mic"
     )]
     SourceAtMic {

@@ -10,6 +10,7 @@
 //! lowest band (it is smooth, ≪ 125 Hz).
 
 use crate::band::{AIR_ATTENUATION_20C, N_BANDS};
+use crate::details::cache::SharedCache;
 use crate::details::tail::DecayMoments;
 use crate::details::tail_noise::TailNoise;
 use crate::mic::Mic;
@@ -17,7 +18,7 @@ use crate::options::RirOptions;
 use crate::rir::Rir;
 use crate::room::Room;
 use crate::source::Source;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// What one call's tails share across its mics: the decay model, the seed, where the tail
 /// starts and the source's scale factors.
@@ -55,25 +56,34 @@ impl TailPlan {
         };
         let start = (t_end.ceil().max(0.0) as usize).min(n);
         // The model also covers a 20 ms calibration window before the transition.
-        let wstart = start.saturating_sub((0.02 * opts.fs) as usize);
+        let wstart = start.saturating_sub((0.02 * opts.fs_hz) as usize);
         let bands = if freq_dep { N_BANDS } else { 1 };
         let key: Vec<u64> = room
-            .size
+            .size_m
             .iter()
             .chain(refl.iter().flatten())
             .chain(air.iter())
-            .chain([opts.c, opts.fs].iter())
+            .chain([opts.c_m_s, opts.fs_hz].iter())
             .map(|v| v.to_bits())
             .chain([wstart as u64, n as u64, bands as u64])
             .collect();
-        let moments = shared_decay(&key, || {
-            DecayMoments::new(room.size, &refl, &air, opts.c, opts.fs, wstart, n, bands)
+        let moments = shared_decay(key, || {
+            DecayMoments::new(
+                room.size_m,
+                &refl,
+                &air,
+                opts.c_m_s,
+                opts.fs_hz,
+                wstart,
+                n,
+                bands,
+            )
         });
         let src_gain = source
             .unit_look()
             .map_or(1.0, |(d, _)| d.diffuse_energy_gain());
         let src_p = source.unit_look().map_or(1.0, |(d, _)| d.p);
-        let per_metre = 4.0 * std::f64::consts::PI * opts.c / (room.volume() * opts.fs);
+        let per_metre = 4.0 * std::f64::consts::PI * opts.c_m_s / (room.volume() * opts.fs_hz);
         TailPlan {
             moments,
             seed,
@@ -90,7 +100,7 @@ impl TailPlan {
     pub(crate) fn add(&self, rir: &mut Rir, m: usize, mic: &Mic, buf: &[f32], opts: &RirOptions) {
         let (tm, start, lanes) = (&*self.moments, self.start, self.lanes);
         let n = rir.samples.len();
-        let fs_over_c = opts.fs / opts.c;
+        let fs_over_c = opts.fs_hz / opts.c_m_s;
         let r_of = |i: usize| ((i as f64 - self.delay) / fs_over_c).max(0.0);
         let amp0 = opts.convention.amplitude();
         let look = mic.look();
@@ -99,7 +109,7 @@ impl TailPlan {
         let mscale = self.mean_scale * amp0 * mic.gain * p;
         let direct_end = (rir.direct_delay_samples + opts.fd_taps as f64 / 2.0 + 1.0) as usize;
         let w0 = tm.start().max(direct_end);
-        let bank = TailNoise::shared(opts.fs, n, m);
+        let bank = TailNoise::shared(opts.fs_hz, n, m);
         let offset = bank.offset(self.seed, m);
         let out_tail = &mut rir.samples[start..];
         for b in 0..tm.bands() {
@@ -133,24 +143,8 @@ impl TailPlan {
 
 /// A process-wide cache of the last 32 hybrid-tail decay models (a pure function of `key`:
 /// room and options only), so every source rendered in one room, on any thread or workspace,
-/// shares one computation. Built outside the lock: models of different rooms build in parallel.
-fn shared_decay(key: &[u64], build: impl FnOnce() -> DecayMoments) -> Arc<DecayMoments> {
-    type Cache = Vec<(Vec<u64>, Arc<DecayMoments>)>;
-    static CACHE: Mutex<Cache> = Mutex::new(Vec::new());
-    let hit = CACHE
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .iter()
-        .find(|(k, _)| k == key)
-        .map(|(_, m)| m.clone());
-    if let Some(m) = hit {
-        return m;
-    }
-    let m = Arc::new(build());
-    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-    if cache.len() >= 32 {
-        cache.remove(0);
-    }
-    cache.push((key.to_vec(), m.clone()));
-    m
+/// shares one computation.
+fn shared_decay(key: Vec<u64>, build: impl FnOnce() -> DecayMoments) -> Arc<DecayMoments> {
+    static CACHE: SharedCache<Vec<u64>, DecayMoments> = SharedCache::new(32);
+    CACHE.get_or_build(key, build)
 }

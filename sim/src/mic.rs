@@ -80,13 +80,13 @@ pub fn look_vector(azimuth: f64, elevation: f64) -> [f64; 3] {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mic {
     /// Position (m), inside the room and outside occluders.
-    pub position: [f64; 3],
+    pub position_m: [f64; 3],
     /// Pattern `p + (1 − p) cos θ`.
     pub directivity: Directivity,
     /// Look azimuth (rad), from +x toward +y.
-    pub azimuth: f64,
+    pub azimuth_rad: f64,
     /// Look elevation (rad), from the horizontal plane (positive up).
-    pub elevation: f64,
+    pub elevation_rad: f64,
     /// Linear gain applied to every arrival (1 = none).
     pub gain: f64,
 }
@@ -95,10 +95,10 @@ impl Mic {
     /// An omnidirectional mic of unit gain at `position` (m).
     pub fn omni(position: [f64; 3]) -> Self {
         Mic {
-            position,
+            position_m: position,
             directivity: Directivity::OMNI,
-            azimuth: 0.0,
-            elevation: 0.0,
+            azimuth_rad: 0.0,
+            elevation_rad: 0.0,
             gain: 1.0,
         }
     }
@@ -106,25 +106,25 @@ impl Mic {
     /// A mic of pattern `directivity` looking at `azimuth`, `elevation` (rad).
     pub fn new(position: [f64; 3], directivity: Directivity, azimuth: f64, elevation: f64) -> Self {
         Mic {
-            position,
+            position_m: position,
             directivity,
-            azimuth,
-            elevation,
+            azimuth_rad: azimuth,
+            elevation_rad: elevation,
             gain: 1.0,
         }
     }
 
     /// Unit look vector (see [`look_vector`]).
     pub fn look(&self) -> [f64; 3] {
-        look_vector(self.azimuth, self.elevation)
+        look_vector(self.azimuth_rad, self.elevation_rad)
     }
 
     /// Checks the pattern, angles and gain (the position is checked against the room by
     /// [`crate::Room::check_point`]).
     pub fn validate(&self, field: &str) -> Result<()> {
         self.directivity.validate(&format!("{field}.directivity"))?;
-        finite(format!("{field}.azimuth"), self.azimuth)?;
-        finite(format!("{field}.elevation"), self.elevation)?;
+        finite(format!("{field}.azimuth_rad"), self.azimuth_rad)?;
+        finite(format!("{field}.elevation_rad"), self.elevation_rad)?;
         finite(format!("{field}.gain"), self.gain)?;
         if self.gain.abs() > MAX_MIC_GAIN {
             return Err(SimError::InvalidField {

@@ -73,9 +73,9 @@ pub struct Hybrid {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RirOptions {
     /// Sample rate (Hz).
-    pub fs: f64,
+    pub fs_hz: f64,
     /// Speed of sound (m/s).
-    pub c: f64,
+    pub c_m_s: f64,
     /// RIR length (s); the output has `round(length_s · fs)` samples and images are kept
     /// while their arrival time is inside it (a sphere of radius ≈ c · length_s).
     pub length_s: f64,
@@ -109,8 +109,8 @@ pub struct RirOptions {
 impl Default for RirOptions {
     fn default() -> Self {
         RirOptions {
-            fs: 44100.0,
-            c: 343.0,
+            fs_hz: 44100.0,
+            c_m_s: 343.0,
             length_s: 0.5,
             max_order: None,
             convention: Convention::RirGenerator,
@@ -139,7 +139,7 @@ impl RirOptions {
     /// rir-generator's exact settings at `fs`: its `2 round(0.004 fs)`-tap kernel, no HPF.
     pub fn rir_generator(fs: f64) -> Self {
         RirOptions {
-            fs,
+            fs_hz: fs,
             fd_taps: 2 * (0.004 * fs).round() as usize,
             ..Default::default()
         }
@@ -148,7 +148,7 @@ impl RirOptions {
     /// pyroomacoustics' conventions (β^n/r, +40 samples, 81 taps), no HPF.
     pub fn pyroomacoustics(fs: f64) -> Self {
         RirOptions {
-            fs,
+            fs_hz: fs,
             convention: Convention::Pyroomacoustics,
             ..Default::default()
         }
@@ -156,26 +156,26 @@ impl RirOptions {
 
     /// Number of output samples, `round(length_s · fs)`.
     pub fn n_samples(&self) -> usize {
-        (self.length_s * self.fs).round() as usize
+        (self.length_s * self.fs_hz).round() as usize
     }
 
     /// Checks every field.
     pub fn validate(&self) -> Result<()> {
-        positive("opts.fs", self.fs)?;
-        positive("opts.c", self.c)?;
-        if !(MIN_C_M_S..=MAX_C_M_S).contains(&self.c) {
+        positive("opts.fs_hz", self.fs_hz)?;
+        positive("opts.c_m_s", self.c_m_s)?;
+        if !(MIN_C_M_S..=MAX_C_M_S).contains(&self.c_m_s) {
             return Err(SimError::InvalidField {
-                field: "opts.c".into(),
-                value: self.c,
+                field: "opts.c_m_s".into(),
+                value: self.c_m_s,
                 reason: "must be within MIN_C_M_S..=MAX_C_M_S = 1..=1e5 m/s",
             });
         }
         positive("opts.length_s", self.length_s)?;
         positive("opts.work_budget", self.work_budget)?;
-        let n = self.length_s * self.fs;
+        let n = self.length_s * self.fs_hz;
         if n > MAX_SAMPLES {
             return Err(SimError::TooLarge {
-                field: "opts.length_s * opts.fs".into(),
+                field: "opts.length_s * opts.fs_hz".into(),
                 value: n,
                 limit: MAX_SAMPLES,
             });
@@ -228,15 +228,18 @@ mod tests {
     fn an_unphysical_speed_of_sound_is_refused_by_name() {
         for c in [1e308, 1.0e5 * (1.0 + 1e-12), 0.5] {
             let o = RirOptions {
-                c,
+                c_m_s: c,
                 ..Default::default()
             };
             let e = o.validate().unwrap_err().to_string();
-            assert!(e.contains("opts.c") && e.contains("MAX_C_M_S"), "{c}: {e}");
+            assert!(
+                e.contains("opts.c_m_s") && e.contains("MAX_C_M_S"),
+                "{c}: {e}"
+            );
         }
         for c in [MIN_C_M_S, 343.0, 1480.0, MAX_C_M_S] {
             RirOptions {
-                c,
+                c_m_s: c,
                 ..Default::default()
             }
             .validate()

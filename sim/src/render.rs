@@ -1,27 +1,26 @@
 //! FFT convolution and overlap-add rendering of time-stamped events.
 
+use crate::details::cache::SharedCache;
 use crate::error::{Result, SimError};
 use crate::rir::RirSet;
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// A forward and an inverse real-FFT plan of one length.
 pub type RealFftPlans = (Arc<dyn RealToComplex<f32>>, Arc<dyn ComplexToReal<f32>>);
 
 /// The real-FFT plans of length `n`, planned once per process and shared by all threads
-/// (planning computes ~n twiddle factors, as costly as a few transforms).
+/// (planning computes ~n twiddle factors, as costly as a few transforms); the last 32 lengths
+/// are kept (a render uses one or two).
 pub fn real_fft_plans(n: usize) -> RealFftPlans {
-    static CACHE: Mutex<Vec<(usize, RealFftPlans)>> = Mutex::new(Vec::new());
-    let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((_, p)) = cache.iter().find(|(len, _)| *len == n) {
-        return p.clone();
-    }
-    let mut planner = RealFftPlanner::<f32>::new();
-    let p: RealFftPlans = (planner.plan_fft_forward(n), planner.plan_fft_inverse(n));
-    cache.push((n, p.clone()));
-    p
+    static CACHE: SharedCache<usize, RealFftPlans> = SharedCache::new(32);
+    let p = CACHE.get_or_build(n, || {
+        let mut planner = RealFftPlanner::<f32>::new();
+        (planner.plan_fft_forward(n), planner.plan_fft_inverse(n))
+    });
+    (p.0.clone(), p.1.clone())
 }
 
 /// Smallest `2^a · {1, 3, 5}` ≥ n: a length on rustfft's fast radix-2/3/5 paths.

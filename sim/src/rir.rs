@@ -4,7 +4,7 @@
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rir {
     /// Sample rate (Hz).
-    pub fs: f64,
+    pub fs_hz: f64,
     /// Samples (pressure per unit source strength, in the chosen [`crate::Convention`]).
     pub samples: Vec<f32>,
     /// Arrival time of the direct path (samples, fractional), including the convention's
@@ -20,7 +20,7 @@ impl Rir {
 
     /// Length in seconds.
     pub fn duration_s(&self) -> f64 {
-        self.samples.len() as f64 / self.fs
+        self.samples.len() as f64 / self.fs_hz
     }
 }
 
@@ -28,7 +28,7 @@ impl Rir {
 #[derive(Debug, Clone, PartialEq)]
 pub struct RirSet {
     /// Sample rate (Hz).
-    pub fs: f64,
+    pub fs_hz: f64,
     /// One [`Rir`] per mic, all of the same length.
     pub rirs: Vec<Rir>,
 }

@@ -31,7 +31,7 @@ pub const MAX_ROOM_SIZE_M: f64 = 1.0e4;
 #[derive(Debug, Clone)]
 pub struct Room {
     /// Size `[Lx, Ly, Lz]` (m), each in `[MIN_ROOM_SIZE_M, MAX_ROOM_SIZE_M]`.
-    pub size: [f64; 3],
+    pub size_m: [f64; 3],
     /// Energy absorption of the walls x=0, x=Lx, y=0, y=Ly, z=0 (floor), z=Lz (ceiling).
     pub walls: [Absorption; 6],
     /// Convex obstacles (furniture, the robot body).
@@ -42,7 +42,7 @@ impl Room {
     /// A shoebox with the same absorption on all six walls and no occluders.
     pub fn shoebox(size: [f64; 3], absorption: impl Into<Absorption>) -> Self {
         Room {
-            size,
+            size_m: size,
             walls: [absorption.into(); 6],
             occluders: Vec::new(),
         }
@@ -50,12 +50,12 @@ impl Room {
 
     /// Volume V = Lx Ly Lz (m³).
     pub fn volume(&self) -> f64 {
-        self.size[0] * self.size[1] * self.size[2]
+        self.size_m[0] * self.size_m[1] * self.size_m[2]
     }
 
     /// Area (m²) of each wall, in the order of [`Room::walls`].
     pub fn wall_areas(&self) -> [f64; 6] {
-        let [x, y, z] = self.size;
+        let [x, y, z] = self.size_m;
         [y * z, y * z, x * z, x * z, x * y, x * y]
     }
 
@@ -72,18 +72,18 @@ impl Room {
 
     /// Checks size, absorption and occluders.
     pub fn validate(&self) -> Result<()> {
-        for (i, &l) in self.size.iter().enumerate() {
-            positive(format!("room.size[{i}]"), l)?;
+        for (i, &l) in self.size_m.iter().enumerate() {
+            positive(format!("room.size_m[{i}]"), l)?;
             if l < MIN_ROOM_SIZE_M {
                 return Err(SimError::InvalidField {
-                    field: format!("room.size[{i}]"),
+                    field: format!("room.size_m[{i}]"),
                     value: l,
                     reason: "must be at least MIN_ROOM_SIZE_M = 0.1 m",
                 });
             }
             if l > MAX_ROOM_SIZE_M {
                 return Err(SimError::TooLarge {
-                    field: format!("room.size[{i}]"),
+                    field: format!("room.size_m[{i}]"),
                     value: l,
                     limit: MAX_ROOM_SIZE_M,
                 });
@@ -103,11 +103,11 @@ impl Room {
         for (i, &v) in p.iter().enumerate() {
             crate::error::finite(format!("{field}[{i}]"), v)?;
         }
-        if (0..3).any(|i| p[i] < 0.0 || p[i] > self.size[i]) {
+        if (0..3).any(|i| p[i] < 0.0 || p[i] > self.size_m[i]) {
             return Err(SimError::OutsideRoom {
                 field: field.into(),
                 position: p,
-                size: self.size,
+                size: self.size_m,
             });
         }
         for (i, o) in self.occluders.iter().enumerate() {

@@ -79,11 +79,11 @@ pub fn absorption_for_rt60_eyring(size: [f64; 3], rt60: f64, c: f64) -> Result<f
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Decay {
     /// Early decay time: fit from 0 to −10 dB, ×6.
-    pub edt: f64,
+    pub edt_s: f64,
     /// Fit from −5 to −25 dB, ×3.
-    pub t20: f64,
+    pub t20_s: f64,
     /// Fit from −5 to −35 dB, ×2.
-    pub t30: f64,
+    pub t30_s: f64,
 }
 
 /// Schroeder backward-integrated energy decay curve in dB (0 dB at the start).
@@ -130,9 +130,9 @@ fn fit(edc: &[f64], fs: f64, hi: f64, lo: f64) -> f64 {
 pub fn measure(rir: &[f32], fs: f64) -> Decay {
     let edc = schroeder_db(rir);
     Decay {
-        edt: fit(&edc, fs, 0.0, -10.0),
-        t20: fit(&edc, fs, -5.0, -25.0),
-        t30: fit(&edc, fs, -5.0, -35.0),
+        edt_s: fit(&edc, fs, 0.0, -10.0),
+        t20_s: fit(&edc, fs, -5.0, -25.0),
+        t30_s: fit(&edc, fs, -5.0, -35.0),
     }
 }
 

@@ -250,7 +250,7 @@ fn occlusion(ctx: &Ctx<'_>, img: [f64; 3], e: [&AxisImage; 3], mic: [f64; 3]) ->
     let mut n_legs = 1;
     if let Some(a) = (0..3).find(|&a| e[a].order == 1) {
         // Reflection point: where image→mic crosses the wall plane (0 or L).
-        let wall = if e[a].m == 0 { 0.0 } else { ctx.room.size[a] };
+        let wall = if e[a].m == 0 { 0.0 } else { ctx.room.size_m[a] };
         let den = mic[a] - img[a];
         let u = if den.abs() > 1e-12 {
             ((wall - img[a]) / den).clamp(0.0, 1.0)

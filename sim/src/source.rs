@@ -12,7 +12,7 @@ use crate::mic::Directivity;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Source {
     /// Position (m), inside the room and outside occluders.
-    pub position: [f64; 3],
+    pub position_m: [f64; 3],
     /// Optional pattern and look vector (normalised internally; must be non-zero).
     pub directivity: Option<(Directivity, [f64; 3])>,
 }
@@ -21,7 +21,7 @@ impl Source {
     /// An omnidirectional source at `position` (m).
     pub fn omni(position: [f64; 3]) -> Self {
         Source {
-            position,
+            position_m: position,
             directivity: None,
         }
     }

@@ -13,7 +13,7 @@ fn field_of(e: &SimError) -> String {
         | SimError::InsideOccluder { field, .. }
         | SimError::TooLarge { field, .. }
         | SimError::Mismatch { field, .. } => field.clone(),
-        SimError::SourceAtMic { mic, .. } => format!("source.position, mics[{mic}].position"),
+        SimError::SourceAtMic { mic, .. } => format!("source.position_m, mics[{mic}].position_m"),
         _ => String::new(),
     }
 }
@@ -30,10 +30,10 @@ fn each_bad_field_is_named() {
         field_of(&compute_rir(room, src, mics, o).unwrap_err())
     };
     let mut r = room();
-    r.size[1] = -2.0;
-    assert_eq!(err(&r, &src, &mics, &o), "room.size[1]");
-    r.size[1] = f64::NAN;
-    assert_eq!(err(&r, &src, &mics, &o), "room.size[1]");
+    r.size_m[1] = -2.0;
+    assert_eq!(err(&r, &src, &mics, &o), "room.size_m[1]");
+    r.size_m[1] = f64::NAN;
+    assert_eq!(err(&r, &src, &mics, &o), "room.size_m[1]");
     let mut r = room();
     r.walls[3] = Absorption::Scalar(1.5);
     assert_eq!(err(&r, &src, &mics, &o), "room.walls[3]");
@@ -41,19 +41,19 @@ fn each_bad_field_is_named() {
     assert_eq!(err(&r, &src, &mics, &o), "room.walls[3][2]");
     assert_eq!(
         err(&room(), &Source::omni([7.0, 1.0, 1.0]), &mics, &o),
-        "source.position"
+        "source.position_m"
     );
     let mut m = mics.clone();
-    m[2].position = [1.0, 1.0, -0.1];
-    assert_eq!(err(&room(), &src, &m, &o), "mics[2].position");
+    m[2].position_m = [1.0, 1.0, -0.1];
+    assert_eq!(err(&room(), &src, &m, &o), "mics[2].position_m");
     m[2] = Mic {
         directivity: Directivity { p: 2.0 },
         ..mics[2]
     };
     assert_eq!(err(&room(), &src, &m, &o), "mics[2].directivity.p");
     assert_eq!(
-        err(&room(), &src, &mics, &RirOptions { fs: 0.0, ..o }),
-        "opts.fs"
+        err(&room(), &src, &mics, &RirOptions { fs_hz: 0.0, ..o }),
+        "opts.fs_hz"
     );
     assert_eq!(
         err(
@@ -61,11 +61,11 @@ fn each_bad_field_is_named() {
             &src,
             &mics,
             &RirOptions {
-                c: f64::INFINITY,
+                c_m_s: f64::INFINITY,
                 ..o
             }
         ),
-        "opts.c"
+        "opts.c_m_s"
     );
     assert_eq!(
         err(&room(), &src, &mics, &RirOptions { fd_taps: 0, ..o }),
@@ -103,12 +103,12 @@ fn a_source_on_a_mic_is_refused_naming_both() {
         let e = compute_rir(&room(), &Source::omni(src), &mics, &o).unwrap_err();
         assert_eq!(
             field_of(&e),
-            format!("source.position, mics[{mic}].position"),
+            format!("source.position_m, mics[{mic}].position_m"),
             "{e}"
         );
         let msg = e.to_string();
         assert!(
-            msg.contains("source.position") && msg.contains(&format!("mics[{mic}]")),
+            msg.contains("source.position_m") && msg.contains(&format!("mics[{mic}]")),
             "{msg}"
         );
     }
@@ -129,11 +129,11 @@ fn degenerate_rooms_are_refused() {
     // The case proptest shrank to on 2026-12-16: a subnormal dimension gave non-finite samples.
     let r = Room::shoebox([0.5, 1.3e-309, 0.5], 0.0);
     let e = compute_rir(&r, &src, &mics, &o).unwrap_err();
-    assert_eq!(field_of(&e), "room.size[1]", "{e}");
+    assert_eq!(field_of(&e), "room.size_m[1]", "{e}");
     let r = Room::shoebox([0.5, 0.09, 0.5], 0.0);
     assert_eq!(
         field_of(&compute_rir(&r, &src, &mics, &o).unwrap_err()),
-        "room.size[1]"
+        "room.size_m[1]"
     );
 }
 
@@ -144,7 +144,7 @@ fn a_thin_room_with_a_long_rir_is_refused_before_any_work() {
     // volume-ratio guard, this ran for hours.
     let room = Room::shoebox([0.5, 0.5, 1.0e4], 0.3);
     let o = RirOptions {
-        fs: 1000.0,
+        fs_hz: 1000.0,
         length_s: 30.0,
         fd_taps: 400,
         ..Default::default()
@@ -252,15 +252,15 @@ proptest! {
             (std::array::from_fn(|i| src_frac[i] * size[i]), std::array::from_fn(|i| mic_frac[i] * size[i]))
         };
         let walls = if use_bands { Absorption::Bands(Bands(band)) } else { Absorption::Scalar(alpha) };
-        let mut room = Room { size, walls: [walls; 6], occluders: vec![] };
+        let mut room = Room { size_m: size, walls: [walls; 6], occluders: vec![] };
         if let Some((c0, he, t)) = occ {
             // Garbage half extents, centre and transmission are all caught by validation
             // before parry sees them.
             room.occluders.push(Occluder::cuboid(c0, he, t, Bands::splat(t)));
         }
-        let mics = [Mic { position: mic, directivity: Directivity { p }, azimuth: az, elevation: 0.0, gain: 1.0 }];
+        let mics = [Mic { position_m: mic, directivity: Directivity { p }, azimuth_rad: az, elevation_rad: 0.0, gain: 1.0 }];
         let opts = RirOptions {
-            fs, c, length_s: length, fd_taps: taps, max_order: order, air_absorption: air,
+            fs_hz: fs, c_m_s: c, length_s: length, fd_taps: taps, max_order: order, air_absorption: air,
             hybrid: hybrid.map(|t| Hybrid { transition_s: t, seed: 1 }),
             random_ism: jitter.map(|d| RandomIsm { max_displacement_m: d, seed: 2 }),
             work_budget: CASE_BUDGET,
@@ -310,14 +310,14 @@ proptest! {
         occ in prop::option::of((prop::array::uniform3(0.0f64..1.0), prop::array::uniform3(0.01f64..1.0), 0.0f64..=1.0)),
     ) {
         let walls = if use_bands { Absorption::Bands(Bands(band)) } else { Absorption::Scalar(band[0]) };
-        let mut room = Room { size, walls: [walls; 6], occluders: vec![] };
+        let mut room = Room { size_m: size, walls: [walls; 6], occluders: vec![] };
         if let Some((c0, he, t)) = occ {
             room.occluders.push(Occluder::cuboid(std::array::from_fn(|i| c0[i] * size[i]), he, 0.4, Bands::splat(t)));
         }
         let src = Source::omni(std::array::from_fn(|i| src_frac[i] * size[i]));
-        let mics = [Mic { position: std::array::from_fn(|i| mic_frac[i] * size[i]), directivity: Directivity { p }, azimuth: az, elevation: el, gain: 1.0 }];
+        let mics = [Mic { position_m: std::array::from_fn(|i| mic_frac[i] * size[i]), directivity: Directivity { p }, azimuth_rad: az, elevation_rad: el, gain: 1.0 }];
         let opts = RirOptions {
-            fs, length_s: length, fd_taps: taps, max_order: order, air_absorption: air,
+            fs_hz: fs, length_s: length, fd_taps: taps, max_order: order, air_absorption: air,
             high_pass: if hpf { HighPass::AllenBerkley } else { HighPass::None },
             convention: if pra { Convention::Pyroomacoustics } else { Convention::RirGenerator },
             hybrid: hybrid.map(|t| Hybrid { transition_s: t, seed: 1 }),
@@ -338,8 +338,8 @@ proptest! {
 fn absurd_speed_of_sound_with_an_order_limit_does_not_overflow() {
     let room = Room::shoebox([6.78, 6.05, 2.9], 0.0);
     let opts = RirOptions {
-        fs: 8000.0,
-        c: 1.8878702846874886e213,
+        fs_hz: 8000.0,
+        c_m_s: 1.8878702846874886e213,
         length_s: 0.01,
         fd_taps: 2,
         max_order: Some(0),

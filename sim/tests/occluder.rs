@@ -127,7 +127,7 @@ fn points_inside_an_occluder_are_rejected() {
     )
     .unwrap_err();
     assert!(
-        matches!(&err, SimError::InsideOccluder { field, occluder: 0, .. } if field == "mics[0].position"),
+        matches!(&err, SimError::InsideOccluder { field, occluder: 0, .. } if field == "mics[0].position_m"),
         "{err}"
     );
     let err = compute_rir(
@@ -138,7 +138,7 @@ fn points_inside_an_occluder_are_rejected() {
     )
     .unwrap_err();
     assert!(
-        matches!(&err, SimError::InsideOccluder { field, .. } if field == "source.position"),
+        matches!(&err, SimError::InsideOccluder { field, .. } if field == "source.position_m"),
         "{err}"
     );
 }

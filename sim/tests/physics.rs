@@ -152,7 +152,7 @@ fn source_directivity_mirrors_like_a_mic() {
         ..Default::default()
     };
     let src = Source {
-        position: b,
+        position_m: b,
         directivity: Some((Directivity::CARDIOID, look)),
     };
     let x = compute_rir(&room, &src, &[Mic::omni(a)], &o).unwrap();
@@ -185,7 +185,7 @@ fn reference_decay_numbers_are_reproduced_by_our_measure() {
     for (x, t) in refs.iter().zip(t20) {
         let x: Vec<f32> = x.iter().map(|&v| v as f32).collect();
         let d = rt60::measure(&x, 44100.0);
-        assert!((d.t20 - t).abs() < 0.005, "{} vs {t}", d.t20);
+        assert!((d.t20_s - t).abs() < 0.005, "{} vs {t}", d.t20_s);
     }
 }
 
@@ -206,10 +206,10 @@ fn full_length_t20_matches_the_references_not_sabine() {
         let d = rt60::measure(&rir.samples, 44100.0);
         println!(
             "T20 {:.3} (reference {t}), T30 {:.3}, EDT {:.3}",
-            d.t20, d.t30, d.edt
+            d.t20_s, d.t30_s, d.edt_s
         );
-        assert!((d.t20 - t).abs() < 0.01, "{} vs {t}", d.t20);
-        assert!(d.t20 > 0.55 && d.t20 < 0.70);
+        assert!((d.t20_s - t).abs() < 0.01, "{} vs {t}", d.t20_s);
+        assert!(d.t20_s > 0.55 && d.t20_s < 0.70);
     }
 }
 
@@ -410,11 +410,11 @@ fn hybrid_tail_matches_full_ism_energy_and_decay() {
             );
             println!(
                 "transition {t}: energy ratio {er:.3}, T20 {:.3} vs {:.3}, T30 {:.3} vs {:.3}",
-                db.t20, da.t20, db.t30, da.t30
+                db.t20_s, da.t20_s, db.t30_s, da.t30_s
             );
             assert!((er - 1.0).abs() < 0.15, "{er}");
             // The ISM's own per-mic T20 spread is 0.58–0.66 s; the tail follows the expectation.
-            assert!((db.t20 - da.t20).abs() < 0.08);
+            assert!((db.t20_s - da.t20_s).abs() < 0.08);
         }
     }
 }

@@ -36,12 +36,12 @@ fn fft_convolve_matches_direct_convolution() {
 #[test]
 fn render_events_overlap_adds_at_onsets() {
     let rir = |v: f32| Rir {
-        fs: 44100.0,
+        fs_hz: 44100.0,
         samples: vec![v, 0.0, 0.5 * v],
         direct_delay_samples: 0.0,
     };
     let set = RirSet {
-        fs: 44100.0,
+        fs_hz: 44100.0,
         rirs: vec![rir(1.0), rir(-2.0)],
     };
     let events = vec![
@@ -71,7 +71,7 @@ fn render_events_overlap_adds_at_onsets() {
         onset: 0,
         signal: vec![1.0],
         rirs: RirSet {
-            fs: 44100.0,
+            fs_hz: 44100.0,
             rirs: vec![rir(1.0)],
         },
     }];

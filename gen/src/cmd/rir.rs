@@ -82,7 +82,7 @@ pub fn run(args: Args) -> Result<()> {
     );
     let mut ws = RirWorkspace::new();
     let mut set = RirSet {
-        fs: opts.fs,
+        fs_hz: opts.fs_hz,
         rirs: Vec::new(),
     };
     let bar = progress(cost.work, "computing the RIR set", None);
@@ -95,16 +95,16 @@ pub fn run(args: Args) -> Result<()> {
         args.out.display(),
         set.n_channels(),
         set.len(),
-        opts.fs
+        opts.fs_hz
     );
     for (m, rir) in set.rirs.iter().enumerate() {
-        let d = rt60::measure(&rir.samples, rir.fs);
+        let d = rt60::measure(&rir.samples, rir.fs_hz);
         println!(
             "mic {m}: direct path {:.3} samples ({:.3} ms), T20 {:.3} s, T30 {:.3} s, energy {:.4e}",
             rir.direct_delay_samples,
-            rir.direct_delay_samples / rir.fs * 1e3,
-            d.t20,
-            d.t30,
+            rir.direct_delay_samples / rir.fs_hz * 1e3,
+            d.t20_s,
+            d.t30_s,
             rir.energy()
         );
     }
@@ -163,11 +163,11 @@ fn progress(work: f64, what: &'static str, steps: Option<usize>) -> indicatif::P
 
 /// Writes the RIRs as a 32-bit float WAV, one channel per mic, atomically (sneak-format).
 fn write_wav(path: &Path, set: &RirSet) -> Result<()> {
-    if set.fs.fract() != 0.0 || set.fs < 1.0 || set.fs > u32::MAX as f64 {
-        bail!("fs = {} Hz: a WAV needs a whole number of Hz", set.fs);
+    if set.fs_hz.fract() != 0.0 || set.fs_hz < 1.0 || set.fs_hz > u32::MAX as f64 {
+        bail!("fs = {} Hz: a WAV needs a whole number of Hz", set.fs_hz);
     }
     let channels: Vec<Vec<f32>> = set.rirs.iter().map(|r| r.samples.clone()).collect();
-    let bytes = sneak_format::wav::wav_bytes_f32(&channels, set.fs as u32)?;
+    let bytes = sneak_format::wav::wav_bytes_f32(&channels, set.fs_hz as u32)?;
     sneak_format::write_atomic(path, &bytes)?;
     Ok(())
 }
@@ -375,12 +375,12 @@ impl Case {
             })
             .collect();
         let room = Room {
-            size: self.room.size,
+            size_m: self.room.size,
             walls,
             occluders,
         };
         let source = Source {
-            position: self.source.position,
+            position_m: self.source.position,
             directivity: match (&self.source.pattern, self.source.p, self.source.look) {
                 (None, None, None) => None,
                 (_, _, None) => bail!("source: a directive source needs `look = [x, y, z]`"),
@@ -393,10 +393,10 @@ impl Case {
             .enumerate()
             .map(|(i, m)| {
                 Ok(Mic {
-                    position: m.position,
+                    position_m: m.position,
                     directivity: pattern(&format!("mic[{i}]"), m.pattern.as_deref(), m.p)?,
-                    azimuth: m.azimuth_deg.to_radians(),
-                    elevation: m.elevation_deg.to_radians(),
+                    azimuth_rad: m.azimuth_deg.to_radians(),
+                    elevation_rad: m.elevation_deg.to_radians(),
                     gain: m.gain,
                 })
             })
@@ -410,8 +410,8 @@ impl Case {
             o => bail!("max_order = {o}: expected -1 or a non-negative order"),
         };
         let opts = RirOptions {
-            fs: self.fs,
-            c: self.c,
+            fs_hz: self.fs,
+            c_m_s: self.c,
             length_s: self.length_s,
             max_order,
             convention: match self.convention {
@@ -449,12 +449,12 @@ mod tests {
     #[test]
     fn anchor_case_parses_and_builds() {
         let (room, source, mics, opts) = Case::parse(ANCHOR).unwrap().build().unwrap();
-        assert_eq!(room.size, [6.0, 5.0, 3.0]);
+        assert_eq!(room.size_m, [6.0, 5.0, 3.0]);
         assert!((sneak_sim::rt60::sabine(&room, 343.0).0[0] - 0.5).abs() < 1e-9);
-        assert_eq!(source.position, [1.5, 4.0, 1.2]);
+        assert_eq!(source.position_m, [1.5, 4.0, 1.2]);
         assert_eq!(mics.len(), 4);
         assert_eq!(mics[1].directivity, Directivity::CARDIOID);
-        assert!((mics[1].azimuth - 135f64.to_radians()).abs() < 1e-12);
+        assert!((mics[1].azimuth_rad - 135f64.to_radians()).abs() < 1e-12);
         assert_eq!(opts.length_s, 0.5);
     }
 
@@ -477,7 +477,7 @@ mod tests {
         )
         .unwrap();
         let e = case.build().unwrap_err();
-        assert!(format!("{e:#}").contains("mics[0].position"), "{e:#}");
+        assert!(format!("{e:#}").contains("mics[0].position_m"), "{e:#}");
     }
 
     #[test]

@@ -224,8 +224,8 @@ impl Renderer {
             r.max_length_s
         };
         RirOptions {
-            fs: FS_HZ as f64,
-            c: self.cfg.c_m_s,
+            fs_hz: FS_HZ as f64,
+            c_m_s: self.cfg.c_m_s,
             length_s: (rt60 * r.length_rt60).clamp(r.min_length_s, r.max_length_s),
             fd_taps: r.fd_taps,
             air_absorption: r.air_absorption,

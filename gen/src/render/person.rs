@@ -52,7 +52,7 @@ impl Renderer {
             let [x, y, z] = step.position_m;
             let source = Source::omni([x, y, z.max(0.01)]);
             let mut rirs = RirSet {
-                fs,
+                fs_hz: fs,
                 rirs: Vec::new(),
             };
             compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs)?;

@@ -97,7 +97,7 @@ impl Renderer {
             let src = Source::omni(at);
             let opts = self.rir_options(&room, rir_seed(k as u64));
             let mut rirs = RirSet {
-                fs,
+                fs_hz: fs,
                 rirs: Vec::new(),
             };
             compute_rir_into(&mut ws, &room, &src, &mics, &opts, &mut rirs)?;

@@ -19,8 +19,9 @@
 //! ≈ 18 kHz at 44.1 kHz, 352 taps to ≈ 21 kHz (see `docs/bench/sim.md` for the measured
 //! residuals against rir-generator's 352-tap kernel).
 
+use crate::details::cache::SharedCache;
 use std::f64::consts::PI;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// Fractional offsets per sample in the table.
 pub const OVERSAMPLE: usize = 512;
@@ -89,18 +90,8 @@ impl FdKernel {
     /// A shared kernel for `taps`, built once per process (the table costs ~1 ms); the last 16
     /// tap counts are kept.
     pub fn shared(taps: usize) -> Arc<FdKernel> {
-        static CACHE: Mutex<Vec<Arc<FdKernel>>> = Mutex::new(Vec::new());
-        let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(k) = cache.iter().find(|k| k.taps == taps.max(2)) {
-            return k.clone();
-        }
-        let k = Arc::new(FdKernel::new(taps));
-        // Bounded: a process that tries many tap counts (a fuzzer) must not grow forever.
-        if cache.len() >= 16 {
-            cache.remove(0);
-        }
-        cache.push(k.clone());
-        k
+        static CACHE: SharedCache<usize, FdKernel> = SharedCache::new(16);
+        CACHE.get_or_build(taps.max(2), || FdKernel::new(taps))
     }
 
     /// For an arrival at `tau` (samples, ≥ 0): index of the first tap, table row and

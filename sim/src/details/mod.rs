@@ -2,6 +2,7 @@
 //! parry's `query::details`): the fractional-delay table, image enumeration, the band
 //! crossover, the Allen–Berkley high-pass, the diffuse-tail model and its noise banks.
 
+pub mod cache;
 pub mod crossover;
 pub mod fdelay;
 pub mod hpf;

@@ -15,11 +15,12 @@
 //! `Σ_b N_b = w` exactly: equal envelopes in every band give white noise.
 
 use crate::band::N_BANDS;
+use crate::details::cache::SharedCache;
 use crate::details::crossover::band_weight;
 use crate::seed::{TAIL_BANK, TAIL_OFFSET};
 use rand::RngExt;
 use realfft::RealFftPlanner;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// Shortest bank (samples): 2^17, about 3 s at 44.1 kHz.
 const MIN_LEN: usize = 1 << 17;
@@ -41,8 +42,6 @@ const RAMP: [f32; 64] = {
 /// One mic's noise bank: unit-variance white noise and its seven octave-band parts.
 #[derive(Debug)]
 pub struct TailNoise {
-    fs: f64,
-    mic: usize,
     white: Vec<f32>,
     bands: Vec<Vec<f32>>,
 }
@@ -90,8 +89,6 @@ impl TailNoise {
             })
             .collect();
         TailNoise {
-            fs,
-            mic,
             white: white.into_iter().map(|v| v as f32).collect(),
             bands,
         }
@@ -100,24 +97,11 @@ impl TailNoise {
     /// The bank of mic index `mic` for tails of up to `n` samples at `fs`, built once per
     /// process and shared (≈ 10 ms and 4 MB per mic at 44.1 kHz); the last 32 banks are kept.
     pub fn shared(fs: f64, n: usize, mic: usize) -> Arc<TailNoise> {
-        static CACHE: Mutex<Vec<Arc<TailNoise>>> = Mutex::new(Vec::new());
-        let len = Self::len_for(n);
-        let mut cache = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(t) = cache
-            .iter()
-            .find(|t| t.fs == fs && t.len() == len && t.mic == mic)
-        {
-            return t.clone();
-        }
-        // Built under the lock: once per mic per process.
-        let t = Arc::new(TailNoise::new(fs, len, mic));
         // Bounded (≈ 4 MB a bank at the usual length): enough for every mic of a few rigs at
         // one or two rates, without growing forever in a process that tries many rates.
-        if cache.len() >= 32 {
-            cache.remove(0);
-        }
-        cache.push(t.clone());
-        t
+        static CACHE: SharedCache<(u64, usize, usize), TailNoise> = SharedCache::new(32);
+        let len = Self::len_for(n);
+        CACHE.get_or_build((fs.to_bits(), len, mic), || TailNoise::new(fs, len, mic))
     }
 
     /// Period of the bank (samples).

@@ -15,7 +15,7 @@ pub(crate) struct RirCase {
 
 impl std::fmt::Debug for RirCase {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        writeln!(f, "room.size = {:?}", self.room.size)?;
+        writeln!(f, "room.size_m = {:?}", self.room.size_m)?;
         writeln!(f, "room.walls = {:?}", self.room.walls)?;
         for (i, o) in self.room.occluders.iter().enumerate() {
             writeln!(
@@ -87,7 +87,7 @@ pub(crate) fn run_rir(rng: &mut Rng, calls: &mut Calls, budget: f64) {
         calls.probe("sneak_sim::compute_rir_into (reused workspace)", || {
             let mut ws = RirWorkspace::new();
             let mut out = RirSet {
-                fs: 0.0,
+                fs_hz: 0.0,
                 rirs: Vec::new(),
             };
             let _ = sneak_sim::compute_rir_into(

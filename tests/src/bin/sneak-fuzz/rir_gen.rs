@@ -166,7 +166,7 @@ pub(crate) fn gen_rir(rng: &mut Rng, budget: f64) -> RirCase {
         }
     }
     let room = Room {
-        size,
+        size_m: size,
         walls,
         occluders,
     };
@@ -217,7 +217,7 @@ pub(crate) fn gen_rir(rng: &mut Rng, budget: f64) -> RirCase {
         .collect();
     let mut src = rir_point(rng, fin, w);
     if !mics.is_empty() && chance(rng, 0.15) {
-        let m = pick(rng, &mics).position;
+        let m = pick(rng, &mics).position_m;
         let d = if chance(rng, w * 5.0) {
             *pick(rng, &[0.0, 1e-300, 1e-12, 1e-6, 0.001, 0.009_999_9])
         } else {
@@ -380,8 +380,8 @@ pub(crate) fn gen_rir(rng: &mut Rng, budget: f64) -> RirCase {
         budget
     };
     let opts = RirOptions {
-        fs,
-        c,
+        fs_hz: fs,
+        c_m_s: c,
         length_s,
         max_order,
         convention: if chance(rng, 0.5) {
