@@ -266,11 +266,10 @@ impl Renderer {
             emptycond: emptycond_key(&cfg.date, &rec.room_name, robot_state),
             ..RecordingInfo::default()
         };
-        let person_audio = match (rec.kind, person.as_ref()) {
-            (RecordingKind::Person { .. }, Some(walk)) => {
-                self.person(ctx, rec, &scene, walk, &mut info, &mut rng)?
-            }
-            _ => vec![vec![0.0f32; frames]; n_mics],
+        // `place` gives a walk to person recordings only; `person` is silent for other kinds.
+        let person_audio = match person.as_ref() {
+            Some(walk) => self.person(ctx, rec, &scene, walk, &mut info, &mut rng)?,
+            None => vec![vec![0.0f32; frames]; n_mics],
         };
 
         // --- room noise, the robot's own noise -------------------------------------------

@@ -19,6 +19,7 @@ use sneak_sim::{RirSet, RirWorkspace, Source, compute_rir_into};
 impl Renderer {
     /// The person's audio (one channel per mic, the recording's length) at its drawn PNR; fills
     /// `info`'s footsteps, PNR, participant, floor and shoe. `rng` is the recording's stream.
+    /// Silence (zeros) for a recording that is not a person's.
     pub(super) fn person(
         &self,
         ctx: &RoomContext,
