@@ -219,14 +219,36 @@ impl Default for OptimConfig {
     }
 }
 
-/// Fine-tuning options (used by `finetune`).
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Default)]
+/// Fine-tuning options (used by `finetune`; ignored without `init`).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(default, deny_unknown_fields)]
 pub struct FinetuneConfig {
     /// The run folder whose final weights initialise the model.
     pub init: Option<PathBuf>,
     /// Freeze the shared per-mic encoder (and the back-sub CNN).
     pub freeze_encoder: bool,
+    /// Rehearsal: the share of fine-tuning batches drawn from the pretraining data, in
+    /// [0, 1) — so the network keeps what it learnt from many rooms while it adapts to few
+    /// (0.5: every second batch). Each epoch is one pass over the target's clips plus these.
+    pub rehearsal: f64,
+    /// The dataset rehearsal batches come from: by default the init run's own training data
+    /// (its `data.data_dir` without its held-out rooms). None found: rehearsal is off, with a note.
+    pub rehearsal_data: Option<PathBuf>,
+    /// Keep the init weights when fine-tuning ends with a higher loss on the target's
+    /// training clips than it started with (fine-tuning never ends worse than its init there).
+    pub keep_better: bool,
+}
+
+impl Default for FinetuneConfig {
+    fn default() -> Self {
+        FinetuneConfig {
+            init: None,
+            freeze_encoder: false,
+            rehearsal: 0.5,
+            rehearsal_data: None,
+            keep_better: true,
+        }
+    }
 }
 
 /// A whole experiment: the run's `config.json` holds one of these.
@@ -324,6 +346,14 @@ impl ExperimentConfig {
                 "optim.test_batch_size",
                 o.test_batch_size,
                 "must be >= 1",
+            ));
+        }
+        let r = self.finetune.rehearsal;
+        if !(0.0..1.0).contains(&r) {
+            return Err(Error::invalid(
+                "finetune.rehearsal",
+                r,
+                "must be in [0, 1) (the share of batches from the pretraining data)",
             ));
         }
         if !(o.lr > 0.0 && o.lr.is_finite()) {

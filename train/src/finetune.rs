@@ -1,16 +1,20 @@
 //! Fine-tuning a pretrained run on (recorded) data: the training loop of [`crate::training`],
-//! initialised from another run's weights, optionally with a frozen encoder, a lower learning
-//! rate and few epochs.
+//! initialised from another run's weights, with rehearsal batches from its pretraining data
+//! (`finetune.rehearsal`), the init kept when fine-tuning ends worse on the target's training
+//! clips (`finetune.keep_better`), optionally with a frozen encoder.
+//!
+//! The defaults — the init run's learning rate × [`LR_FACTOR`] and its epochs, every second
+//! batch a rehearsal one — were chosen by the sim-to-real study (docs/sim2real.md): with lr ÷ 10
+//! and 10 epochs a recipe run barely moved on a target of a few minutes, and training on the
+//! target alone did better.
 
 use crate::config::ExperimentConfig;
 use crate::error::{Error, Result};
 use crate::training::{self, RunSummary, TrainOptions};
 use std::path::Path;
 
-/// Defaults applied by [`finetune`] when the caller leaves them: lr ÷ 10 and 10 epochs.
-pub const LR_FACTOR: f64 = 0.1;
-/// Default fine-tuning epochs.
-pub const EPOCHS: usize = 10;
+/// The fine-tuning learning rate when the caller leaves it: the init run's × this.
+pub const LR_FACTOR: f64 = 0.5;
 
 /// How to fine-tune, beyond the config.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -22,19 +26,19 @@ pub struct FinetuneOptions {
     /// The caller chose `cfg.optim.lr`: keep it. Otherwise it is the init run's lr ×
     /// [`LR_FACTOR`].
     pub lr_given: bool,
-    /// The caller chose `cfg.optim.epochs`: keep it. Otherwise it is [`EPOCHS`].
+    /// The caller chose `cfg.optim.epochs`: keep it. Otherwise it is the init run's.
     pub epochs_given: bool,
 }
 
 /// Fine-tunes `init` (a run folder) with `cfg` (whose `out` is the new run). Network settings
 /// come from the init run; data, schedule and losses from `cfg`, with the fine-tuning
-/// defaults ([`LR_FACTOR`], [`EPOCHS`]) for what `opts` says the caller left.
+/// defaults ([`LR_FACTOR`], the init's epochs) for what `opts` says the caller left.
 pub fn finetune(cfg: &ExperimentConfig, init: &Path, opts: &FinetuneOptions) -> Result<RunSummary> {
     let src = ExperimentConfig::load(&init.join("config.json")).map_err(|e| {
-        if opts.lr_given {
+        if opts.lr_given && opts.epochs_given {
             e
         } else {
-            // The init run's lr is needed for the default: say which run could not be read.
+            // The init run's lr and epochs are the defaults: say which run could not be read.
             Error::InitRun {
                 init: init.to_path_buf(),
                 source: Box::new(e),
@@ -46,10 +50,17 @@ pub fn finetune(cfg: &ExperimentConfig, init: &Path, opts: &FinetuneOptions) -> 
         c.optim.lr = src.optim.lr * LR_FACTOR;
     }
     if !opts.epochs_given {
-        c.optim.epochs = EPOCHS;
+        c.optim.epochs = src.optim.epochs;
     }
     c.model = src.model.clone();
     c.features = src.features.clone();
+    // A recorded dataset has no meta/layout.json: the run keeps the rig it was trained for.
+    if c.data.layout.is_none() && crate::layout::Layout::find(&c.data.data_dir, None)?.is_none() {
+        let own = init.join("layout.json");
+        if own.is_file() {
+            c.data.layout = Some(own);
+        }
+    }
     c.finetune.init = Some(init.to_path_buf());
     c.finetune.freeze_encoder = opts.freeze_encoder;
     training::train(

@@ -16,8 +16,18 @@ pub const EMPTY_MIX: Tag = Tag::new("train/empty-mix");
 pub const SYMMETRY: Tag = Tag::new("train/symmetry");
 /// The uniform-guess baseline's draw for one clip. Path `[clip]`.
 pub const CHANCE: Tag = Tag::new("train/chance");
+/// The order of one fine-tuning epoch's rehearsal batches (pretraining clips). Path `[epoch]`.
+pub const REHEARSAL: Tag = Tag::new("train/rehearsal");
 /// The synthetic fixture dataset (`sneak-train fixture`). Path `[]`.
 pub const FIXTURE: Tag = Tag::new("train/fixture");
 
 /// Every tag of this crate (checked for clashes across the workspace).
-pub const TAGS: &[Tag] = &[EPOCH_ORDER, AUGMENT, EMPTY_MIX, SYMMETRY, CHANCE, FIXTURE];
+pub const TAGS: &[Tag] = &[
+    EPOCH_ORDER,
+    AUGMENT,
+    EMPTY_MIX,
+    SYMMETRY,
+    CHANCE,
+    FIXTURE,
+    REHEARSAL,
+];

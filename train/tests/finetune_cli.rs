@@ -1,6 +1,8 @@
 //! `sneak-train finetune` without `--config` keeps the init run's own settings (data, loss),
-//! takes its data folder and held-out rooms from the flags, and applies the fine-tuning lr
-//! default (÷ 10); with `--config` the file's settings are the base.
+//! takes its data folder and held-out rooms from the flags, and applies the fine-tuning
+//! defaults (the init's lr × 0.5 and its epochs); with `--config` the file's settings are the
+//! base. On a target without `meta/layout.json` (as a recorded dataset) it takes the init run's
+//! rig, and at its defaults the fine-tuned model beats its init on the target's held-out room.
 
 use sneak_train::config::ExperimentConfig;
 use sneak_train::fixture::{FixtureConfig, write_fixture};
@@ -85,7 +87,8 @@ fn finetune_inherits_the_init_runs_settings_unless_given_a_config() {
     assert_eq!(f.loss, p.loss, "the recipe's loss is kept");
     assert_eq!(f.data.subsample, 1);
     assert_eq!(f.data.test_rooms, vec!["room-b".to_string()]);
-    assert!((f.optim.lr - 2e-4).abs() < 1e-12, "lr {}", f.optim.lr);
+    assert!((f.optim.lr - 1e-3).abs() < 1e-12, "lr {}", f.optim.lr);
+    assert_eq!(f.optim.epochs, p.optim.epochs, "the init run's epochs");
     assert_eq!(f.optim.batch_size, 4);
 
     // A config file replaces the init run's settings: an empty one gives the defaults.
@@ -111,4 +114,62 @@ fn finetune_inherits_the_init_runs_settings_unless_given_a_config() {
     a.extend(common);
     sneak_train(&a);
     assert_eq!(config(&plain).loss, ExperimentConfig::default().loss);
+}
+
+#[test]
+fn finetuning_a_target_without_a_layout_beats_its_init() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (source, target) = (tmp.path().join("source"), tmp.path().join("target"));
+    let fixture = |rooms: &[&str], seed| FixtureConfig {
+        rooms: rooms.iter().map(|r| r.to_string()).collect(),
+        per_bucket: 6,
+        empty_per_robot: 4,
+        seed,
+        ..Default::default()
+    };
+    write_fixture(&source, &fixture(&["room-a", "room-b", "room-c"], 7)).unwrap();
+    write_fixture(&target, &fixture(&["tgt-a", "tgt-b", "tgt-c"], 11)).unwrap();
+    // A recorded dataset has no layout file: the rig comes from the init run.
+    std::fs::remove_file(target.join("meta").join("layout.json")).unwrap();
+    let recipe = tmp.path().join("recipe.toml");
+    std::fs::write(
+        &recipe,
+        "[data]\nsubsample = 1\nempty_aug = false\nsymmetry_aug = true\n\
+         [features]\nkind = \"gcc-phat\"\n[model]\nkind = \"compact\"\ncompact_width = 32\n\
+         [loss]\nangle = \"vector\"\nreg_w = 1.0\n\
+         [optim]\nlr = 1e-3\nbatch_size = 8\nepochs = 3\nlr_schedule = \"cosine\"\n",
+    )
+    .unwrap();
+    let (pre, ft) = (tmp.path().join("pre"), tmp.path().join("ft"));
+    let q = ["--no-epoch-eval", "--quiet", "--seed", "1"];
+    let mut a = vec!["pretrain", "--config", recipe.to_str().unwrap()];
+    a.extend(["--data", source.to_str().unwrap(), "--test-room", "room-c"]);
+    a.extend(["--out", pre.to_str().unwrap()]);
+    a.extend(q);
+    sneak_train(&a);
+    // Fine-tuning at its defaults (no lr, epochs or rehearsal flags).
+    let mut a = vec!["finetune", "--init", pre.to_str().unwrap()];
+    a.extend(["--data", target.to_str().unwrap(), "--test-room", "tgt-c"]);
+    a.extend(["--out", ft.to_str().unwrap()]);
+    a.extend(q);
+    sneak_train(&a);
+    let layout = |run: &Path| std::fs::read_to_string(run.join("layout.json")).unwrap();
+    assert_eq!(layout(&ft), layout(&pre), "the fine-tuned run keeps the init's rig");
+    let c = config(&ft);
+    assert_eq!(c.finetune.rehearsal, 0.5);
+    assert!(c.finetune.keep_better);
+    let on_target = |run: &Path| {
+        let d = sneak_train::config::DataConfig {
+            data_dir: target.clone(),
+            test_rooms: vec!["tgt-c".into()],
+            ..Default::default()
+        };
+        let r = sneak_train::eval::evaluate(run, &d, 16, false).unwrap();
+        r.overall.mae_deg.unwrap()
+    };
+    let (init_mae, ft_mae) = (on_target(&pre), on_target(&ft));
+    assert!(
+        ft_mae < init_mae,
+        "fine-tuned {ft_mae:.1} deg vs its init {init_mae:.1} deg on the target's held-out room"
+    );
 }

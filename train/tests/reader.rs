@@ -216,3 +216,42 @@ fn non_finite_labels_are_refused_naming_row_column_and_value() {
     assert_eq!(clips[1].depth, -1.0);
     assert_eq!(clips[1].theta, 0.0);
 }
+
+/// The original treats the take and clip-index fields as text: a recorded dataset whose takes
+/// are `t0`, `t1`, … (and unpadded or lettered indices) reads, splits and prepares as before.
+#[test]
+fn non_numeric_take_and_index_fields_are_read_as_text() {
+    let (dir, cfg) = fixture();
+    let csv_path = dir.path().join("data.csv");
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    let mut renamed = String::new();
+    for (i, line) in text.lines().enumerate() {
+        if i == 0 {
+            renamed.push_str(line);
+            renamed.push('\n');
+            continue;
+        }
+        let (path, rest) = line.split_once(',').unwrap();
+        let mut f: Vec<String> = path.split('_').map(str::to_string).collect();
+        let n = f.len();
+        f[n - 2] = format!("t{}", f[n - 2]);
+        f[n - 1] = format!("{}b", f[n - 1]);
+        let new = f.join("_");
+        std::fs::rename(dir.path().join(path), dir.path().join(&new)).unwrap();
+        renamed.push_str(&format!("{new},{rest}\n"));
+    }
+    std::fs::write(&csv_path, renamed).unwrap();
+    let rows = data::read_csv(&cfg.data_dir, cfg.depth_threshold).unwrap();
+    assert_eq!(rows.len(), 3 * 2 * (12 + 2 + 3));
+    assert!(rows.iter().all(|c| c.meta.take.as_str().starts_with('t')));
+    assert!(rows.iter().all(|c| c.meta.take.value().is_none()));
+    let (train, test) = data::split(rows, &cfg).unwrap();
+    assert!(!test.clips.is_empty() && test.clips.iter().all(|c| c.meta.room == "room-b"));
+    let layout = sneak_train::layout::Layout::find(&cfg.data_dir, None)
+        .unwrap()
+        .map(|(l, _)| l);
+    let feat = Featurizer::new(&Default::default(), 4, layout.as_ref()).unwrap();
+    let set = ClipSet::new(&cfg, train.clips, &feat, Vec::new(), false).unwrap();
+    let item = set.item(0, None, &mut Stft::new()).unwrap();
+    assert_eq!(item.spec.len(), set.shape.len());
+}

@@ -51,7 +51,7 @@ pub use empty_aug::{EMPTY_AUG_CSV_HEADER, EmptyAugRow, read_empty_aug_csv};
 pub use error::{FormatError, Result};
 pub use label::{PANORAMA_WIDTH_PX, centerpoint_x, robot_frame_azimuth};
 pub use layout::{LayoutFile, LayoutMic};
-pub use name::{ClipName, NameError, check_name_field};
+pub use name::{ClipName, NameError, NameIndex, check_name_field};
 pub use sample::SampleFormat;
 pub use table::Float;
 pub use wav::{Audio, WavInfo, read_wav, read_wav_range, wav_info, write_wav};

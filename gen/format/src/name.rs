@@ -1,11 +1,71 @@
 //! Clip folder names: `date_room_participant_style_robot_take_idx` (7 fields) for people,
 //! `date_room_empty_robot_take_idx` (6 fields) for empty rooms ([`ClipName`]). The original
 //! code splits them on `_`, so no field may contain one; rooms use hyphens
-//! ([`check_name_field`]).
+//! ([`check_name_field`]). The take and the clip index are [`NameIndex`]es: text, as the
+//! original treats them, ordered by their number where they are one.
 
 use crate::class::{Movement, RobotState, Style};
+use std::cmp::Ordering;
 use std::fmt;
 use std::str::FromStr;
+
+/// The take or clip-index field of a clip name. The original code never interprets these
+/// fields (it splits the name on `_` and keeps the parts as text), so neither does the reader:
+/// any non-empty text is accepted (`t0`, `0013`, `12b`) and written back unchanged.
+/// Ordering follows the number where both fields are whole numbers (`2` < `10`), the text
+/// otherwise (numbers before text), so recorded takes sort as they were recorded.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct NameIndex {
+    text: String,
+}
+
+impl NameIndex {
+    /// The field as `n` without padding (`2`).
+    pub fn number(n: u32) -> NameIndex {
+        NameIndex { text: n.to_string() }
+    }
+    /// The field as `n` zero-padded to `width` digits (`0013`), as sneak-gen writes indices.
+    pub fn padded(n: u32, width: usize) -> NameIndex {
+        NameIndex {
+            text: format!("{n:0width$}"),
+        }
+    }
+    /// The field as written.
+    pub fn as_str(&self) -> &str {
+        &self.text
+    }
+    /// Its value when the field is a whole number (padded or not), else `None`.
+    pub fn value(&self) -> Option<u64> {
+        if self.text.bytes().all(|b| b.is_ascii_digit()) {
+            self.text.parse().ok()
+        } else {
+            None
+        }
+    }
+}
+
+impl fmt::Display for NameIndex {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.text)
+    }
+}
+
+impl Ord for NameIndex {
+    fn cmp(&self, other: &Self) -> Ordering {
+        match (self.value(), other.value()) {
+            (Some(a), Some(b)) => a.cmp(&b).then_with(|| self.text.cmp(&other.text)),
+            (Some(_), None) => Ordering::Less,
+            (None, Some(_)) => Ordering::Greater,
+            (None, None) => self.text.cmp(&other.text),
+        }
+    }
+}
+
+impl PartialOrd for NameIndex {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
 
 /// A clip folder name that does not parse, or a name field the layout forbids.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -19,9 +79,9 @@ pub struct NameError {
 
 /// The parts of a clip folder name.
 ///
-/// [`Display`](fmt::Display) writes the name as sneak-gen does (the index zero-padded to 4
-/// digits); [`FromStr`] reads any Robot-Kidnapper-layout name (padded or not, a trailing `/`
-/// ignored). A recorded name may not be padded: keep the `path` string to find its folder.
+/// [`Display`](fmt::Display) writes the fields as they are held (sneak-gen pads the index to 4
+/// digits, [`NameIndex::padded`]); [`FromStr`] reads any Robot-Kidnapper-layout name (a
+/// trailing `/` ignored), so a parsed name writes back the same text.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ClipName {
     /// Recording date field (digits, no underscores).
@@ -32,10 +92,11 @@ pub struct ClipName {
     pub person: Option<(String, Style)>,
     /// Robot state.
     pub robot: RobotState,
-    /// Take number within (room, participant, style, robot).
-    pub take: u32,
-    /// Clip index on the 4 Hz grid within the take.
-    pub idx: u32,
+    /// Take within (room, participant, style, robot): a number in sneak's data, any text in a
+    /// recorded dataset.
+    pub take: NameIndex,
+    /// Clip index on the 4 Hz grid within the take (text as well, see [`NameIndex`]).
+    pub idx: NameIndex,
 }
 
 impl ClipName {
@@ -62,12 +123,12 @@ impl fmt::Display for ClipName {
         match &self.person {
             Some((who, style)) => write!(
                 f,
-                "{}_{}_{}_{}_{}_{}_{:04}",
+                "{}_{}_{}_{}_{}_{}_{}",
                 self.date, self.room, who, style, self.robot, self.take, self.idx
             ),
             None => write!(
                 f,
-                "{}_{}_empty_{}_{}_{:04}",
+                "{}_{}_empty_{}_{}_{}",
                 self.date, self.room, self.robot, self.take, self.idx
             ),
         }
@@ -99,10 +160,8 @@ impl FromStr for ClipName {
                 ))
             })
         };
-        let number = |what: &str, x: &str| {
-            x.parse::<u32>()
-                .map_err(|_| bad(format!("{what} field {x:?} is not a whole number")))
-        };
+        // Take and index stay text (the original never reads them as numbers).
+        let index = |x: &str| NameIndex { text: x.into() };
         let person = if f.len() == 7 {
             let style = Style::ALL
                 .into_iter()
@@ -128,8 +187,8 @@ impl FromStr for ClipName {
             room: f[1].into(),
             person,
             robot: robot(f[k])?,
-            take: number("take", f[k + 1])?,
-            idx: number("index", f[k + 2])?,
+            take: index(f[k + 1]),
+            idx: index(f[k + 2]),
         })
     }
 }
@@ -157,8 +216,8 @@ mod tests {
             room: "synth-03".into(),
             person: Some(("p07".into(), Style::Sneaky)),
             robot: RobotState::Dynamic,
-            take: 2,
-            idx: 13,
+            take: NameIndex::number(2),
+            idx: NameIndex::padded(13, 4),
         };
         let s = n.to_string();
         assert_eq!(s, "20240101_synth-03_p07_sneaky_dynamic_2_0013");
@@ -183,7 +242,7 @@ mod tests {
         assert_eq!(p.room, "cherry-320");
         assert_eq!(p.movement(), Movement::Sneaky);
         assert_eq!(p.robot, RobotState::Dynamic);
-        assert_eq!((p.take, p.idx), (2, 117));
+        assert_eq!((p.take.value(), p.idx.value()), (Some(2), Some(117)));
         let e: ClipName = "20230101_howey-l4_empty_static_1_5/".parse().unwrap();
         assert_eq!(e.movement(), Movement::Empty);
         assert_eq!(e.bucket(), "empty_static");
@@ -192,11 +251,36 @@ mod tests {
             ("d_r_p_jog_static_1_2", "jog"),
             ("d_r_p_loud_parked_1_2", "parked"),
             ("d_r_full_static_1_2", "full"),
-            ("d_r_empty_static_x_2", "take"),
             ("d__empty_static_1_2", "empty"),
         ] {
             let e = bad.parse::<ClipName>().unwrap_err().to_string();
             assert!(e.contains(bad) && e.contains(why), "{e}");
         }
+    }
+
+    #[test]
+    fn take_and_index_are_text_as_the_original_reads_them() {
+        // The original splits on `_` and never parses these two fields: neither may we refuse them.
+        for name in [
+            "20230101_cherry-320_p01_sneaky_dynamic_t0_117",
+            "20230101_cherry-320_p01_sneaky_dynamic_2_0117b",
+            "20230101_howey-l4_empty_static_take-A_x",
+        ] {
+            let n: ClipName = name.parse().unwrap();
+            assert_eq!(n.to_string(), name, "a parsed name writes back unchanged");
+        }
+        let n: ClipName = "d_r_p_loud_static_t0_5".parse().unwrap();
+        assert_eq!((n.take.as_str(), n.take.value()), ("t0", None));
+        assert_eq!(n.idx.value(), Some(5));
+        // Numbers order by value (padded or not), before text; text orders as text.
+        let mut v: Vec<NameIndex> = ["10", "t1", "2", "0003", "a", "1"]
+            .iter()
+            .map(|t| NameIndex { text: t.to_string() })
+            .collect();
+        v.sort();
+        let got: Vec<&str> = v.iter().map(|x| x.as_str()).collect();
+        assert_eq!(got, ["1", "2", "0003", "10", "a", "t1"]);
+        assert_eq!(NameIndex::padded(7, 4).to_string(), "0007");
+        assert_eq!(NameIndex::padded(7, 4).value(), Some(7));
     }
 }

@@ -25,6 +25,7 @@ mod radiate;
 use crate::config::{FS_HZ, GenConfig};
 use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, TrackPoint};
 use crate::dataset::{ClipLabel, ClipName, centerpoint_x, robot_frame_azimuth};
+use sneak_format::NameIndex;
 use crate::error::{GenError, Result};
 use crate::noise::{AmbientNoise, EgoNoise, NoiseBank, PointSource, PoweredNoise, draw_sources};
 use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind, emptycond_key};
@@ -346,8 +347,8 @@ impl Renderer {
                     room: rec.room_name.clone(),
                     person: person.clone(),
                     robot,
-                    take: rec.take,
-                    idx: k as u32,
+                    take: NameIndex::number(rec.take),
+                    idx: NameIndex::padded(k as u32, 4),
                 }
                 .to_string();
                 let footsteps = info

@@ -1,5 +1,5 @@
 //! `sneak-train finetune`: continue training a run on other data. The fine-tuning defaults
-//! (lr ÷ 10, 10 epochs unless given) are the library's ([`sneak_train::finetune`]).
+//! (the init run's lr × 0.5 and epochs, rehearsal, keep-better) are the library's ([`sneak_train::finetune`]).
 
 use super::train_args::{TrainArgs, print_summary};
 use anyhow::{Context, Result};
@@ -15,6 +15,16 @@ pub struct Args {
     /// Freeze the shared per-mic encoder and the back-sub branch.
     #[arg(long)]
     pub freeze_encoder: bool,
+    /// Share of batches drawn from the pretraining data, in [0, 1) (0: none) [default: 0.5].
+    #[arg(long, value_name = "SHARE")]
+    pub rehearsal: Option<f64>,
+    /// Dataset the rehearsal batches come from [default: the init run's training data].
+    #[arg(long, value_name = "DIR")]
+    pub rehearsal_data: Option<PathBuf>,
+    /// Keep the fine-tuned weights even when their loss on the training clips is higher than
+    /// the init's (by default the init is kept then).
+    #[arg(long)]
+    pub keep_last: bool,
     #[command(flatten)]
     pub train: TrainArgs,
 }
@@ -30,7 +40,16 @@ pub fn run(a: Args) -> Result<()> {
     base.data.test_rooms.clear();
     // Fine-tuning reads a dataset folder, even after a streamed pretraining run.
     base.generate = None;
-    let c = a.train.checked(a.train.config_over(base)?)?;
+    let mut c = a.train.checked(a.train.config_over(base)?)?;
+    if let Some(r) = a.rehearsal {
+        c.finetune.rehearsal = r;
+    }
+    if a.rehearsal_data.is_some() {
+        c.finetune.rehearsal_data = a.rehearsal_data.clone();
+    }
+    if a.keep_last {
+        c.finetune.keep_better = false;
+    }
     let opts = FinetuneOptions {
         freeze_encoder: a.freeze_encoder,
         resume: a.train.resume,

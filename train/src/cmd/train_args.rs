@@ -31,6 +31,10 @@ pub struct TrainArgs {
     /// Empty-room folder (default DIR/empty).
     #[arg(long, value_name = "DIR")]
     pub empty_dir: Option<PathBuf>,
+    /// Mic layout file (JSON/TOML) [default: DIR/meta/layout.json; `finetune`: else the init
+    /// run's layout.json].
+    #[arg(long, value_name = "FILE")]
+    pub layout: Option<PathBuf>,
     /// Held-out room(s) (the `room` field of `path`).
     #[arg(long = "test-room", num_args = 1.., value_name = "ROOM")]
     pub test_rooms: Vec<String>,
@@ -108,6 +112,9 @@ impl TrainArgs {
         }
         if self.empty_dir.is_some() {
             c.data.empty_dir = self.empty_dir.clone();
+        }
+        if self.layout.is_some() {
+            c.data.layout = self.layout.clone();
         }
         if !self.test_rooms.is_empty() {
             c.data.test_rooms = self.test_rooms.clone();

@@ -24,6 +24,23 @@ pub(super) struct Epochs<'a> {
     pub pos_weight: f32,
     /// Draw a progress bar (stderr is a terminal and progress is wanted).
     pub tty: bool,
+    /// Fine-tuning's rehearsal: pretraining clips and the share of batches drawn from them.
+    pub rehearsal: Option<(Arc<ClipSet>, f64)>,
+}
+
+/// Rehearsal batches to interleave with `n_target` target batches so that they make up the
+/// share `r` of all batches.
+fn rehearsal_batches(n_target: usize, r: f64) -> usize {
+    if r <= 0.0 {
+        0
+    } else {
+        (n_target as f64 * r / (1.0 - r)).round() as usize
+    }
+}
+
+/// Whether step `s` of `total` is a rehearsal one: `n_extra` of them spread evenly.
+fn is_rehearsal_step(s: usize, total: usize, n_extra: usize) -> bool {
+    (s + 1) * n_extra / total > s * n_extra / total
 }
 
 impl Epochs<'_> {
@@ -49,14 +66,23 @@ impl Epochs<'_> {
             augment,
             o.max_steps_per_epoch,
         );
-        let n_batches = loader.n_batches;
-        if n_batches == 0 {
+        let n_target = loader.n_batches;
+        if n_target == 0 {
             return Err(Error::Empty(format!(
                 "{} training clips give no full batch of {} (drop_last); lower optim.batch_size",
                 train_set.len(),
                 o.batch_size
             )));
         }
+        let mut rehearsal = self.rehearsal.as_ref().map(|(set, r)| {
+            let n = rehearsal_batches(n_target, *r).min(set.len() / o.batch_size.max(1));
+            let seed = sneak_seed::derive(o.seed, crate::seeds::REHEARSAL, &[]);
+            let order = data::epoch_order(set.len(), seed, epoch, true);
+            Loader::new(set.clone(), order, o.batch_size, true, Some((seed, epoch)), Some(n))
+        });
+        let n_extra = rehearsal.as_ref().map_or(0, |l| l.n_batches);
+        let n_batches = n_target + n_extra;
+        let mut loader = loader;
         let bar = crate::progress::bar(
             n_batches,
             self.tty,
@@ -68,8 +94,15 @@ impl Epochs<'_> {
             (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
         let mut wait = 0.0f64;
         let mut tw = Instant::now();
-        for (b, hb) in loader.enumerate() {
-            let mut hb = hb?;
+        for b in 0..n_batches {
+            let from_rehearsal = is_rehearsal_step(b, n_batches, n_extra);
+            let next = match (&mut rehearsal, from_rehearsal) {
+                (Some(r), true) => r.next(),
+                _ => loader.next(),
+            };
+            let mut hb = next.ok_or_else(|| {
+                Error::Empty(format!("the batch loader ended early at step {}", b + 1))
+            })??;
             wait += tw.elapsed().as_secs_f64();
             let (x, e) = eval::batch_tensors(&mut hb, device);
             let t = |v: &Vec<f32>| Tensor::<1>::from_floats(v.as_slice(), device);
@@ -90,19 +123,22 @@ impl Epochs<'_> {
                     state.steps + 1
                 )));
             }
-            s_tot += total as f64;
-            s_ang += l.angle_px.clone().into_scalar::<f32>() as f64;
-            s_far += l.far.clone().into_scalar::<f32>() as f64;
-            s_pres += l.presence.clone().into_scalar::<f32>() as f64;
-            n += 1;
+            // The epoch's row reports the target's batches; rehearsal ones only train.
+            if !from_rehearsal {
+                s_tot += total as f64;
+                s_ang += l.angle_px.clone().into_scalar::<f32>() as f64;
+                s_far += l.far.clone().into_scalar::<f32>() as f64;
+                s_pres += l.presence.clone().into_scalar::<f32>() as f64;
+                n += 1;
+            }
             let grads = GradientsParams::from_grads(l.total.backward(), &net);
             let progress = (epoch as f64 + b as f64 / n_batches as f64) / o.epochs.max(1) as f64;
             net = optim.step(o.lr_schedule.rate(o.lr, progress), net, grads);
             state.steps += 1;
             bar.set_message(format!(
                 "loss {:.4} (angle {:.0} px)",
-                s_tot / n as f64,
-                s_ang / n as f64
+                s_tot / n.max(1) as f64,
+                s_ang / n.max(1) as f64
             ));
             bar.inc(1);
             tw = Instant::now();
@@ -121,8 +157,26 @@ impl Epochs<'_> {
             test_presence_acc: f64::NAN,
             seconds: secs,
             data_wait_s: wait,
-            samples_per_s: (n * o.batch_size) as f64 / secs,
+            samples_per_s: (n_batches * o.batch_size) as f64 / secs,
         };
         Ok((net, row))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rehearsal_batches_are_their_share_and_spread_evenly() {
+        assert_eq!(rehearsal_batches(10, 0.0), 0);
+        assert_eq!(rehearsal_batches(10, 0.5), 10);
+        assert_eq!(rehearsal_batches(9, 0.25), 3);
+        let (n_t, n_x) = (7, 7);
+        let steps: Vec<bool> = (0..n_t + n_x).map(|s| is_rehearsal_step(s, n_t + n_x, n_x)).collect();
+        assert_eq!(steps.iter().filter(|&&x| x).count(), n_x);
+        // Alternating at one half: never two rehearsal batches in a row.
+        assert!(steps.windows(2).all(|w| !(w[0] && w[1])), "{steps:?}");
+        assert!((0..5).all(|s| !is_rehearsal_step(s, 5, 0)));
     }
 }

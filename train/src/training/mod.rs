@@ -119,11 +119,15 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         test_rooms: test_rooms.clone(),
     };
     write_json(&out.join("net.json"), &meta)?;
+    let rehearsal = (opts.init.is_some())
+        .then(|| data.rehearsal.clone().map(|r| (r, cfg.finetune.rehearsal)))
+        .flatten();
     let epochs = epoch::Epochs {
         cfg,
         device: &device,
         pos_weight,
         tty,
+        rehearsal,
     };
     let eval_device = crate::backend::device();
     let o = &cfg.optim;
@@ -144,6 +148,12 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         )
     };
     let mut train_set = data.train.clone();
+    // Fine-tuning never ends worse than its init on the target's training clips: the init's
+    // loss there is the bar the final weights must clear (else the init is kept).
+    let guard = match (&opts.init, cfg.finetune.keep_better, state.epochs_done) {
+        (Some(_), true, 0) => Some((net.clone(), training_loss(&evaluate, &net, &data.train)?)),
+        _ => None,
+    };
     for epoch in state.epochs_done..o.epochs {
         train_set = data.side_for(epoch, first_epoch)?;
         let (trained, mut row) = epochs.run(&train_set, epoch, net, &mut optim, &mut state)?;
@@ -169,6 +179,18 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         plot::write_csv(&out.join("metrics.csv"), &state.history)?;
         plot::write_png(&out.join("curves.png"), &state.history)?;
     }
+    if let Some((init_net, init_loss)) = guard {
+        let final_loss = training_loss(&evaluate, &net, &data.train)?;
+        if final_loss > init_loss {
+            if !opts.quiet {
+                eprintln!(
+                    "note: fine-tuning ended with a higher loss on the training clips ({final_loss:.4}) \
+                     than its init ({init_loss:.4}): keeping the init weights (finetune.keep_better)"
+                );
+            }
+            net = init_net;
+        }
+    }
     save_net(&net, &out.join("model.bpk"))?;
     let test = match &test_set {
         Some(ts) => Some(write_eval(&out, evaluate(&run_name(&out), &net, ts)?)?),
@@ -187,6 +209,17 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     };
     write_json(&out.join("summary.json"), &summary)?;
     Ok(summary)
+}
+
+/// The loss of `net` on a training side, every clip as it is (no augmentation).
+fn training_loss(
+    evaluate: &impl Fn(&str, &Net, &Arc<ClipSet>) -> Result<EvalReport>,
+    net: &Net,
+    train: &Arc<ClipSet>,
+) -> Result<f64> {
+    let r = evaluate("train", net, train)?;
+    r.loss
+        .ok_or_else(|| Error::Empty("no loss on the training clips".into()))
 }
 
 /// The per-epoch progress line.

@@ -25,6 +25,9 @@ pub(super) struct Sets {
     pub train: Arc<ClipSet>,
     /// The held-out side (None when no room is held out), with its test-time symmetries.
     pub test: Option<Arc<ClipSet>>,
+    /// Fine-tuning's rehearsal clips (the pretraining data's training side, augmented), when
+    /// `finetune.rehearsal` > 0 and that data was found.
+    pub rehearsal: Option<Arc<ClipSet>>,
     /// The stream the later epochs' sides come from, when streaming.
     #[cfg(feature = "generate")]
     pub stream: Option<crate::stream::Stream>,
@@ -97,6 +100,7 @@ pub(super) fn prepare(
             ClipSet::new(&cfg.data, test_side.clips, &featurizer, Vec::new(), false)?.with_tta(tta),
         ))
     };
+    let rehearsal = rehearsal_side(cfg, &featurizer, &train.symmetries, mics)?;
     Ok(Sets {
         all_rooms,
         test_rooms: cfg.data.test_rooms.clone(),
@@ -105,6 +109,7 @@ pub(super) fn prepare(
         pos_weight,
         train,
         test,
+        rehearsal,
         #[cfg(feature = "generate")]
         stream: None,
     })
@@ -137,6 +142,7 @@ fn prepare_stream(
         pos_weight: cfg.loss.cls_pos_weight.unwrap_or(pw),
         train,
         test,
+        rehearsal: None,
         stream: Some(s.stream),
     })
 }
@@ -150,4 +156,64 @@ fn prepare_stream(_: &ExperimentConfig, _: &Path, _: usize, _: bool) -> Result<S
          sneak-gen); rebuild with `--features generate`, e.g. \
          `cargo install --path train --features generate`",
     ))
+}
+
+/// The rehearsal side of a fine-tuning run: the training rooms of the pretraining data
+/// (`finetune.rehearsal_data`, else the init run's `data.data_dir` less its held-out rooms),
+/// with this run's features and symmetries. `None` when rehearsal is off, or — with a note —
+/// when the init run's data is not there (a streamed or moved pretraining set).
+fn rehearsal_side(
+    cfg: &ExperimentConfig,
+    featurizer: &Featurizer,
+    symmetries: &[crate::symmetry::Symmetry],
+    mics: usize,
+) -> Result<Option<Arc<ClipSet>>> {
+    let f = &cfg.finetune;
+    let Some(init) = &f.init else {
+        return Ok(None);
+    };
+    if f.rehearsal <= 0.0 {
+        return Ok(None);
+    }
+    let src = ExperimentConfig::load(&init.join("config.json"))?;
+    let mut dcfg = cfg.data.clone();
+    let given = f.rehearsal_data.is_some();
+    dcfg.data_dir = f.rehearsal_data.clone().unwrap_or(src.data.data_dir.clone());
+    dcfg.empty_dir = if given { None } else { src.data.empty_dir.clone() };
+    dcfg.test_rooms = if given { Vec::new() } else { src.data.test_rooms.clone() };
+    // The pretraining data's own sampling (every clip of the recipe, not the target's).
+    dcfg.subsample = src.data.subsample;
+    dcfg.drop_still = src.data.drop_still;
+    if !dcfg.data_dir.join("data.csv").is_file() {
+        if given {
+            return Err(Error::invalid(
+                "finetune.rehearsal_data",
+                dcfg.data_dir.display(),
+                "has no data.csv",
+            ));
+        }
+        eprintln!(
+            "note: rehearsal is off: the init run's training data ({}) is not there; pass \
+             --rehearsal-data DIR (e.g. the same sneak-gen preset, regenerated) or --rehearsal 0",
+            dcfg.data_dir.display()
+        );
+        return Ok(None);
+    }
+    let rows = data::read_csv(&dcfg.data_dir, dcfg.depth_threshold)?;
+    let (side, _) = data::split(rows, &dcfg)?;
+    let src_mics = data::dataset_mics(&dcfg.data_dir, &side.clips)?;
+    if src_mics != mics {
+        return Err(Error::invalid(
+            "finetune.rehearsal_data",
+            dcfg.data_dir.display(),
+            &format!("has {src_mics}-channel recordings, the fine-tuning data {mics}"),
+        ));
+    }
+    Ok(Some(Arc::new(ClipSet::new(
+        &dcfg,
+        side.clips,
+        featurizer,
+        symmetries.to_vec(),
+        true,
+    )?)))
 }
