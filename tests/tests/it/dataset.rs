@@ -1,5 +1,5 @@
-//! Issue 4: a generated dataset is in the Robot Kidnapper layout, its labels follow from its
-//! geometry, and it is the same bytes at 1 and 2 threads, sharded and merged, or killed and resumed.
+//! A generated dataset is in the Robot Kidnapper layout, its labels follow from its geometry,
+//! and it is the same bytes at 1 and 2 threads, sharded and merged, or killed and resumed.
 
 use sneak_gen::generate::{GenerateOptions, generate, merge};
 use sneak_tests::{assert_same_tree, opts, tiny_config};

@@ -1,7 +1,6 @@
 //! Physics checks: delay, 1/r law, directivity, reciprocity, absorption, decay, RT60 tools.
 
-mod common;
-use common::*;
+use crate::common::*;
 use sneak_sim::prelude::*;
 use sneak_sim::rt60;
 use std::f64::consts::PI;

@@ -1,7 +1,6 @@
 //! Results are bit-identical whatever the rayon thread count.
 
-mod common;
-use common::*;
+use crate::common::*;
 use sneak_sim::prelude::*;
 
 fn pool(n: usize) -> rayon::ThreadPool {

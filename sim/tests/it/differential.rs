@@ -2,8 +2,7 @@
 //! (`tests/fixtures/rirs`). Criteria, per mic: normalised cross-correlation ≥ 0.998,
 //! least-squares amplitude ratio within 1 %, direct-path peak at the same sample.
 
-mod common;
-use common::*;
+use crate::common::*;
 use sneak_sim::prelude::*;
 
 struct Case {

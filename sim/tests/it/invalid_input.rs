@@ -1,7 +1,6 @@
 //! Bad input returns a typed error naming the field and value, never a panic.
 
-mod common;
-use common::*;
+use crate::common::*;
 use proptest::prelude::*;
 use sneak_sim::prelude::*;
 use sneak_sim::{DEFAULT_WORK_BUDGET, RirCost};

@@ -1,11 +1,11 @@
-//! Issue 11: generated rooms have the recorded dataset's label statistics — people all around
+//! Generated rooms have the recorded dataset's label statistics — people all around
 //! the robot in every room, at a median distance of about 1.7 m (Yang et al. 2024, Fig. 3b).
 //!
 //! Short default-config datasets of 4 rooms for seeds 1–3 (scenes depend only on seed and room
 //! index; 0.5 min of person recordings per room, every style and robot state): every room's
 //! person-clip azimuths must fall in all four quadrants, and the person-clip depth median over
 //! the 12 rooms must lie in [1.5, 1.9] m (one 4-room draw alone moves ±0.2 m with the seed,
-//! see docs/realism.md). With the pre-issue placement (one robot
+//! see docs/realism.md). With the earlier placement (one robot
 //! pose per room, waypoints anywhere on the floor) the same check fails: the depth median
 //! comes out far above 1.9 m, which the second test shows.
 

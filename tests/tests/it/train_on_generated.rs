@@ -1,4 +1,4 @@
-//! Issue 5, end to end on generated data: the trainer reads a dataset written by `sneak-gen`,
+//! End to end on generated data: the trainer reads a dataset written by `sneak-gen`,
 //! fits it (training loss and angle error fall), and evaluates the held-out room in every
 //! bucket.
 //!

@@ -1,7 +1,6 @@
 //! Occluders: a mic behind a box hears a weaker direct path; one in the open does not.
 
-mod common;
-use common::*;
+use crate::common::*;
 use sneak_sim::prelude::*;
 
 fn setup() -> (Room, Source, [Mic; 2]) {

@@ -1,19 +1,17 @@
-//! Issue 12: the transfer recipe (`train/configs/transfer.toml`: GCC-PHAT features, the
-//! `compact` network, layout-symmetry augmentation) trained on three generated rooms localises
-//! people in a fourth it never saw, far better than chance, for three data seeds; and a run
-//! that symmetrizes its predictions is equivariant: permuting a clip's channels by a layout
-//! symmetry turns the predicted angle by the symmetry's angle.
+//! The transfer recipe (`train/configs/transfer.toml`: GCC-PHAT features, the `compact` network,
+//! layout-symmetry augmentation), trained on the other generated rooms, localises people in a
+//! room it never saw, for each of three data seeds: on quiet rooms below 50° (chance 90°), on
+//! default (realistic) rooms below 60° and below SRP-PHAT on the same room; and a run that
+//! symmetrizes its predictions is equivariant: permuting a clip's channels by a layout symmetry
+//! turns the predicted angle by the symmetry's angle.
 //!
-//! What this does **not** show (measured, docs/transfer.md): that the recipe beats SRP-PHAT.
-//! On these quiet rooms SRP-PHAT is strong (16.6–25.6°) and three training rooms are few; the
-//! recipe scored 18.3° (seed 1, below SRP-PHAT's 25.6°) and 36.2° (seed 2, above its 16.6°), so
-//! the issue's "below SRP-PHAT for 3 seeds" is printed here, not asserted. Nor transfer on the
-//! default (realistic) rooms. Their robot fans and
+//! The quiet rooms keep the default geometry, materials, walks and labels but turn the room and
+//! robot noise far down, so they check that the recipe learns the direction cue at all and
+//! transfers it across rooms. There SRP-PHAT is strong and three training rooms are few, so the
+//! comparison with SRP-PHAT is printed, not asserted. The default rooms' robot fans and
 //! directional room sources make them as hard as the recordings for the classical methods
-//! (docs/realism.md), and at this budget the recipe does not beat them there either
-//! (docs/transfer.md). The rooms here keep the default geometry, materials, walks and labels
-//! but turn the room and robot noise far down, so the test checks that the recipe learns the
-//! direction cue at all and transfers it across rooms, within the CI budget.
+//! (docs/realism.md); there the recipe is asserted below SRP-PHAT. Measured figures:
+//! docs/transfer.md.
 
 use sneak_gen::config::GenConfig;
 use sneak_gen::generate::generate;

@@ -1,4 +1,4 @@
-//! Issue 14: rooms streamed from the generator are the clips `sneak-gen generate` writes,
+//! Rooms streamed from the generator are the clips `sneak-gen generate` writes,
 //! sample for sample; the compact form holds the same samples in under 30 % of the bytes and
 //! trains from the same features; and a fixed streamed pool trains exactly as its written
 //! dataset does (same losses, same weights).

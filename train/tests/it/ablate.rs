@@ -1,6 +1,5 @@
 //! End-to-end `sneak-train ablate` on a tiny budget: two layouts (a preset and a custom layout
 //! file), paired datasets, one short training run each, baselines, and the three outputs.
-#![cfg(feature = "ablate")]
 
 use std::path::Path;
 use std::process::Command;

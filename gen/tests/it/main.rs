@@ -1,0 +1,7 @@
+//! sneak-gen's integration tests, one test binary (one link of the crate and its dependencies).
+
+mod bad_input;
+mod closed_pipe;
+mod exit_status;
+mod footsteps_reproduce;
+mod rir_cli;

@@ -1,0 +1,9 @@
+//! sneak-sim's integration tests, one test binary (one link of the crate and its dependencies).
+
+mod common;
+mod determinism;
+mod differential;
+mod invalid_input;
+mod occluder;
+mod physics;
+mod render;
