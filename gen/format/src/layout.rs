@@ -8,7 +8,8 @@
 //!
 //! Positions in metres, robot frame: x forward, y left, z up; azimuths counter-clockwise from
 //! forward (deg). Only `mics[].position` is required; other fields are optional when read and
-//! unknown ones ignored (hand-written layouts).
+//! unknown ones ignored (hand-written layouts). `position_m` is read as `position`, so the
+//! generator's layout files (`scenes/layouts/*.toml`) serve as they are.
 
 use crate::error::{FormatError, Result};
 use serde::{Deserialize, Serialize};
@@ -21,7 +22,8 @@ pub const ROBOT_FRAME: &str =
 /// One mic of a layout file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LayoutMic {
-    /// Position [x, y, z], metres, robot frame.
+    /// Position [x, y, z], metres, robot frame (`position_m` in sneak-scenes' layout files).
+    #[serde(alias = "position_m")]
     pub position: [f64; 3],
     /// Pattern name (`omni`, `cardioid`, …), if known.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -166,5 +168,20 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("meta/layout.json") && e.contains("empty"), "{e}");
+    }
+
+    #[test]
+    fn the_generators_layout_toml_reads_as_a_layout_file() {
+        // The shape of scenes/layouts/stretch4.toml: `position_m`, a name and a description.
+        let text = "name = \"stretch4\"\ndescription = \"4 cardioids\"\n\
+                    [[mics]]\nposition_m = [0.12, 0.12, 0.95]\npattern = \"cardioid\"\n\
+                    look_azimuth_deg = 45.0\n";
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("stretch4.toml");
+        std::fs::write(&p, text).unwrap();
+        let l = LayoutFile::load(&p).unwrap();
+        assert_eq!(l.mics[0].position, [0.12, 0.12, 0.95]);
+        assert_eq!(l.mics[0].look_azimuth_deg, Some(45.0));
+        assert_eq!(l.name.as_deref(), Some("stretch4"));
     }
 }
