@@ -234,6 +234,15 @@ pub struct FinetuneConfig {
     /// The dataset rehearsal batches come from: by default the init run's own training data
     /// (its `data.data_dir` without its held-out rooms). None found: rehearsal is off, with a note.
     pub rehearsal_data: Option<PathBuf>,
+    /// Rehearsal clips heard in the target's background: each is mixed with an excerpt of the
+    /// fine-tuning data's empty-room recordings (`empty_aug.csv`) at this weight, as the
+    /// original's empty-room augmentation mixes (`(1 − w)·clip + w·empty`, both at RMS 0.02;
+    /// profiles alike). 0: the pretraining clips as they are.
+    pub rehearsal_noise_w: f32,
+    /// Rehearsal batches train the direction only (their near/far and presence terms are
+    /// dropped): what is heard of distance and of an empty room is the pretraining domain's
+    /// level and noise convention, which the target's own clips should set.
+    pub rehearsal_angle_only: bool,
     /// Keep the init weights when fine-tuning ends with a higher loss on the target's
     /// training clips than it started with (fine-tuning never ends worse than its init there).
     pub keep_better: bool,
@@ -246,6 +255,8 @@ impl Default for FinetuneConfig {
             freeze_encoder: false,
             rehearsal: 0.5,
             rehearsal_data: None,
+            rehearsal_noise_w: 0.0,
+            rehearsal_angle_only: true,
             keep_better: true,
         }
     }
@@ -354,6 +365,14 @@ impl ExperimentConfig {
                 "finetune.rehearsal",
                 r,
                 "must be in [0, 1) (the share of batches from the pretraining data)",
+            ));
+        }
+        let w = self.finetune.rehearsal_noise_w;
+        if !(0.0..=1.0).contains(&w) {
+            return Err(Error::invalid(
+                "finetune.rehearsal_noise_w",
+                w,
+                "must be in [0, 1]",
             ));
         }
         if !(o.lr > 0.0 && o.lr.is_finite()) {

@@ -18,6 +18,8 @@ pub const SYMMETRY: Tag = Tag::new("train/symmetry");
 pub const CHANCE: Tag = Tag::new("train/chance");
 /// The order of one fine-tuning epoch's rehearsal batches (pretraining clips). Path `[epoch]`.
 pub const REHEARSAL: Tag = Tag::new("train/rehearsal");
+/// The one empty-room excerpt a rehearsal clip is heard against. Path `[clip]`.
+pub const BACKGROUND: Tag = Tag::new("train/rehearsal-background");
 /// The synthetic fixture dataset (`sneak-train fixture`). Path `[]`.
 pub const FIXTURE: Tag = Tag::new("train/fixture");
 
@@ -30,4 +32,5 @@ pub const TAGS: &[Tag] = &[
     CHANCE,
     FIXTURE,
     REHEARSAL,
+    BACKGROUND,
 ];

@@ -21,6 +21,13 @@ pub struct Args {
     /// Dataset the rehearsal batches come from [default: the init run's training data].
     #[arg(long, value_name = "DIR")]
     pub rehearsal_data: Option<PathBuf>,
+    /// Weight of the target's empty-room audio mixed into each rehearsal clip, in [0, 1]
+    /// (0: none) [default: 0].
+    #[arg(long, value_name = "W")]
+    pub rehearsal_noise: Option<f32>,
+    /// Rehearsal batches train every head (by default only the direction).
+    #[arg(long)]
+    pub rehearse_all_heads: bool,
     /// Keep the fine-tuned weights even when their loss on the training clips is higher than
     /// the init's (by default the init is kept then).
     #[arg(long)]
@@ -46,6 +53,12 @@ pub fn run(a: Args) -> Result<()> {
     }
     if a.rehearsal_data.is_some() {
         c.finetune.rehearsal_data = a.rehearsal_data.clone();
+    }
+    if let Some(w) = a.rehearsal_noise {
+        c.finetune.rehearsal_noise_w = w;
+    }
+    if a.rehearse_all_heads {
+        c.finetune.rehearsal_angle_only = false;
     }
     if a.keep_last {
         c.finetune.keep_better = false;

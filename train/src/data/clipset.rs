@@ -37,8 +37,17 @@ pub struct ClipSet {
     pub aug_prob: f32,
     /// Augmentation mixing weight.
     pub aug_w: f32,
+    /// One fixed background per clip ([`ClipSet::with_background`]).
+    background: Option<Background>,
     cache: Mutex<FeatureCache>,
     cache_budget: usize,
+}
+
+/// Empty-room recordings every clip of a set is heard against, one excerpt per clip.
+struct Background {
+    bank: Arc<AugBank>,
+    w: f32,
+    seed: u64,
 }
 
 /// One clip's feature map (or a background profile), shared.
@@ -145,6 +154,7 @@ impl ClipSet {
             aug,
             aug_prob: cfg.empty_aug_prob,
             aug_w: cfg.empty_w,
+            background: None,
             cache: Mutex::new((HashMap::new(), 0)),
             cache_budget: cfg.cache_mb * 1024 * 1024,
         })
@@ -189,9 +199,17 @@ impl ClipSet {
             aug: None,
             aug_prob: 0.0,
             aug_w: 0.0,
+            background: None,
             cache: Mutex::new((cache, bytes)),
             cache_budget: bytes,
         })
+    }
+
+    /// The set with every clip mixed with one excerpt of `bank` at weight `w`, drawn once per
+    /// clip from `seed` (fine-tuning's rehearsal clips heard in the target's background).
+    pub fn with_background(mut self, bank: Arc<AugBank>, w: f32, seed: u64) -> Self {
+        self.background = Some(Background { bank, w, seed });
+        self
     }
 
     /// The set with predictions averaged over `tta` (see [`ClipSet::tta`]).
@@ -248,7 +266,8 @@ impl ClipSet {
         Ok(item)
     }
 
-    /// Clip `i`'s (features, background profile), with empty-room augmentation when drawn.
+    /// Clip `i`'s (features, background profile), with empty-room augmentation when drawn, or
+    /// with its one fixed background ([`ClipSet::with_background`]).
     fn features(
         &self,
         i: usize,
@@ -264,38 +283,31 @@ impl ClipSet {
         if let (Some(seed), Some(bank)) = (aug_seed, self.aug.as_ref()) {
             let mut rng = sneak_seed::rng(seed, seeds::EMPTY_MIX, &[]);
             if rng.random::<f32>() < self.aug_prob {
-                let j = rng.random_range(0..bank.files.len());
-                let (path, len) = &bank.files[j];
-                let s = rng.random_range(20..len.saturating_sub(2).max(21));
-                let mut e = audio::read_wav_range(path, s * CLIP_SAMPLES, Some(CLIP_SAMPLES))?
-                    .window(0, CLIP_SAMPLES);
-                let mut a = self.store.read(&clip.path)?;
-                audio::normalize_rms(&mut a.channels);
-                audio::normalize_rms(&mut e.channels);
-                let w = self.aug_w;
-                for (ca, ce) in a.channels.iter_mut().zip(&e.channels) {
-                    for (x, y) in ca.iter_mut().zip(ce) {
-                        *x = (1.0 - w) * *x + w * y;
-                    }
-                }
-                let spec = self.featurizer.compute(&a.channels, stft);
-                let bp = &bank.profiles[j];
-                let profile: Vec<f32> = room_profile
-                    .iter()
-                    .zip(bp.iter())
-                    .map(|(r, b)| (1.0 - w) * r + w * b)
-                    .collect();
-                return Ok((Arc::new(spec), Arc::new(profile)));
+                let (spec, profile) =
+                    self.mixed(i, bank, &mut rng, self.aug_w, &room_profile, stft)?;
+                return Ok((Arc::new(spec), profile));
             }
         }
-        if let Some(s) = self
-            .cache
-            .lock()
-            .map_err(|_| Error::Numeric("cache poisoned".into()))?
-            .0
-            .get(&i)
-        {
-            return Ok((s.clone(), room_profile));
+        if let Some(bg) = &self.background {
+            // One excerpt per clip, drawn once from the clip's own stream: the mixed features
+            // are cached like any clip's, so rehearsal costs what plain clips cost.
+            let mut rng = sneak_seed::rng(bg.seed, seeds::BACKGROUND, &[i as u64]);
+            let cached = self.cached(i)?;
+            let (spec, profile) = match cached {
+                Some(spec) => {
+                    let j = rng.random_range(0..bg.bank.files.len());
+                    (spec, mix(&room_profile, &bg.bank.profiles[j], bg.w))
+                }
+                None => {
+                    let (spec, profile) =
+                        self.mixed(i, &bg.bank, &mut rng, bg.w, &room_profile, stft)?;
+                    (self.keep(i, spec)?, profile)
+                }
+            };
+            return Ok((spec, profile));
+        }
+        if let Some(s) = self.cached(i)? {
+            return Ok((s, room_profile));
         }
         let a = self.store.read(&clip.path)?;
         if a.n_channels() != self.featurizer.mics {
@@ -308,7 +320,53 @@ impl ClipSet {
                 ),
             });
         }
-        let spec = Arc::new(self.featurizer.compute(&a.channels, stft));
+        let spec = self.keep(i, self.featurizer.compute(&a.channels, stft))?;
+        Ok((spec, room_profile))
+    }
+
+    /// Clip `i` mixed with an excerpt of `bank` at weight `w` (`(1 − w)·clip + w·empty`, both
+    /// at RMS 0.02, as the original's augmentation), the file and start drawn from `rng`; and
+    /// its profile mixed alike.
+    fn mixed(
+        &self,
+        i: usize,
+        bank: &AugBank,
+        rng: &mut rand_chacha::ChaCha8Rng,
+        w: f32,
+        room_profile: &[f32],
+        stft: &mut Stft,
+    ) -> Result<(Vec<f32>, Features)> {
+        let j = rng.random_range(0..bank.files.len());
+        let (path, len) = &bank.files[j];
+        let s = rng.random_range(20..len.saturating_sub(2).max(21));
+        let mut e = audio::read_wav_range(path, s * CLIP_SAMPLES, Some(CLIP_SAMPLES))?
+            .window(0, CLIP_SAMPLES);
+        let mut a = self.store.read(&self.clips[i].path)?;
+        audio::normalize_rms(&mut a.channels);
+        audio::normalize_rms(&mut e.channels);
+        for (ca, ce) in a.channels.iter_mut().zip(&e.channels) {
+            for (x, y) in ca.iter_mut().zip(ce) {
+                *x = (1.0 - w) * *x + w * y;
+            }
+        }
+        let spec = self.featurizer.compute(&a.channels, stft);
+        Ok((spec, mix(room_profile, &bank.profiles[j], w)))
+    }
+
+    /// Clip `i`'s cached features, if any.
+    fn cached(&self, i: usize) -> Result<Option<Features>> {
+        Ok(self
+            .cache
+            .lock()
+            .map_err(|_| Error::Numeric("cache poisoned".into()))?
+            .0
+            .get(&i)
+            .cloned())
+    }
+
+    /// Caches clip `i`'s features while the budget allows; returns them shared.
+    fn keep(&self, i: usize, spec: Vec<f32>) -> Result<Features> {
+        let spec = Arc::new(spec);
         let mut g = self
             .cache
             .lock()
@@ -318,7 +376,7 @@ impl ClipSet {
             g.1 += bytes;
             g.0.insert(i, spec.clone());
         }
-        Ok((spec, room_profile))
+        Ok(spec)
     }
 
     /// Bucket counts, for reports.
@@ -329,4 +387,14 @@ impl ClipSet {
         }
         m
     }
+}
+
+/// `(1 − w)·room + w·empty`, element-wise: a background profile mixed as its clip was.
+fn mix(room: &[f32], empty: &[f32], w: f32) -> Features {
+    Arc::new(
+        room.iter()
+            .zip(empty)
+            .map(|(r, b)| (1.0 - w) * r + w * b)
+            .collect(),
+    )
 }

@@ -78,11 +78,29 @@ impl Epochs<'_> {
             let n = rehearsal_batches(n_target, *r).min(set.len() / o.batch_size.max(1));
             let seed = sneak_seed::derive(o.seed, crate::seeds::REHEARSAL, &[]);
             let order = data::epoch_order(set.len(), seed, epoch, true);
-            Loader::new(set.clone(), order, o.batch_size, true, Some((seed, epoch)), Some(n))
+            Loader::new(
+                set.clone(),
+                order,
+                o.batch_size,
+                true,
+                Some((seed, epoch)),
+                Some(n),
+            )
         });
         let n_extra = rehearsal.as_ref().map_or(0, |l| l.n_batches);
         let n_batches = n_target + n_extra;
         let mut loader = loader;
+        // The loss of rehearsal batches: the direction alone unless configured otherwise.
+        let rehearsal_loss = crate::config::LossConfig {
+            depth_w: 0.0,
+            cls_w: 0.0,
+            ..cfg.loss.clone()
+        };
+        let rehearsal_loss = if cfg.finetune.rehearsal_angle_only {
+            &rehearsal_loss
+        } else {
+            &cfg.loss
+        };
         let bar = crate::progress::bar(
             n_batches,
             self.tty,
@@ -112,7 +130,11 @@ impl Epochs<'_> {
                 t(&hb.theta),
                 t(&hb.person),
                 t(&hb.far),
-                &cfg.loss,
+                if from_rehearsal {
+                    rehearsal_loss
+                } else {
+                    &cfg.loss
+                },
                 pos_weight,
             );
             let total: f32 = l.total.clone().into_scalar();
@@ -173,7 +195,9 @@ mod tests {
         assert_eq!(rehearsal_batches(10, 0.5), 10);
         assert_eq!(rehearsal_batches(9, 0.25), 3);
         let (n_t, n_x) = (7, 7);
-        let steps: Vec<bool> = (0..n_t + n_x).map(|s| is_rehearsal_step(s, n_t + n_x, n_x)).collect();
+        let steps: Vec<bool> = (0..n_t + n_x)
+            .map(|s| is_rehearsal_step(s, n_t + n_x, n_x))
+            .collect();
         assert_eq!(steps.iter().filter(|&&x| x).count(), n_x);
         // Alternating at one half: never two rehearsal batches in a row.
         assert!(steps.windows(2).all(|w| !(w[0] && w[1])), "{steps:?}");

@@ -178,9 +178,20 @@ fn rehearsal_side(
     let src = ExperimentConfig::load(&init.join("config.json"))?;
     let mut dcfg = cfg.data.clone();
     let given = f.rehearsal_data.is_some();
-    dcfg.data_dir = f.rehearsal_data.clone().unwrap_or(src.data.data_dir.clone());
-    dcfg.empty_dir = if given { None } else { src.data.empty_dir.clone() };
-    dcfg.test_rooms = if given { Vec::new() } else { src.data.test_rooms.clone() };
+    dcfg.data_dir = f
+        .rehearsal_data
+        .clone()
+        .unwrap_or(src.data.data_dir.clone());
+    dcfg.empty_dir = if given {
+        None
+    } else {
+        src.data.empty_dir.clone()
+    };
+    dcfg.test_rooms = if given {
+        Vec::new()
+    } else {
+        src.data.test_rooms.clone()
+    };
     // The pretraining data's own sampling (every clip of the recipe, not the target's).
     dcfg.subsample = src.data.subsample;
     dcfg.drop_still = src.data.drop_still;
@@ -209,11 +220,20 @@ fn rehearsal_side(
             &format!("has {src_mics}-channel recordings, the fine-tuning data {mics}"),
         ));
     }
-    Ok(Some(Arc::new(ClipSet::new(
-        &dcfg,
-        side.clips,
-        featurizer,
-        symmetries.to_vec(),
-        true,
-    )?)))
+    dcfg.empty_aug = false;
+    let mut set = ClipSet::new(&dcfg, side.clips, featurizer, symmetries.to_vec(), true)?;
+    if f.rehearsal_noise_w > 0.0 {
+        // The target's background: its empty-room recordings, as listed for augmentation.
+        let empty = cfg.data.empty_dir();
+        match data::AugBank::load(&empty, featurizer)? {
+            Some(bank) => {
+                set = set.with_background(Arc::new(bank), f.rehearsal_noise_w, cfg.optim.seed)
+            }
+            None => eprintln!(
+                "note: rehearsal clips keep their own background: {} has no empty_aug.csv",
+                empty.display()
+            ),
+        }
+    }
+    Ok(Some(Arc::new(set)))
 }

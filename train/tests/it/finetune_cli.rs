@@ -154,7 +154,11 @@ fn finetuning_a_target_without_a_layout_beats_its_init() {
     a.extend(q);
     sneak_train(&a);
     let layout = |run: &Path| std::fs::read_to_string(run.join("layout.json")).unwrap();
-    assert_eq!(layout(&ft), layout(&pre), "the fine-tuned run keeps the init's rig");
+    assert_eq!(
+        layout(&ft),
+        layout(&pre),
+        "the fine-tuned run keeps the init's rig"
+    );
     let c = config(&ft);
     assert_eq!(c.finetune.rehearsal, 0.5);
     assert!(c.finetune.keep_better);
