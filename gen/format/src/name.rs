@@ -22,7 +22,9 @@ pub struct NameIndex {
 impl NameIndex {
     /// The field as `n` without padding (`2`).
     pub fn number(n: u32) -> NameIndex {
-        NameIndex { text: n.to_string() }
+        NameIndex {
+            text: n.to_string(),
+        }
     }
     /// The field as `n` zero-padded to `width` digits (`0013`), as sneak-gen writes indices.
     pub fn padded(n: u32, width: usize) -> NameIndex {
@@ -275,7 +277,9 @@ mod tests {
         // Numbers order by value (padded or not), before text; text orders as text.
         let mut v: Vec<NameIndex> = ["10", "t1", "2", "0003", "a", "1"]
             .iter()
-            .map(|t| NameIndex { text: t.to_string() })
+            .map(|t| NameIndex {
+                text: t.to_string(),
+            })
             .collect();
         v.sort();
         let got: Vec<&str> = v.iter().map(|x| x.as_str()).collect();
