@@ -5,6 +5,7 @@
 mod ablate;
 mod checkpoint;
 mod closed_pipe;
+mod doa_golden;
 mod e2e;
 mod exit_status;
 mod finetune_cli;
