@@ -270,7 +270,7 @@ impl Default for GenConfig {
             participants_per_room: 2,
             styles: Style::ALL.to_vec(),
             robot_states: RobotState::ALL.to_vec(),
-            c_m_s: 343.0,
+            c_m_s: sneak_sim::SPEED_OF_SOUND_M_S,
             sample_format: SampleFormat::Pcm16,
             storage: Storage::Clips,
             placement: PlacementConfig::default(),

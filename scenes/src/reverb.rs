@@ -25,6 +25,9 @@
 //! materials make it: furnishings only add absorption.
 
 use crate::room::RoomSpec;
+// The T60 target is a room property drawn before any simulation config exists, so it is met
+// at the speed of sound every crate assumes: the simulator's default.
+use sneak_sim::SPEED_OF_SOUND_M_S;
 
 /// Octave bands (125 Hz … 8 kHz) whose mean defines the mid-frequency T60 (500 Hz, 1 kHz).
 pub const MID_BANDS: [usize; 2] = [2, 3];
@@ -36,10 +39,6 @@ pub const MID_BANDS: [usize; 2] = [2, 3];
 pub const FURNISHING_SHAPE: [f64; 7] = [0.35, 0.6, 0.9, 1.1, 1.15, 1.15, 1.15];
 
 pub use crate::room::MAX_FURNISHING;
-
-/// Speed of sound used for the target (m/s); the T60 is a room property drawn before any
-/// simulation config exists, and 343 m/s is the default everywhere downstream.
-pub const C_M_S: f64 = 343.0;
 
 const K60: f64 = 24.0 * std::f64::consts::LN_10;
 
@@ -59,7 +58,7 @@ impl RoomSpec {
     }
 
     /// The furnishing fractions (per band, [`FURNISHING_SHAPE`] scaled) that bring this room's
-    /// mid-frequency Sabine T60 to `rt60_s` at [`C_M_S`], ignoring any furnishing it has now;
+    /// mid-frequency Sabine T60 to `rt60_s` at [`SPEED_OF_SOUND_M_S`], ignoring any furnishing it has now;
     /// all zero when its materials alone are already at or below the target.
     pub fn furnishing_for_rt60(&self, rt60_s: f64) -> [f64; 7] {
         let bare = RoomSpec {
@@ -70,7 +69,7 @@ impl RoomSpec {
         let area = bare.surface();
         let a_bare = absorption_area_m2(&bare);
         let mean = |v: &[f64; 7]| MID_BANDS.iter().map(|&b| v[b]).sum::<f64>() / 2.0;
-        let target = K60 * bare.volume() / (C_M_S * rt60_s);
+        let target = K60 * bare.volume() / (SPEED_OF_SOUND_M_S * rt60_s);
         // The level of f at the mid bands, from the mean-area Sabine equation; the shape is
         // normalised to 1 there so that the solve is exact for the mean of the two bands
         // whenever the bare α is about equal in them.
@@ -99,6 +98,7 @@ fn absorption_area_m2(room: &sneak_sim::Room) -> [f64; 7] {
 mod tests {
     use crate::material::Material;
     use crate::room::RoomSpec;
+    use sneak_sim::SPEED_OF_SOUND_M_S;
 
     fn bare(size_m: [f64; 3], m: Material) -> RoomSpec {
         RoomSpec {
@@ -119,17 +119,17 @@ mod tests {
             ([3.5, 3.0, 2.4], 0.2),
         ] {
             let mut room = bare(size, Material::Plaster);
-            let before = room.sabine_rt60_mid_s(super::C_M_S);
+            let before = room.sabine_rt60_mid_s(SPEED_OF_SOUND_M_S);
             assert!(before > 2.0, "bare plaster rings long: {before}");
             room.furnishing = room.furnishing_for_rt60(t);
-            let after = room.sabine_rt60_mid_s(super::C_M_S);
+            let after = room.sabine_rt60_mid_s(SPEED_OF_SOUND_M_S);
             // Exact up to the two mid bands' differing bare α (plaster: 0.02 / 0.03).
             assert!(
                 (after - t).abs() < 0.03 * t,
                 "{size:?}: target {t}, got {after}"
             );
             // Bass rings longer than the mids, as in furnished rooms.
-            let per_band = room.sabine_rt60_s(super::C_M_S);
+            let per_band = room.sabine_rt60_s(SPEED_OF_SOUND_M_S);
             assert!(per_band[0] > 1.5 * after, "{per_band:?}");
         }
     }
@@ -137,7 +137,7 @@ mod tests {
     #[test]
     fn furnishing_never_makes_a_room_livelier() {
         let room = bare([4.0, 4.0, 2.5], Material::AcousticTile);
-        let t = room.sabine_rt60_mid_s(super::C_M_S);
+        let t = room.sabine_rt60_mid_s(SPEED_OF_SOUND_M_S);
         assert!(t < 0.3, "{t}");
         assert_eq!(room.furnishing_for_rt60(0.8), [0.0; 7]);
         let f = bare([4.0, 4.0, 2.5], Material::Plaster).furnishing_for_rt60(0.3);

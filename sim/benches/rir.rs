@@ -7,7 +7,7 @@ use sneak_sim::prelude::*;
 use std::hint::black_box;
 
 fn anchor() -> (Room, Source, Vec<Mic>) {
-    let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, 343.0).unwrap();
+    let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, SPEED_OF_SOUND_M_S).unwrap();
     let pos = [
         [3.1, 2.6, 1.0],
         [2.9, 2.6, 1.0],

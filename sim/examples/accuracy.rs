@@ -52,7 +52,7 @@ fn main() {
     }
 
     println!("\n## hybrid vs full ISM (anchor: 6x5x3 m, Sabine 0.5 s, 4 outward cardioids, 0.5 s)");
-    let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, 343.0).unwrap();
+    let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, SPEED_OF_SOUND_M_S).unwrap();
     let src = Source::omni([1.5, 4.0, 1.2]);
     let pos = [
         [3.1, 2.6, 1.0],

@@ -44,7 +44,7 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(15);
-    let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, 343.0).unwrap();
+    let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, SPEED_OF_SOUND_M_S).unwrap();
     let mut bands_room = room.clone();
     bands_room.walls = [Absorption::Bands(Bands([0.10, 0.15, 0.20, 0.23, 0.26, 0.30, 0.35])); 6];
     let src = Source::omni([1.5, 4.0, 1.2]);

@@ -18,7 +18,7 @@
 //!
 //! ```
 //! use sneak_sim::prelude::*;
-//! let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, 343.0).unwrap();
+//! let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, SPEED_OF_SOUND_M_S).unwrap();
 //! let mics = [Mic::new([3.1, 2.6, 1.0], Directivity::CARDIOID, 45f64.to_radians(), 0.0)];
 //! let opts = RirOptions { length_s: 0.1, ..Default::default() };
 //! let set = compute_rir(&room, &Source::omni([1.5, 4.0, 1.2]), &mics, &opts).unwrap();
@@ -57,7 +57,7 @@ pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};
 pub use occluder::Occluder;
 pub use options::{
     Convention, DEFAULT_WORK_BUDGET, HighPass, Hybrid, MAX_C_M_S, MAX_SAMPLES, MIN_C_M_S,
-    RandomIsm, RirOptions,
+    RandomIsm, RirOptions, SPEED_OF_SOUND_M_S,
 };
 pub use rir::{Rir, RirSet};
 pub use room::{MAX_ROOM_SIZE_M, MIN_ROOM_SIZE_M, Room, WALL_NAMES};
@@ -69,6 +69,6 @@ pub mod prelude {
     pub use crate::{
         Absorption, Bands, Convention, Directivity, HighPass, Hybrid, Mic, OCTAVE_BANDS_HZ,
         Occluder, RandomIsm, Rir, RirCost, RirJob, RirOptions, RirSet, RirWorkspace, Room,
-        SimError, Source, compute_rir, compute_rir_batch, compute_rir_into,
+        SPEED_OF_SOUND_M_S, SimError, Source, compute_rir, compute_rir_batch, compute_rir_into,
     };
 }

@@ -110,7 +110,7 @@ impl Default for RirOptions {
     fn default() -> Self {
         RirOptions {
             fs_hz: 44100.0,
-            c_m_s: 343.0,
+            c_m_s: SPEED_OF_SOUND_M_S,
             length_s: 0.5,
             max_order: None,
             convention: Convention::RirGenerator,
@@ -125,9 +125,14 @@ impl Default for RirOptions {
     }
 }
 
-/// Smallest accepted speed of sound [`RirOptions::c`] (m/s).
+/// Speed of sound in air at about 20 °C (m/s): the default of [`RirOptions::c_m_s`] and the one
+/// value every crate downstream assumes (the scenes' T60 targets, the trainer's lag ranges and
+/// steering, the fixture's delays). Defined once here, the leaf that simulates propagation.
+pub const SPEED_OF_SOUND_M_S: f64 = 343.0;
+
+/// Smallest accepted speed of sound [`RirOptions::c_m_s`] (m/s).
 pub const MIN_C_M_S: f64 = 1.0;
-/// Largest accepted speed of sound [`RirOptions::c`] (m/s): 10⁵, beyond any solid. Near
+/// Largest accepted speed of sound [`RirOptions::c_m_s`] (m/s): 10⁵, beyond any solid. Near
 /// `f64::MAX` the hybrid tail's level `4π c / (V fs)` overflows and the RIR turned NaN
 /// (sneak-fuzz, rir seed 1 input 23183, `c = 1e308`).
 pub const MAX_C_M_S: f64 = 1.0e5;

@@ -209,7 +209,7 @@ fn default_fs() -> f64 {
     44100.0
 }
 fn default_c() -> f64 {
-    343.0
+    SPEED_OF_SOUND_M_S
 }
 fn default_length() -> f64 {
     0.5

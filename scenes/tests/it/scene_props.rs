@@ -50,7 +50,7 @@ proptest! {
     fn sampled_rooms_reach_the_drawn_reverberation_time(seed in any::<u64>()) {
         let cfg = SceneConfig::default();
         let scene = Scene::sample(&cfg, seed).unwrap();
-        let t = scene.room.sabine_rt60_mid_s(sneak_scenes::reverb::C_M_S);
+        let t = scene.room.sabine_rt60_mid_s(sneak_sim::SPEED_OF_SOUND_M_S);
         let [lo, hi] = cfg.rt60_s;
         if scene.room.furnishing == [0.0; 7] {
             prop_assert!(t <= hi, "bare room at {} s kept although above {} s", t, hi);

@@ -5,7 +5,7 @@ use crate::rir::RirCase;
 use rand::RngExt;
 use sneak_sim::{
     Absorption, Bands, Convention, Directivity, HighPass, Hybrid, Mic, Occluder, RandomIsm,
-    RirOptions, Room, Source,
+    RirOptions, Room, SPEED_OF_SOUND_M_S, Source,
 };
 
 fn rir_bands(rng: &mut Rng, w: f64) -> Bands {
@@ -291,14 +291,14 @@ pub(crate) fn gen_rir(rng: &mut Rng, budget: f64) -> RirCase {
                 1.0,
                 1e8,
                 1e308,
-                -343.0,
+                -SPEED_OF_SOUND_M_S,
                 f64::INFINITY,
                 1e-300,
             ],
         )
     } else {
         match rng.random_range(0..10) {
-            0..=6 => 343.0,
+            0..=6 => SPEED_OF_SOUND_M_S,
             _ => log_uniform(rng, 50.0, 5000.0),
         }
     };
