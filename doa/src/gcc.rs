@@ -3,12 +3,12 @@
 //! Cross3D / SRP-DNN. Unlike a spectrogram it keeps only inter-mic timing, which is what
 //! generalises across rooms (the spectra's colour is the room's and the floor's).
 //!
-//! For frame t and pair (i, j) with i < j, from the same centred STFT as the other features
-//! (n_fft 512, hop 128, [`crate::features::Stft`]):
+//! For frame t and pair (i, j) with i < j, from the same centred STFT as the spectrogram
+//! features (n_fft N = 512, hop 128, [`crate::stft::Stft`]), the GCC-PHAT of [`crate::phat`]:
 //!
 //! `g_ij(τ, t) = (1/N) Σ_k  X_i(k, t) X_j*(k, t) / |X_i X_j*| · e^{+2πi k τ / N}`,  |τ| ≤ L,
 //!
-//! so a sound that reaches mic i τ samples after mic j peaks at +τ (1 for a pure delay), and
+//! so a sound that reaches mic i τ samples after mic j peaks at +τ (≈ 1 for a pure delay), and
 //! `g_ji(τ) = g_ij(−τ)`. L is the largest mic distance in samples plus [`LAG_MARGIN`]. Stored as
 //! `[pair][lag][frame]` (lag index τ + L), pairs in the order (0,1), (0,2), …, (M−2, M−1).
 //!
@@ -16,16 +16,21 @@
 //! applies it to the features directly (pairs reordered, lags reversed where a pair's order
 //! flips), so augmented features never need recomputing.
 
-use crate::features::stft::{N_BINS, N_FFT, Stft, n_frames};
-use crate::layout::Layout;
+use crate::Layout;
 use crate::levels::MicLevels;
+use crate::pairs::{all_pairs, lag_bound, max_distance};
+use crate::phat::{Correlator, Weighting};
+use crate::stft::{N_BINS, N_FFT, Stft, n_frames};
 use crate::symmetry::Symmetry;
-use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
 /// Extra lags beyond the geometric maximum: the windowed frames smear a delay by ±1 sample
 /// and mounted mics sit a few mm off their nominal place.
 pub const LAG_MARGIN: usize = 2;
+
+/// A frame's bin whose `|X_i X_j*|` is at most this counts 0 ([`Weighting::floor`]): frames of
+/// RMS-normalised clips, where only digital silence comes near it.
+pub const FRAME_FLOOR: f32 = 1e-20;
 
 /// The mic pairs of a layout and the lag range of their GCC-PHAT.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -36,9 +41,7 @@ pub struct PairGeometry {
     pub pairs: Vec<(usize, usize)>,
     /// Largest lag L kept (samples); each pair has 2L + 1 lags.
     pub max_lag: usize,
-    /// Bins below this one are left out of the cross-spectrum (0: all). Room noise, fans and
-    /// HVAC put most of their power below a few hundred hertz, footsteps are broadband, and
-    /// PHAT gives every bin the same weight whatever its SNR.
+    /// Bins below this one are left out of the cross-spectrum (0: all; [`Weighting::min_bin`]).
     pub min_bin: usize,
 }
 
@@ -46,22 +49,11 @@ impl PairGeometry {
     /// All pairs of `layout`, with L = ⌈max distance / c · fs⌉ + [`LAG_MARGIN`].
     pub fn from_layout(layout: &Layout, fs_hz: f64, c_m_per_s: f64) -> Self {
         let m = layout.mics.len();
-        let mut d_max = 0.0f64;
-        for a in &layout.mics {
-            for b in &layout.mics {
-                let d = (0..3)
-                    .map(|k| (a.position[k] - b.position[k]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
-                d_max = d_max.max(d);
-            }
-        }
-        let max_lag = ((d_max / c_m_per_s * fs_hz).ceil() as usize + LAG_MARGIN).min(N_FFT / 2 - 1);
+        let max_lag =
+            (lag_bound(max_distance(layout), fs_hz, c_m_per_s) + LAG_MARGIN).min(N_FFT / 2 - 1);
         PairGeometry {
             mics: m,
-            pairs: (0..m)
-                .flat_map(|i| (i + 1..m).map(move |j| (i, j)))
-                .collect(),
+            pairs: all_pairs(m),
             max_lag,
             min_bin: 0,
         }
@@ -99,39 +91,24 @@ impl PairGeometry {
         if self.pairs.is_empty() {
             return out;
         }
-        let ifft = RealFftPlanner::<f32>::new().plan_fft_inverse(N_FFT);
-        let mut spec = ifft.make_input_vec();
-        let mut time = ifft.make_output_vec();
-        let mut scratch = ifft.make_scratch_vec();
-        let l = self.max_lag as isize;
+        let mut corr = Correlator::new(N_FFT);
+        let w = Weighting {
+            min_bin: self.min_bin,
+            floor: FRAME_FLOOR,
+        };
         for (p, &(i, j)) in self.pairs.iter().enumerate() {
             let (ri, ii) = &spectra[i];
             let (rj, ij) = &spectra[j];
+            let base = p * lags * t;
             for f in 0..t {
-                for (k, s) in spec.iter_mut().enumerate().take(N_BINS) {
-                    if k < self.min_bin {
-                        *s = Complex::new(0.0, 0.0);
-                        continue;
-                    }
-                    let (a, b) = (
-                        Complex::new(ri[k * t + f], ii[k * t + f]),
-                        Complex::new(rj[k * t + f], ij[k * t + f]),
-                    );
-                    let c = a * b.conj();
-                    let m = c.norm();
-                    *s = if m > 1e-20 {
-                        c / (m * N_FFT as f32)
-                    } else {
-                        Complex::new(0.0, 0.0)
-                    };
-                }
-                // realfft wants exactly real DC and Nyquist bins.
-                spec[0].im = 0.0;
-                spec[N_BINS - 1].im = 0.0;
-                let _ = ifft.process_with_scratch(&mut spec, &mut time, &mut scratch);
-                let base = p * lags * t;
-                for (q, tau) in (-l..=l).enumerate() {
-                    out[base + q * t + f] = time[tau.rem_euclid(N_FFT as isize) as usize];
+                let g = corr.correlate(
+                    |k| Complex::new(ri[k * t + f], ii[k * t + f]),
+                    |k| Complex::new(rj[k * t + f], ij[k * t + f]),
+                    w,
+                    self.max_lag,
+                );
+                for (q, v) in g.enumerate() {
+                    out[base + q * t + f] = v;
                 }
             }
         }
@@ -277,6 +254,7 @@ impl GccSegments {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::SPEED_OF_SOUND_M_S;
     use crate::symmetry::find_symmetries;
     use crate::test_signals::*;
 
@@ -290,7 +268,7 @@ mod tests {
     #[test]
     fn a_delay_peaks_at_its_lag_with_the_documented_sign() {
         let l = Layout::square4(0.12, 1.0); // diagonal 0.34 m: 44 samples at 44.1 kHz
-        let g = PairGeometry::from_layout(&l, 44_100.0, 343.0);
+        let g = PairGeometry::from_layout(&l, 44_100.0, SPEED_OF_SOUND_M_S);
         assert_eq!(g.max_lag, 44 + LAG_MARGIN);
         assert_eq!(g.pairs.len(), 6);
         let s = noise(8192, 3);
@@ -321,7 +299,7 @@ mod tests {
     #[test]
     fn permuting_features_equals_features_of_permuted_channels() {
         let l = Layout::square4(0.12, 1.0);
-        let g = PairGeometry::from_layout(&l, 44_100.0, 343.0);
+        let g = PairGeometry::from_layout(&l, 44_100.0, SPEED_OF_SOUND_M_S);
         let s = noise(4096, 9);
         let ch = vec![delayed(&s, 3), delayed(&s, 20), s.clone(), delayed(&s, 9)];
         let mut stft = Stft::new();
@@ -344,7 +322,7 @@ mod tests {
             frame: None,
             mics: vec![Layout::square4(0.1, 1.0).mics[0].clone()],
         };
-        let g = PairGeometry::from_layout(&l, 44_100.0, 343.0);
+        let g = PairGeometry::from_layout(&l, 44_100.0, SPEED_OF_SOUND_M_S);
         assert!(g.is_empty());
         assert!(g.compute(&[noise(1000, 1)], &mut Stft::new()).is_empty());
     }

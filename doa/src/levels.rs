@@ -21,7 +21,7 @@
 //! A layout symmetry maps mics (with their look directions) onto mics, so it moves whole rows
 //! ([`MicLevels::permute`]).
 
-use crate::features::stft::{N_BINS, N_FFT};
+use crate::stft::{N_BINS, N_FFT};
 use crate::symmetry::Symmetry;
 
 /// Highest frequency of the level bands (Hz): above it footsteps carry little energy at 1–3 m.
@@ -136,7 +136,7 @@ fn median(x: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::features::{Stft, n_frames};
+    use crate::stft::{Stft, n_frames};
     use crate::test_signals::*;
 
     #[test]
@@ -196,7 +196,7 @@ mod tests {
 
     #[test]
     fn permuting_rows_equals_levels_of_permuted_channels() {
-        let layout = crate::layout::Layout::square4(0.12, 1.0);
+        let layout = crate::Layout::square4(0.12, 1.0);
         let n = 4096;
         let ch: Vec<Vec<f32>> = (0..4)
             .map(|m| {

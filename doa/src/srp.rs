@@ -4,15 +4,17 @@
 //! the map is a function of direction, so a network reading it need not learn the array's
 //! geometry, and a rotation of the layout is a shift of the azimuth axis.
 //!
-//! `P(e, a, s) = Σ_pairs g_ij(τ_ij(e, a), s)`, with `τ_ij = u(e, a)·(p_j − p_i)/c · fs` (the
-//! lag at which mic i hears a plane wave from direction u after mic j, the sign of
-//! [`crate::gcc`]), linearly interpolated between lags. Azimuth bin k is `k · 360°/A`
-//! counter-clockwise from forward, elevation rows are [`ELEVATIONS_DEG`]; stored
-//! `[elevation][azimuth][segment]`.
+//! `P(e, a, s) = (1/P) Σ_pairs g_ij(τ_ij(e, a), s)` over the P pairs, with
+//! `τ_ij = u(e, a)·(p_j − p_i)/c · fs` (the lag at which mic i hears a plane wave from
+//! direction u after mic j, the sign of [`crate::pairs`]), linearly interpolated between lags
+//! ([`crate::steer`]). Azimuth bin k is `k · 360°/A` counter-clockwise from forward, elevation
+//! rows are [`ELEVATIONS_DEG`]; stored `[elevation][azimuth][segment]`.
 
-use crate::features::stft::Stft;
+use crate::Layout;
 use crate::gcc::GccSegments;
-use crate::layout::Layout;
+use crate::pairs::direction;
+use crate::steer::Steering;
+use crate::stft::Stft;
 use crate::symmetry::{Symmetry, Transform};
 use std::f64::consts::TAU;
 
@@ -27,29 +29,21 @@ pub struct SrpMap {
     pub gcc: GccSegments,
     /// Azimuth bins over 360° (a multiple of 8 keeps the stretch4 symmetries on the grid).
     pub azimuths: usize,
-    /// Per (elevation, azimuth, pair): the fractional lag index into the pair's 2L + 1 lags.
-    steering: Vec<f64>,
+    /// Per (elevation, azimuth) cell, where each pair's lags are read.
+    steering: Steering,
 }
 
 impl SrpMap {
     /// The map of `gcc` (from `layout`, speed of sound `c_m_s`) on `azimuths` bins.
     pub fn new(gcc: GccSegments, layout: &Layout, azimuths: usize, c_m_s: f64) -> Self {
         let g = &gcc.geometry;
-        let fs = f64::from(crate::audio::SAMPLE_RATE);
-        let mut steering = Vec::with_capacity(ELEVATIONS_DEG.len() * azimuths * g.pairs.len());
-        for el in ELEVATIONS_DEG {
+        let fs = f64::from(crate::SAMPLE_RATE);
+        let cells = ELEVATIONS_DEG.iter().flat_map(|el| {
             let el = el.to_radians();
-            for k in 0..azimuths {
-                let az = k as f64 * TAU / azimuths as f64;
-                let u = [el.cos() * az.cos(), el.cos() * az.sin(), el.sin()];
-                for &(i, j) in &g.pairs {
-                    let (pi, pj) = (layout.mics[i].position, layout.mics[j].position);
-                    let d: f64 = (0..3).map(|x| u[x] * (pj[x] - pi[x])).sum();
-                    let tau = (d / c_m_s * fs).clamp(-(g.max_lag as f64), g.max_lag as f64);
-                    steering.push(tau + g.max_lag as f64);
-                }
-            }
-        }
+            (0..azimuths).map(move |k| direction(k as f64 * TAU / azimuths as f64, el))
+        });
+        let lags = vec![g.max_lag; g.pairs.len()];
+        let steering = Steering::new(layout, &g.pairs, lags, cells, fs, c_m_s);
         SrpMap {
             gcc,
             azimuths,
@@ -70,22 +64,15 @@ impl SrpMap {
     /// The map of a clip (RMS-normalised channels): `[elevation][azimuth][segment]`.
     pub fn compute(&self, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
         let g = self.gcc.compute(channels, stft);
-        let (lags, s, np) = (
-            self.gcc.geometry.lags(),
-            self.gcc.segments,
-            self.gcc.geometry.pairs.len(),
-        );
+        let (lags, s) = (self.gcc.geometry.lags(), self.gcc.segments);
+        let np = self.steering.pairs() as f64;
         let mut out = vec![0.0f32; self.len()];
-        for (cell, taus) in self.steering.chunks(np).enumerate() {
+        for cell in 0..self.steering.directions() {
             for seg in 0..s {
-                let mut v = 0.0f64;
-                for (p, &t) in taus.iter().enumerate() {
-                    let lo = (t.floor() as usize).min(lags - 2);
-                    let f = t - lo as f64;
-                    let at = |q: usize| f64::from(g[(p * lags + q) * s + seg]);
-                    v += at(lo) * (1.0 - f) + at(lo + 1) * f;
-                }
-                out[cell * s + seg] = (v / np as f64) as f32;
+                let v = self
+                    .steering
+                    .power(cell, |p, q| g[(p * lags + q) * s + seg]);
+                out[cell * s + seg] = (v / np) as f32;
             }
         }
         out
@@ -122,6 +109,8 @@ pub fn on_grid(sym: &Symmetry, azimuths: usize) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::SPEED_OF_SOUND_M_S;
+    use crate::angle::wrap_deg;
     use crate::gcc::PairGeometry;
     use crate::symmetry::find_symmetries;
     use crate::test_signals::*;
@@ -141,7 +130,8 @@ mod tests {
         l.mics
             .iter()
             .map(|m| {
-                let t = -(0..3).map(|k| u[k] * m.position[k]).sum::<f64>() / 343.0 * 44_100.0;
+                let t = -(0..3).map(|k| u[k] * m.position[k]).sum::<f64>() / SPEED_OF_SOUND_M_S
+                    * 44_100.0;
                 let d = (100.0 - t).round() as usize; // x_m[n] = s[n − t_m]
                 s[d..d + n].to_vec()
             })
@@ -150,11 +140,11 @@ mod tests {
 
     fn map(l: &Layout) -> SrpMap {
         let g = GccSegments {
-            geometry: PairGeometry::from_layout(l, 44_100.0, 343.0),
+            geometry: PairGeometry::from_layout(l, 44_100.0, SPEED_OF_SOUND_M_S),
             segments: 2,
             levels: None,
         };
-        SrpMap::new(g, l, 72, 343.0)
+        SrpMap::new(g, l, 72, SPEED_OF_SOUND_M_S)
     }
 
     #[test]
@@ -167,7 +157,7 @@ mod tests {
             let (best, _) = (0..m.len() / 2)
                 .map(|c| (c % 72, f[c * 2]))
                 .fold((0, f32::MIN), |b, (k, v)| if v > b.1 { (k, v) } else { b });
-            let err = crate::loss::wrap_deg((best as f64 * 5.0).to_radians(), az_deg.to_radians());
+            let err = wrap_deg((best as f64 * 5.0).to_radians(), az_deg.to_radians());
             assert!(err <= 7.5, "{az_deg}: peak at {} deg", best * 5);
         }
     }

@@ -15,7 +15,8 @@
 //! look onto mic j's); each is kept if it maps the whole layout within [`POSITION_TOL_M`] and
 //! [`LOOK_TOL_RAD`].
 
-use crate::layout::Layout;
+use crate::pairs::distance;
+use crate::{Layout, Mic};
 use std::f64::consts::{PI, TAU};
 
 /// Positions must match within 1 mm.
@@ -124,7 +125,7 @@ pub fn find_symmetries(layout: &Layout) -> Vec<Symmetry> {
         return found;
     };
     // Reference azimuths of mic 0: its position and (for a directional mic) its look.
-    let refs = |m: &crate::layout::Mic| {
+    let refs = |m: &Mic| {
         let mut a = Vec::new();
         if m.position[0].hypot(m.position[1]) > POSITION_TOL_M {
             a.push(m.position[1].atan2(m.position[0]));
@@ -178,7 +179,7 @@ fn same(a: &Transform, b: &Transform) -> bool {
 }
 
 /// The unit look vector of a directional mic (`None` for omni or unknown look).
-fn look(m: &crate::layout::Mic) -> Option<[f64; 3]> {
+fn look(m: &Mic) -> Option<[f64; 3]> {
     let az = m.look_azimuth_deg?.to_radians();
     let el = m.look_elevation_deg.unwrap_or(0.0).to_radians();
     if m.p.is_some_and(|p| p >= 1.0) {
@@ -194,7 +195,7 @@ fn matching(layout: &Layout, t: &Transform) -> Option<Vec<usize>> {
         let q = t.map_point(m.position);
         let lq = look(m).map(|u| t.map_point(u));
         let j = layout.mics.iter().position(|n| {
-            dist(q, n.position) < POSITION_TOL_M
+            distance(q, n.position) < POSITION_TOL_M
                 && n.p.unwrap_or(0.5) == m.p.unwrap_or(0.5)
                 && match (lq, look(n)) {
                     (None, None) => true,
@@ -210,10 +211,6 @@ fn matching(layout: &Layout, t: &Transform) -> Option<Vec<usize>> {
     Some(perm)
 }
 
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-}
-
 fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
     let d = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]).clamp(-1.0, 1.0);
     d.acos()
@@ -222,7 +219,7 @@ fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::layout::Mic;
+    use crate::Mic;
 
     fn mic(x: f64, y: f64, z: f64, look_deg: Option<f64>) -> Mic {
         Mic {

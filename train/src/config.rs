@@ -43,7 +43,7 @@ pub struct DataConfig {
     /// Optional mic layout file (JSON or TOML, see `layout.rs`); default: looked up in the dataset.
     pub layout: Option<PathBuf>,
     /// Layout-symmetry augmentation on the training split: each clip's channels permuted by a
-    /// symmetry of the layout drawn uniformly, its angle mapped with it (`symmetry.rs`).
+    /// symmetry of the layout drawn uniformly, its angle mapped with it (`sneak-doa`'s `symmetry.rs`).
     pub symmetry_aug: bool,
 }
 
@@ -82,7 +82,7 @@ impl DataConfig {
 #[serde(default, deny_unknown_fields)]
 pub struct FeatureConfig {
     /// `paper` (dB of |Re| + Im, per mic), `logmag-ipd` (ours, see `features.rs`) or
-    /// `gcc-phat` (energy-weighted GCC-PHAT per mic pair, see `gcc.rs`; needs the layout).
+    /// `gcc-phat` (energy-weighted GCC-PHAT per mic pair, see `sneak-doa`'s `gcc.rs`; needs the layout).
     pub kind: FeatureKind,
     /// Time segments per clip of `gcc-phat` (8).
     pub segments: usize,
@@ -91,7 +91,7 @@ pub struct FeatureConfig {
     /// Azimuth bins of `srp-phat` over 360° (72: 5°; a multiple of 8).
     pub azimuths: usize,
     /// `gcc-phat` only: log-spaced bands of per-mic transient levels appended after the pairs
-    /// (`levels.rs`: the level cue of directional mics; 0 = none).
+    /// (`sneak-doa`'s `levels.rs`: the level cue of directional mics; 0 = none).
     pub mic_level_bands: usize,
 }
 

@@ -358,7 +358,7 @@ pub fn forward_symmetrized(
     let n = shape.len();
     let b = spec.len() / n.max(1);
     let dims = [b, shape.mics, shape.channels, shape.bins, shape.frames];
-    let identity = [Symmetry::identity(feat.mics)];
+    let identity = [Symmetry::identity(feat.mics())];
     let group: &[Symmetry] = if tta.is_empty() { &identity } else { tta };
     let (mut c, mut s) = (vec![0.0f64; b], vec![0.0f64; b]);
     let (mut far, mut pres) = (vec![0.0f32; b], vec![0.0f32; b]);

@@ -1,11 +1,12 @@
 //! What the loader computes from a clip: a [`FeatureKind`] bound to what it needs to know about
-//! the rig (the mic count; for `gcc-phat` the pairs and lag range from the layout), and the
-//! action of a layout symmetry on the result.
+//! the rig (the mic count; for `gcc-phat` and `srp-phat` the pairs and lag range from the
+//! layout), and the action of a layout symmetry on the result.
 //!
 //! The feature map always has the shape `[M, C, F, T]` of [`FeatureShape`], which the networks
 //! read as `[mic][channel][bin][frame]`. For `gcc-phat` the axes mean `[pair][1][lag][segment]`
-//! ([`crate::gcc::GccSegments`]): the networks that read it ([`crate::model::ModelKind::Compact`])
-//! know.
+//! ([`crate::gcc::GccSegments`]), for `srp-phat` `[1][elevation][azimuth][segment]`
+//! ([`crate::srp::SrpMap`]): the networks that read them ([`crate::model::ModelKind::Compact`],
+//! [`crate::model::ModelKind::Circular`]) know.
 
 use crate::audio::CLIP_SAMPLES;
 use crate::config::{DataConfig, FeatureConfig};
@@ -18,182 +19,207 @@ use crate::model::ModelConfig;
 use crate::srp::SrpMap;
 use crate::symmetry::{Symmetry, find_symmetries};
 
-/// Speed of sound assumed for the lag range (m/s); the margin of [`crate::gcc::LAG_MARGIN`]
-/// covers ±3 % of it at the stretch4 rig's size.
-pub const SPEED_OF_SOUND_M_S: f64 = 343.0;
+/// Speed of sound assumed for the lag range (m/s; `sneak-sim`'s, the one every crate assumes);
+/// the margin of [`crate::gcc::LAG_MARGIN`] covers ±3 % of it at the stretch4 rig's size.
+pub use sneak_doa::SPEED_OF_SOUND_M_S;
 
-/// A feature kind ready to compute.
+/// A feature kind ready to compute: one variant per kind of map, each holding exactly what it
+/// needs.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Featurizer {
-    /// The feature set.
-    pub kind: FeatureKind,
-    /// Mics of the recordings.
-    pub mics: usize,
-    /// The GCC-PHAT geometry (`gcc-phat` only).
-    pub gcc: Option<GccSegments>,
-    /// The steered map (`srp-phat` only).
-    pub srp: Option<SrpMap>,
+pub enum Featurizer {
+    /// `paper` or `logmag-ipd`: per-mic spectrogram maps ([`features::compute`]).
+    Spectrogram {
+        /// `FeatureKind::Paper` or `FeatureKind::LogmagIpd`.
+        kind: FeatureKind,
+        /// Mics of the recordings.
+        mics: usize,
+    },
+    /// `gcc-phat`: the pooled GCC-PHAT of every mic pair, with per-mic levels when asked.
+    Gcc(GccSegments),
+    /// `srp-phat`: the pooled GCC-PHAT (no levels) steered to a direction grid.
+    Srp(SrpMap),
+}
+
+/// Fails unless `layout` has one mic per recorded channel.
+fn check_layout_mics(layout: &Layout, mics: usize) -> Result<()> {
+    if layout.mics.len() != mics {
+        return Err(Error::invalid(
+            "data.layout",
+            layout.mics.len(),
+            &format!("mics in the layout, but the recordings have {mics} channels"),
+        ));
+    }
+    Ok(())
+}
+
+/// A copy of `channels` scaled to the original's RMS ([`crate::audio::normalize_rms`]).
+fn normalized(channels: &[Vec<f32>]) -> Vec<Vec<f32>> {
+    let mut c = channels.to_vec();
+    crate::audio::normalize_rms(&mut c);
+    c
 }
 
 impl Featurizer {
-    /// Binds `cfg.kind` to a rig of `mics` mics. `gcc-phat` needs the layout (its pairs and lag
-    /// range) and at least two mics; the error says where the layout is looked for.
+    /// Binds `cfg.kind` to a rig of `mics` mics. `gcc-phat` and `srp-phat` need the layout
+    /// (their pairs and lag range) and at least two mics; the error says where the layout is
+    /// looked for.
     pub fn new(cfg: &FeatureConfig, mics: usize, layout: Option<&Layout>) -> Result<Self> {
-        let gcc = match cfg.kind {
-            FeatureKind::GccPhat | FeatureKind::SrpPhat => {
-                let l = layout.ok_or_else(|| {
-                    Error::invalid(
-                        "features.kind",
-                        "gcc-phat",
-                        "needs the mic layout: none found (data.layout, DIR/meta/layout.json, \
-                         DIR/layout.json or DIR/layout.toml)",
-                    )
-                })?;
-                if l.mics.len() != mics {
-                    return Err(Error::invalid(
-                        "data.layout",
-                        l.mics.len(),
-                        &format!("mics in the layout, but the recordings have {mics} channels"),
-                    ));
-                }
-                if mics < 2 {
-                    return Err(Error::invalid(
-                        "features.kind",
-                        "gcc-phat",
-                        "needs at least 2 mics (it is a function of mic pairs)",
-                    ));
-                }
-                if !(1..=64).contains(&cfg.segments) {
-                    return Err(Error::invalid(
-                        "features.segments",
-                        cfg.segments,
-                        "must be in 1..=64",
-                    ));
-                }
-                let fs = f64::from(crate::audio::SAMPLE_RATE);
-                if !(0.0..fs / 2.0).contains(&cfg.gcc_min_hz) {
-                    return Err(Error::invalid(
-                        "features.gcc_min_hz",
-                        cfg.gcc_min_hz,
-                        "must be in [0, fs/2) Hz",
-                    ));
-                }
-                let mut geometry = PairGeometry::from_layout(l, fs, SPEED_OF_SOUND_M_S);
-                geometry.min_bin =
-                    (cfg.gcc_min_hz / fs * crate::features::N_FFT as f64).ceil() as usize;
-                let levels = match (cfg.mic_level_bands, cfg.kind) {
-                    (0, _) | (_, FeatureKind::SrpPhat) => None,
-                    (b, _) => Some(MicLevels::new(
-                        mics,
-                        b.min(geometry.lags()),
-                        geometry.min_bin,
-                        fs,
-                    )),
-                };
-                Some(GccSegments {
-                    geometry,
-                    segments: cfg.segments,
-                    levels,
-                })
+        let kind = cfg.kind;
+        if !matches!(kind, FeatureKind::GccPhat | FeatureKind::SrpPhat) {
+            return Ok(Featurizer::Spectrogram { kind, mics });
+        }
+        let l = layout.ok_or_else(|| {
+            Error::invalid(
+                "features.kind",
+                kind.name(),
+                "needs the mic layout: none found (data.layout, DIR/meta/layout.json, \
+                 DIR/layout.json or DIR/layout.toml)",
+            )
+        })?;
+        check_layout_mics(l, mics)?;
+        if mics < 2 {
+            return Err(Error::invalid(
+                "features.kind",
+                kind.name(),
+                "needs at least 2 mics (it is a function of mic pairs)",
+            ));
+        }
+        if !(1..=64).contains(&cfg.segments) {
+            return Err(Error::invalid(
+                "features.segments",
+                cfg.segments,
+                "must be in 1..=64",
+            ));
+        }
+        let fs = f64::from(crate::audio::SAMPLE_RATE);
+        if !(0.0..fs / 2.0).contains(&cfg.gcc_min_hz) {
+            return Err(Error::invalid(
+                "features.gcc_min_hz",
+                cfg.gcc_min_hz,
+                "must be in [0, fs/2) Hz",
+            ));
+        }
+        let mut geometry = PairGeometry::from_layout(l, fs, SPEED_OF_SOUND_M_S);
+        geometry.min_bin = (cfg.gcc_min_hz / fs * crate::features::N_FFT as f64).ceil() as usize;
+        if kind == FeatureKind::SrpPhat {
+            if !(8..=720).contains(&cfg.azimuths) || !cfg.azimuths.is_multiple_of(8) {
+                return Err(Error::invalid(
+                    "features.azimuths",
+                    cfg.azimuths,
+                    "must be a multiple of 8 in 8..=720",
+                ));
             }
-            _ => None,
-        };
-        let srp = match (cfg.kind, &gcc, layout) {
-            (FeatureKind::SrpPhat, Some(g), Some(l)) => {
-                if !(8..=720).contains(&cfg.azimuths) || !cfg.azimuths.is_multiple_of(8) {
-                    return Err(Error::invalid(
-                        "features.azimuths",
-                        cfg.azimuths,
-                        "must be a multiple of 8 in 8..=720",
-                    ));
-                }
-                Some(SrpMap::new(g.clone(), l, cfg.azimuths, SPEED_OF_SOUND_M_S))
-            }
-            _ => None,
-        };
-        let gcc = if srp.is_some() { None } else { gcc };
-        Ok(Featurizer {
-            kind: cfg.kind,
-            mics,
-            gcc,
-            srp,
-        })
+            let gcc = GccSegments {
+                geometry,
+                segments: cfg.segments,
+                levels: None,
+            };
+            return Ok(Featurizer::Srp(SrpMap::new(
+                gcc,
+                l,
+                cfg.azimuths,
+                SPEED_OF_SOUND_M_S,
+            )));
+        }
+        let levels = (cfg.mic_level_bands > 0).then(|| {
+            MicLevels::new(
+                mics,
+                cfg.mic_level_bands.min(geometry.lags()),
+                geometry.min_bin,
+                fs,
+            )
+        });
+        Ok(Featurizer::Gcc(GccSegments {
+            geometry,
+            segments: cfg.segments,
+            levels,
+        }))
+    }
+
+    /// The feature set.
+    pub fn kind(&self) -> FeatureKind {
+        match self {
+            Featurizer::Spectrogram { kind, .. } => *kind,
+            Featurizer::Gcc(_) => FeatureKind::GccPhat,
+            Featurizer::Srp(_) => FeatureKind::SrpPhat,
+        }
+    }
+
+    /// Mics of the recordings.
+    pub fn mics(&self) -> usize {
+        match self {
+            Featurizer::Spectrogram { mics, .. } => *mics,
+            Featurizer::Gcc(g) => g.geometry.mics,
+            Featurizer::Srp(m) => m.gcc.geometry.mics,
+        }
     }
 
     /// The shape of one 1-s clip's map.
     pub fn shape(&self) -> FeatureShape {
-        if let Some(m) = &self.srp {
-            return FeatureShape {
-                mics: 1,
-                channels: crate::srp::ELEVATIONS_DEG.len(),
-                bins: m.azimuths,
-                frames: m.gcc.segments,
-            };
-        }
-        match &self.gcc {
-            Some(g) => FeatureShape {
+        match self {
+            Featurizer::Spectrogram { kind, mics } => FeatureShape::new(*mics, *kind, CLIP_SAMPLES),
+            Featurizer::Gcc(g) => FeatureShape {
                 mics: g.rows(),
                 channels: 1,
                 bins: g.geometry.lags(),
                 frames: g.segments,
             },
-            None => FeatureShape::new(self.mics, self.kind, CLIP_SAMPLES),
+            Featurizer::Srp(m) => FeatureShape {
+                mics: 1,
+                channels: crate::srp::ELEVATIONS_DEG.len(),
+                bins: m.azimuths,
+                frames: m.gcc.segments,
+            },
         }
     }
 
     /// Features of a clip's channels (copied and RMS-normalised first, as the original does).
     pub fn compute(&self, channels: &[Vec<f32>], stft: &mut Stft) -> Vec<f32> {
-        if let Some(m) = &self.srp {
-            let mut c = channels.to_vec();
-            crate::audio::normalize_rms(&mut c);
-            return m.compute(&c, stft);
-        }
-        match &self.gcc {
-            Some(g) => {
-                let mut c = channels.to_vec();
-                crate::audio::normalize_rms(&mut c);
-                g.compute(&c, stft)
-            }
-            None => features::features_of(self.kind, channels, stft),
+        match self {
+            Featurizer::Spectrogram { kind, .. } => features::features_of(*kind, channels, stft),
+            Featurizer::Gcc(g) => g.compute(&normalized(channels), stft),
+            Featurizer::Srp(m) => m.compute(&normalized(channels), stft),
         }
     }
 
-    /// Whether [`Featurizer::permute`] is defined: per-mic maps move with their mic and GCC-PHAT
-    /// pairs are re-paired; the ring of `logmag-ipd` phase differences is not preserved.
+    /// Whether [`Featurizer::permute`] is defined: per-mic maps move with their mic, GCC-PHAT
+    /// pairs are re-paired and SRP-PHAT maps turn; the ring of `logmag-ipd` phase differences
+    /// is not preserved.
     pub fn supports_symmetry(&self) -> bool {
-        !matches!(self.kind, FeatureKind::LogmagIpd)
+        self.kind() != FeatureKind::LogmagIpd
     }
 
     /// The symmetries of `all` this featurizer can apply (an `srp-phat` grid keeps only those
     /// that map its azimuth bins onto bins).
     pub fn usable(&self, all: Vec<Symmetry>) -> Vec<Symmetry> {
-        match &self.srp {
-            Some(m) => all
+        match self {
+            Featurizer::Srp(m) => all
                 .into_iter()
                 .filter(|s| crate::srp::on_grid(s, m.azimuths))
                 .collect(),
-            None => all,
+            _ => all,
         }
     }
 
     /// The features of the clip whose channels were permuted by `sym` (input channel i is
     /// output channel `perm[i]`), from those of the clip. Identity for unsupported kinds.
     pub fn permute(&self, feat: &[f32], sym: &Symmetry) -> Vec<f32> {
-        if let Some(m) = &self.srp {
-            return m.permute(feat, sym);
+        match self {
+            Featurizer::Srp(m) => m.permute(feat, sym),
+            Featurizer::Gcc(g) => g.permute(feat, sym),
+            Featurizer::Spectrogram { mics, .. } => {
+                if !self.supports_symmetry() || sym.perm.len() != *mics {
+                    return feat.to_vec();
+                }
+                let block = feat.len() / (*mics).max(1);
+                let mut out = vec![0.0; feat.len()];
+                for (i, &p) in sym.perm.iter().enumerate() {
+                    out[p * block..(p + 1) * block]
+                        .copy_from_slice(&feat[i * block..(i + 1) * block]);
+                }
+                out
+            }
         }
-        if let Some(g) = &self.gcc {
-            return g.permute(feat, sym);
-        }
-        if !self.supports_symmetry() || sym.perm.len() != self.mics {
-            return feat.to_vec();
-        }
-        let block = feat.len() / self.mics.max(1);
-        let mut out = vec![0.0; feat.len()];
-        for (i, &p) in sym.perm.iter().enumerate() {
-            out[p * block..(p + 1) * block].copy_from_slice(&feat[i * block..(i + 1) * block]);
-        }
-        out
     }
 }
 
@@ -234,13 +260,7 @@ pub fn for_data(
                  not map onto itself); use paper or gcc-phat",
             ));
         }
-        if l.mics.len() != mics {
-            return Err(Error::invalid(
-                "data.layout",
-                l.mics.len(),
-                &format!("mics in the layout, but the recordings have {mics} channels"),
-            ));
-        }
+        check_layout_mics(l, mics)?;
         f.usable(find_symmetries(l))
     } else {
         Vec::new()
@@ -252,7 +272,7 @@ pub fn for_data(
 /// layout's, when the features can be permuted; none otherwise.
 pub fn tta(model: &ModelConfig, feat: &Featurizer, layout: Option<&Layout>) -> Vec<Symmetry> {
     match layout {
-        Some(l) if model.symmetrize && feat.supports_symmetry() && l.mics.len() == feat.mics => {
+        Some(l) if model.symmetrize && feat.supports_symmetry() && l.mics.len() == feat.mics() => {
             feat.usable(find_symmetries(l))
         }
         _ => Vec::new(),
@@ -262,7 +282,13 @@ pub fn tta(model: &ModelConfig, feat: &Featurizer, layout: Option<&Layout>) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_signals::*;
+
+    fn max_abs_diff(a: &[f32], b: &[f32]) -> f32 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f32::max)
+    }
 
     fn cfg(kind: FeatureKind) -> FeatureConfig {
         FeatureConfig {
@@ -285,6 +311,23 @@ mod tests {
         let l = Layout::square4(0.1, 1.0);
         let e = Featurizer::new(&cfg(FeatureKind::GccPhat), 2, Some(&l)).unwrap_err();
         assert!(e.to_string().contains("4"), "{e}");
+    }
+
+    #[test]
+    fn srp_errors_name_srp_and_its_map_holds_no_levels() {
+        let e = Featurizer::new(&cfg(FeatureKind::SrpPhat), 4, None).unwrap_err();
+        assert!(e.to_string().contains("srp-phat"), "{e}");
+        let l = Layout::square4(0.12, 1.0);
+        let c = FeatureConfig {
+            mic_level_bands: 12,
+            ..cfg(FeatureKind::SrpPhat)
+        };
+        match Featurizer::new(&c, 4, Some(&l)).unwrap() {
+            Featurizer::Srp(m) => assert!(m.gcc.levels.is_none()),
+            f => panic!("{f:?}"),
+        }
+        let f = Featurizer::new(&cfg(FeatureKind::Paper), 4, None).unwrap();
+        assert_eq!((f.kind(), f.mics()), (FeatureKind::Paper, 4));
     }
 
     #[test]

@@ -18,12 +18,10 @@ use crate::error::{Error, Result};
 use crate::layout::Layout;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
+use sneak_doa::SPEED_OF_SOUND_M_S;
 use sneak_format::PANORAMA_WIDTH_PX;
 use std::fmt::Write as _;
 use std::path::Path;
-
-/// Speed of sound, m/s.
-pub const SPEED_OF_SOUND: f64 = 343.0;
 
 /// What to generate.
 #[derive(Clone, Debug)]
@@ -113,7 +111,7 @@ fn add_steps(
             let p = layout.mics[m].position;
             let d = ((src[0] - p[0]).powi(2) + (src[1] - p[1]).powi(2) + (src[2] - p[2]).powi(2))
                 .sqrt();
-            let delay = d / SPEED_OF_SOUND * SAMPLE_RATE as f64;
+            let delay = d / SPEED_OF_SOUND_M_S * SAMPLE_RATE as f64;
             let (hx, hy) = (p[0], p[1]);
             let hn = (hx * hx + hy * hy).sqrt().max(1e-9);
             let (vx, vy) = (src[0] - p[0], src[1] - p[1]);

@@ -2,11 +2,15 @@
 //! Robot Kidnapper layout (the method of "The Un-Kidnappable Robot", ICRA 2024).
 //!
 //! It reads what `sneak-gen` writes (or the recorded dataset) from disk and does not depend on
-//! it; only the opt-in feature `ablate` (module `ablate`, off by default) links the generator to
-//! render its paired datasets. The flow, one module per stage:
+//! it; only the opt-in feature `generate` (off by default) links the generator, to stream rooms
+//! into training (module `stream`) and, under `ablate` which builds on it, to render the
+//! layout ablation's paired datasets (module `ablate`). The classical signal processing — STFT,
+//! GCC-PHAT, SRP-PHAT, per-mic levels, layout symmetries, the baselines' estimators — is
+//! `sneak-doa`'s, re-exported here under its modules' names. The flow, one module per stage:
 //! * [`data`]: `data.csv` reader, leave-rooms-out [`data::split`], background profiles,
 //!   empty-room augmentation, [`data::ClipSet`] and the background [`data::Loader`];
-//! * [`features`]: the original's STFT features (and our `logmag-ipd` set); [`gcc`]: GCC-PHAT;
+//! * [`features`]: the original's STFT features (and our `logmag-ipd` set); [`gcc`]: GCC-PHAT,
+//!   [`srp`]: SRP-PHAT maps, [`levels`]: per-mic levels (all three `sneak-doa`'s);
 //!   [`featurizer`]: a feature kind bound to the rig; [`symmetry`]: the layout's symmetries;
 //! * [`model`]: [`model::NetSpec`] → [`model::Net`] (`paper`, `small` or `compact`);
 //! * [`loss`]: the original's losses; [`training`]: [`training::train`] / [`training::pretrain`];
@@ -35,12 +39,11 @@ pub mod data;
 pub mod error;
 pub mod features;
 pub mod featurizer;
-pub mod gcc;
 pub mod layout;
-pub mod levels;
 pub mod model;
 
 pub use error::{Error, Result};
+pub use sneak_doa::{gcc, levels, srp, symmetry};
 #[cfg(feature = "ablate")]
 pub mod ablate;
 pub mod baselines;
@@ -56,9 +59,5 @@ pub mod predict;
 pub mod progress;
 pub mod run;
 pub mod seeds;
-pub mod srp;
 pub mod stream;
-pub mod symmetry;
-#[cfg(test)]
-mod test_signals;
 pub mod training;

@@ -85,11 +85,9 @@ pub fn losses(
     }
 }
 
-/// Exact wrap-around distance in degrees, host side.
-pub fn wrap_deg(pred_rad: f64, true_rad: f64) -> f64 {
-    let d = (pred_rad - true_rad).rem_euclid(2.0 * std::f64::consts::PI);
-    d.min(2.0 * std::f64::consts::PI - d).to_degrees()
-}
+/// Exact wrap-around distance in degrees, host side (the baselines' estimators score with it
+/// too, so it lives in `sneak-doa`).
+pub use sneak_doa::angle::wrap_deg;
 
 #[cfg(test)]
 mod tests {

@@ -3,7 +3,8 @@
 //! workspace crates listed here, the optional ones only through the named feature, and no
 //! dev- or build-dependency points between workspace crates. Adding a dependency that goes the
 //! wrong way (sim on scenes, train on the generator outside `generate`, …) fails this test; a
-//! deliberate change updates the table here and the drawing in ARCHITECTURE.md together.
+//! deliberate change updates the table here and the drawing in ARCHITECTURE.md together. One
+//! test reads the resolved graph (from Cargo.lock, still offline): sneak-doa links no burn crate.
 
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
@@ -29,6 +30,7 @@ const EXPECTED: &[(&str, &[Edge])] = &[
     ),
     ("sneak-plot", &[]),
     ("sneak-cli", &[]),
+    ("sneak-doa", &[("sneak-sim", None), ("sneak-format", None)]),
     (
         "sneak-gen",
         &[
@@ -44,6 +46,7 @@ const EXPECTED: &[(&str, &[Edge])] = &[
     (
         "sneak-train",
         &[
+            ("sneak-doa", None),
             ("sneak-format", None),
             ("sneak-plot", None),
             ("sneak-cli", None),
@@ -67,15 +70,15 @@ const EXPECTED: &[(&str, &[Edge])] = &[
 
 /// `cargo metadata --format-version 1 --no-deps --offline` of the workspace.
 fn metadata() -> Value {
+    cargo_metadata(&["--no-deps"])
+}
+
+/// `cargo metadata --format-version 1 --offline` with `extra` flags, of the workspace.
+fn cargo_metadata(extra: &[&str]) -> Value {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml");
     let out = Command::new(env!("CARGO"))
-        .args([
-            "metadata",
-            "--format-version",
-            "1",
-            "--no-deps",
-            "--offline",
-        ])
+        .args(["metadata", "--format-version", "1", "--offline"])
+        .args(extra)
         .arg("--manifest-path")
         .arg(&manifest)
         .output()
@@ -212,4 +215,95 @@ fn the_format_crate_is_a_leaf_nested_in_gen() {
         .expect("manifest_path")
         .replace('\\', "/");
     assert!(manifest.ends_with("/gen/format/Cargo.toml"), "{manifest}");
+}
+
+/// The host's target triple (`rustc -vV`), whose dependencies the resolved graph is filtered
+/// to: offline, cargo has only the manifests of the crates this platform builds.
+fn host_triple() -> String {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = Command::new(rustc)
+        .arg("-vV")
+        .output()
+        .expect("running rustc -vV");
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .find_map(|l| l.strip_prefix("host: "))
+        .expect("rustc -vV names the host")
+        .to_string()
+}
+
+/// sneak-doa is the classical signal processing the trainer learns from, usable without the
+/// trainer: nothing it links, directly or through any crate in the resolved graph (lock file,
+/// workspace features unified, this platform), is a burn crate. Normal and build dependencies
+/// count; dev dependencies do not link into the library.
+#[test]
+fn the_doa_crate_links_no_burn_even_transitively() {
+    let m = cargo_metadata(&["--filter-platform", &host_triple()]);
+    let names: BTreeMap<&str, &str> = m["packages"]
+        .as_array()
+        .expect("packages")
+        .iter()
+        .map(|p| {
+            (
+                p["id"].as_str().expect("id"),
+                p["name"].as_str().expect("name"),
+            )
+        })
+        .collect();
+    let nodes: BTreeMap<&str, &Value> = m["resolve"]["nodes"]
+        .as_array()
+        .expect("resolve.nodes")
+        .iter()
+        .map(|n| (n["id"].as_str().expect("node id"), n))
+        .collect();
+    let root = names
+        .iter()
+        .find(|(_, n)| **n == "sneak-doa")
+        .map(|(id, _)| *id)
+        .expect("sneak-doa in the resolved graph");
+    // Breadth first, remembering how each crate was reached, to name the path on failure.
+    let mut via: BTreeMap<&str, &str> = BTreeMap::new();
+    let mut queue = vec![root];
+    let mut seen = BTreeSet::from([root]);
+    while let Some(id) = queue.pop() {
+        for d in nodes[id]["deps"].as_array().expect("deps") {
+            let links = d["dep_kinds"]
+                .as_array()
+                .expect("dep_kinds")
+                .iter()
+                .any(|k| k["kind"].as_str() != Some("dev"));
+            let dep = d["pkg"].as_str().expect("pkg");
+            if links && seen.insert(dep) {
+                via.insert(dep, id);
+                queue.push(dep);
+            }
+        }
+    }
+    assert!(seen.len() > 3, "sneak-doa's graph looks empty: {seen:?}");
+    for id in &seen {
+        if names[id].starts_with("burn") {
+            let mut path = vec![names[id]];
+            let mut at = *id;
+            while let Some(&from) = via.get(at) {
+                path.push(names[from]);
+                at = from;
+            }
+            path.reverse();
+            panic!("sneak-doa links burn: {}", path.join(" -> "));
+        }
+    }
+    // And the trainer does take its signal processing from it.
+    let train = nodes[names
+        .iter()
+        .find(|(_, n)| **n == "sneak-train")
+        .map(|(id, _)| *id)
+        .expect("sneak-train")];
+    assert!(
+        train["deps"]
+            .as_array()
+            .expect("deps")
+            .iter()
+            .any(|d| d["pkg"].as_str() == Some(root)),
+        "sneak-train depends on sneak-doa"
+    );
 }

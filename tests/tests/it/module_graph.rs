@@ -23,6 +23,7 @@ const CRATES: &[&str] = &[
     "sim/seed/src",
     "gen/src",
     "plot/src",
+    "doa/src",
     "train/src",
 ];
 

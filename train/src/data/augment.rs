@@ -20,7 +20,7 @@ pub struct AugBank {
 impl AugBank {
     /// Reads `empty_aug.csv` and computes the file profiles. `Ok(None)` when the csv is absent.
     pub fn load(empty_dir: &Path, feat: &Featurizer) -> Result<Option<AugBank>> {
-        let mics = feat.mics;
+        let mics = feat.mics();
         let path = empty_dir.join("empty_aug.csv");
         if !path.is_file() {
             return Ok(None);

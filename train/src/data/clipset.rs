@@ -67,7 +67,7 @@ impl ClipSet {
         symmetries: Vec<Symmetry>,
         augment: bool,
     ) -> Result<ClipSet> {
-        let mics = featurizer.mics;
+        let mics = featurizer.mics();
         let shape = featurizer.shape();
         let store = ClipStore::open(&cfg.data_dir)?;
         let empty_dir = cfg.empty_dir();
@@ -298,13 +298,13 @@ impl ClipSet {
             return Ok((s.clone(), room_profile));
         }
         let a = self.store.read(&clip.path)?;
-        if a.n_channels() != self.featurizer.mics {
+        if a.n_channels() != self.featurizer.mics() {
             return Err(Error::WavShape {
                 path: self.store.locate(&clip.path)?.0,
                 what: format!(
                     "{} channels, the dataset has {}",
                     a.n_channels(),
-                    self.featurizer.mics
+                    self.featurizer.mics()
                 ),
             });
         }

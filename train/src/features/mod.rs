@@ -16,9 +16,10 @@
 //!
 //! Feature maps are stored row-major as `[mic][channel][bin][frame]` in one `Vec<f32>`.
 //!
-//! The transform itself, its sizes and frame count are in `stft` ([`Stft`], re-exported here).
+//! The transform itself, its sizes and frame count are `sneak-doa`'s `stft` ([`Stft`],
+//! re-exported here), which GCC-PHAT and the per-mic levels start from too.
 
-pub mod stft;
+pub use sneak_doa::stft;
 
 pub use stft::{AMIN, HOP, N_BINS, N_FFT, Stft, TOP_DB, n_frames};
 
@@ -52,15 +53,27 @@ impl FeatureKind {
             FeatureKind::SrpPhat => crate::srp::ELEVATIONS_DEG.len(),
         }
     }
-    /// Parses `paper` / `logmag-ipd` / `gcc-phat`.
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "paper" => Some(FeatureKind::Paper),
-            "logmag-ipd" => Some(FeatureKind::LogmagIpd),
-            "gcc-phat" => Some(FeatureKind::GccPhat),
-            "srp-phat" => Some(FeatureKind::SrpPhat),
-            _ => None,
+    /// Every kind, in declaration order.
+    pub const ALL: [FeatureKind; 4] = [
+        FeatureKind::Paper,
+        FeatureKind::LogmagIpd,
+        FeatureKind::GccPhat,
+        FeatureKind::SrpPhat,
+    ];
+
+    /// The kind's name in configs and on the command line (its serde name).
+    pub fn name(self) -> &'static str {
+        match self {
+            FeatureKind::Paper => "paper",
+            FeatureKind::LogmagIpd => "logmag-ipd",
+            FeatureKind::GccPhat => "gcc-phat",
+            FeatureKind::SrpPhat => "srp-phat",
         }
+    }
+
+    /// Parses a [`FeatureKind::name`]: `paper` / `logmag-ipd` / `gcc-phat` / `srp-phat`.
+    pub fn parse(s: &str) -> Option<Self> {
+        FeatureKind::ALL.into_iter().find(|k| k.name() == s)
     }
 }
 
@@ -173,6 +186,18 @@ mod tests {
 
     fn at(v: &[f32], s: FeatureShape, mic: usize, ch: usize, bin: usize, frame: usize) -> f32 {
         v[((mic * s.channels + ch) * s.bins + bin) * s.frames + frame]
+    }
+
+    #[test]
+    fn names_are_the_serde_names_and_parse_back() {
+        for k in FeatureKind::ALL {
+            assert_eq!(
+                serde_json::to_string(&k).unwrap(),
+                format!("\"{}\"", k.name())
+            );
+            assert_eq!(FeatureKind::parse(k.name()), Some(k));
+        }
+        assert_eq!(FeatureKind::parse("mfcc"), None);
     }
 
     #[test]

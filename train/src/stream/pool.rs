@@ -28,7 +28,7 @@ pub struct RoomFeatures {
 
 /// Computes a rendered room's features and background profiles.
 pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeatures> {
-    let mics = featurizer.mics;
+    let mics = featurizer.mics();
     let bad = |what: String| Error::WavShape {
         path: format!("<streamed room {}>", room.room).into(),
         what,
