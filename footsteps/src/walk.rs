@@ -654,15 +654,7 @@ impl Ctx<'_> {
                 history.remove(0);
             }
         }
-        if st.t < duration_s {
-            // Zero-length stand cut short at the very end: close the trajectory.
-            st.samples.push(PathSample {
-                t_s: duration_s,
-                position_m: st.pos,
-                heading_rad: st.heading,
-                moving: false,
-            });
-        }
+        // The loop has no `break`: it ends only once `st.t` is no longer before `duration_s`.
         Ok(Walk {
             style,
             walker,

@@ -78,7 +78,7 @@ pub struct RirJob<'a> {
 ///
 /// ```
 /// use sneak_sim::prelude::*;
-/// let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.3, 343.0).unwrap();
+/// let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.3, SPEED_OF_SOUND_M_S).unwrap();
 /// let mics = [Mic::omni([3.0, 2.5, 1.0])];
 /// let set = compute_rir(&room, &Source::omni([1.5, 4.0, 1.2]), &mics, &RirOptions::default()).unwrap();
 /// assert_eq!(set.rirs[0].samples.len(), 22050);
@@ -114,6 +114,16 @@ pub fn compute_rir_batch(jobs: &[RirJob<'_>], opts: &RirOptions) -> Result<Vec<R
 /// Validates every input, then checks the estimated work against `opts.work_budget`; the
 /// first problem found is returned.
 pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -> Result<()> {
+    validated_cost(room, source, mics, opts).map(|_| ())
+}
+
+/// [`validate`], returning the cost estimate it checked (the extent of the images reuses it).
+fn validated_cost(
+    room: &Room,
+    source: &Source,
+    mics: &[Mic],
+    opts: &RirOptions,
+) -> Result<RirCost> {
     opts.validate()?;
     room.validate()?;
     source.validate()?;
@@ -160,7 +170,7 @@ pub fn validate(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -
             limit: MAX_MEMORY_BYTES,
         });
     }
-    Ok(())
+    Ok(cost)
 }
 
 /// Like [`compute_rir`], reusing `ws` and the sample buffers already in `out`.
@@ -176,7 +186,7 @@ pub fn compute_rir_into(
     opts: &RirOptions,
     out: &mut RirSet,
 ) -> Result<()> {
-    validate(room, source, mics, opts)?;
+    let cost = validated_cost(room, source, mics, opts)?;
     out.fs_hz = opts.fs_hz;
     if mics.is_empty() {
         // Nothing to render. The work estimate counts image × mic pairs, so it is 0 here;
@@ -185,7 +195,7 @@ pub fn compute_rir_into(
         out.rirs.clear();
         return Ok(());
     }
-    let ext = Extent::of(room, source, mics, opts);
+    let ext = Extent::of(room, mics, opts, &cost);
     render_images(ws, &ext, room, source, mics, opts);
     out.rirs.resize_with(mics.len(), || Rir {
         fs_hz: opts.fs_hz,
@@ -246,7 +256,8 @@ struct Extent {
 }
 
 impl Extent {
-    fn of(room: &Room, source: &Source, mics: &[Mic], opts: &RirOptions) -> Extent {
+    /// From the inputs and their [`RirCost`] (which bounds the sphere of images).
+    fn of(room: &Room, mics: &[Mic], opts: &RirOptions, cost: &RirCost) -> Extent {
         let n = opts.n_samples();
         let freq_dep =
             opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
@@ -258,7 +269,6 @@ impl Extent {
             Some(_) => (t_end.ceil().max(0.0) as usize + opts.fd_taps / 2 + 2).min(n),
             None => n,
         };
-        let cost = RirCost::estimate(room, source, mics, opts);
         let radius = cost.radius_m;
         // The slab partition only needs a rough size (the volume ratio; the work budget was
         // checked in `validate` with a rigorous bound). Kept as is: it fixes the summation order.
@@ -303,13 +313,10 @@ fn render_images(
         radius,
         ..
     } = *ext;
-    if ws.kernel.as_ref().is_none_or(|k| k.taps != opts.fd_taps) {
-        ws.kernel = Some(FdKernel::shared(opts.fd_taps));
-    }
-    let kernel = ws
-        .kernel
-        .clone()
-        .unwrap_or_else(|| FdKernel::shared(opts.fd_taps));
+    let kernel = match &ws.kernel {
+        Some(k) if k.taps == opts.fd_taps => k.clone(),
+        _ => ws.kernel.insert(FdKernel::shared(opts.fd_taps)).clone(),
+    };
     let s = source.position_m;
     let max_order = opts.max_order.unwrap_or(u32::MAX);
     axis_images(

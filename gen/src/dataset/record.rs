@@ -20,7 +20,8 @@ pub struct Rendered {
     pub info: RecordingInfo,
 }
 
-/// A clip's label and the exact geometry it was derived from (at the clip's first sample).
+/// A clip's label and the exact geometry it was derived from (at the clip's centre,
+/// start + 0.5 s).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ClipInfo {
     /// Folder name (`date_room_…_idx`).

@@ -319,7 +319,7 @@ impl Renderer {
         })
     }
 
-    /// Labels on the 4 Hz grid from the exact geometry at each clip's first sample.
+    /// Labels on the 4 Hz grid from the exact geometry at each clip's centre (start + 0.5 s).
     fn label_clips(
         &self,
         rec: &Recording,
