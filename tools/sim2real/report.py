@@ -122,9 +122,9 @@ def main():
                             marker="o", capsize=3, color=colour,
                             label="pretrained on sneak + fine-tuned" if kind == "fine-tuned" else "target only (scratch)")
         for (name, v), style in zip(base.get("target", {}).items(), ("--", ":", "-.", (0, (1, 3)))):
-            if v is not None and not name.startswith("uniform"):
+            if v is not None and not name.lower().startswith("uniform"):
                 ax.axhline(v, ls=style, color="grey", lw=1)
-                ax.text(17, v, name, fontsize=7, va="bottom", ha="right", color="dimgrey")
+                ax.text(0.55, v, name, fontsize=7, va="bottom" if "GCC" not in name else "top", ha="left", color="dimgrey")
         ax.set_xscale("log", base=2)
         ax.set_xticks([0.5] + [float(b) for b in a.budgets])
         ax.set_xticklabels(["0 (zero-shot)"] + a.budgets)
