@@ -68,35 +68,87 @@ pub fn plot_scene(
     let height =
         header_px + legend_px + 30 + ((plot_w.saturating_sub(40) as f64) * ly / lx).round() as u32;
     Ok(sneak_plot::write_png(out, (width, height), |root| {
-        draw(
-            root,
-            scene,
-            walk,
-            opts,
-            [lx, ly, lz],
+        let frame = Frame {
+            size_m: [lx, ly, lz],
             header_px,
             legend_px,
             margin_px,
-        )
+        };
+        draw(root, scene, walk, opts, &frame)
     })?)
 }
 
 use sneak_plot::DrawResult;
 
-#[allow(clippy::too_many_arguments)]
+/// Where [`draw`] puts things: the room's size and the pixel bands around the chart.
+struct Frame {
+    /// Room size (x, y, z), metres.
+    size_m: [f64; 3],
+    /// Height of the title band, pixels.
+    header_px: u32,
+    /// Height of the legend band, pixels.
+    legend_px: u32,
+    /// Left and right margin, pixels.
+    margin_px: u32,
+}
+
+/// The room-metre chart that every element below the header is drawn on.
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The whole picture, in drawing order: header, chart mesh, room, robot, mics, person, legend.
 fn draw(
     root: &DrawingArea<BitMapBackend<'_>, Shift>,
     scene: &Scene,
     walk: Option<&Walk>,
     opts: &PlotOptions,
-    [lx, ly, lz]: [f64; 3],
-    header_px: u32,
-    legend_px: u32,
-    margin_px: u32,
+    frame: &Frame,
 ) -> DrawResult<()> {
     root.fill(&WHITE)?;
-    let (header, rest) = root.split_vertically(header_px);
-    let (plot_area, legend) = rest.split_vertically(rest.dim_in_pixel().1 - legend_px);
+    let (header, rest) = root.split_vertically(frame.header_px);
+    let (plot_area, legend) = rest.split_vertically(rest.dim_in_pixel().1 - frame.legend_px);
+    draw_header(&header, scene, opts, frame)?;
+
+    let [lx, ly, _] = frame.size_m;
+    let mut chart = ChartBuilder::on(&plot_area)
+        .margin_left(frame.margin_px)
+        .margin_right(frame.margin_px)
+        .margin_bottom(4)
+        .x_label_area_size(22)
+        .y_label_area_size(40)
+        .build_cartesian_2d(0.0..lx, 0.0..ly)?;
+    chart
+        .configure_mesh()
+        .x_labels(((lx as usize) + 1).min(25))
+        .y_labels(((ly as usize) + 1).min(25))
+        .max_light_lines(0)
+        .bold_line_style(RGBColor(228, 228, 228))
+        .x_label_formatter(&|v| format!("{v:.0} m"))
+        .y_label_formatter(&|v| format!("{v:.0} m"))
+        .label_style(("sans-serif", 12))
+        .draw()?;
+
+    draw_room(&mut chart, scene, [lx, ly])?;
+    draw_robot(&mut chart, scene, opts)?;
+    draw_mics(&mut chart, scene)?;
+    if let Some(walk) = walk {
+        draw_person(&mut chart, walk, opts)?;
+    }
+    draw_legend(&legend, frame.margin_px)
+}
+
+/// The title line and, below it, the room's size, materials and mic layout.
+fn draw_header(
+    header: &DrawingArea<BitMapBackend<'_>, Shift>,
+    scene: &Scene,
+    opts: &PlotOptions,
+    frame: &Frame,
+) -> DrawResult<()> {
+    let [lx, ly, lz] = frame.size_m;
+    let margin_px = frame.margin_px;
     let room = &scene.room;
     header.draw(&Text::new(
         opts.title.clone(),
@@ -113,25 +165,12 @@ fn draw(
         (margin_px as i32, 40),
         ("sans-serif", 14).into_font(),
     ))?;
+    Ok(())
+}
 
-    let mut chart = ChartBuilder::on(&plot_area)
-        .margin_left(margin_px)
-        .margin_right(margin_px)
-        .margin_bottom(4)
-        .x_label_area_size(22)
-        .y_label_area_size(40)
-        .build_cartesian_2d(0.0..lx, 0.0..ly)?;
-    chart
-        .configure_mesh()
-        .x_labels(((lx as usize) + 1).min(25))
-        .y_labels(((ly as usize) + 1).min(25))
-        .max_light_lines(0)
-        .bold_line_style(RGBColor(228, 228, 228))
-        .x_label_formatter(&|v| format!("{v:.0} m"))
-        .y_label_formatter(&|v| format!("{v:.0} m"))
-        .label_style(("sans-serif", 12))
-        .draw()?;
-
+/// The walls, then each piece of furniture: its footprint, outline and kind.
+fn draw_room(chart: &mut Chart<'_, '_>, scene: &Scene, [lx, ly]: [f64; 2]) -> DrawResult<()> {
+    let room = &scene.room;
     // Walls.
     chart.draw_series(std::iter::once(PathElement::new(
         vec![(0.0, 0.0), (lx, 0.0), (lx, ly), (0.0, ly), (0.0, 0.0)],
@@ -164,8 +203,11 @@ fn draw(
                 .pos(text_centre()),
         )))?;
     }
+    Ok(())
+}
 
-    // Robot: path, footprint at start and end, heading arrows.
+/// The robot: its path, its footprint at the end and at the start, and heading arrows.
+fn draw_robot(chart: &mut Chart<'_, '_>, scene: &Scene, opts: &PlotOptions) -> DrawResult<()> {
     let n = ((opts.duration_s / 0.1).ceil() as usize).max(1);
     let robot_path: Vec<(f64, f64)> = (0..=n)
         .map(|k| scene.robot_pose_at(opts.duration_s * k as f64 / n as f64))
@@ -191,10 +233,14 @@ fn draw(
     }
     let mut t = 0.0;
     while t <= opts.duration_s + 1e-9 {
-        arrow(&mut chart, scene.robot_pose_at(t), 0.35, ROBOT)?;
+        arrow(chart, scene.robot_pose_at(t), 0.35, ROBOT)?;
         t += opts.arrow_every_s.max(0.1);
     }
-    // Mics at the start pose, with their look directions.
+    Ok(())
+}
+
+/// The mics at the start pose, with their look directions.
+fn draw_mics(chart: &mut Chart<'_, '_>, scene: &Scene) -> DrawResult<()> {
     for m in scene.world_mics_at(0.0) {
         let (x, y) = (m.position_m[0], m.position_m[1]);
         let tip = (
@@ -207,41 +253,45 @@ fn draw(
         )))?;
         chart.draw_series(std::iter::once(Circle::new((x, y), 4, MIC.filled())))?;
     }
+    Ok(())
+}
 
-    // Person: path and footsteps.
-    if let Some(walk) = walk {
-        let end = opts.duration_s.min(walk.trajectory.end_s());
-        let pts: Vec<(f64, f64)> = walk
-            .trajectory
-            .samples
-            .iter()
-            .filter(|s| s.t_s <= end)
-            .map(|s| (s.position_m[0], s.position_m[1]))
-            .collect();
-        chart.draw_series(std::iter::once(PathElement::new(
-            pts,
-            PERSON.stroke_width(2),
-        )))?;
-        for f in walk.footsteps_between(0.0, end) {
-            let c = (f.position_m[0], f.position_m[1]);
-            match f.foot {
-                Foot::Left => {
-                    chart.draw_series(std::iter::once(TriangleMarker::new(c, 5, LEFT.filled())))?
-                }
-                Foot::Right => {
-                    chart.draw_series(std::iter::once(Cross::new(c, 4, RIGHT.stroke_width(2))))?
-                }
-            };
-        }
-        let p0 = walk.position_at(0.0);
-        chart.draw_series(std::iter::once(Circle::new(
-            (p0[0], p0[1]),
-            6,
-            PERSON.filled(),
-        )))?;
+/// The person: path, footsteps (left and right markers) and the start position.
+fn draw_person(chart: &mut Chart<'_, '_>, walk: &Walk, opts: &PlotOptions) -> DrawResult<()> {
+    let end = opts.duration_s.min(walk.trajectory.end_s());
+    let pts: Vec<(f64, f64)> = walk
+        .trajectory
+        .samples
+        .iter()
+        .filter(|s| s.t_s <= end)
+        .map(|s| (s.position_m[0], s.position_m[1]))
+        .collect();
+    chart.draw_series(std::iter::once(PathElement::new(
+        pts,
+        PERSON.stroke_width(2),
+    )))?;
+    for f in walk.footsteps_between(0.0, end) {
+        let c = (f.position_m[0], f.position_m[1]);
+        match f.foot {
+            Foot::Left => {
+                chart.draw_series(std::iter::once(TriangleMarker::new(c, 5, LEFT.filled())))?
+            }
+            Foot::Right => {
+                chart.draw_series(std::iter::once(Cross::new(c, 4, RIGHT.stroke_width(2))))?
+            }
+        };
     }
+    let p0 = walk.position_at(0.0);
+    chart.draw_series(std::iter::once(Circle::new(
+        (p0[0], p0[1]),
+        6,
+        PERSON.filled(),
+    )))?;
+    Ok(())
+}
 
-    // Legend (pixel coordinates).
+/// The legend band, in pixel coordinates.
+fn draw_legend(legend: &DrawingArea<BitMapBackend<'_>, Shift>, margin_px: u32) -> DrawResult<()> {
     let y = 12;
     let font = ("sans-serif", 14).into_font();
     let mut x = margin_px as i32;
@@ -263,11 +313,11 @@ fn draw(
         x += 40 + 8 * label.len() as i32;
         Ok(())
     };
-    item(&legend, "robot path (arrows: heading)", ROBOT, 0)?;
-    item(&legend, "mic (line: look)", MIC, 3)?;
-    item(&legend, "person path (dot: start)", PERSON, 0)?;
-    item(&legend, "left foot", LEFT, 1)?;
-    item(&legend, "right foot", RIGHT, 2)?;
+    item(legend, "robot path (arrows: heading)", ROBOT, 0)?;
+    item(legend, "mic (line: look)", MIC, 3)?;
+    item(legend, "person path (dot: start)", PERSON, 0)?;
+    item(legend, "left foot", LEFT, 1)?;
+    item(legend, "right foot", RIGHT, 2)?;
     Ok(())
 }
 

@@ -319,41 +319,8 @@ fn render_images(
     };
     let s = source.position_m;
     let max_order = opts.max_order.unwrap_or(u32::MAX);
-    axis_images(
-        s[0],
-        room.size_m[0],
-        center[0],
-        radius,
-        max_order,
-        &mut ws.xs,
-    );
-    axis_images(
-        s[1],
-        room.size_m[1],
-        center[1],
-        radius,
-        max_order,
-        &mut ws.ys,
-    );
-    axis_images(
-        s[2],
-        room.size_m[2],
-        center[2],
-        radius,
-        max_order,
-        &mut ws.zs,
-    );
-    let beta: Vec<Bands> = room.walls.iter().map(|w| w.reflection()).collect();
-    let gains = |list: &[AxisImage], a: usize| -> Vec<[f64; N_BANDS]> {
-        list.iter()
-            .map(|e| {
-                std::array::from_fn(|b| {
-                    beta[2 * a].0[b].powi(e.n_lo as i32) * beta[2 * a + 1].0[b].powi(e.n_hi as i32)
-                })
-            })
-            .collect()
-    };
-    let (gx, gy, gz) = (gains(&ws.xs, 0), gains(&ws.ys, 1), gains(&ws.zs, 2));
+    fill_axis_images(ws, room, s, center, radius, max_order);
+    let (gx, gy, gz) = axis_gains(room, &ws.xs, &ws.ys, &ws.zs);
     if opts.air_absorption {
         air_table(ws, n_buf, delay, fs_over_c);
     }
@@ -408,16 +375,91 @@ fn render_images(
     slab_bounds(&ws.xs, center[0], ctx.r2, k, &mut ws.bounds);
     let per_slab = mics.len() * n_buf * lanes;
     ws.slabs.resize_with(k, Vec::new);
-    let xs = &ws.xs;
-    let bounds = &ws.bounds;
-    ws.slabs.par_iter_mut().enumerate().for_each(|(i, buf)| {
+    render_slabs(&ctx, &ws.xs, &ws.bounds, per_slab, &mut ws.slabs);
+    reduce_slabs(&mut ws.slabs);
+}
+
+/// The image lists along x, y and z into `ws.xs`, `ws.ys`, `ws.zs`, each cut to the sphere
+/// of images kept and to `max_order`.
+fn fill_axis_images(
+    ws: &mut RirWorkspace,
+    room: &Room,
+    s: [f64; 3],
+    center: [f64; 3],
+    radius: f64,
+    max_order: u32,
+) {
+    axis_images(
+        s[0],
+        room.size_m[0],
+        center[0],
+        radius,
+        max_order,
+        &mut ws.xs,
+    );
+    axis_images(
+        s[1],
+        room.size_m[1],
+        center[1],
+        radius,
+        max_order,
+        &mut ws.ys,
+    );
+    axis_images(
+        s[2],
+        room.size_m[2],
+        center[2],
+        radius,
+        max_order,
+        &mut ws.zs,
+    );
+}
+
+/// Per-axis reflection gain per band of each image: the low wall's reflection to the power
+/// of its bounces off that wall times the high wall's to the power of its own.
+fn axis_gains(
+    room: &Room,
+    xs: &[AxisImage],
+    ys: &[AxisImage],
+    zs: &[AxisImage],
+) -> (
+    Vec<[f64; N_BANDS]>,
+    Vec<[f64; N_BANDS]>,
+    Vec<[f64; N_BANDS]>,
+) {
+    let beta: Vec<Bands> = room.walls.iter().map(|w| w.reflection()).collect();
+    let gains = |list: &[AxisImage], a: usize| -> Vec<[f64; N_BANDS]> {
+        list.iter()
+            .map(|e| {
+                std::array::from_fn(|b| {
+                    beta[2 * a].0[b].powi(e.n_lo as i32) * beta[2 * a + 1].0[b].powi(e.n_hi as i32)
+                })
+            })
+            .collect()
+    };
+    (gains(xs, 0), gains(ys, 1), gains(zs, 2))
+}
+
+/// Renders each slab of x-images (`bounds[i]..bounds[i + 1]`) into its own zeroed buffer of
+/// `per_slab` floats, in parallel.
+fn render_slabs(
+    ctx: &Ctx<'_>,
+    xs: &[AxisImage],
+    bounds: &[usize],
+    per_slab: usize,
+    slabs: &mut [Vec<f32>],
+) {
+    slabs.par_iter_mut().enumerate().for_each(|(i, buf)| {
         buf.clear();
         buf.resize(per_slab, 0.0);
-        render_slab(&ctx, &xs[bounds[i]..bounds[i + 1]], bounds[i], buf);
+        render_slab(ctx, &xs[bounds[i]..bounds[i + 1]], bounds[i], buf);
     });
+}
 
-    // Fixed-order reduction into slab 0.
-    let (first, rest) = ws.slabs.split_at_mut(1);
+/// Fixed-order reduction into slab 0: each chunk adds slabs 1, 2, … in turn, so the sum's
+/// order never depends on the thread count.
+fn reduce_slabs(slabs: &mut [Vec<f32>]) {
+    let (first, rest) = slabs.split_at_mut(1);
     first[0]
         .par_chunks_mut(4096)
         .enumerate()

@@ -89,6 +89,12 @@ unsafe fn render_slab_avx2(
     render_slab_body(ctx, xs, first_index, buf, col)
 }
 
+/// The slab's image loop, shared by the AVX2 and the portable build.
+///
+/// Over 100 lines on purpose: it is the hot inner loop, inlined whole into
+/// [`render_slab_avx2`] so that the compiler vectorises it under AVX2; cutting it into helpers
+/// would put call boundaries (or a second layer of `#[inline(always)]` + `target_feature`
+/// plumbing) inside the loop and risk losing that path, for no gain in clarity.
 #[inline(always)]
 fn render_slab_body(
     ctx: &Ctx<'_>,
