@@ -28,6 +28,36 @@ const STAND_LOOKAHEAD_M: f64 = 0.3;
 /// Roll-backs allowed within one attempt before it is abandoned.
 const MAX_BACKTRACKS: u32 = 60;
 
+/// Snapshots kept for roll-backs; the oldest is dropped past this many.
+const MAX_HISTORY: usize = 16;
+
+/// Start positions tried at a drawn distance around the robot ([`Waypoints::Around`]).
+const START_TRIES_AROUND: usize = 200;
+/// Of [`START_TRIES_AROUND`], those at the start azimuth; the rest take any bearing.
+const START_TRIES_AT_AZIMUTH: usize = 100;
+/// Room-uniform start positions tried before the attempt is given up.
+const START_TRIES_ROOM: usize = 2000;
+
+/// Candidates [`Ctx::choose_polar_goal`] tries before it falls back to the room-uniform rule.
+const POLAR_TRIES: usize = 48;
+/// Polar candidates at the full target distance; later ones are shorter.
+const POLAR_SHRINK_FROM: usize = 6;
+/// Candidates over which the distance shrinks to half, after [`POLAR_SHRINK_FROM`].
+const POLAR_SHRINK_SPAN: usize = 18;
+/// First polar candidate whose bearing step is wide (past an obstacle, behind the robot).
+const POLAR_WIDE_FROM: usize = 24;
+/// Polar candidate at which the circling sense reverses (and stays so).
+const POLAR_REVERSE_AT: usize = 36;
+/// First polar candidate that may take any bearing.
+const POLAR_ANY_BEARING_FROM: usize = 42;
+
+/// Room-uniform waypoint candidates [`Ctx::choose_goal`] tries before a short random step.
+const GOAL_TRIES: usize = 64;
+/// First room-uniform candidate that may turn the walker round (past ±120°).
+const GOAL_ANY_TURN_FROM: usize = 20;
+/// First room-uniform candidate taken without checking the robot's motion along the way.
+const GOAL_NO_MOTION_CHECK_FROM: usize = 40;
+
 /// Settings of the walking planner.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -330,9 +360,9 @@ impl Ctx<'_> {
             let pose = self.scene.robot_pose_at(0.0);
             let (lo, hi) = self.polar_band();
             // Half the tries in the start range, then anywhere (a wall may block the range).
-            for i in 0..200 {
+            for i in 0..START_TRIES_AROUND {
                 let r = a.draw_distance_m(rng, lo, hi);
-                let b = if i < 100 {
+                let b = if i < START_TRIES_AT_AZIMUTH {
                     pose.yaw_rad + a.draw_start_azimuth_rad(rng)
                 } else {
                     uniform(rng, [-PI, PI])
@@ -343,7 +373,9 @@ impl Ctx<'_> {
                 }
             }
         }
-        (0..2000).map(|_| self.random_point(rng)).find(ok)
+        (0..START_TRIES_ROOM)
+            .map(|_| self.random_point(rng))
+            .find(ok)
     }
 
     /// The distances a polar waypoint may take: the band less the standing look-ahead.
@@ -371,22 +403,26 @@ impl Ctx<'_> {
         let bearing = (st.pos[1] - pose.y_m).atan2(st.pos[0] - pose.x_m);
         let (lo, hi) = self.polar_band();
         st.target_r = a.draw_next_distance_m(rng, st.target_r, lo, hi);
-        for k in 0..48 {
-            if k == 36 {
+        for k in 0..POLAR_TRIES {
+            if k == POLAR_REVERSE_AT {
                 st.sense = -st.sense; // blocked this way round: turn back
             }
             // The target first; then shorter, down to half (a wall or furniture cuts it).
-            let shrink = if k < 6 {
+            let shrink = if k < POLAR_SHRINK_FROM {
                 1.0
             } else {
-                1.0 - 0.5 * ((k - 6) as f64 / 18.0).min(1.0)
+                1.0 - 0.5 * ((k - POLAR_SHRINK_FROM) as f64 / POLAR_SHRINK_SPAN as f64).min(1.0)
             };
             let r = (st.target_r * shrink).clamp(lo, hi.max(lo));
             let b = match k {
-                0..24 => bearing + a.draw_step_rad(rng, st.sense),
+                0..POLAR_WIDE_FROM => bearing + a.draw_step_rad(rng, st.sense),
                 // Still this way round, but further: past the obstacle, behind the robot.
-                24..36 => bearing + st.sense * uniform(rng, [2.1, 2.9]),
-                36..42 => bearing + a.draw_step_rad(rng, st.sense),
+                POLAR_WIDE_FROM..POLAR_REVERSE_AT => {
+                    bearing + st.sense * uniform(rng, [2.1, 2.9])
+                }
+                POLAR_REVERSE_AT..POLAR_ANY_BEARING_FROM => {
+                    bearing + a.draw_step_rad(rng, st.sense)
+                }
                 _ => uniform(rng, [-PI, PI]),
             };
             let g = [pose.x_m + r * b.cos(), pose.y_m + r * b.sin()];
@@ -416,21 +452,21 @@ impl Ctx<'_> {
         }
         let pose = self.scene.robot_pose_at(st.t);
         let [lo, hi] = self.cfg.distance_m;
-        for k in 0..64 {
+        for k in 0..GOAL_TRIES {
             let g = self.random_point(rng);
             let d = pose.distance_to(g);
             let far = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]) >= self.cfg.goal_min_m;
             // People rarely turn round at a waypoint: the first tries keep within ±120°.
             let turn = wrap_pi((g[1] - st.pos[1]).atan2(g[0] - st.pos[0]) - st.heading).abs();
             if far
-                && (k >= 20 || turn < 2.1)
+                && (k >= GOAL_ANY_TURN_FROM || turn < 2.1)
                 && d >= lo + STAND_LOOKAHEAD_M
                 && d <= hi - STAND_LOOKAHEAD_M
                 && self.plan.segment_free(st.pos, g, self.clear())
             {
                 let len = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]);
                 let t1 = st.t + len / speed_m_s.max(0.05);
-                if k >= 40 || self.move_ok_every(st.pos, g, st.t, t1, 0.1, 0.1) {
+                if k >= GOAL_NO_MOTION_CHECK_FROM || self.move_ok_every(st.pos, g, st.t, t1, 0.1, 0.1) {
                     return g;
                 }
             }
@@ -560,17 +596,10 @@ impl Ctx<'_> {
         Ok(())
     }
 
-    fn walk_from<R: rand::Rng>(
-        &self,
-        start: [f64; 2],
-        style: Style,
-        duration_s: f64,
-        walker: u64,
-        rng: &mut R,
-    ) -> Result<Walk, f64> {
-        let sampler = StepSampler::new(self.gait, rng);
-        let heading = uniform(rng, [-PI, PI]);
-        let mut st = State {
+    /// The walk's state before its first step: standing at `start`, facing `heading`, the
+    /// first foot drawn, and (circling walks only) the distance to keep and the sense drawn.
+    fn start_state<R: rand::Rng>(&self, start: [f64; 2], heading: f64, rng: &mut R) -> State {
+        State {
             samples: vec![PathSample {
                 t_s: 0.0,
                 position_m: start,
@@ -609,7 +638,23 @@ impl Ctx<'_> {
                 },
                 Waypoints::Room => 1.0,
             },
-        };
+        }
+    }
+
+    /// One attempt from `start`: steps (in bouts, or waypoint to waypoint) until
+    /// `duration_s`, rolling back to a snapshot when boxed in; `Err` carries the time at
+    /// which it gave up.
+    fn walk_from<R: rand::Rng>(
+        &self,
+        start: [f64; 2],
+        style: Style,
+        duration_s: f64,
+        walker: u64,
+        rng: &mut R,
+    ) -> Result<Walk, f64> {
+        let sampler = StepSampler::new(self.gait, rng);
+        let heading = uniform(rng, [-PI, PI]);
+        let mut st = self.start_state(start, heading, rng);
         // Snapshots taken at each new waypoint/bout; when boxed in, the walk rolls back to
         // one (deeper after repeated failures) and re-plans with fresh draws.
         let mut history: Vec<State> = Vec::new();
@@ -650,7 +695,7 @@ impl Ctx<'_> {
                 }
                 st = history.pop().ok_or(t_s)?;
             }
-            if history.len() > 16 {
+            if history.len() > MAX_HISTORY {
                 history.remove(0);
             }
         }
