@@ -313,21 +313,25 @@ impl GenConfig {
         format!("{}-{:02}", self.room_prefix, i)
     }
 
-    /// Checks every field; errors name the field and value.
+    /// Checks every field; errors name the field and value. The checks run in this order
+    /// (the first failure is the one reported): the dataset's size and names, the parts'
+    /// own settings, the noise levels, the placement, the noise sources.
     pub fn validate(&self) -> Result<()> {
+        self.validate_dataset()?;
+        self.validate_parts()?;
+        self.validate_noise_levels()?;
+        self.placement.validate()?;
+        self.validate_noise_sources()
+    }
+
+    /// Names, room count, minutes, take length, empty share and participants.
+    fn validate_dataset(&self) -> Result<()> {
         let check_name_field = |field: &str, value: &str| {
             sneak_format::check_name_field(value)
                 .map_err(|e| GenError::field(field, format!("{value:?}"), e.why))
         };
         check_name_field("date", &self.date)?;
         check_name_field("room_prefix", &self.room_prefix)?;
-        let positive = |field: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(GenError::field(field, v, "must be positive and finite"))
-            }
-        };
         if self.rooms == 0 || self.rooms > 10_000 {
             return Err(GenError::field(
                 "rooms",
@@ -389,6 +393,11 @@ impl GenConfig {
                 "must list static and/or dynamic",
             ));
         }
+        Ok(())
+    }
+
+    /// The room impulse responses, scenes, sounds, walks and the speed of sound.
+    fn validate_parts(&self) -> Result<()> {
         self.rir.validate()?;
         self.scene
             .validate()
@@ -407,6 +416,11 @@ impl GenConfig {
                 "must lie in 1..=1e5 m/s (sneak_sim::MIN_C_M_S..=MAX_C_M_S)",
             ));
         }
+        Ok(())
+    }
+
+    /// The person-to-noise ratio per style and the ego and powered noise levels, dB.
+    fn validate_noise_levels(&self) -> Result<()> {
         for style in Style::ALL {
             self.noise.pnr_db.get(style).validate_within(
                 &format!("noise.pnr_db.{style}"),
@@ -420,7 +434,11 @@ impl GenConfig {
         self.noise
             .powered_db
             .validate_within("noise.powered_db", -60.0, 60.0)?;
-        self.placement.validate()?;
+        Ok(())
+    }
+
+    /// The sensor noise floor and each noise source's settings.
+    fn validate_noise_sources(&self) -> Result<()> {
         if !(-200.0..=0.0).contains(&self.noise.sensor_db) {
             return Err(GenError::field(
                 "noise.sensor_db",
@@ -433,6 +451,15 @@ impl GenConfig {
         self.noise.powered.validate("noise.powered")?;
         self.noise.sources.validate("noise.sources")?;
         Ok(())
+    }
+}
+
+/// `Ok` when `v` is positive and finite, else an error naming `field`.
+fn positive(field: &str, v: f64) -> Result<()> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(GenError::field(field, v, "must be positive and finite"))
     }
 }
 
