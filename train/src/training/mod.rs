@@ -28,9 +28,11 @@ use crate::model::{Net, NetSpec};
 use crate::plot::{self, EpochRow};
 use crate::run::{save_net, write_json};
 use burn::module::Module;
+use burn::optim::ModuleOptimizer;
+use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// Options beyond the config: resuming, initialising from another run, freezing.
@@ -93,31 +95,10 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
 
     let spec = NetSpec::for_shape(cfg.model.clone(), featurizer.shape());
     let device = crate::backend::train_device();
-    device.seed(cfg.optim.seed);
-    let mut net = spec.init(&device);
-    if let Some(init) = &opts.init {
-        net = checkpoint::init_from(net, init, &spec, mics)?;
-    }
-    let mut optim = checkpoint::optimizer(cfg);
-    let mut state = State::default();
-    if opts.resume {
-        (state, net, optim) = checkpoint::resume(&ckpt, net, optim, opts.quiet)?;
-    }
-    if opts.freeze_encoder {
-        net = net.freeze_encoder();
-    }
+    let (mut state, mut net, mut optim) = start_net(cfg, opts, &spec, &device, mics, &ckpt)?;
     cfg.save_json(&out.join("config.json"))?;
     let test_rooms = data.test_rooms.clone();
-    let meta = RunMeta {
-        spec: spec.clone(),
-        features: cfg.features.kind,
-        pos_weight,
-        train_rooms: (data.all_rooms.iter())
-            .filter(|r| !test_rooms.contains(r))
-            .cloned()
-            .collect(),
-        test_rooms: test_rooms.clone(),
-    };
+    let meta = run_meta(cfg, &spec, pos_weight, &data.all_rooms, &test_rooms);
     write_json(&out.join("net.json"), &meta)?;
     let rehearsal = (opts.init.is_some())
         .then(|| data.rehearsal.clone().map(|r| (r, cfg.finetune.rehearsal)))
@@ -162,10 +143,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         if let Some(ts) = &test_set
             && (o.eval_every_epoch || last_epoch)
         {
-            let r = evaluate("epoch", &net, ts)?;
-            row.test_loss = r.loss.unwrap_or(f64::NAN);
-            row.test_mae_deg = r.overall.mae_deg.unwrap_or(f64::NAN);
-            row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
+            set_test_scores(&mut row, &evaluate("epoch", &net, ts)?);
         }
         if !opts.quiet {
             eprintln!("{}", epoch_line(&row, epoch, o.epochs));
@@ -175,40 +153,134 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         }
         state.history.push(row);
         state.epochs_done = epoch + 1;
-        checkpoint::save(&ckpt, &net, &optim, &state)?;
-        plot::write_csv(&out.join("metrics.csv"), &state.history)?;
-        plot::write_png(&out.join("curves.png"), &state.history)?;
+        save_epoch(&out, &ckpt, &net, &optim, &state)?;
     }
-    if let Some((init_net, init_loss)) = guard {
-        let final_loss = training_loss(&evaluate, &net, &data.train)?;
-        if final_loss > init_loss {
-            if !opts.quiet {
-                eprintln!(
-                    "note: fine-tuning ended with a higher loss on the training clips ({final_loss:.4}) \
-                     than its init ({init_loss:.4}): keeping the init weights (finetune.keep_better)"
-                );
-            }
-            net = init_net;
-        }
+    if let Some(guard) = guard {
+        net = keep_better(guard, net, &evaluate, &data.train, opts.quiet)?;
     }
     save_net(&net, &out.join("model.bpk"))?;
     let test = match &test_set {
         Some(ts) => Some(write_eval(&out, evaluate(&run_name(&out), &net, ts)?)?),
         None => None,
     };
-    let summary = RunSummary {
-        out: out.clone(),
+    let summary = run_summary(&out, &state, &train_set, test_set.as_ref(), mics, &net, test);
+    write_json(&out.join("summary.json"), &summary)?;
+    Ok(summary)
+}
+
+/// The test room scores of an epoch's report into its row (NaN where the report has none).
+fn set_test_scores(row: &mut EpochRow, r: &EvalReport) {
+    row.test_loss = r.loss.unwrap_or(f64::NAN);
+    row.test_mae_deg = r.overall.mae_deg.unwrap_or(f64::NAN);
+    row.test_presence_acc = r.overall.presence_acc.unwrap_or(f64::NAN);
+}
+
+/// After each epoch: the checkpoint (weights, optimiser, state), `metrics.csv` and
+/// `curves.png`.
+fn save_epoch(
+    out: &Path,
+    ckpt: &Path,
+    net: &Net,
+    optim: &ModuleOptimizer,
+    state: &State,
+) -> Result<()> {
+    checkpoint::save(ckpt, net, optim, state)?;
+    plot::write_csv(&out.join("metrics.csv"), &state.history)?;
+    plot::write_png(&out.join("curves.png"), &state.history)?;
+    Ok(())
+}
+
+/// What the run returns and writes to `summary.json`.
+fn run_summary(
+    out: &Path,
+    state: &State,
+    train_set: &ClipSet,
+    test_set: Option<&Arc<ClipSet>>,
+    mics: usize,
+    net: &Net,
+    test: Option<EvalReport>,
+) -> RunSummary {
+    RunSummary {
+        out: out.to_path_buf(),
         epochs: state.epochs_done,
         steps: state.steps,
         train_clips: train_set.len(),
-        test_clips: test_set.as_ref().map_or(0, |t| t.len()),
+        test_clips: test_set.map_or(0, |t| t.len()),
         mics,
-        params: crate::model::trainable_params(&net),
+        params: crate::model::trainable_params(net),
         last: state.history.last().cloned(),
         test,
-    };
-    write_json(&out.join("summary.json"), &summary)?;
-    Ok(summary)
+    }
+}
+
+/// The network to train with its optimiser and loop state: fresh from the seed, initialised
+/// from `opts.init`, continued from `ckpt` (`opts.resume`), and with its encoder frozen
+/// (`opts.freeze_encoder`), in that order.
+fn start_net(
+    cfg: &ExperimentConfig,
+    opts: &TrainOptions,
+    spec: &NetSpec,
+    device: &Device,
+    mics: usize,
+    ckpt: &Path,
+) -> Result<(State, Net, ModuleOptimizer)> {
+    device.seed(cfg.optim.seed);
+    let mut net = spec.init(device);
+    if let Some(init) = &opts.init {
+        net = checkpoint::init_from(net, init, spec, mics)?;
+    }
+    let mut optim = checkpoint::optimizer(cfg);
+    let mut state = State::default();
+    if opts.resume {
+        (state, net, optim) = checkpoint::resume(ckpt, net, optim, opts.quiet)?;
+    }
+    if opts.freeze_encoder {
+        net = net.freeze_encoder();
+    }
+    Ok((state, net, optim))
+}
+
+/// What `net.json` records to rebuild the network: its shape, features, pos_weight and the
+/// rooms it trained on (every room not held out) and was tested on.
+fn run_meta(
+    cfg: &ExperimentConfig,
+    spec: &NetSpec,
+    pos_weight: f32,
+    all_rooms: &[String],
+    test_rooms: &[String],
+) -> RunMeta {
+    RunMeta {
+        spec: spec.clone(),
+        features: cfg.features.kind,
+        pos_weight,
+        train_rooms: (all_rooms.iter())
+            .filter(|r| !test_rooms.contains(r))
+            .cloned()
+            .collect(),
+        test_rooms: test_rooms.to_vec(),
+    }
+}
+
+/// `finetune.keep_better`: the init's weights when the trained ones end with a higher loss
+/// on the training clips than the init's (`guard`), else the trained ones.
+fn keep_better(
+    (init_net, init_loss): (Net, f64),
+    net: Net,
+    evaluate: &impl Fn(&str, &Net, &Arc<ClipSet>) -> Result<EvalReport>,
+    train: &Arc<ClipSet>,
+    quiet: bool,
+) -> Result<Net> {
+    let final_loss = training_loss(evaluate, &net, train)?;
+    if final_loss > init_loss {
+        if !quiet {
+            eprintln!(
+                "note: fine-tuning ended with a higher loss on the training clips ({final_loss:.4}) \
+                 than its init ({init_loss:.4}): keeping the init weights (finetune.keep_better)"
+            );
+        }
+        return Ok(init_net);
+    }
+    Ok(net)
 }
 
 /// The loss of `net` on a training side, every clip as it is (no augmentation).
