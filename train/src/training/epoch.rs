@@ -55,38 +55,9 @@ impl Epochs<'_> {
     ) -> Result<(Net, EpochRow)> {
         let (cfg, device, pos_weight) = (self.cfg, self.device, self.pos_weight);
         let o = &cfg.optim;
-        let order = data::epoch_order(train_set.len(), o.seed, epoch, true);
-        let augment = (train_set.aug.is_some() || !train_set.symmetries.is_empty())
-            .then_some((o.seed, epoch));
-        let loader = Loader::new(
-            train_set.clone(),
-            order,
-            o.batch_size,
-            true,
-            augment,
-            o.max_steps_per_epoch,
-        );
+        let loader = self.target_loader(train_set, epoch)?;
         let n_target = loader.n_batches;
-        if n_target == 0 {
-            return Err(Error::Empty(format!(
-                "{} training clips give no full batch of {} (drop_last); lower optim.batch_size",
-                train_set.len(),
-                o.batch_size
-            )));
-        }
-        let mut rehearsal = self.rehearsal.as_ref().map(|(set, r)| {
-            let n = rehearsal_batches(n_target, *r).min(set.len() / o.batch_size.max(1));
-            let seed = sneak_seed::derive(o.seed, crate::seeds::REHEARSAL, &[]);
-            let order = data::epoch_order(set.len(), seed, epoch, true);
-            Loader::new(
-                set.clone(),
-                order,
-                o.batch_size,
-                true,
-                Some((seed, epoch)),
-                Some(n),
-            )
-        });
+        let mut rehearsal = self.rehearsal_loader(n_target, epoch);
         let n_extra = rehearsal.as_ref().map_or(0, |l| l.n_batches);
         let n_batches = n_target + n_extra;
         let mut loader = loader;
@@ -108,8 +79,7 @@ impl Epochs<'_> {
         );
         bar.set_prefix(format!("{}/{}", epoch + 1, o.epochs));
         let t0 = Instant::now();
-        let (mut s_tot, mut s_ang, mut s_far, mut s_pres, mut n) =
-            (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0usize);
+        let mut sums = Sums::default();
         let mut wait = 0.0f64;
         let mut tw = Instant::now();
         for b in 0..n_batches {
@@ -147,11 +117,7 @@ impl Epochs<'_> {
             }
             // The epoch's row reports the target's batches; rehearsal ones only train.
             if !from_rehearsal {
-                s_tot += total as f64;
-                s_ang += l.angle_px.clone().into_scalar::<f32>() as f64;
-                s_far += l.far.clone().into_scalar::<f32>() as f64;
-                s_pres += l.presence.clone().into_scalar::<f32>() as f64;
-                n += 1;
+                sums.add(total, &l);
             }
             let grads = GradientsParams::from_grads(l.total.backward(), &net);
             let progress = (epoch as f64 + b as f64 / n_batches as f64) / o.epochs.max(1) as f64;
@@ -159,29 +125,102 @@ impl Epochs<'_> {
             state.steps += 1;
             bar.set_message(format!(
                 "loss {:.4} (angle {:.0} px)",
-                s_tot / n.max(1) as f64,
-                s_ang / n.max(1) as f64
+                sums.tot / sums.n.max(1) as f64,
+                sums.ang / sums.n.max(1) as f64
             ));
             bar.inc(1);
             tw = Instant::now();
         }
         bar.finish_and_clear();
         let secs = t0.elapsed().as_secs_f64();
-        let row = EpochRow {
+        let row = sums.row(epoch, state.steps, secs, wait, n_batches * o.batch_size);
+        Ok((net, row))
+    }
+
+    /// The epoch's loader of target batches (its own order, augmented where the set has
+    /// augmentation or symmetries), or an error when the set gives no full batch.
+    fn target_loader(&self, train_set: &Arc<ClipSet>, epoch: usize) -> Result<Loader> {
+        let o = &self.cfg.optim;
+        let order = data::epoch_order(train_set.len(), o.seed, epoch, true);
+        let augment = (train_set.aug.is_some() || !train_set.symmetries.is_empty())
+            .then_some((o.seed, epoch));
+        let loader = Loader::new(
+            train_set.clone(),
+            order,
+            o.batch_size,
+            true,
+            augment,
+            o.max_steps_per_epoch,
+        );
+        if loader.n_batches == 0 {
+            return Err(Error::Empty(format!(
+                "{} training clips give no full batch of {} (drop_last); lower optim.batch_size",
+                train_set.len(),
+                o.batch_size
+            )));
+        }
+        Ok(loader)
+    }
+
+    /// Fine-tuning's loader of rehearsal batches: their share beside `n_target` target
+    /// batches (at most what the pretraining clips hold), in an order seeded on their own.
+    fn rehearsal_loader(&self, n_target: usize, epoch: usize) -> Option<Loader> {
+        let o = &self.cfg.optim;
+        self.rehearsal.as_ref().map(|(set, r)| {
+            let n = rehearsal_batches(n_target, *r).min(set.len() / o.batch_size.max(1));
+            let seed = sneak_seed::derive(o.seed, crate::seeds::REHEARSAL, &[]);
+            let order = data::epoch_order(set.len(), seed, epoch, true);
+            Loader::new(
+                set.clone(),
+                order,
+                o.batch_size,
+                true,
+                Some((seed, epoch)),
+                Some(n),
+            )
+        })
+    }
+}
+
+/// Running sums of the target batches' losses over an epoch (rehearsal batches only train).
+#[derive(Default)]
+struct Sums {
+    tot: f64,
+    ang: f64,
+    far: f64,
+    pres: f64,
+    /// Batches summed.
+    n: usize,
+}
+
+impl Sums {
+    /// Adds one target batch: its total loss (already read back) and its terms.
+    fn add(&mut self, total: f32, l: &loss::Losses) {
+        self.tot += total as f64;
+        self.ang += l.angle_px.clone().into_scalar::<f32>() as f64;
+        self.far += l.far.clone().into_scalar::<f32>() as f64;
+        self.pres += l.presence.clone().into_scalar::<f32>() as f64;
+        self.n += 1;
+    }
+
+    /// The epoch's row: mean training losses, timings, throughput (`samples` clips in
+    /// `secs`); test columns NaN for the caller to fill.
+    fn row(&self, epoch: usize, steps: usize, secs: f64, wait: f64, samples: usize) -> EpochRow {
+        let n = self.n;
+        EpochRow {
             epoch: epoch + 1,
-            step: state.steps,
-            train_loss: s_tot / n as f64,
-            train_angle_px: s_ang / n as f64,
-            train_far: s_far / n as f64,
-            train_presence: s_pres / n as f64,
+            step: steps,
+            train_loss: self.tot / n as f64,
+            train_angle_px: self.ang / n as f64,
+            train_far: self.far / n as f64,
+            train_presence: self.pres / n as f64,
             test_loss: f64::NAN,
             test_mae_deg: f64::NAN,
             test_presence_acc: f64::NAN,
             seconds: secs,
             data_wait_s: wait,
-            samples_per_s: (n_batches * o.batch_size) as f64 / secs,
-        };
-        Ok((net, row))
+            samples_per_s: samples as f64 / secs,
+        }
     }
 }
 
