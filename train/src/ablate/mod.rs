@@ -81,13 +81,8 @@ fn run_is_current(c: &ExperimentConfig) -> bool {
     old == *c && c.out.join("summary.json").is_file() && c.out.join("model.bpk").is_file()
 }
 
-/// Runs the ablation (see the module doc) and writes `ablation.{json,md,png}` under `cfg.out`.
-pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
-    cfg.budget.validate()?;
-    if cfg.layouts.is_empty() {
-        return Err(Error::invalid("--layouts", "", "give at least one layout"));
-    }
-    let vs = variants(&cfg.layouts, &cfg.factors);
+/// Errors when two rows of `vs` would get the same name (a layout given twice).
+fn check_unique_names(cfg: &AblateConfig, vs: &[Variant]) -> Result<()> {
     let mut names: Vec<&str> = vs.iter().map(|v| v.name.as_str()).collect();
     names.sort();
     if names.windows(2).any(|w| w[0] == w[1]) {
@@ -97,6 +92,94 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
             "two rows get the same name; give each layout once",
         ));
     }
+    Ok(())
+}
+
+/// The dataset of `v`'s layout under `out/data/<label>`: generated (or reused when already
+/// there), its mic count, and its pairing with the first dataset (`first_dir`, set by the
+/// first call).
+fn prepare_dataset(
+    cfg: &AblateConfig,
+    v: &Variant,
+    label: &str,
+    first_dir: &mut Option<PathBuf>,
+) -> Result<Dataset> {
+    let dir = cfg.out.join("data").join(label);
+    let t = Instant::now();
+    let generated = generate_dataset(&cfg.gen_config(&v.layout), &dir, !cfg.quiet)?;
+    if !cfg.quiet {
+        match generated {
+            true => eprintln!(
+                "ablate: generated {} ({}) in {:.1} s",
+                dir.display(),
+                v.layout,
+                t.elapsed().as_secs_f64()
+            ),
+            false => eprintln!("ablate: reusing {} ({})", dir.display(), v.layout),
+        }
+    }
+    let rows_csv = crate::data::read_csv(&dir, cfg.train.data.depth_threshold)?;
+    let mics = crate::data::dataset_mics(&dir, &rows_csv[..rows_csv.len().min(1)])?;
+    let pairing = match &*first_dir {
+        Some(f) => Some(check_paired(f, &dir)?),
+        None => {
+            *first_dir = Some(dir.clone());
+            None
+        }
+    };
+    Ok(Dataset {
+        dir,
+        mics,
+        pairing,
+        baselines: None,
+    })
+}
+
+/// Trains row `v` with config `c`, or reuses its finished run when the config is unchanged
+/// (a stale run folder is removed first); the summary and the training time (0 if reused).
+fn train_row(
+    cfg: &AblateConfig,
+    c: &ExperimentConfig,
+    v: &Variant,
+) -> Result<(training::RunSummary, f64)> {
+    let t = Instant::now();
+    let current = run_is_current(c);
+    if !current && c.out.exists() {
+        std::fs::remove_dir_all(&c.out).map_err(Error::io(&c.out))?;
+    }
+    if !cfg.quiet {
+        eprintln!(
+            "ablate: {} {} (back-sub {}, empty aug {})",
+            if current { "reusing" } else { "training" },
+            v.name,
+            v.background_sub,
+            v.empty_aug
+        );
+    }
+    let s = training::train(
+        c,
+        &TrainOptions {
+            resume: current,
+            quiet: cfg.quiet,
+            ..Default::default()
+        },
+    )?;
+    let train_s = if current {
+        0.0
+    } else {
+        t.elapsed().as_secs_f64()
+    };
+    Ok((s, train_s))
+}
+
+/// Runs the ablation (see the module doc) and writes `ablation.{json,md,png}` under `cfg.out`.
+pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
+    cfg.budget.validate()?;
+    if cfg.layouts.is_empty() {
+        return Err(Error::invalid("--layouts", "", "give at least one layout"));
+    }
+    let vs = variants(&cfg.layouts, &cfg.factors);
+    check_unique_names(cfg, &vs)?;
     std::fs::create_dir_all(&cfg.out).map_err(Error::io(&cfg.out))?;
     let mut datasets: BTreeMap<String, Dataset> = BTreeMap::new();
     let mut first_dir: Option<PathBuf> = None;
@@ -104,38 +187,8 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
     for v in &vs {
         let label = layout_label(&v.layout);
         if !datasets.contains_key(&label) {
-            let dir = cfg.out.join("data").join(&label);
-            let t = Instant::now();
-            let generated = generate_dataset(&cfg.gen_config(&v.layout), &dir, !cfg.quiet)?;
-            if !cfg.quiet {
-                match generated {
-                    true => eprintln!(
-                        "ablate: generated {} ({}) in {:.1} s",
-                        dir.display(),
-                        v.layout,
-                        t.elapsed().as_secs_f64()
-                    ),
-                    false => eprintln!("ablate: reusing {} ({})", dir.display(), v.layout),
-                }
-            }
-            let rows_csv = crate::data::read_csv(&dir, cfg.train.data.depth_threshold)?;
-            let mics = crate::data::dataset_mics(&dir, &rows_csv[..rows_csv.len().min(1)])?;
-            let pairing = match &first_dir {
-                Some(f) => Some(check_paired(f, &dir)?),
-                None => {
-                    first_dir = Some(dir.clone());
-                    None
-                }
-            };
-            datasets.insert(
-                label.clone(),
-                Dataset {
-                    dir,
-                    mics,
-                    pairing,
-                    baselines: None,
-                },
-            );
+            let dataset = prepare_dataset(cfg, v, &label, &mut first_dir)?;
+            datasets.insert(label.clone(), dataset);
         }
         let Dataset {
             dir, mics, pairing, ..
@@ -147,33 +200,7 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
             background_sub: c.model.background_sub,
             ..v.clone()
         };
-        let t = Instant::now();
-        let current = run_is_current(&c);
-        if !current && c.out.exists() {
-            std::fs::remove_dir_all(&c.out).map_err(Error::io(&c.out))?;
-        }
-        if !cfg.quiet {
-            eprintln!(
-                "ablate: {} {} (back-sub {}, empty aug {})",
-                if current { "reusing" } else { "training" },
-                v.name,
-                v.background_sub,
-                v.empty_aug
-            );
-        }
-        let s = training::train(
-            &c,
-            &TrainOptions {
-                resume: current,
-                quiet: cfg.quiet,
-                ..Default::default()
-            },
-        )?;
-        let train_s = if current {
-            0.0
-        } else {
-            t.elapsed().as_secs_f64()
-        };
+        let (s, train_s) = train_row(cfg, &c, v)?;
         let mut model = s
             .test
             .clone()
