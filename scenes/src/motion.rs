@@ -177,33 +177,7 @@ impl RobotMotion {
         let (mut pose, mut t) = (start, 0.0);
         let mut failures = 0;
         while t < cfg.duration_s && failures < 8 && !cells.is_empty() {
-            // Candidate targets: random free cells, jittered inside the cell; prefer the
-            // least visited, then a random tie-break.
-            let mut best: Option<([f64; 2], u32, f64)> = None;
-            for _ in 0..24 {
-                let k = rng.random_range(0..cells.len());
-                let jitter = [
-                    (rng.random::<f64>() - 0.5) * cell * 0.8,
-                    (rng.random::<f64>() - 0.5) * cell * 0.8,
-                ];
-                let target = [cells[k][0] + jitter[0], cells[k][1] + jitter[1]];
-                let len = (target[0] - pose.x_m).hypot(target[1] - pose.y_m);
-                if len < cfg.leg_m[0] || len > cfg.leg_m[1] {
-                    continue;
-                }
-                if !plan.segment_free([pose.x_m, pose.y_m], target, clear) {
-                    continue;
-                }
-                let score = rng.random::<f64>();
-                let better = match best {
-                    None => true,
-                    Some((_, v, s)) => visits[k] < v || (visits[k] == v && score > s),
-                };
-                if better {
-                    best = Some((target, visits[k], score));
-                }
-            }
-            let Some((target, _, _)) = best else {
+            let Some(target) = choose_target(plan, pose, &cells, &visits, cfg, clear, rng) else {
                 failures += 1;
                 continue;
             };
@@ -238,20 +212,7 @@ impl RobotMotion {
                 from: pose,
                 to,
             });
-            // Mark every coverage cell the leg passes through as visited.
-            let steps = (len / (cell * 0.5)).ceil().max(1.0) as usize;
-            for s in 0..=steps {
-                let f = s as f64 / steps as f64;
-                let p = [
-                    pose.x_m + f * (to.x_m - pose.x_m),
-                    pose.y_m + f * (to.y_m - pose.y_m),
-                ];
-                if let Some((k, _)) = cells.iter().enumerate().find(|(_, c)| {
-                    (c[0] - p[0]).abs() <= cell / 2.0 && (c[1] - p[1]).abs() <= cell / 2.0
-                }) {
-                    visits[k] += 1;
-                }
-            }
+            mark_visited(&cells, &mut visits, cell, pose, to, len);
             pose = to;
             t = t1;
         }
@@ -330,6 +291,73 @@ impl RobotMotion {
     /// Time at which the planned motion ends, seconds (0 when static).
     pub fn end_s(&self) -> f64 {
         self.legs.last().map_or(0.0, |l| l.t1_s)
+    }
+}
+
+/// One leg's target for [`RobotMotion::plan_dynamic`]: of 24 random free cells (jittered
+/// inside the cell) a leg's length away and in line of sight, the least visited, ties
+/// broken at random; `None` when none qualifies.
+fn choose_target<R: rand::Rng>(
+    plan: &FloorPlan,
+    pose: RobotPose,
+    cells: &[[f64; 2]],
+    visits: &[u32],
+    cfg: &MotionConfig,
+    clear: f64,
+    rng: &mut R,
+) -> Option<[f64; 2]> {
+    let cell = cfg.coverage_cell_m;
+    // Candidate targets: random free cells, jittered inside the cell; prefer the
+    // least visited, then a random tie-break.
+    let mut best: Option<([f64; 2], u32, f64)> = None;
+    for _ in 0..24 {
+        let k = rng.random_range(0..cells.len());
+        let jitter = [
+            (rng.random::<f64>() - 0.5) * cell * 0.8,
+            (rng.random::<f64>() - 0.5) * cell * 0.8,
+        ];
+        let target = [cells[k][0] + jitter[0], cells[k][1] + jitter[1]];
+        let len = (target[0] - pose.x_m).hypot(target[1] - pose.y_m);
+        if len < cfg.leg_m[0] || len > cfg.leg_m[1] {
+            continue;
+        }
+        if !plan.segment_free([pose.x_m, pose.y_m], target, clear) {
+            continue;
+        }
+        let score = rng.random::<f64>();
+        let better = match best {
+            None => true,
+            Some((_, v, s)) => visits[k] < v || (visits[k] == v && score > s),
+        };
+        if better {
+            best = Some((target, visits[k], score));
+        }
+    }
+    best.map(|(target, _, _)| target)
+}
+
+/// Marks every coverage cell the drive from `from` to `to` (`len` metres) passes through
+/// as visited, sampled every half cell.
+fn mark_visited(
+    cells: &[[f64; 2]],
+    visits: &mut [u32],
+    cell: f64,
+    from: RobotPose,
+    to: RobotPose,
+    len: f64,
+) {
+    let steps = (len / (cell * 0.5)).ceil().max(1.0) as usize;
+    for s in 0..=steps {
+        let f = s as f64 / steps as f64;
+        let p = [
+            from.x_m + f * (to.x_m - from.x_m),
+            from.y_m + f * (to.y_m - from.y_m),
+        ];
+        if let Some((k, _)) = cells.iter().enumerate().find(|(_, c)| {
+            (c[0] - p[0]).abs() <= cell / 2.0 && (c[1] - p[1]).abs() <= cell / 2.0
+        }) {
+            visits[k] += 1;
+        }
     }
 }
 
