@@ -216,74 +216,12 @@ impl Scene {
         cfg.validate()?;
         let robot = StretchGeometry::RE1;
         let layout = MicLayout::load(&cfg.layout, &robot)?;
-        let mut rng = sneak_seed::rng(seed, seed::ROOM, &[]);
-        let size_m = [
-            uniform(&mut rng, cfg.length_m),
-            uniform(&mut rng, cfg.width_m),
-            uniform(&mut rng, cfg.height_m),
-        ];
-        let pick =
-            |rng: &mut rand_chacha::ChaCha8Rng, l: &[Material]| l[rng.random_range(0..l.len())];
-        let floor = pick(&mut rng, &cfg.floor_materials);
-        let ceiling = pick(&mut rng, &cfg.ceiling_materials);
-        let walls = [0; 4].map(|_| pick(&mut rng, &cfg.wall_materials));
-        let n_furniture = rng.random_range(cfg.furniture_count[0]..=cfg.furniture_count[1]);
-        let mut furniture = Vec::new();
-        for _ in 0..n_furniture {
-            if let Some(f) = sample_furniture(&mut rng, size_m, &cfg.furniture_kinds, &furniture) {
-                furniture.push(f);
-            }
-        }
-        let mut room = RoomSpec {
-            size_m,
-            floor,
-            ceiling,
-            walls,
-            furniture,
-            furnishing: [0.0; 7],
-        };
-        if cfg.rt60_s != [0.0, 0.0] {
-            // Its own stream, so that the target leaves every other draw of the room as it was.
-            let mut rng = sneak_seed::rng(seed, seed::REVERB, &[]);
-            let [lo, hi] = cfg.rt60_s.map(f64::ln);
-            let target_s = uniform(&mut rng, [lo, hi]).exp();
-            room.furnishing = room.furnishing_for_rt60(target_s);
-        }
+        let mut room = sample_room(cfg, seed);
 
         // Robot start: a uniformly drawn spot of the robot's free space. If the furniture
         // leaves none (or no room for a person), drop furniture until it does.
         let mut rng = sneak_seed::rng(seed, seed::ROBOT, &[]);
-        let robot_clear = cfg.motion.centre_clearance_m(&robot);
-        let start = loop {
-            let plan = room.floor_plan();
-            let cells = plan.free_cells(0.25, robot_clear);
-            let person_ok = !plan.free_cells(0.5, cfg.person_clearance_m).is_empty();
-            if !cells.is_empty() && person_ok {
-                let c = cells[rng.random_range(0..cells.len())];
-                let p = [
-                    c[0] + (rng.random::<f64>() - 0.5) * 0.2,
-                    c[1] + (rng.random::<f64>() - 0.5) * 0.2,
-                ];
-                let p = if plan.point_free(p, robot_clear) {
-                    p
-                } else {
-                    c
-                };
-                break RobotPose {
-                    x_m: p[0],
-                    y_m: p[1],
-                    yaw_rad: uniform(&mut rng, [-PI, PI]),
-                };
-            }
-            if room.furniture.pop().is_none() {
-                return Err(SceneError::NoFreeSpace {
-                    size_m,
-                    furniture: 0,
-                    who: "robot",
-                    clearance_m: robot_clear,
-                });
-            }
-        };
+        let start = robot_start(cfg, &robot, &mut room, &mut rng)?;
         let motion = match cfg.motion.kind {
             MotionKind::Static => RobotMotion::stationary(start),
             MotionKind::Dynamic => {
@@ -291,20 +229,7 @@ impl Scene {
             }
         };
 
-        let mut rng = sneak_seed::rng(seed, seed::MICS, &[]);
-        let n = layout.len();
-        let g = cfg.mic_gain_db;
-        let j = cfg.mic_position_jitter_m;
-        let a = cfg.mic_look_jitter_deg.to_radians();
-        let mic_perturbation = MicPerturbation {
-            gains_db: (0..n).map(|_| uniform(&mut rng, [-g, g])).collect(),
-            position_jitter_m: (0..n)
-                .map(|_| [0; 3].map(|_| uniform(&mut rng, [-j, j])))
-                .collect(),
-            look_jitter_rad: (0..n)
-                .map(|_| [0; 2].map(|_| uniform(&mut rng, [-a, a])))
-                .collect(),
-        };
+        let mic_perturbation = sample_mic_perturbation(cfg, seed, layout.len());
         Ok(Scene {
             room,
             robot,
@@ -447,6 +372,105 @@ impl Scene {
         Ok(s)
     }
 }
+
+/// The room of [`Scene::sample`]: size, materials and furniture from the `ROOM` stream, the
+/// furnishing for a drawn RT60 (when `cfg.rt60_s` asks for one) from the `REVERB` stream.
+fn sample_room(cfg: &SceneConfig, seed: u64) -> RoomSpec {
+    let mut rng = sneak_seed::rng(seed, seed::ROOM, &[]);
+    let size_m = [
+        uniform(&mut rng, cfg.length_m),
+        uniform(&mut rng, cfg.width_m),
+        uniform(&mut rng, cfg.height_m),
+    ];
+    let pick =
+        |rng: &mut rand_chacha::ChaCha8Rng, l: &[Material]| l[rng.random_range(0..l.len())];
+    let floor = pick(&mut rng, &cfg.floor_materials);
+    let ceiling = pick(&mut rng, &cfg.ceiling_materials);
+    let walls = [0; 4].map(|_| pick(&mut rng, &cfg.wall_materials));
+    let n_furniture = rng.random_range(cfg.furniture_count[0]..=cfg.furniture_count[1]);
+    let mut furniture = Vec::new();
+    for _ in 0..n_furniture {
+        if let Some(f) = sample_furniture(&mut rng, size_m, &cfg.furniture_kinds, &furniture) {
+            furniture.push(f);
+        }
+    }
+    let mut room = RoomSpec {
+        size_m,
+        floor,
+        ceiling,
+        walls,
+        furniture,
+        furnishing: [0.0; 7],
+    };
+    if cfg.rt60_s != [0.0, 0.0] {
+        // Its own stream, so that the target leaves every other draw of the room as it was.
+        let mut rng = sneak_seed::rng(seed, seed::REVERB, &[]);
+        let [lo, hi] = cfg.rt60_s.map(f64::ln);
+        let target_s = uniform(&mut rng, [lo, hi]).exp();
+        room.furnishing = room.furnishing_for_rt60(target_s);
+    }
+    room
+}
+
+/// The robot's start for [`Scene::sample`]: a uniformly drawn spot of the robot's free
+/// space, dropping furniture until there is one (and room for a person).
+fn robot_start(
+    cfg: &SceneConfig,
+    robot: &StretchGeometry,
+    room: &mut RoomSpec,
+    rng: &mut rand_chacha::ChaCha8Rng,
+) -> Result<RobotPose> {
+    let robot_clear = cfg.motion.centre_clearance_m(robot);
+    let start = loop {
+        let plan = room.floor_plan();
+        let cells = plan.free_cells(0.25, robot_clear);
+        let person_ok = !plan.free_cells(0.5, cfg.person_clearance_m).is_empty();
+        if !cells.is_empty() && person_ok {
+            let c = cells[rng.random_range(0..cells.len())];
+            let p = [
+                c[0] + (rng.random::<f64>() - 0.5) * 0.2,
+                c[1] + (rng.random::<f64>() - 0.5) * 0.2,
+            ];
+            let p = if plan.point_free(p, robot_clear) {
+                p
+            } else {
+                c
+            };
+            break RobotPose {
+                x_m: p[0],
+                y_m: p[1],
+                yaw_rad: uniform(rng, [-PI, PI]),
+            };
+        }
+        if room.furniture.pop().is_none() {
+            return Err(SceneError::NoFreeSpace {
+                size_m: room.size_m,
+                furniture: 0,
+                who: "robot",
+                clearance_m: robot_clear,
+            });
+        }
+    };
+    Ok(start)
+}
+
+/// Per-mic gain, position and look jitter for `n` mics from the `MICS` stream.
+fn sample_mic_perturbation(cfg: &SceneConfig, seed: u64, n: usize) -> MicPerturbation {
+    let mut rng = sneak_seed::rng(seed, seed::MICS, &[]);
+    let g = cfg.mic_gain_db;
+    let j = cfg.mic_position_jitter_m;
+    let a = cfg.mic_look_jitter_deg.to_radians();
+    MicPerturbation {
+        gains_db: (0..n).map(|_| uniform(&mut rng, [-g, g])).collect(),
+        position_jitter_m: (0..n)
+            .map(|_| [0; 3].map(|_| uniform(&mut rng, [-j, j])))
+            .collect(),
+        look_jitter_rad: (0..n)
+            .map(|_| [0; 2].map(|_| uniform(&mut rng, [-a, a])))
+            .collect(),
+    }
+}
+
 
 /// One furniture item that fits in the room and does not overlap the others, or `None`
 /// after a few tries.
