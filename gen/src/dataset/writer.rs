@@ -52,6 +52,88 @@ pub fn read_marker(out: &Path, rec: &Recording) -> Option<Marker> {
     (m.recording == *rec).then_some(m)
 }
 
+/// Refuses a recording shorter than its last clip needs, or with a NaN or infinite sample.
+fn check_rendered(r: &Rendered, clip_len: usize, hop: usize) -> Result<()> {
+    let frames = r.audio.iter().map(Vec::len).min().unwrap_or(0);
+    if let Some(k) = r.clips.len().checked_sub(1)
+        && frames < k * hop + clip_len
+    {
+        return Err(GenError::Invalid(format!(
+            "recording {} is {frames} samples long; clip {k} needs {}",
+            r.recording.index,
+            k * hop + clip_len
+        )));
+    }
+    // Never write a NaN or infinity: the readers refuse them, and a dataset with one is
+    // silently poisoned for every consumer. Inputs are validated, so this is a bug guard.
+    for (c, ch) in r.audio.iter().enumerate() {
+        if let Some(f) = ch.iter().position(|v| !v.is_finite()) {
+            return Err(GenError::Invalid(format!(
+                "recording {} ({}): the rendered sample at frame {f}, channel {c} is {}; \
+                 nothing of it was written (please report this with the config and seed)",
+                r.recording.index, r.info.emptycond, ch[f]
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The clip folders' float32 WAVs of a recording, each with its (path, SHA-256) pushed to
+/// `files`; returns the bytes written.
+fn write_clips(
+    out: &Path,
+    fs_hz: u32,
+    r: &Rendered,
+    files: &mut Vec<(String, String)>,
+) -> Result<u64> {
+    let (clip_len, hop) = clip_frames(fs_hz);
+    let mut bytes_written = 0u64;
+    // Clips overlap 4×: interleave the recording once and write each clip as the
+    // shared header plus its slice of the interleaved bytes.
+    let n_ch = r.audio.len();
+    let data = interleave_f32_le(&r.audio);
+    let header = wav_header_f32(n_ch, clip_len, fs_hz)?;
+    for (k, clip) in r.clips.iter().enumerate() {
+        let start = k * hop;
+        let end = start + clip_len;
+        let slice = &data[start * n_ch * 4..end * n_ch * 4];
+        let rel = format!("{}/audio.wav", clip.path);
+        write_atomic_parts(&out.join(&rel), &[&header, slice])?;
+        bytes_written += (header.len() + slice.len()) as u64;
+        let mut h = Sha256::new();
+        h.update(&header);
+        h.update(slice);
+        files.push((rel, hex(&h.finalize())));
+    }
+    Ok(bytes_written)
+}
+
+/// The recording's DCASE-style table: frame (100 ms), class, track, azimuth/elevation
+/// (deg), distance (m); a header alone for recordings without a person.
+fn dcase_table(r: &Rendered) -> String {
+    let mut dcase = String::from("frame,class,track,azimuth,elevation,distance\n");
+    if let RecordingKind::Person { style, .. } = r.recording.kind {
+        for (frame, p) in r.track.iter().enumerate() {
+            if let Some(xy) = p.person_xy_m {
+                let [x, y, yaw] = p.robot_pose;
+                let theta = crate::dataset::robot_frame_azimuth(xy, [x, y], yaw);
+                // DCASE azimuth is in (-180, 180], counter-clockwise from the front.
+                let mut az = theta.to_degrees();
+                if az > 180.0 {
+                    az -= 360.0;
+                }
+                let dist = ((xy[0] - x).powi(2) + (xy[1] - y).powi(2)).sqrt();
+                let _ = writeln!(
+                    dcase,
+                    "{frame},{},0,{az:.2},0.00,{dist:.3}",
+                    style.class_index()
+                );
+            }
+        }
+    }
+    dcase
+}
+
 /// Writes one rendered recording (its files, then its marker) in `storage`: float32 clip
 /// folders, or — compact — the whole recording once in `format`. Returns bytes written.
 pub fn write_recording(
@@ -64,28 +146,8 @@ pub fn write_recording(
     let mut files = Vec::new();
     let mut bytes_written = 0u64;
     let (clip_len, hop) = clip_frames(fs_hz);
-    let frames = r.audio.iter().map(Vec::len).min().unwrap_or(0);
-    if let Some(k) = r.clips.len().checked_sub(1)
-        && frames < k * hop + clip_len
-    {
-        return Err(GenError::Invalid(format!(
-            "recording {} is {frames} samples long; clip {k} needs {}",
-            r.recording.index,
-            k * hop + clip_len
-        )));
-    }
+    check_rendered(r, clip_len, hop)?;
     let mut emptycond_length_s = None;
-    // Never write a NaN or infinity: the readers refuse them, and a dataset with one is
-    // silently poisoned for every consumer. Inputs are validated, so this is a bug guard.
-    for (c, ch) in r.audio.iter().enumerate() {
-        if let Some(f) = ch.iter().position(|v| !v.is_finite()) {
-            return Err(GenError::Invalid(format!(
-                "recording {} ({}): the rendered sample at frame {f}, channel {c} is {}; \
-                 nothing of it was written (please report this with the config and seed)",
-                r.recording.index, r.info.emptycond, ch[f]
-            )));
-        }
-    }
     // The clip folders are float32 (the layout's encoding); the compact form stores the
     // recorder's format, which holds the same (quantised) numbers.
     let file_format = match storage {
@@ -108,47 +170,9 @@ pub fn write_recording(
             bytes_written += bytes.len() as u64;
             files.push((rel, sha256_hex(&bytes)));
         }
-        _ => {
-            // Clips overlap 4×: interleave the recording once and write each clip as the
-            // shared header plus its slice of the interleaved bytes.
-            let n_ch = r.audio.len();
-            let data = interleave_f32_le(&r.audio);
-            let header = wav_header_f32(n_ch, clip_len, fs_hz)?;
-            for (k, clip) in r.clips.iter().enumerate() {
-                let start = k * hop;
-                let end = start + clip_len;
-                let slice = &data[start * n_ch * 4..end * n_ch * 4];
-                let rel = format!("{}/audio.wav", clip.path);
-                write_atomic_parts(&out.join(&rel), &[&header, slice])?;
-                bytes_written += (header.len() + slice.len()) as u64;
-                let mut h = Sha256::new();
-                h.update(&header);
-                h.update(slice);
-                files.push((rel, hex(&h.finalize())));
-            }
-        }
+        _ => bytes_written += write_clips(out, fs_hz, r, &mut files)?,
     }
-    // DCASE-style table: frame (100 ms), class, track, azimuth/elevation (deg), distance (m).
-    let mut dcase = String::from("frame,class,track,azimuth,elevation,distance\n");
-    if let RecordingKind::Person { style, .. } = r.recording.kind {
-        for (frame, p) in r.track.iter().enumerate() {
-            if let Some(xy) = p.person_xy_m {
-                let [x, y, yaw] = p.robot_pose;
-                let theta = crate::dataset::robot_frame_azimuth(xy, [x, y], yaw);
-                // DCASE azimuth is in (-180, 180], counter-clockwise from the front.
-                let mut az = theta.to_degrees();
-                if az > 180.0 {
-                    az -= 360.0;
-                }
-                let dist = ((xy[0] - x).powi(2) + (xy[1] - y).powi(2)).sqrt();
-                let _ = writeln!(
-                    dcase,
-                    "{frame},{},0,{az:.2},0.00,{dist:.3}",
-                    style.class_index()
-                );
-            }
-        }
-    }
+    let dcase = dcase_table(r);
     let rel = format!("meta/dcase/{:05}.csv", r.recording.index);
     write_atomic(&out.join(&rel), dcase.as_bytes())?;
     files.push((rel, sha256_hex(dcase.as_bytes())));
