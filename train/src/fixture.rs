@@ -131,6 +131,56 @@ fn add_steps(
     }
 }
 
+/// What every clip of one fixture room shares: the dataset folder, the config, the room's
+/// index (its background's character), the mic count and its empty-room key.
+struct RoomClips<'a> {
+    dir: &'a Path,
+    cfg: &'a FixtureConfig,
+    ri: usize,
+    mics: usize,
+    key: String,
+}
+
+impl RoomClips<'_> {
+    /// Writes clip `name` (the room's background at a random offset, plus footsteps for
+    /// `person` = (azimuth, distance, loudness, class)) and appends its `data.csv` row.
+    fn write(
+        &self,
+        rng: &mut ChaCha8Rng,
+        name: String,
+        person: Option<(f64, f64, f32, f32)>,
+        dynamic: bool,
+        csv: &mut String,
+    ) -> Result<()> {
+        let (dir, cfg, ri, mics, key) = (self.dir, self.cfg, self.ri, self.mics, &self.key);
+        let off = rng.random_range(0..SAMPLE_RATE as usize);
+        let mut ch = background(rng, ri, dynamic, mics, CLIP_SAMPLES, off);
+        let (pf, x, depth, class) = match person {
+            Some((theta, r, loud, class)) => {
+                add_steps(rng, &mut ch, &cfg.layout, theta, r, loud);
+                (
+                    1,
+                    PANORAMA_WIDTH_PX * theta / (2.0 * std::f64::consts::PI),
+                    r,
+                    class,
+                )
+            }
+            None => (0, 1800.0, -1.0, 0.0),
+        };
+        let p = dir.join(&name);
+        std::fs::create_dir_all(&p).map_err(Error::io(&p))?;
+        audio::write_wav(
+            &p.join("audio.wav"),
+            &Audio {
+                channels: ch,
+                sample_rate: SAMPLE_RATE,
+            },
+        )?;
+        let _ = writeln!(csv, "{name},{pf},{x:.3},{depth:.3},{key},{class}");
+        Ok(())
+    }
+}
+
 /// Writes the fixture dataset into `dir` (created). Returns the number of `data.csv` rows.
 pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
     let mics = cfg.layout.mics.len();
@@ -157,37 +207,12 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
             };
             audio::write_wav(&dir.join("empty").join(format!("{key}.wav")), &a)?;
         }
-        let clip = |rng: &mut ChaCha8Rng,
-                    name: String,
-                    person: Option<(f64, f64, f32, f32)>,
-                    dynamic: bool,
-                    csv: &mut String|
-         -> Result<()> {
-            let off = rng.random_range(0..SAMPLE_RATE as usize);
-            let mut ch = background(rng, ri, dynamic, mics, CLIP_SAMPLES, off);
-            let (pf, x, depth, class) = match person {
-                Some((theta, r, loud, class)) => {
-                    add_steps(rng, &mut ch, &cfg.layout, theta, r, loud);
-                    (
-                        1,
-                        PANORAMA_WIDTH_PX * theta / (2.0 * std::f64::consts::PI),
-                        r,
-                        class,
-                    )
-                }
-                None => (0, 1800.0, -1.0, 0.0),
-            };
-            let p = dir.join(&name);
-            std::fs::create_dir_all(&p).map_err(Error::io(&p))?;
-            audio::write_wav(
-                &p.join("audio.wav"),
-                &Audio {
-                    channels: ch,
-                    sample_rate: SAMPLE_RATE,
-                },
-            )?;
-            let _ = writeln!(csv, "{name},{pf},{x:.3},{depth:.3},{key},{class}");
-            Ok(())
+        let clips = RoomClips {
+            dir,
+            cfg,
+            ri,
+            mics,
+            key,
         };
         for (robot, dynamic) in [("static", false), ("dynamic", true)] {
             for (mv, loud, class) in [
@@ -205,7 +230,7 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
                     let theta = rng.random::<f64>() * 2.0 * std::f64::consts::PI;
                     let r = rng.random_range(0.7..3.0);
                     let name = format!("{date}_{room}_p1_{mv}_{robot}_1_{i:04}");
-                    clip(
+                    clips.write(
                         &mut rng,
                         name,
                         Some((theta, r, loud, class)),
@@ -217,17 +242,24 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
             }
             for i in 0..cfg.empty_per_robot {
                 let name = format!("{date}_{room}_empty_{robot}_1_{i:04}");
-                clip(&mut rng, name, None, dynamic, &mut csv)?;
+                clips.write(&mut rng, name, None, dynamic, &mut csv)?;
                 rows += 1;
             }
         }
     }
     let p = dir.join("data.csv");
     std::fs::write(&p, csv).map_err(Error::io(&p))?;
+    write_empty_aug(dir, &mut rng, mics)?;
+    Ok(rows)
+}
+
+/// The two augmentation backgrounds (`empty/aug_{0,1}.wav`, 24 clips long, 1.5× louder)
+/// and `empty/empty_aug.csv` listing them.
+fn write_empty_aug(dir: &Path, rng: &mut ChaCha8Rng, mics: usize) -> Result<()> {
     let mut aug = String::from(sneak_format::EMPTY_AUG_CSV_HEADER);
     for k in 0..2 {
         let n = 24 * CLIP_SAMPLES;
-        let mut ch = background(&mut rng, 10 + k, k == 1, mics, n, 0);
+        let mut ch = background(rng, 10 + k, k == 1, mics, n, 0);
         for c in &mut ch {
             for v in c.iter_mut() {
                 *v *= 1.5;
@@ -244,6 +276,5 @@ pub fn write_fixture(dir: &Path, cfg: &FixtureConfig) -> Result<usize> {
         let _ = writeln!(aug, "{name},24.0");
     }
     let p = dir.join("empty").join("empty_aug.csv");
-    std::fs::write(&p, aug).map_err(Error::io(&p))?;
-    Ok(rows)
+    std::fs::write(&p, aug).map_err(Error::io(&p))
 }

@@ -13,12 +13,9 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * q).round() as usize]
 }
 
-/// One horizontal box per walking style: min–max whisker, 25–75 % box, median tick.
-pub(super) fn pnr<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, ins: &Inspection) -> DrawResult
-where
-    DB::ErrorType: 'static,
-{
-    let title = "Person-to-noise ratio per style (one value per recording)";
+/// The styles with values, each's values sorted, loudest style first (drawn at the bottom:
+/// the y axis counts upwards), unknown styles after the known ones by name.
+fn sorted_styles(ins: &Inspection) -> Vec<(&String, Vec<f64>)> {
     let mut styles: Vec<(&String, Vec<f64>)> = ins
         .pnr_db
         .iter()
@@ -35,15 +32,31 @@ where
             .position(|k| *k == s)
     };
     styles.sort_by_key(|(s, _)| (loudness(s).unwrap_or(4), s.to_string()));
+    styles
+}
+
+/// The x axis' span, dB: the values' range with room on the right for the median labels
+/// and the legend; a fixed span when there are none.
+fn x_span(styles: &[(&String, Vec<f64>)]) -> (f64, f64) {
     let all = styles.iter().flat_map(|(_, v)| v.iter().copied());
     let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
         (a.min(x), b.max(x))
     });
-    let (lo, hi) = if lo.is_finite() {
+    if lo.is_finite() {
         (lo - 3.0, hi + 0.45 * (hi - lo).max(5.0))
     } else {
         (-10.0, 30.0)
-    };
+    }
+}
+
+/// One horizontal box per walking style: min–max whisker, 25–75 % box, median tick.
+pub(super) fn pnr<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, ins: &Inspection) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let title = "Person-to-noise ratio per style (one value per recording)";
+    let styles = sorted_styles(ins);
+    let (lo, hi) = x_span(&styles);
     // One empty slot on top holds the legend.
     let n = styles.len().max(1) + 1;
     let mut c = ChartBuilder::on(area)
