@@ -417,9 +417,7 @@ impl Ctx<'_> {
             let b = match k {
                 0..POLAR_WIDE_FROM => bearing + a.draw_step_rad(rng, st.sense),
                 // Still this way round, but further: past the obstacle, behind the robot.
-                POLAR_WIDE_FROM..POLAR_REVERSE_AT => {
-                    bearing + st.sense * uniform(rng, [2.1, 2.9])
-                }
+                POLAR_WIDE_FROM..POLAR_REVERSE_AT => bearing + st.sense * uniform(rng, [2.1, 2.9]),
                 POLAR_REVERSE_AT..POLAR_ANY_BEARING_FROM => {
                     bearing + a.draw_step_rad(rng, st.sense)
                 }
@@ -466,7 +464,9 @@ impl Ctx<'_> {
             {
                 let len = (g[0] - st.pos[0]).hypot(g[1] - st.pos[1]);
                 let t1 = st.t + len / speed_m_s.max(0.05);
-                if k >= GOAL_NO_MOTION_CHECK_FROM || self.move_ok_every(st.pos, g, st.t, t1, 0.1, 0.1) {
+                if k >= GOAL_NO_MOTION_CHECK_FROM
+                    || self.move_ok_every(st.pos, g, st.t, t1, 0.1, 0.1)
+                {
                     return g;
                 }
             }

@@ -353,9 +353,11 @@ fn mark_visited(
             from.x_m + f * (to.x_m - from.x_m),
             from.y_m + f * (to.y_m - from.y_m),
         ];
-        if let Some((k, _)) = cells.iter().enumerate().find(|(_, c)| {
-            (c[0] - p[0]).abs() <= cell / 2.0 && (c[1] - p[1]).abs() <= cell / 2.0
-        }) {
+        if let Some((k, _)) = cells
+            .iter()
+            .enumerate()
+            .find(|(_, c)| (c[0] - p[0]).abs() <= cell / 2.0 && (c[1] - p[1]).abs() <= cell / 2.0)
+        {
             visits[k] += 1;
         }
     }

@@ -382,8 +382,7 @@ fn sample_room(cfg: &SceneConfig, seed: u64) -> RoomSpec {
         uniform(&mut rng, cfg.width_m),
         uniform(&mut rng, cfg.height_m),
     ];
-    let pick =
-        |rng: &mut rand_chacha::ChaCha8Rng, l: &[Material]| l[rng.random_range(0..l.len())];
+    let pick = |rng: &mut rand_chacha::ChaCha8Rng, l: &[Material]| l[rng.random_range(0..l.len())];
     let floor = pick(&mut rng, &cfg.floor_materials);
     let ceiling = pick(&mut rng, &cfg.ceiling_materials);
     let walls = [0; 4].map(|_| pick(&mut rng, &cfg.wall_materials));
@@ -470,7 +469,6 @@ fn sample_mic_perturbation(cfg: &SceneConfig, seed: u64, n: usize) -> MicPerturb
             .collect(),
     }
 }
-
 
 /// One furniture item that fits in the room and does not overlap the others, or `None`
 /// after a few tries.

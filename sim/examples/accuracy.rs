@@ -9,6 +9,13 @@ use sneak_sim::rt60;
 use std::f64::consts::PI;
 
 fn main() {
+    table_vs_exact();
+    kernel_vs_ideal();
+    hybrid_vs_full();
+}
+
+/// (1) The fractional-delay table against the exact windowed sinc.
+fn table_vs_exact() {
     println!("## table vs exact windowed sinc (max |error| over 1000 offsets, all taps)");
     for taps in [81usize, 352] {
         let k = FdKernel::new(taps);
@@ -22,7 +29,10 @@ fn main() {
         }
         println!("taps {taps}: {worst:.2e}");
     }
+}
 
+/// (2) Kernels of several lengths against an ideal (infinite) sinc delay.
+fn kernel_vs_ideal() {
     println!(
         "\n## kernel vs ideal delay (fs 44.1 kHz, offset 0.5 sample): |H(f)| in dB and rel. L2 error of a unit impulse"
     );
@@ -50,7 +60,10 @@ fn main() {
         }
         println!("taps {taps}:{row} rel L2 vs ideal {:.2e}", (e / r).sqrt());
     }
+}
 
+/// (3) The hybrid tail against the full ISM on the anchor case, per transition time.
+fn hybrid_vs_full() {
     println!("\n## hybrid vs full ISM (anchor: 6x5x3 m, Sabine 0.5 s, 4 outward cardioids, 0.5 s)");
     let room = Room::from_rt60_sabine([6.0, 5.0, 3.0], 0.5, SPEED_OF_SOUND_M_S).unwrap();
     let src = Source::omni([1.5, 4.0, 1.2]);

@@ -131,6 +131,16 @@ fn main() {
         ),
     ];
     let only: Option<usize> = std::env::args().nth(2).and_then(|s| s.parse().ok());
+    time_cases(&cases, &src, reps, only);
+}
+
+/// Times each case (or only case `only`) on pools of 1 and 2 threads, one line each.
+fn time_cases(
+    cases: &[(&str, &Room, &[Mic], RirOptions)],
+    src: &Source,
+    reps: usize,
+    only: Option<usize>,
+) {
     for threads in [1usize, 2] {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -147,7 +157,7 @@ fn main() {
             };
             let (med, min, cpu) = pool.install(|| {
                 median_ms(reps, || {
-                    compute_rir_into(&mut ws, room, &src, mics, opts, &mut out).unwrap()
+                    compute_rir_into(&mut ws, room, src, mics, opts, &mut out).unwrap()
                 })
             });
             println!(

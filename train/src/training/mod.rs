@@ -163,7 +163,15 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         Some(ts) => Some(write_eval(&out, evaluate(&run_name(&out), &net, ts)?)?),
         None => None,
     };
-    let summary = run_summary(&out, &state, &train_set, test_set.as_ref(), mics, &net, test);
+    let summary = run_summary(
+        &out,
+        &state,
+        &train_set,
+        test_set.as_ref(),
+        mics,
+        &net,
+        test,
+    );
     write_json(&out.join("summary.json"), &summary)?;
     Ok(summary)
 }
