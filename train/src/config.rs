@@ -240,8 +240,8 @@ pub struct FinetuneConfig {
     /// profiles alike). 0: the pretraining clips as they are.
     pub rehearsal_noise_w: f32,
     /// Rehearsal batches train the direction only (their near/far and presence terms are
-    /// dropped): what is heard of distance and of an empty room is the pretraining domain's
-    /// level and noise convention, which the target's own clips should set.
+    /// dropped), so that the target's own clips alone set what is heard of distance and of an
+    /// empty room. Off by default: no gain measured (docs/sim2real.md).
     pub rehearsal_angle_only: bool,
     /// Keep the init weights when fine-tuning ends with a higher loss on the target's
     /// training clips than it started with (fine-tuning never ends worse than its init there).
@@ -256,7 +256,7 @@ impl Default for FinetuneConfig {
             rehearsal: 0.5,
             rehearsal_data: None,
             rehearsal_noise_w: 0.0,
-            rehearsal_angle_only: true,
+            rehearsal_angle_only: false,
             keep_better: true,
         }
     }

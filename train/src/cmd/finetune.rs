@@ -25,9 +25,9 @@ pub struct Args {
     /// (0: none) [default: 0].
     #[arg(long, value_name = "W")]
     pub rehearsal_noise: Option<f32>,
-    /// Rehearsal batches train every head (by default only the direction).
+    /// Rehearsal batches train the direction only (by default every head).
     #[arg(long)]
-    pub rehearse_all_heads: bool,
+    pub rehearse_angle_only: bool,
     /// Keep the fine-tuned weights even when their loss on the training clips is higher than
     /// the init's (by default the init is kept then).
     #[arg(long)]
@@ -57,8 +57,8 @@ pub fn run(a: Args) -> Result<()> {
     if let Some(w) = a.rehearsal_noise {
         c.finetune.rehearsal_noise_w = w;
     }
-    if a.rehearse_all_heads {
-        c.finetune.rehearsal_angle_only = false;
+    if a.rehearse_angle_only {
+        c.finetune.rehearsal_angle_only = true;
     }
     if a.keep_last {
         c.finetune.keep_better = false;
