@@ -399,15 +399,10 @@ impl GenConfig {
     /// The room impulse responses, scenes, sounds, walks and the speed of sound.
     fn validate_parts(&self) -> Result<()> {
         self.rir.validate()?;
-        self.scene
-            .validate()
-            .map_err(|e| GenError::field("scene", "…", e.to_string()))?;
-        self.sound
-            .validate()
-            .map_err(|e| GenError::field("sound", "…", e.to_string()))?;
-        self.walk
-            .validate()
-            .map_err(|e| GenError::field("walk", "…", e.to_string()))?;
+        // Each section's own error names its key (the typed error is kept, not its message).
+        self.scene.validate()?;
+        self.sound.validate()?;
+        self.walk.validate()?;
         positive("c_m_s", self.c_m_s)?;
         if !(sneak_sim::MIN_C_M_S..=sneak_sim::MAX_C_M_S).contains(&self.c_m_s) {
             return Err(GenError::field(

@@ -76,13 +76,13 @@ pub enum GenError {
     #[error("simulation: {0}")]
     Sim(#[from] sneak_sim::SimError),
     /// Room `room` could not be built. Its first failure is cached and handed to every thread
-    /// that asks for the room, so it is kept as its message.
-    #[error("room {room}: {reason}")]
+    /// that asks for the room (shared, so each gets the same typed error).
+    #[error("room {room}: {source}")]
     Room {
         /// Room index.
         room: usize,
-        /// The first failure's message (with its causes).
-        reason: String,
+        /// The first failure.
+        source: std::sync::Arc<GenError>,
     },
     /// A dataset file could not be read or written (from `sneak-format`; names the file).
     #[error(transparent)]

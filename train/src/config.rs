@@ -305,8 +305,7 @@ impl ExperimentConfig {
 
     /// Writes the config as pretty JSON.
     pub fn save_json(&self, path: &Path) -> Result<()> {
-        let s = serde_json::to_string_pretty(self).map_err(|e| Error::Numeric(e.to_string()))?;
-        std::fs::write(path, s).map_err(Error::io(path))
+        crate::json::write_json(path, self)
     }
 
     /// Checks ranges; errors name the setting.

@@ -55,8 +55,6 @@ pub fn cross_validate(
     let p = cfg.out.join("cv.md");
     std::fs::write(&p, md).map_err(Error::io(&p))?;
     let p = cfg.out.join("cv.json");
-    let j = serde_json::to_string_pretty(&(reports, &avg))
-        .map_err(|e| Error::Numeric(e.to_string()))?;
-    std::fs::write(&p, j).map_err(Error::io(&p))?;
+    crate::json::write_json(&p, &(reports, &avg))?;
     Ok(avg)
 }

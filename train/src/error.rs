@@ -59,9 +59,37 @@ pub enum Error {
         /// The underlying message.
         msg: String,
     },
-    /// A numeric failure (NaN loss, tensor conversion).
-    #[error("numeric error: {0}")]
-    Numeric(String),
+    /// The training loss left the finite numbers (a NaN or an infinity).
+    #[error("loss is {value} at epoch {epoch} step {step} (lower the learning rate?)")]
+    NonFiniteLoss {
+        /// The loss.
+        value: f32,
+        /// Epoch, 1-based.
+        epoch: usize,
+        /// Optimiser step, 1-based.
+        step: usize,
+    },
+    /// A tensor's data could not be read back as `f32` (burn's message).
+    #[error("tensor data: {0}")]
+    TensorData(String),
+    /// A value could not be written as JSON.
+    #[error("{path}: writing JSON")]
+    Json {
+        /// The file it was for.
+        path: PathBuf,
+        /// The serialiser's error.
+        #[source]
+        source: serde_json::Error,
+    },
+    /// A lock shared between threads was poisoned: another thread panicked holding it.
+    #[error("the {0} was poisoned by a thread that panicked")]
+    Poisoned(&'static str),
+    /// The render threads could not be started.
+    #[error("cannot start the render threads")]
+    Threads(#[source] rayon::ThreadPoolBuildError),
+    /// An invariant of sneak-train's own broke: a bug, not bad input.
+    #[error("internal error (a bug; please report it): {0}")]
+    Internal(String),
     /// A run folder (or dataset) lacks a file the command needs.
     #[error("{path} is missing: {hint}")]
     MissingFile {

@@ -282,7 +282,7 @@ pub fn batch_tensors(b: &mut crate::data::HostBatch, device: &Device) -> (Tensor
 fn to_vec(t: Tensor<1>) -> Result<Vec<f32>> {
     t.into_data()
         .try_to_vec::<f32>()
-        .map_err(|e| Error::Numeric(format!("{e:?}")))
+        .map_err(|e| Error::TensorData(format!("{e:?}")))
 }
 
 /// Runs a (validation-mode) network over a set; returns predictions in set order and the mean

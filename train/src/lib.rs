@@ -53,6 +53,7 @@ pub mod cv;
 pub mod eval;
 pub mod finetune;
 pub mod fixture;
+mod json;
 pub mod loss;
 pub mod plot;
 pub mod predict;

@@ -9,6 +9,7 @@
 use crate::config::ExperimentConfig;
 use crate::error::{Error, Result};
 use crate::features::FeatureKind;
+pub(crate) use crate::json::{read_json, write_json};
 use crate::model::{Net, NetSpec};
 use burn::module::Module;
 use burn::tensor::{Device, Tensor};
@@ -62,23 +63,6 @@ impl LoadedRun {
             self.layout.as_ref(),
         )
     }
-}
-
-/// Reads a JSON file; a parse error names the file.
-pub(crate) fn read_json<T: serde::de::DeserializeOwned>(p: &Path) -> Result<T> {
-    let s = std::fs::read_to_string(p).map_err(Error::io(p))?;
-    serde_json::from_str(&s).map_err(|e| Error::Config {
-        path: p.into(),
-        msg: e.to_string(),
-    })
-}
-
-/// Writes `v` as pretty JSON to `p` atomically (`p.json.tmp`, then rename).
-pub(crate) fn write_json<T: Serialize>(p: &Path, v: &T) -> Result<()> {
-    let s = serde_json::to_string_pretty(v).map_err(|e| Error::Numeric(e.to_string()))?;
-    let tmp = p.with_extension("json.tmp");
-    std::fs::write(&tmp, s).map_err(Error::io(&tmp))?;
-    std::fs::rename(&tmp, p).map_err(Error::io(p))
 }
 
 /// Saves `net`'s record to `p` atomically (`p.bpk.tmp`, then rename).

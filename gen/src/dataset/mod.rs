@@ -11,7 +11,7 @@
 
 //!
 //! The format itself — names, labels, row schemas, WAV encoding, atomic writes — is the
-//! `sneak-format` crate (`gen/format/`); this module writes recordings through it.
+//! `sneak-format` crate (`crates/format/`); this module writes recordings through it.
 
 pub mod finish;
 pub mod record;

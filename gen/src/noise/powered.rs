@@ -26,7 +26,9 @@ pub const HEAD_FAN_M: [f64; 3] = [-0.05, 0.09, 1.175];
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PoweredConfig {
-    /// Whether the static robot makes any noise (the dynamic one always adds this too).
+    /// Whether the static robot makes any noise (the dynamic one always adds this too). Off
+    /// whatever this says when recorded empty-room noise is given (`sources.noise_dir`): a
+    /// recording made on the robot already carries its fans.
     pub enabled: bool,
     /// Blade-pass frequency of the base fan (Hz): blades × rev/s.
     pub fan_hz: Span,

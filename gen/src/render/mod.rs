@@ -83,7 +83,7 @@ pub struct Renderer {
     steps: FootstepSource,
     noise_bank: Option<NoiseBank>,
     self_noise_bank: Option<NoiseBank>,
-    rooms: Vec<OnceLock<std::result::Result<RoomContext, String>>>,
+    rooms: Vec<OnceLock<std::result::Result<RoomContext, std::sync::Arc<GenError>>>>,
 }
 
 /// `meta/layout.json`: the mic positions in the robot frame, for the trainer's baselines.
@@ -148,11 +148,11 @@ impl Renderer {
     /// The context of room `k`, built on first use (same result whichever thread builds it).
     pub fn room(&self, k: usize) -> Result<&RoomContext> {
         self.rooms[k]
-            .get_or_init(|| self.build_room(k).map_err(|e| e.to_string()))
+            .get_or_init(|| self.build_room(k).map_err(std::sync::Arc::new))
             .as_ref()
-            .map_err(|reason| GenError::Room {
+            .map_err(|source| GenError::Room {
                 room: k,
-                reason: reason.clone(),
+                source: source.clone(),
             })
     }
 

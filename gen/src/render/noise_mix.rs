@@ -101,7 +101,8 @@ impl Renderer {
             add_scaled(&mut out, &normalise_power(seg), db_gain(ctx.ego_db));
             return Ok(out);
         }
-        if cfg.noise.powered.enabled {
+        // Recorded empty-room noise was made on the robot: its fans are in it already.
+        if cfg.noise.powered.enabled && self.noise_bank.is_none() {
             let mut prng = seeded(cfg.seed, seeds::FAN_SIGNAL, &[idx]);
             let level_db = cfg.noise.powered_db.draw(&mut prng);
             let base = ctx.powered.base.render(frames, fs, &mut prng);

@@ -4,4 +4,5 @@ mod bad_input;
 mod closed_pipe;
 mod exit_status;
 mod footsteps_reproduce;
+mod recorded_noise;
 mod rir_cli;

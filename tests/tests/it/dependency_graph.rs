@@ -204,17 +204,84 @@ fn the_trainer_builds_without_the_generator_by_default_and_the_workspace_tests_a
     );
 }
 
-/// sneak-format is the dataset format's one home: a leaf (no workspace dependency, checked
-/// above) nested at `gen/format/`, so the top level keeps the design's crates.
+/// The pipeline's stages, each a top-level folder (the design's crates, upstream first).
+const STAGES: &[&str] = &["sim", "scenes", "footsteps", "gen", "train", "tests"];
+
+/// The folder tree shows the arrows: the pipeline's stages at the top level, the building blocks
+/// that stages share (the format, the seed scheme, the binaries' CLI glue, plotting, classical
+/// DOA) under `crates/`. A block depends on no stage but the physics root `sim` (sneak-doa takes
+/// the speed of sound from it), and every block is used by at least one stage.
 #[test]
-fn the_format_crate_is_a_leaf_nested_in_gen() {
+fn stages_sit_at_the_top_level_and_shared_blocks_under_crates() {
     let m = metadata();
     let pkgs = packages(&m);
-    let manifest = pkgs["sneak-format"]["manifest_path"]
-        .as_str()
-        .expect("manifest_path")
-        .replace('\\', "/");
-    assert!(manifest.ends_with("/gen/format/Cargo.toml"), "{manifest}");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let root = root.canonicalize().expect("workspace root");
+    let folder = |name: &str| -> String {
+        let manifest = Path::new(pkgs[name]["manifest_path"].as_str().expect("manifest_path"));
+        let dir = manifest
+            .parent()
+            .expect("crate folder")
+            .canonicalize()
+            .expect("crate folder");
+        dir.strip_prefix(&root)
+            .expect("a member inside the workspace")
+            .to_string_lossy()
+            .replace('\\', "/")
+    };
+    let deps = |name: &str| -> Vec<String> {
+        pkgs[name]["dependencies"]
+            .as_array()
+            .expect("dependencies")
+            .iter()
+            .filter(|d| d["kind"].is_null())
+            .filter_map(|d| d["name"].as_str())
+            .filter(|d| pkgs.contains_key(*d))
+            .map(str::to_string)
+            .collect()
+    };
+    let mut blocks = Vec::new();
+    for name in pkgs.keys() {
+        let dir = folder(name);
+        if let Some(block) = dir.strip_prefix("crates/") {
+            assert!(
+                !block.contains('/'),
+                "{name}: nested below crates/ at {dir}"
+            );
+            blocks.push(name.clone());
+        } else {
+            assert!(
+                STAGES.contains(&dir.as_str()),
+                "{name} at {dir}/: neither a pipeline stage ({STAGES:?}) nor under crates/"
+            );
+        }
+    }
+    for b in &blocks {
+        for d in deps(b) {
+            let dir = folder(&d);
+            assert!(
+                dir.starts_with("crates/") || dir == "sim",
+                "{b} (a shared block) depends on the stage {d} at {dir}/"
+            );
+        }
+        let users: Vec<&String> = pkgs.keys().filter(|p| deps(p).contains(b)).collect();
+        assert!(
+            users.iter().any(|u| !folder(u).starts_with("crates/")),
+            "{b} is under crates/ but no stage uses it (users: {users:?})"
+        );
+    }
+    for expected in [
+        "sneak-format",
+        "sneak-seed",
+        "sneak-cli",
+        "sneak-plot",
+        "sneak-doa",
+    ] {
+        assert!(
+            blocks.iter().any(|b| b == expected),
+            "{expected} not under crates/"
+        );
+    }
 }
 
 /// The host's target triple (`rustc -vV`), whose dependencies the resolved graph is filtered

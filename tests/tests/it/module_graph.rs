@@ -18,13 +18,13 @@ const CRATES: &[&str] = &[
     "sim/src",
     "scenes/src",
     "footsteps/src",
-    "gen/format/src",
-    "gen/cli/src",
-    "sim/seed/src",
     "gen/src",
-    "plot/src",
-    "doa/src",
     "train/src",
+    "crates/format/src",
+    "crates/cli/src",
+    "crates/seed/src",
+    "crates/plot/src",
+    "crates/doa/src",
 ];
 
 /// A module path below the crate root (`[]` is lib.rs / main.rs).
@@ -455,7 +455,7 @@ fn no_crate_has_a_file_level_import_cycle() {
     for krate in CRATES {
         let mods = load(&ws.join(krate));
         assert!(
-            mods.len() > 1 || *krate == "sim/seed/src" || *krate == "gen/cli/src",
+            mods.len() > 1 || *krate == "crates/seed/src" || *krate == "crates/cli/src",
             "{krate}: no modules read"
         );
         for scc in cycles(&edges(&mods)) {

@@ -246,8 +246,7 @@ pub fn run(cfg: &AblateConfig) -> Result<AblationReport> {
 /// Writes `ablation.json`, `ablation.md` and `ablation.png` into `out`.
 pub fn write_outputs(out: &Path, report: &AblationReport) -> Result<()> {
     let j = out.join("ablation.json");
-    let s = serde_json::to_string_pretty(report).map_err(|e| Error::Numeric(e.to_string()))?;
-    std::fs::write(&j, s).map_err(Error::io(&j))?;
+    crate::json::write_json(&j, report)?;
     let m = out.join("ablation.md");
     std::fs::write(&m, to_markdown(report)).map_err(Error::io(&m))?;
     write_chart(&out.join("ablation.png"), report)

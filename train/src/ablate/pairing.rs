@@ -31,7 +31,7 @@ pub fn check_paired(a: &Path, b: &Path) -> Result<PairCheck> {
         rows.iter()
             .map(|r| match serde_json::to_value(r) {
                 Ok(serde_json::Value::Object(m)) => Ok(m),
-                _ => Err(Error::Numeric("a clips.csv row is not a record".into())),
+                _ => Err(Error::Internal("a clips.csv row is not a record".into())),
             })
             .collect()
     };

@@ -173,7 +173,7 @@ impl ClipSet {
     ) -> Result<ClipSet> {
         let shape = featurizer.shape();
         if features.len() != clips.len() || features.iter().any(|f| f.len() != shape.len()) {
-            return Err(Error::Numeric(format!(
+            return Err(Error::Internal(format!(
                 "{} feature maps for {} clips (each must hold {} values)",
                 features.len(),
                 clips.len(),
@@ -358,7 +358,7 @@ impl ClipSet {
         Ok(self
             .cache
             .lock()
-            .map_err(|_| Error::Numeric("cache poisoned".into()))?
+            .map_err(|_| Error::Poisoned("feature cache"))?
             .0
             .get(&i)
             .cloned())
@@ -370,7 +370,7 @@ impl ClipSet {
         let mut g = self
             .cache
             .lock()
-            .map_err(|_| Error::Numeric("cache poisoned".into()))?;
+            .map_err(|_| Error::Poisoned("feature cache"))?;
         let bytes = spec.len() * 4;
         if g.1 + bytes <= self.cache_budget {
             g.1 += bytes;

@@ -108,7 +108,7 @@ impl Producer {
             .thread_name(|i| format!("sneak-render-{i}"))
             .start_handler(move |_| lower_priority(nice))
             .build()
-            .map_err(|e| Error::Numeric(format!("cannot start the render threads: {e}")))?;
+            .map_err(Error::Threads)?;
         let (tx, rx) = sync_channel(ahead.max(1));
         let stop = Arc::new(AtomicBool::new(false));
         let stopped = stop.clone();

@@ -113,7 +113,7 @@ impl Generator {
                         ch.get(start..start + clip_len)
                             .map(<[f32]>::to_vec)
                             .ok_or_else(|| {
-                                Error::Numeric(format!(
+                                Error::Internal(format!(
                                     "recording {} is {} samples long; clip {i} needs {}",
                                     r.recording.index,
                                     ch.len(),

@@ -109,11 +109,11 @@ impl Epochs<'_> {
             );
             let total: f32 = l.total.clone().into_scalar();
             if !total.is_finite() {
-                return Err(Error::Numeric(format!(
-                    "loss is {total} at epoch {} step {}",
-                    epoch + 1,
-                    state.steps + 1
-                )));
+                return Err(Error::NonFiniteLoss {
+                    value: total,
+                    epoch: epoch + 1,
+                    step: state.steps + 1,
+                });
             }
             // The epoch's row reports the target's batches; rehearsal ones only train.
             if !from_rehearsal {

@@ -3,7 +3,7 @@
 /// DejaVu Sans (see `assets/fonts/README.md` for its origin and licence).
 static DEJAVU_SANS: &[u8] = include_bytes!(concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../assets/fonts/DejaVuSans.ttf"
+    "/../../assets/fonts/DejaVuSans.ttf"
 ));
 
 /// Registers the embedded font as plotters' `sans-serif` once per process (thread-safe).
