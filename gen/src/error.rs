@@ -77,12 +77,24 @@ pub enum GenError {
     Sim(#[from] sneak_sim::SimError),
     /// Room `room` could not be built. Its first failure is cached and handed to every thread
     /// that asks for the room (shared, so each gets the same typed error).
-    #[error("room {room}: {source}")]
+    #[error("room {name} (index {room}): {source}")]
     Room {
         /// Room index.
         room: usize,
+        /// Room name as in clip paths (e.g. `synth-03`).
+        name: String,
         /// The first failure.
         source: std::sync::Arc<GenError>,
+    },
+    /// Recording `index` of the plan, in room `room`, could not be rendered.
+    #[error("recording {index} in room {room}: {source}")]
+    Recording {
+        /// Position in the plan.
+        index: usize,
+        /// Room name as in clip paths.
+        room: String,
+        /// Why.
+        source: Box<GenError>,
     },
     /// A dataset file could not be read or written (from `sneak-format`; names the file).
     #[error(transparent)]

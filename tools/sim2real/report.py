@@ -75,7 +75,7 @@ def main():
         collect(("fine-tuned", float(b)), [f"{w}/ft-{b}-{s}/eval.json" for s in a.seeds])
         collect(("scratch", float(b)), [f"{w}/scratch-{b}-{s}/eval.json" for s in a.seeds])
     synth = {}
-    for key, paths in [("pretrained", [f"{w}/pre-{s}/eval.json" for s in a.seeds])] + [
+    for key, paths in [("pretrained", [f"{w}/pre-{s}/eval-synth.json" for s in a.seeds])] + [
             (f"fine-tuned {b} min", [f"{w}/ft-{b}-{s}/eval-synth.json" for s in a.seeds]) for b in a.budgets]:
         got = [figures(load(x)) for x in paths if os.path.exists(x)]
         if got:

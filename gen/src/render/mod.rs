@@ -152,6 +152,7 @@ impl Renderer {
             .as_ref()
             .map_err(|source| GenError::Room {
                 room: k,
+                name: self.cfg.room_name(k),
                 source: source.clone(),
             })
     }
@@ -247,8 +248,19 @@ impl Renderer {
         }
     }
 
-    /// Renders one recording of the plan.
+    /// Renders one recording of the plan; an error names the recording and its room.
     pub fn render(&self, rec: &Recording) -> Result<Rendered> {
+        self.render_recording(rec).map_err(|e| match e {
+            room @ GenError::Room { .. } => room,
+            e => GenError::Recording {
+                index: rec.index,
+                room: rec.room_name.clone(),
+                source: Box::new(e),
+            },
+        })
+    }
+
+    fn render_recording(&self, rec: &Recording) -> Result<Rendered> {
         let ctx = self.room(rec.room)?;
         let cfg = &self.cfg;
         let fs = FS_HZ as f64;

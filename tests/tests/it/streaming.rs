@@ -1,7 +1,8 @@
 //! Rooms streamed from the generator are the clips `sneak-gen generate` writes,
 //! sample for sample; the compact form holds the same samples in under 30 % of the bytes and
-//! trains from the same features; and a fixed streamed pool trains exactly as its written
-//! dataset does (same losses, same weights).
+//! trains from the same features; a fixed streamed pool trains exactly as its written
+//! dataset does (same losses, same weights); and a room that cannot be rendered ends a
+//! streamed run with an error naming it.
 
 use sneak_format::Storage;
 use sneak_gen::config::GenConfig;
@@ -227,4 +228,66 @@ fn a_rolling_window_moves_on_by_its_new_rooms_each_epoch() {
         prev = Some(set);
     }
     assert_eq!(s.stream.stats.rooms, 4);
+}
+
+/// Small rooms crowded with furniture: some leave the walker no free space to start from.
+fn crowded_rooms() -> GenConfig {
+    let mut c = GenConfig::default();
+    c.seed = 3; // rooms 0-2 can be walked in, room 3 cannot (found by the test's own search)
+    c.minutes = 0.2;
+    c.empty_fraction = 0.1;
+    c.emptycond_s = 23.0;
+    c.rooms = 8;
+    c.scene.length_m = [1.5, 5.0];
+    c.scene.width_m = [1.5, 5.0];
+    c.scene.furniture_count = [4, 10];
+    c
+}
+
+#[test]
+fn a_failing_room_ends_a_streamed_run_with_an_error_naming_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = crowded_rooms();
+    let g = Generator::new(cfg.clone()).unwrap();
+    let bad = (0..g.rooms())
+        .find(|&k| g.render_room(k, 1.7).is_err())
+        .expect("one of the crowded rooms cannot be walked in");
+    assert!(
+        bad >= 1,
+        "the run should train on a room before it meets the bad one"
+    );
+    let gen_toml = tmp.path().join("rooms.toml");
+    std::fs::write(&gen_toml, toml::to_string(&cfg).unwrap()).unwrap();
+
+    let mut exp = ExperimentConfig::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../train/configs/transfer.toml"),
+    )
+    .unwrap();
+    exp.model.compact_width = 16;
+    exp.optim.epochs = bad + 2; // the window reaches the bad room at epoch `bad`
+    exp.optim.batch_size = 16;
+    exp.optim.max_steps_per_epoch = Some(1);
+    exp.generate = Some(GenerateConfig {
+        config: Some(gen_toml),
+        pool: Pool::Rolling,
+        rooms: Some(1),
+        rooms_per_epoch: 1,
+        test_rooms: 0,
+        ..Default::default()
+    });
+    exp.out = tmp.path().join("run");
+    let quiet = TrainOptions {
+        quiet: true,
+        ..Default::default()
+    };
+    let err = match training::train(&exp, &quiet) {
+        Ok(_) => panic!("room {bad} cannot be rendered, yet the streamed run finished"),
+        Err(e) => e.to_string(),
+    };
+    let name = cfg.room_name(bad);
+    assert!(err.contains(&name), "the error names {name}: {err}");
+    assert!(
+        !exp.out.join("summary.json").exists(),
+        "a failed run writes no summary"
+    );
 }
