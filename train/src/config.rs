@@ -234,11 +234,6 @@ pub struct FinetuneConfig {
     /// The dataset rehearsal batches come from: by default the init run's own training data
     /// (its `data.data_dir` without its held-out rooms). None found: rehearsal is off, with a note.
     pub rehearsal_data: Option<PathBuf>,
-    /// The most rehearsal clips per epoch (None: no cap beyond one pass of the pretraining
-    /// data). A cap makes rehearsal a prior of fixed strength: it weighs as much as a small
-    /// target, and its share shrinks as the target grows, so a large target is fitted as fully
-    /// as training on it alone would.
-    pub rehearsal_max_clips: Option<usize>,
     /// Rehearsal clips heard in the target's background: each is mixed with an excerpt of the
     /// fine-tuning data's empty-room recordings (`empty_aug.csv`) at this weight, as the
     /// original's empty-room augmentation mixes (`(1 − w)·clip + w·empty`, both at RMS 0.02;
@@ -260,7 +255,6 @@ impl Default for FinetuneConfig {
             freeze_encoder: false,
             rehearsal: 0.5,
             rehearsal_data: None,
-            rehearsal_max_clips: None,
             rehearsal_noise_w: 0.0,
             rehearsal_angle_only: false,
             keep_better: true,
@@ -370,13 +364,6 @@ impl ExperimentConfig {
                 "finetune.rehearsal",
                 r,
                 "must be in [0, 1) (the share of batches from the pretraining data)",
-            ));
-        }
-        if let Some(0) = self.finetune.rehearsal_max_clips {
-            return Err(Error::invalid(
-                "finetune.rehearsal_max_clips",
-                0,
-                "must be >= 1 (finetune.rehearsal = 0 turns rehearsal off)",
             ));
         }
         let w = self.finetune.rehearsal_noise_w;

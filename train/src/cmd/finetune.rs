@@ -21,9 +21,6 @@ pub struct Args {
     /// Dataset the rehearsal batches come from [default: the init run's training data].
     #[arg(long, value_name = "DIR")]
     pub rehearsal_data: Option<PathBuf>,
-    /// The most rehearsal clips per epoch [default: one pass of the pretraining data].
-    #[arg(long, value_name = "N")]
-    pub rehearsal_max_clips: Option<usize>,
     /// Weight of the target's empty-room audio mixed into each rehearsal clip, in [0, 1]
     /// (0: none) [default: 0].
     #[arg(long, value_name = "W")]
@@ -56,9 +53,6 @@ pub fn run(a: Args) -> Result<()> {
     }
     if a.rehearsal_data.is_some() {
         c.finetune.rehearsal_data = a.rehearsal_data.clone();
-    }
-    if a.rehearsal_max_clips.is_some() {
-        c.finetune.rehearsal_max_clips = a.rehearsal_max_clips;
     }
     if let Some(w) = a.rehearsal_noise {
         c.finetune.rehearsal_noise_w = w;

@@ -163,16 +163,11 @@ impl Epochs<'_> {
     }
 
     /// Fine-tuning's loader of rehearsal batches: their share beside `n_target` target
-    /// batches (at most what the pretraining clips hold, and at most
-    /// `finetune.rehearsal_max_clips`), in an order seeded on their own.
+    /// batches (at most what the pretraining clips hold), in an order seeded on their own.
     fn rehearsal_loader(&self, n_target: usize, epoch: usize) -> Option<Loader> {
         let o = &self.cfg.optim;
-        let bs = o.batch_size.max(1);
-        let cap = self.cfg.finetune.rehearsal_max_clips.unwrap_or(usize::MAX);
         self.rehearsal.as_ref().map(|(set, r)| {
-            let n = rehearsal_batches(n_target, *r)
-                .min(set.len() / bs)
-                .min((cap / bs).max(1));
+            let n = rehearsal_batches(n_target, *r).min(set.len() / o.batch_size.max(1));
             let seed = sneak_seed::derive(o.seed, crate::seeds::REHEARSAL, &[]);
             let order = data::epoch_order(set.len(), seed, epoch, true);
             Loader::new(
