@@ -4,7 +4,11 @@
 #   curves.png             RUN/curves.png of a short transfer-recipe run on it (docs/train.md)
 #   compare.png, .md       sneak-train compare of three such runs (seeds 1-3) and the classical baselines
 #                          on its held-out room synth-03                 (docs/train.md)
-# scene.png is `sneak-gen plot`'s (command in docs/scenes.md).
+#   scene.png              sneak-gen plot of seed 1's scene             (README, docs/scenes.md)
+# Measured once, from studies too long for this script (each doc gives its commands):
+#   sim2real.png           tools/sim2real/study.sh WORK, then report.py WORK --png   (docs/sim2real.md, ≈ 1.5 h)
+#   transfer-rooms.png     the room-count study's runs, then the room_curve example   (docs/transfer.md)
+#   ablation-recipe.png    sneak-train ablate --layouts front2,stretch4 …            (docs/ablation.md)
 #
 # Usage: docs/img/regenerate.sh [WORK_DIR]
 # WORK_DIR (default: a temporary folder, removed at the end) receives the 1.1-GB dataset and the
@@ -29,6 +33,7 @@ if [ ! -f "$data/manifest.json" ]; then
     "$bin/sneak-gen" generate --out "$data" --quiet
 fi
 "$bin/sneak-gen" inspect "$data" --png docs/img/inspect.png
+"$bin/sneak-gen" plot --seed 1 --style normal --duration-s 30 --robot dynamic --out docs/img/scene.png
 
 runs=()
 # Three runs of the transfer recipe (train/configs/transfer.toml), training seeds 1-3.
