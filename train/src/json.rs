@@ -1,5 +1,6 @@
 //! JSON files of a run (config, summary, eval, checkpoints): read with the file named in the
-//! error, written atomically (`NAME.json.tmp`, then rename) so a killed run leaves no torn file.
+//! error, written through `sneak_format::write_atomic` (`.NAME.partial`, then rename) so a killed
+//! run leaves no torn file.
 
 use std::path::Path;
 
@@ -16,13 +17,11 @@ pub(crate) fn read_json<T: serde::de::DeserializeOwned>(p: &Path) -> Result<T> {
     })
 }
 
-/// Writes `v` as pretty JSON to `p` atomically (`p.json.tmp`, then rename).
+/// Writes `v` as pretty JSON to `p` atomically (the format crate's one atomic writer).
 pub(crate) fn write_json<T: Serialize>(p: &Path, v: &T) -> Result<()> {
     let s = serde_json::to_string_pretty(v).map_err(|source| Error::Json {
         path: p.to_path_buf(),
         source,
     })?;
-    let tmp = p.with_extension("json.tmp");
-    std::fs::write(&tmp, s).map_err(Error::io(&tmp))?;
-    std::fs::rename(&tmp, p).map_err(Error::io(p))
+    Ok(sneak_format::write_atomic(p, s.as_bytes())?)
 }

@@ -9,7 +9,7 @@
 use crate::config::ExperimentConfig;
 use crate::error::{Error, Result};
 use crate::features::FeatureKind;
-pub(crate) use crate::json::{read_json, write_json};
+use crate::json::read_json;
 use crate::model::{Net, NetSpec};
 use burn::module::Module;
 use burn::tensor::{Device, Tensor};

@@ -4,9 +4,10 @@
 
 use crate::config::ExperimentConfig;
 use crate::error::{Error, Result};
+use crate::json::{read_json, write_json};
 use crate::model::{Net, NetSpec};
 use crate::plot::EpochRow;
-use crate::run::{RunMeta, load_weights, read_json, save_net, weights_path, write_json};
+use crate::run::{RunMeta, load_weights, save_net, weights_path};
 use burn::optim::decay::WeightDecayConfig;
 use burn::optim::{AdamConfig, ModuleOptimizer};
 use serde::{Deserialize, Serialize};
