@@ -7,6 +7,7 @@
 //! schemas, WAV, atomic writes, resampling) is [`sneak_format`]'s.
 #![deny(missing_docs)]
 
+pub mod bench;
 pub mod config;
 pub mod dataset;
 pub mod error;

@@ -18,9 +18,10 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    // These six carry `about` and `long_about` (with examples) in their Args: a doc comment here
+    // These seven carry `about` and `long_about` (with examples) in their Args: a doc comment here
     // would replace the long help with the one-line summary.
     Generate(cmd::generate::Args),
+    Bench(cmd::bench::Args),
     Merge(cmd::merge::Args),
     Init(cmd::init::Args),
     Inspect(cmd::inspect::Args),
@@ -37,6 +38,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Generate(a) => cmd::generate::run(a),
+        Command::Bench(a) => cmd::bench::run(a),
         Command::Merge(a) => cmd::merge::run(a),
         Command::Init(a) => cmd::init::run(a),
         Command::Inspect(a) => cmd::inspect::run(a),

@@ -28,6 +28,7 @@ use crate::slab::{Ctx, MicCtx, render_slab};
 use crate::source::Source;
 use rayon::prelude::*;
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 /// Slabs for the broadband (1-lane) render.
 const SLABS_SCALAR: usize = 8;
@@ -54,12 +55,19 @@ pub struct RirWorkspace {
     air_key: Option<[u64; 3]>,
     crossover: Option<Crossover>,
     kernel: Option<Arc<FdKernel>>,
+    tail_time: Duration,
 }
 
 impl RirWorkspace {
     /// An empty workspace (buffers grow on first use).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Time spent on hybrid diffuse tails (planning and adding) by the calls that used this
+    /// workspace: `sneak-gen bench` reports it apart from the image sources.
+    pub fn tail_time(&self) -> Duration {
+        self.tail_time
     }
 }
 
@@ -202,6 +210,7 @@ pub fn compute_rir_into(
         samples: Vec::new(),
         direct_delay_samples: 0.0,
     });
+    let planning = Instant::now();
     let tail = opts.hybrid.map(|h| {
         let images = (ext.t_end, ext.lanes, ext.delay);
         TailPlan::new(room, source, opts, images, ext.freq_dep, h.seed)
@@ -210,13 +219,17 @@ pub fn compute_rir_into(
         slabs,
         lanes,
         crossover,
+        tail_time,
         ..
     } = ws;
+    if tail.is_some() {
+        *tail_time += planning.elapsed();
+    }
     let acc = &slabs[0];
     let per_mic = ext.n_buf * ext.lanes;
     for (m, (rir, mic)) in out.rirs.iter_mut().zip(mics).enumerate() {
         let buf = &acc[m * per_mic..(m + 1) * per_mic];
-        finish_mic(
+        *tail_time += finish_mic(
             rir,
             m,
             mic,
@@ -497,7 +510,7 @@ fn air_table(ws: &mut RirWorkspace, n_buf: usize, delay: f64, fs_over_c: f64) {
 
 /// Mic `m`'s RIR from its image buffer `buf` (`n_buf × lanes`): one lane as is, or the bands
 /// recombined by the crossover (whose zero-phase ringing, ≈ ±20 ms, may run past the last
-/// image); then the hybrid tail and the high-pass.
+/// image); then the hybrid tail and the high-pass. Returns the time the tail took.
 #[allow(clippy::too_many_arguments)] // one mic's share of the call: each argument is one input
 fn finish_mic(
     rir: &mut Rir,
@@ -509,7 +522,7 @@ fn finish_mic(
     source: &Source,
     opts: &RirOptions,
     tail: Option<&TailPlan>,
-) {
+) -> Duration {
     let (n, n_buf) = (ext.n, ext.n_buf);
     rir.fs_hz = opts.fs_hz;
     rir.direct_delay_samples = dist(mic.position_m, source.position_m) * ext.fs_over_c + ext.delay;
@@ -531,12 +544,15 @@ fn finish_mic(
             cx.apply(lanes, &mut rir.samples[..end]);
         }
     }
+    let adding = Instant::now();
     if let Some(t) = tail {
         t.add(rir, m, mic, buf, opts);
     }
+    let tail_time = adding.elapsed();
     if opts.high_pass == HighPass::AllenBerkley {
         hpf::allen_berkley(&mut rir.samples, opts.fs_hz);
     }
+    tail_time
 }
 
 #[cfg(test)]

@@ -1,5 +1,6 @@
 //! One module per subcommand: clap `Args` plus `run`.
 
+pub mod bench;
 pub mod footsteps;
 pub mod generate;
 pub mod init;

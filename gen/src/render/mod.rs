@@ -17,6 +17,7 @@
 //! The robot's pose is drawn per recording ([`crate::placement`]) unless the config keeps one
 //! per room; walks follow the config's waypoint rule.
 
+pub mod cost;
 mod noise_mix;
 mod person;
 mod place;
@@ -36,7 +37,9 @@ use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, S
 use sneak_format::NameIndex;
 use sneak_scenes::{MicLayout, Scene};
 use sneak_sim::{Hybrid, Mic, RirOptions, Room};
+use cost::{CostSheet, Factor};
 use std::sync::OnceLock;
+use std::time::Instant;
 
 /// RMS of the room noise in the written files (≈ −50 dBFS), the same for every recording so
 /// that a room's background profile matches its clips.
@@ -250,7 +253,12 @@ impl Renderer {
 
     /// Renders one recording of the plan; an error names the recording and its room.
     pub fn render(&self, rec: &Recording) -> Result<Rendered> {
-        self.render_recording(rec).map_err(|e| match e {
+        self.render_costed(rec, &mut CostSheet::new())
+    }
+
+    /// [`Renderer::render`], adding the time each realism factor took to `costs`.
+    pub fn render_costed(&self, rec: &Recording, costs: &mut CostSheet) -> Result<Rendered> {
+        self.render_recording(rec, costs).map_err(|e| match e {
             room @ GenError::Room { .. } => room,
             e => GenError::Recording {
                 index: rec.index,
@@ -260,14 +268,14 @@ impl Renderer {
         })
     }
 
-    fn render_recording(&self, rec: &Recording) -> Result<Rendered> {
-        let ctx = self.room(rec.room)?;
+    fn render_recording(&self, rec: &Recording, costs: &mut CostSheet) -> Result<Rendered> {
+        let ctx = costs.time(Factor::Room, |_| self.room(rec.room))?;
         let cfg = &self.cfg;
         let fs = FS_HZ as f64;
         let frames = (rec.length_s * fs).round() as usize;
         let mut rng = rng(cfg.seed, seeds::RECORDING, &[rec.index as u64]);
         let robot_state = rec.kind.robot();
-        let (scene, person) = self.place(ctx, rec)?;
+        let (scene, person) = costs.time(Factor::Placement, |_| self.place(ctx, rec))?;
         let n_mics = self.n_mics();
 
         // --- the person -------------------------------------------------------------------
@@ -281,13 +289,14 @@ impl Renderer {
         };
         // `place` gives a walk to person recordings only; `person` is silent for other kinds.
         let person_audio = match person.as_ref() {
-            Some(walk) => self.person(ctx, rec, &scene, walk, &mut info, &mut rng)?,
+            Some(walk) => self.person(ctx, rec, &scene, walk, &mut info, &mut rng, costs)?,
             None => vec![vec![0.0f32; frames]; n_mics],
         };
 
         // --- room noise, the robot's own noise -------------------------------------------
-        let mut mix = self.room_noise(ctx, rec, &scene, frames, &mut info, &mut rng)?;
-        let robot = self.robot_noise(ctx, rec, &scene, frames, &mut info, &mut rng)?;
+        let mut mix = self.room_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
+        let robot = self.robot_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
+        let mixing = Instant::now();
         for (m, e) in mix.iter_mut().zip(&robot) {
             for (a, b) in m.iter_mut().zip(e) {
                 *a += *b;
@@ -318,10 +327,13 @@ impl Renderer {
             .iter_mut()
             .map(|c| cfg.sample_format.quantize(c))
             .sum();
+        costs.charge(Factor::Mixing, mixing.elapsed());
 
         // --- labels -------------------------------------------------------------------------
-        let clips = self.label_clips(rec, &scene, person.as_ref(), &info);
-        let track = track(&scene, person.as_ref(), rec.length_s);
+        let (clips, track) = costs.time(Factor::Labels, |_| {
+            let clips = self.label_clips(rec, &scene, person.as_ref(), &info);
+            (clips, track(&scene, person.as_ref(), rec.length_s))
+        });
         Ok(Rendered {
             recording: rec.clone(),
             audio,

@@ -3,6 +3,7 @@
 //! robot's pose and the mics at its onset, summed, then scaled to the drawn person-to-noise
 //! ratio against unit room noise.
 
+use super::cost::{CostSheet, Factor};
 use super::{Renderer, RoomContext, mean_power, sim_mics};
 use crate::config::FS_HZ;
 use crate::dataset::record::{RecordingInfo, StepInfo};
@@ -20,6 +21,7 @@ impl Renderer {
     /// The person's audio (one channel per mic, the recording's length) at its drawn PNR; fills
     /// `info`'s footsteps, PNR, participant, floor and shoe. `rng` is the recording's stream.
     /// Silence (zeros) for a recording that is not a person's.
+    #[allow(clippy::too_many_arguments)] // the recording's inputs, its outputs and the cost sheet
     pub(super) fn person(
         &self,
         ctx: &RoomContext,
@@ -28,6 +30,7 @@ impl Renderer {
         walk: &Walk,
         info: &mut RecordingInfo,
         rng: &mut ChaCha8Rng,
+        costs: &mut CostSheet,
     ) -> Result<Vec<Vec<f32>>> {
         let cfg = &self.cfg;
         let fs = FS_HZ as f64;
@@ -41,22 +44,26 @@ impl Renderer {
         let mut ws = RirWorkspace::new();
         let mut events = Vec::with_capacity(walk.footsteps.len());
         for (i, step) in walk.footsteps.iter().enumerate() {
-            let signal = self.steps.step(
-                style,
-                ctx.floor,
-                shoe,
-                &mut step_rng(cfg.seed, idx, i as u64),
-            );
-            let room = scene.sim_room(scene.robot_pose_at(step.onset_s));
-            let mics = sim_mics(scene, step.onset_s);
-            let opts = self.rir_options(&room, derive(cfg.seed, seeds::STEP_RIR, &[idx, i as u64]));
-            let [x, y, z] = step.position_m;
-            let source = Source::omni([x, y, z.max(0.01)]);
-            let mut rirs = RirSet {
-                fs_hz: fs,
-                rirs: Vec::new(),
-            };
-            compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs)?;
+            let signal = costs.time(Factor::StepSound, |_| {
+                let mut step_rng = step_rng(cfg.seed, idx, i as u64);
+                self.steps.step(style, ctx.floor, shoe, &mut step_rng)
+            });
+            let rirs = costs.time(Factor::StepImages, |costs| -> Result<RirSet> {
+                let room = scene.sim_room(scene.robot_pose_at(step.onset_s));
+                let mics = sim_mics(scene, step.onset_s);
+                let rir_seed = derive(cfg.seed, seeds::STEP_RIR, &[idx, i as u64]);
+                let opts = self.rir_options(&room, rir_seed);
+                let [x, y, z] = step.position_m;
+                let source = Source::omni([x, y, z.max(0.01)]);
+                let mut rirs = RirSet {
+                    fs_hz: fs,
+                    rirs: Vec::new(),
+                };
+                let tail_before = ws.tail_time();
+                compute_rir_into(&mut ws, &room, &source, &mics, &opts, &mut rirs)?;
+                costs.charge(Factor::Tail, ws.tail_time() - tail_before);
+                Ok(rirs)
+            })?;
             info.footsteps.push(StepInfo {
                 onset_s: step.onset_s,
                 position_m: step.position_m,
@@ -68,7 +75,9 @@ impl Renderer {
                 rirs,
             });
         }
-        let mut audio = render_events(&events, self.n_mics(), frames)?;
+        let mut audio = costs.time(Factor::StepConvolution, |_| {
+            render_events(&events, self.n_mics(), frames)
+        })?;
         let p_person = mean_power(&audio);
         let pnr_db = cfg.noise.pnr_db.get(style).draw(rng);
         let gain = if p_person > 0.0 {

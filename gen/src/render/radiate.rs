@@ -7,6 +7,7 @@
 //! the robot moves 0.5 m per block; for a source on the body the direct path, which
 //! dominates, is fixed to the body anyway.
 
+use super::cost::{CostSheet, Factor};
 use super::{Renderer, sim_mics};
 use crate::config::FS_HZ;
 use crate::error::Result;
@@ -34,13 +35,15 @@ impl Mount {
 
 impl Renderer {
     /// `dry` radiated from `mount` to every mic of `scene` (one channel per mic, same length
-    /// as `dry`). `rir_seed(k)` seeds block k's RIR (diffuse tail, randomized images).
+    /// as `dry`). `rir_seed(k)` seeds block k's RIR (diffuse tail, randomized images). The
+    /// tails' time goes to `costs`' [`Factor::Tail`].
     pub(crate) fn radiate(
         &self,
         scene: &Scene,
         dry: &[f32],
         mount: Mount,
         rir_seed: &dyn Fn(u64) -> u64,
+        costs: &mut CostSheet,
     ) -> Result<Vec<Vec<f32>>> {
         let fs = FS_HZ as f64;
         let frames = dry.len();
@@ -107,6 +110,7 @@ impl Renderer {
                 rirs,
             });
         }
+        costs.charge(Factor::Tail, ws.tail_time());
         render_events(&events, self.n_mics(), frames).map_err(crate::error::GenError::from)
     }
 }
