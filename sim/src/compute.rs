@@ -19,7 +19,7 @@ use crate::details::fdelay::FdKernel;
 use crate::details::hpf;
 use crate::details::image::{AxisImage, axis_images, slab_bounds};
 use crate::error::{Result, SimError};
-use crate::hybrid::TailPlan;
+use crate::hybrid::{LateField, TailPlan};
 use crate::mic::Mic;
 use crate::options::{HighPass, RirOptions};
 use crate::rir::{Rir, RirSet};
@@ -194,6 +194,46 @@ pub fn compute_rir_into(
     opts: &RirOptions,
     out: &mut RirSet,
 ) -> Result<()> {
+    compute(ws, room, source, mics, opts, out, None)
+}
+
+/// The early part of a hybrid RIR set, and per mic the [`LateField`] its diffuse tail would
+/// carry, without drawing the tail: for renderers that synthesise the reverberant field of a
+/// stationary source (a fan, an air vent) as noise of that spectrum instead of convolving
+/// the source with a long, random tail.
+///
+/// Each RIR holds the images up to the transition plus the crossover's ringing (≈ 50 ms +
+/// 2,048 samples at 44.1 kHz), high-passed like the full RIR; the samples equal the full
+/// RIR's up to the transition (the high-pass aside). The tail's mean pulse level, a
+/// component far below 125 Hz, is not in the late field. Needs `opts.hybrid`.
+pub fn compute_early_rir_into(
+    ws: &mut RirWorkspace,
+    room: &Room,
+    source: &Source,
+    mics: &[Mic],
+    opts: &RirOptions,
+    out: &mut RirSet,
+    late: &mut Vec<LateField>,
+) -> Result<()> {
+    if opts.hybrid.is_none() {
+        return Err(SimError::MissingOption {
+            field: "opts.hybrid",
+            reason: "the early part and the late field are split at the hybrid transition",
+        });
+    }
+    late.clear();
+    compute(ws, room, source, mics, opts, out, Some(late))
+}
+
+fn compute(
+    ws: &mut RirWorkspace,
+    room: &Room,
+    source: &Source,
+    mics: &[Mic],
+    opts: &RirOptions,
+    out: &mut RirSet,
+    mut late: Option<&mut Vec<LateField>>,
+) -> Result<()> {
     let cost = validated_cost(room, source, mics, opts)?;
     out.fs_hz = opts.fs_hz;
     if mics.is_empty() {
@@ -229,7 +269,8 @@ pub fn compute_rir_into(
     let per_mic = ext.n_buf * ext.lanes;
     for (m, (rir, mic)) in out.rirs.iter_mut().zip(mics).enumerate() {
         let buf = &acc[m * per_mic..(m + 1) * per_mic];
-        *tail_time += finish_mic(
+        let late_field = late.as_mut().map(|_| LateField::default());
+        let (spent, late_field) = finish_mic(
             rir,
             m,
             mic,
@@ -239,7 +280,12 @@ pub fn compute_rir_into(
             source,
             opts,
             tail.as_ref(),
+            late_field,
         );
+        *tail_time += spent;
+        if let (Some(l), Some(f)) = (late.as_mut(), late_field) {
+            l.push(f);
+        }
     }
     Ok(())
 }
@@ -510,7 +556,8 @@ fn air_table(ws: &mut RirWorkspace, n_buf: usize, delay: f64, fs_over_c: f64) {
 
 /// Mic `m`'s RIR from its image buffer `buf` (`n_buf × lanes`): one lane as is, or the bands
 /// recombined by the crossover (whose zero-phase ringing, ≈ ±20 ms, may run past the last
-/// image); then the hybrid tail and the high-pass. Returns the time the tail took.
+/// image); then the hybrid tail — or, given `late`, only the tail's [`LateField`], the RIR
+/// cut after the images' ringing — and the high-pass. Returns the time the tail took.
 #[allow(clippy::too_many_arguments)] // one mic's share of the call: each argument is one input
 fn finish_mic(
     rir: &mut Rir,
@@ -522,7 +569,8 @@ fn finish_mic(
     source: &Source,
     opts: &RirOptions,
     tail: Option<&TailPlan>,
-) -> Duration {
+    mut late: Option<LateField>,
+) -> (Duration, Option<LateField>) {
     let (n, n_buf) = (ext.n, ext.n_buf);
     rir.fs_hz = opts.fs_hz;
     rir.direct_delay_samples = dist(mic.position_m, source.position_m) * ext.fs_over_c + ext.delay;
@@ -545,14 +593,19 @@ fn finish_mic(
         }
     }
     let adding = Instant::now();
-    if let Some(t) = tail {
-        t.add(rir, m, mic, buf, opts);
+    match (tail, late.as_mut()) {
+        (Some(t), Some(l)) => {
+            *l = t.late_field(rir, mic, buf, opts);
+            rir.samples.truncate((n_buf + CROSSOVER_RING).min(n));
+        }
+        (Some(t), None) => t.add(rir, m, mic, buf, opts),
+        (None, _) => {}
     }
     let tail_time = adding.elapsed();
     if opts.high_pass == HighPass::AllenBerkley {
         hpf::allen_berkley(&mut rir.samples, opts.fs_hz);
     }
-    tail_time
+    (tail_time, late)
 }
 
 #[cfg(test)]

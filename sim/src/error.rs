@@ -6,6 +6,14 @@
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum SimError {
+    /// A function needs an option that is not set.
+    #[error("{field} is not set: {reason}")]
+    MissingOption {
+        /// Path of the option, e.g. `opts.hybrid`.
+        field: &'static str,
+        /// Why the function needs it.
+        reason: &'static str,
+    },
     /// A scalar field is out of its valid range (non-finite, non-positive, outside [0, 1]...).
     #[error("invalid {field} = {value}: {reason}")]
     InvalidField {

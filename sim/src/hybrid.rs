@@ -11,6 +11,9 @@
 
 use crate::band::{AIR_ATTENUATION_20C, N_BANDS};
 use crate::details::cache::SharedCache;
+use crate::details::crossover::band_weight;
+use crate::details::hpf;
+use crate::options::HighPass;
 use crate::details::tail::DecayMoments;
 use crate::details::tail_noise::TailNoise;
 use crate::mic::Mic;
@@ -95,35 +98,92 @@ impl TailPlan {
         }
     }
 
+    /// Per band, the factor that puts the tail's energy per sample at `scale · k · E_b(t)`:
+    /// k matches the images' variance about their mean over the 20 ms before the
+    /// transition (1 where that window is too short to tell).
+    fn calibration(&self, direct_delay: f64, mic: &Mic, buf: &[f32], opts: &RirOptions) -> Vec<f64> {
+        let (tm, start, lanes) = (&*self.moments, self.start, self.lanes);
+        let (scale, mscale) = self.scales(mic, opts);
+        let fs_over_c = opts.fs_hz / opts.c_m_s;
+        let r_of = |i: usize| ((i as f64 - self.delay) / fs_over_c).max(0.0);
+        let (look, p) = (mic.look(), mic.directivity.p);
+        let direct_end = (direct_delay + opts.fd_taps as f64 / 2.0 + 1.0) as usize;
+        let w0 = tm.start().max(direct_end);
+        (0..tm.bands())
+            .map(|b| {
+                let mean = |i: usize| mscale * r_of(i) * tm.mean_decay(i, b);
+                let (mut vi, mut vm) = (0.0, 0.0);
+                for i in w0..start {
+                    vi += (buf[i * lanes + b] as f64 - mean(i)).powi(2);
+                    vm += scale * tm.energy(i, b, p, &look);
+                }
+                if start >= w0 + 64 && vm > 0.0 && vi > 0.0 {
+                    (vi / vm).clamp(0.25, 8.0)
+                } else {
+                    1.0
+                }
+            })
+            .collect()
+    }
+
+    /// The tail's energy scale and the pulse train's mean level per metre, for `mic`.
+    fn scales(&self, mic: &Mic, opts: &RirOptions) -> (f64, f64) {
+        let amp0 = opts.convention.amplitude();
+        let scale = self.tail_scale * (amp0 * mic.gain).powi(2);
+        let mscale = self.mean_scale * amp0 * mic.gain * mic.directivity.p;
+        (scale, mscale)
+    }
+
+    /// What mic `m`'s tail would carry, without drawing it: see [`LateField`].
+    pub(crate) fn late_field(&self, rir: &Rir, mic: &Mic, buf: &[f32], opts: &RirOptions) -> LateField {
+        let tm = &*self.moments;
+        let k = self.calibration(rir.direct_delay_samples, mic, buf, opts);
+        let (scale, _) = self.scales(mic, opts);
+        let (look, p) = (mic.look(), mic.directivity.p);
+        let mut gram = [[0.0; N_BANDS]; N_BANDS];
+        // Envelopes are linear between the decay model's 64-sample grid points; summing
+        // the grid points (ends halved) times the spacing is the trapezoid rule.
+        let step = 64;
+        let points: Vec<usize> = (self.start..tm.end()).step_by(step).collect();
+        for (q, &i) in points.iter().enumerate() {
+            let w = if q == 0 || q + 1 == points.len() { 0.5 } else { 1.0 };
+            let span = (step as f64 * w).min((tm.end() - i) as f64);
+            let e: Vec<f64> = (0..tm.bands())
+                .map(|b| (k[b] * scale * tm.energy(i, b, p, &look)).max(0.0))
+                .collect();
+            for a in 0..tm.bands() {
+                for b in a..tm.bands() {
+                    gram[a][b] += span * (e[a] * e[b]).sqrt();
+                }
+            }
+        }
+        for a in 0..N_BANDS {
+            for b in 0..a {
+                gram[a][b] = gram[b][a];
+            }
+        }
+        LateField {
+            banded: tm.bands() > 1,
+            gram,
+            high_pass_fs: (opts.high_pass == HighPass::AllenBerkley).then_some(opts.fs_hz),
+        }
+    }
+
     /// Adds mic `m`'s tail to `rir` (whose image part is in place), calibrated on its image
     /// buffer `buf`.
     pub(crate) fn add(&self, rir: &mut Rir, m: usize, mic: &Mic, buf: &[f32], opts: &RirOptions) {
-        let (tm, start, lanes) = (&*self.moments, self.start, self.lanes);
+        let (tm, start) = (&*self.moments, self.start);
         let n = rir.samples.len();
         let fs_over_c = opts.fs_hz / opts.c_m_s;
         let r_of = |i: usize| ((i as f64 - self.delay) / fs_over_c).max(0.0);
-        let amp0 = opts.convention.amplitude();
         let look = mic.look();
         let p = mic.directivity.p;
-        let scale = self.tail_scale * (amp0 * mic.gain).powi(2);
-        let mscale = self.mean_scale * amp0 * mic.gain * p;
-        let direct_end = (rir.direct_delay_samples + opts.fd_taps as f64 / 2.0 + 1.0) as usize;
-        let w0 = tm.start().max(direct_end);
+        let (scale, mscale) = self.scales(mic, opts);
+        let calibration = self.calibration(rir.direct_delay_samples, mic, buf, opts);
         let bank = TailNoise::shared(opts.fs_hz, n, m);
         let offset = bank.offset(self.seed, m);
         let out_tail = &mut rir.samples[start..];
-        for b in 0..tm.bands() {
-            let mean = |i: usize| mscale * r_of(i) * tm.mean_decay(i, b);
-            let (mut vi, mut vm) = (0.0, 0.0);
-            for i in w0..start {
-                vi += (buf[i * lanes + b] as f64 - mean(i)).powi(2);
-                vm += scale * tm.energy(i, b, p, &look);
-            }
-            let k = if start >= w0 + 64 && vm > 0.0 && vi > 0.0 {
-                (vi / vm).clamp(0.25, 8.0)
-            } else {
-                1.0
-            };
+        for (b, &k) in calibration.iter().enumerate() {
             let band = (tm.bands() > 1).then_some(b);
             bank.add_enveloped(band, offset, out_tail, |j| {
                 (k * scale * tm.energy(start + j, b, p, &look)).sqrt() as f32
@@ -138,6 +198,58 @@ impl TailPlan {
                 *o += (m0 + d * t as f64) as f32;
             }
         }
+    }
+}
+
+/// The late field one hybrid RIR's tail would carry, as a power gain per frequency: what a
+/// renderer needs to synthesise the reverberant field of a *stationary* source as noise
+/// instead of convolving it with the tail ([`crate::compute_early_rir_into`]).
+///
+/// The tail is `h(t) = Σ_b σ_b(t) N_b(t)`, `N_b` white noise through the crossover's
+/// band weight `W_b(f)` and `σ_b` the calibrated envelopes. A stationary signal of power
+/// spectrum `S(f)` through it has, in expectation, the spectrum `S(f) · G(f)` with
+/// `G(f) = Σ_{a,b} W_a(f) W_b(f) Σ_t σ_a(t) σ_b(t)` (the envelopes' Gram matrix).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LateField {
+    /// Whether the tail is split into the octave bands (else band 0 is broadband).
+    banded: bool,
+    /// `Σ_t σ_a(t) σ_b(t)` (energy, in the RIR's units squared).
+    gram: [[f64; N_BANDS]; N_BANDS],
+    /// The sample rate, when the RIR is high-passed ([`crate::HighPass::AllenBerkley`]).
+    high_pass_fs: Option<f64>,
+}
+
+impl LateField {
+    /// The tail's expected energy spectral gain at `f_hz`: `E|H(f)|²` of its DFT, i.e. the
+    /// factor by which it scales a white signal's power per frequency.
+    pub fn power_gain(&self, f_hz: f64) -> f64 {
+        let hp = self
+            .high_pass_fs
+            .map_or(1.0, |fs| hpf::allen_berkley_power_gain(f_hz, fs));
+        if !self.banded {
+            return self.gram[0][0] * hp;
+        }
+        let w: [f64; N_BANDS] = std::array::from_fn(|b| band_weight(f_hz, b));
+        let mut g = 0.0;
+        for a in 0..N_BANDS {
+            if w[a] == 0.0 {
+                continue;
+            }
+            for b in 0..N_BANDS {
+                g += w[a] * w[b] * self.gram[a][b];
+            }
+        }
+        g * hp
+    }
+
+    /// The tail's expected energy `Σ_t h(t)²` at sample rate `fs_hz`: the mean of
+    /// [`LateField::power_gain`] over 0 … fs/2 (its power gain for white noise).
+    pub fn energy(&self, fs_hz: f64) -> f64 {
+        const POINTS: usize = 8192;
+        (0..POINTS)
+            .map(|i| self.power_gain((i as f64 + 0.5) / POINTS as f64 * 0.5 * fs_hz))
+            .sum::<f64>()
+            / POINTS as f64
     }
 }
 

@@ -48,9 +48,10 @@ mod source;
 
 pub use band::{AIR_ATTENUATION_20C, Absorption, Bands, N_BANDS, OCTAVE_BANDS_HZ};
 pub use compute::{
-    MIN_SOURCE_MIC_DISTANCE_M, RirJob, RirWorkspace, compute_rir, compute_rir_batch,
-    compute_rir_into, validate,
+    MIN_SOURCE_MIC_DISTANCE_M, RirJob, RirWorkspace, compute_early_rir_into, compute_rir,
+    compute_rir_batch, compute_rir_into, validate,
 };
+pub use hybrid::LateField;
 pub use cost::{MAX_MEMORY_BYTES, RirCost};
 pub use error::{Result, SimError};
 pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};

@@ -19,3 +19,17 @@ pub fn allen_berkley(x: &mut [f32], fs: f64) {
         y1 = y0;
     }
 }
+
+/// `|H(f)|²` of [`allen_berkley`] at `f_hz`:
+/// `H(z) = (1 + A1 z⁻¹ + R z⁻²) / (1 − B1 z⁻¹ − B2 z⁻²)` on the unit circle.
+pub fn allen_berkley_power_gain(f_hz: f64, fs: f64) -> f64 {
+    use realfft::num_complex::Complex;
+    let w = 2.0 * std::f64::consts::PI * 100.0 / fs;
+    let r1 = (-w).exp();
+    let (b1, b2, a1) = (2.0 * r1 * w.cos(), -r1 * r1, -(1.0 + r1));
+    let z1 = Complex::from_polar(1.0, -2.0 * std::f64::consts::PI * f_hz / fs);
+    let z2 = z1 * z1;
+    let num = Complex::new(1.0, 0.0) + z1 * a1 + z2 * r1;
+    let den = Complex::new(1.0, 0.0) - z1 * b1 - z2 * b2;
+    (num / den).norm_sqr()
+}

@@ -4,6 +4,7 @@ mod common;
 mod determinism;
 mod differential;
 mod invalid_input;
+mod late_field;
 mod occluder;
 mod physics;
 mod render;
