@@ -11,7 +11,7 @@
 
 use crate::band::{AIR_ATTENUATION_20C, N_BANDS};
 use crate::details::cache::SharedCache;
-use crate::details::crossover::band_weight;
+use crate::details::crossover::band_weights;
 use crate::details::hpf;
 use crate::options::HighPass;
 use crate::details::tail::DecayMoments;
@@ -229,17 +229,35 @@ impl LateField {
         if !self.banded {
             return self.gram[0][0] * hp;
         }
-        let w: [f64; N_BANDS] = std::array::from_fn(|b| band_weight(f_hz, b));
+        let w = band_weights(f_hz);
         let mut g = 0.0;
         for a in 0..N_BANDS {
             if w[a] == 0.0 {
                 continue;
             }
             for b in 0..N_BANDS {
-                g += w[a] * w[b] * self.gram[a][b];
+                if w[b] != 0.0 {
+                    g += w[a] * w[b] * self.gram[a][b];
+                }
             }
         }
         g * hp
+    }
+
+    /// The weighted mean of `fields` (weights ≥ 0, not all 0): the late field of a source
+    /// heard through each of them for its share of the time.
+    pub fn mean(fields: &[(LateField, f64)]) -> LateField {
+        let total: f64 = fields.iter().map(|f| f.1).sum::<f64>().max(1e-300);
+        let mut out = fields.first().map_or(LateField::default(), |f| f.0);
+        out.gram = [[0.0; N_BANDS]; N_BANDS];
+        for (f, w) in fields {
+            for a in 0..N_BANDS {
+                for b in 0..N_BANDS {
+                    out.gram[a][b] += w / total * f.gram[a][b];
+                }
+            }
+        }
+        out
     }
 
     /// The tail's expected energy `Σ_t h(t)²` at sample rate `fs_hz`: the mean of

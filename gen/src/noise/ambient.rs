@@ -114,16 +114,37 @@ impl AmbientNoise {
         10f64.powf(db / 20.0) * hp.sqrt()
     }
 
-    /// Renders `frames` samples at `fs_hz` for mics at `positions_m`, with speed of sound `c`.
-    ///
-    /// Returns one channel per mic, with unit RMS over all channels. Allocates the output and
-    /// one FFT buffer per channel.
+    /// Renders `frames` samples at `fs_hz` for mics at `positions_m`, with speed of sound `c`:
+    /// one channel per mic, unit expected power (broadband and hum).
     pub fn render<R: Rng + ?Sized>(
         &self,
         positions_m: &[[f64; 3]],
         frames: usize,
         fs_hz: f64,
         c: f64,
+        rng: &mut R,
+    ) -> Vec<Vec<f32>> {
+        let none = LateFields {
+            ambient_power: 1.0,
+            psd: &|_, _| {},
+            lines: &[],
+        };
+        self.render_with(positions_m, frames, fs_hz, c, &none, rng)
+    }
+
+    /// [`AmbientNoise::render`] at `late.ambient_power`, plus `late`'s fields drawn in the same
+    /// diffuse field (same coherence; each mic at its own power per frequency).
+    ///
+    /// Per bin k and mic i the spectrum is `√p_i(k) / 2 · (L z)_i` with `z` unit complex
+    /// Gaussians and `L` the band's coherence factor: the power of channel i is `Σ_k p_i(k)`.
+    /// Allocates the output and one FFT buffer per channel.
+    pub fn render_with<R: Rng + ?Sized>(
+        &self,
+        positions_m: &[[f64; 3]],
+        frames: usize,
+        fs_hz: f64,
+        c: f64,
+        late: &LateFields,
         rng: &mut R,
     ) -> Vec<Vec<f32>> {
         let m = positions_m.len();
@@ -134,11 +155,25 @@ impl AmbientNoise {
         let n = sneak_sim::render::fast_fft_len(frames.max(2));
         let bins = n / 2 + 1;
         let df = fs_hz / n as f64;
+        let hum_share = 10f64.powf(self.hum_db / 10.0);
+        // The broadband part's power per bin, at `ambient_power / (1 + hum)` in all.
+        let area = super::spectrum::log_integral(|f| self.amplitude(f).powi(2), 0.5 * fs_hz);
+        let per_bin = late.ambient_power / (1.0 + hum_share) / area.max(1e-300) * df;
+        let mut lines: Vec<(usize, &[f64])> = late
+            .lines
+            .iter()
+            .map(|(f, p)| ((f / df).round() as usize, p.as_slice()))
+            .filter(|(k, _)| (1..bins - 1).contains(k))
+            .collect();
+        lines.sort_by_key(|l| l.0);
+        let mut next_line = 0;
         let mut spectra = vec![vec![Complex::new(0.0f32, 0.0); bins]; m];
         let mut chol = vec![0.0f64; m * m];
         let mut lf = vec![0.0f32; m * m];
         let band_bins = ((COHERENCE_BAND_HZ / df).round() as usize).max(1);
         let mut z = vec![Complex::new(0.0f32, 0.0); m];
+        let mut late_psd = vec![0.0f64; m];
+        let mut p = vec![0.0f64; m];
         // Above 1 kHz the spectrum changes by < 0.1 dB per 10 Hz: it is evaluated at the band
         // edges and interpolated; below, where the high-pass and HVAC bump are, every bin.
         let exact_below = (1000.0 / df) as usize;
@@ -153,49 +188,70 @@ impl AmbientNoise {
                 lf.iter_mut().zip(&chol).for_each(|(o, v)| *o = *v as f32);
                 a0 = self.amplitude(k as f64 * df);
                 da = (self.amplitude((k + band_bins) as f64 * df) - a0) / band_bins as f64;
+                late_psd.iter_mut().for_each(|v| *v = 0.0);
+                (late.psd)(f, &mut late_psd);
             }
             let a = if k < exact_below {
                 self.amplitude(k as f64 * df)
             } else {
                 a0 + da * (k - band_start) as f64
-            } as f32;
+            };
+            let ambient = per_bin * a * a;
+            for (pi, l) in p.iter_mut().zip(&late_psd) {
+                *pi = ambient + l * df;
+            }
+            while next_line < lines.len() && lines[next_line].0 == k {
+                p.iter_mut()
+                    .zip(lines[next_line].1)
+                    .for_each(|(pi, l)| *pi += l);
+                next_line += 1;
+            }
             for zi in z.iter_mut() {
                 let re: f32 = StandardNormal.sample(rng);
                 let im: f32 = StandardNormal.sample(rng);
-                *zi = Complex::new(re * a, im * a);
+                *zi = Complex::new(re, im);
             }
             for i in 0..m {
                 let mut acc = Complex::new(0.0f32, 0.0);
                 for j in 0..=i {
                     acc += z[j] * lf[i * m + j];
                 }
-                spectra[i][k] = acc;
+                spectra[i][k] = acc * (0.5 * p[i].sqrt()) as f32;
             }
         }
         let (_, ifft) = sneak_sim::render::real_fft_plans(n);
         let mut scratch = vec![Complex::new(0.0f32, 0.0); ifft.get_scratch_len()];
         let mut time = vec![0.0f32; n];
-        let mut out: Vec<Vec<f64>> = Vec::with_capacity(m);
-        for spec in spectra.iter_mut() {
-            // The DC and Nyquist bins are zero, so the transform cannot fail on them.
-            let _ = ifft.process_with_scratch(spec, &mut time, &mut scratch);
-            out.push(time[..frames].iter().map(|&v| v as f64).collect());
-        }
-        // Normalise the broadband part, then add coherent hum at its relative level.
-        let rms = rms_all(&out);
-        let hum_amp = 10f64.powf(self.hum_db / 20.0) * std::f64::consts::SQRT_2;
+        // Coherent hum on top, at its share of the ambient power.
+        let hum_amp = (late.ambient_power * hum_share / (1.0 + hum_share)).sqrt()
+            * std::f64::consts::SQRT_2;
         let phase0: f64 = rng.random::<f64>() * std::f64::consts::TAU;
         let hum = hum_signal(self.hum_hz, phase0, frames, fs_hz);
-        for ch in out.iter_mut() {
-            for (v, h) in ch.iter_mut().zip(&hum) {
-                *v = *v / rms.max(1e-300) + hum_amp * h;
-            }
-        }
-        let rms2 = rms_all(&out).max(1e-300);
-        out.into_iter()
-            .map(|ch| ch.into_iter().map(|v| (v / rms2) as f32).collect())
+        spectra
+            .iter_mut()
+            .map(|spec| {
+                // The DC and Nyquist bins are zero, so the transform cannot fail on them.
+                let _ = ifft.process_with_scratch(spec, &mut time, &mut scratch);
+                time[..frames]
+                    .iter()
+                    .zip(&hum)
+                    .map(|(&v, h)| (v as f64 + hum_amp * h) as f32)
+                    .collect()
+            })
             .collect()
     }
+}
+
+/// Power the stationary renderer adds to the diffuse field ([`AmbientNoise::render_with`]):
+/// the late (reverberant) fields of stationary sources, in units of the room noise's power.
+pub struct LateFields<'a> {
+    /// The ambient field's own power (broadband plus hum).
+    pub ambient_power: f64,
+    /// Adds each mic's late-field power per Hz at `f_hz` to `psd[mic]` (evaluated once per
+    /// 10-Hz coherence band).
+    pub psd: &'a dyn Fn(f64, &mut [f64]),
+    /// Tones' late fields: (frequency Hz, power per mic), each in its nearest bin.
+    pub lines: &'a [(f64, Vec<f64>)],
 }
 
 /// Mains hum: the fundamental and three decaying harmonics, coherent on every mic, with
@@ -234,16 +290,6 @@ fn hum_signal(f0_hz: f64, phase0: f64, frames: usize, fs_hz: f64) -> Vec<f64> {
         }
     }
     out
-}
-
-/// RMS over all samples of all channels.
-fn rms_all(chans: &[Vec<f64>]) -> f64 {
-    let (mut s, mut n) = (0.0, 0usize);
-    for c in chans {
-        s += c.iter().map(|v| v * v).sum::<f64>();
-        n += c.len();
-    }
-    (s / n.max(1) as f64).sqrt()
 }
 
 /// Lower Cholesky factor of the diffuse-field coherence matrix at `f_hz`, with a small
@@ -328,7 +374,8 @@ mod tests {
         let rms = (x.iter().flatten().map(|v| (*v as f64).powi(2)).sum::<f64>()
             / (2.0 * x[0].len() as f64))
             .sqrt();
-        assert!((rms - 1.0).abs() < 1e-3, "rms {rms}");
+        // Unit expected power; four seconds of a flat spectrum hold it to ≈ 0.1 %.
+        assert!((rms - 1.0).abs() < 0.01, "rms {rms}");
         let low = band_coherence(&x[0], &x[1], 44_100.0, 100.0, 250.0);
         let null = band_coherence(&x[0], &x[1], 44_100.0, 820.0, 900.0);
         assert!(low > 0.8, "low-frequency coherence {low}");

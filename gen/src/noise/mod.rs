@@ -17,9 +17,9 @@ pub mod powered;
 pub mod sources;
 pub mod spectrum;
 
-pub use ambient::{AmbientConfig, AmbientNoise};
+pub use ambient::{AmbientConfig, AmbientNoise, LateFields};
 pub use bank::NoiseBank;
 pub use ego::{EgoConfig, EgoNoise};
 pub use powered::{PoweredConfig, PoweredNoise};
 pub use sources::{PointSource, PointSourcesConfig, SourceKind, draw_sources};
-pub use spectrum::Spectrum;
+pub use spectrum::{Density, Spectrum};

@@ -8,8 +8,9 @@
 //!    for the mic poses at its onset, with the furniture and the robot's body as occluders;
 //! 3. the dry person signal is scaled to the drawn person-to-noise ratio against the room
 //!    noise (diffuse field plus directional point sources, unit power together), then room
-//!    noise, the switched-on robot's fans and electronics (always), its driving noise (when
-//!    driving) and mic self-noise are added, the per-mic gains applied, the sum scaled to
+//!    noise, the switched-on robot's fans and electronics (always; stationary sources are
+//!    steady-state fields, [`stationary`]), its driving noise (when driving) and mic
+//!    self-noise are added, the per-mic gains applied, the sum scaled to
 //!    a fixed recording level and rounded to the recorder's resolution (`sample_format`,
 //!    16-bit by default: the room noise sits near −50 dBFS, the rounding error at −101 dBFS,
 //!    11 dB under the mic self-noise).
@@ -22,6 +23,7 @@ mod noise_mix;
 mod person;
 mod place;
 mod radiate;
+mod stationary;
 
 use crate::config::{FS_HZ, GenConfig};
 use crate::dataset::record::{ClipInfo, RecordingInfo, Rendered, TrackPoint};
@@ -294,8 +296,8 @@ impl Renderer {
         };
 
         // --- room noise, the robot's own noise -------------------------------------------
-        let mut mix = self.room_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
-        let robot = self.robot_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
+        let mut mix = self.stationary_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
+        let robot = self.driving_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
         let mixing = Instant::now();
         for (m, e) in mix.iter_mut().zip(&robot) {
             for (a, b) in m.iter_mut().zip(e) {

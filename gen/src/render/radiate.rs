@@ -1,5 +1,7 @@
-//! Stationary sources heard through the room: a mono signal radiated from a point (fixed in
-//! the room, or carried by the robot) to every mic.
+//! A signal that changes as the robot drives — its driving noise — heard through the room:
+//! a mono signal radiated from a point (fixed in the room, or carried by the robot) to every
+//! mic through full RIRs (stationary sources take the cheaper steady-state path,
+//! [`super::stationary`]).
 //!
 //! While the robot stands, one RIR set carries the whole signal. While it drives, the signal
 //! is cut into 2-s blocks, each through the RIR of the robot pose at its centre, joined by
@@ -25,10 +27,26 @@ pub(crate) enum Mount {
 }
 
 impl Mount {
-    fn world(&self, pose: RobotPose) -> [f64; 3] {
+    /// Where the source is (world metres) with the robot at `pose`.
+    pub(crate) fn world(&self, pose: RobotPose) -> [f64; 3] {
         match *self {
             Mount::Room(p) => p,
             Mount::Robot(p) => pose.to_world(p),
+        }
+    }
+
+    /// The simulator room the source is heard in with the robot at `pose`: a source drawn
+    /// inside a box (the robot parked against it) sits on its surface, so that box does not
+    /// occlude it; the body does not occlude its own sources.
+    pub(crate) fn room(&self, scene: &Scene, pose: RobotPose) -> sneak_sim::Room {
+        match self {
+            Mount::Room(_) => {
+                let at = self.world(pose);
+                let mut r = scene.sim_room(pose);
+                r.occluders.retain(|o| !o.contains(at));
+                r
+            }
+            Mount::Robot(_) => scene.room.to_sim(),
         }
     }
 }
@@ -86,16 +104,7 @@ impl Renderer {
             let centre_s = ((lo + hi) as f64 / 2.0) / fs;
             let pose = scene.robot_pose_at(centre_s);
             let at = mount.world(pose);
-            let room = match mount {
-                Mount::Room(_) => {
-                    // A source drawn inside a box (the robot parked against it) sits on its
-                    // surface: that box does not occlude it.
-                    let mut r = scene.sim_room(pose);
-                    r.occluders.retain(|o| !o.contains(at));
-                    r
-                }
-                Mount::Robot(_) => scene.room.to_sim(),
-            };
+            let room = mount.room(scene, pose);
             let mics = sim_mics(scene, centre_s);
             let src = Source::omni(at);
             let opts = self.rir_options(&room, rir_seed(k as u64));

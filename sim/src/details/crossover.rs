@@ -31,6 +31,25 @@ pub fn band_weight(f_hz: f64, b: usize) -> f64 {
     }
 }
 
+/// [`band_weight`] of every band at `f_hz`, with one logarithm (at most two are non-zero).
+pub fn band_weights(f_hz: f64) -> [f64; N_BANDS] {
+    let x = if f_hz > 0.0 {
+        (f_hz / 125.0).log2()
+    } else {
+        f64::NEG_INFINITY
+    };
+    std::array::from_fn(|b| {
+        let d = x - b as f64;
+        if (b == 0 && d <= 0.0) || (b == N_BANDS - 1 && d >= 0.0) {
+            1.0
+        } else if d.abs() >= 1.0 {
+            0.0
+        } else {
+            (std::f64::consts::FRAC_PI_2 * d).cos().powi(2)
+        }
+    })
+}
+
 /// FFT plans, weights and scratch for one RIR length; reuse it across calls.
 pub struct Crossover {
     n: usize,
