@@ -127,7 +127,10 @@ mod tests {
         let some = subset(all.clone(), Some(4));
         assert_eq!(some.len(), 4);
         assert_eq!(some[0].index, all[0].index);
-        assert!(some[3].index >= all.len() / 2, "the subset reaches the plan's end");
+        assert!(
+            some[3].index >= all.len() / 2,
+            "the subset reaches the plan's end"
+        );
         let scratch = std::env::temp_dir().join(format!("sneak-bench-test-{}", std::process::id()));
         let report = bench(
             &cfg,
@@ -140,12 +143,23 @@ mod tests {
         assert!(!scratch.exists(), "the scratch folder is removed");
         let all = report.all();
         assert_eq!(all.recordings, 5);
-        for f in [Factor::Room, Factor::DiffuseNoise, Factor::Fans, Factor::Mixing, Factor::Writing]
-        {
-            assert!(all.costs.get(f) > std::time::Duration::ZERO, "{f:?} charged");
+        for f in [
+            Factor::Room,
+            Factor::DiffuseNoise,
+            Factor::Fans,
+            Factor::Mixing,
+            Factor::Writing,
+        ] {
+            assert!(
+                all.costs.get(f) > std::time::Duration::ZERO,
+                "{f:?} charged"
+            );
         }
         assert!(report.driving.recordings > 0 && report.standing.recordings > 0);
         assert!(report.driving.costs.get(Factor::Driving) > std::time::Duration::ZERO);
-        assert_eq!(report.standing.costs.get(Factor::Driving), std::time::Duration::ZERO);
+        assert_eq!(
+            report.standing.costs.get(Factor::Driving),
+            std::time::Duration::ZERO
+        );
     }
 }

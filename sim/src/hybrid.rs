@@ -13,10 +13,10 @@ use crate::band::{AIR_ATTENUATION_20C, N_BANDS};
 use crate::details::cache::SharedCache;
 use crate::details::crossover::band_weights;
 use crate::details::hpf;
-use crate::options::HighPass;
 use crate::details::tail::DecayMoments;
 use crate::details::tail_noise::TailNoise;
 use crate::mic::Mic;
+use crate::options::HighPass;
 use crate::options::RirOptions;
 use crate::rir::Rir;
 use crate::room::Room;
@@ -101,7 +101,13 @@ impl TailPlan {
     /// Per band, the factor that puts the tail's energy per sample at `scale · k · E_b(t)`:
     /// k matches the images' variance about their mean over the 20 ms before the
     /// transition (1 where that window is too short to tell).
-    fn calibration(&self, direct_delay: f64, mic: &Mic, buf: &[f32], opts: &RirOptions) -> Vec<f64> {
+    fn calibration(
+        &self,
+        direct_delay: f64,
+        mic: &Mic,
+        buf: &[f32],
+        opts: &RirOptions,
+    ) -> Vec<f64> {
         let (tm, start, lanes) = (&*self.moments, self.start, self.lanes);
         let (scale, mscale) = self.scales(mic, opts);
         let fs_over_c = opts.fs_hz / opts.c_m_s;
@@ -135,7 +141,13 @@ impl TailPlan {
     }
 
     /// What mic `m`'s tail would carry, without drawing it: see [`LateField`].
-    pub(crate) fn late_field(&self, rir: &Rir, mic: &Mic, buf: &[f32], opts: &RirOptions) -> LateField {
+    pub(crate) fn late_field(
+        &self,
+        rir: &Rir,
+        mic: &Mic,
+        buf: &[f32],
+        opts: &RirOptions,
+    ) -> LateField {
         let tm = &*self.moments;
         let k = self.calibration(rir.direct_delay_samples, mic, buf, opts);
         let (scale, _) = self.scales(mic, opts);
@@ -146,7 +158,11 @@ impl TailPlan {
         let step = 64;
         let points: Vec<usize> = (self.start..tm.end()).step_by(step).collect();
         for (q, &i) in points.iter().enumerate() {
-            let w = if q == 0 || q + 1 == points.len() { 0.5 } else { 1.0 };
+            let w = if q == 0 || q + 1 == points.len() {
+                0.5
+            } else {
+                1.0
+            };
             let span = (step as f64 * w).min((tm.end() - i) as f64);
             let e: Vec<f64> = (0..tm.bands())
                 .map(|b| (k[b] * scale * tm.energy(i, b, p, &look)).max(0.0))
@@ -157,11 +173,7 @@ impl TailPlan {
                 }
             }
         }
-        for a in 0..N_BANDS {
-            for b in 0..a {
-                gram[a][b] = gram[b][a];
-            }
-        }
+        let gram = std::array::from_fn(|a| std::array::from_fn(|b| gram[a.min(b)][a.max(b)]));
         LateField {
             banded: tm.bands() > 1,
             gram,

@@ -51,9 +51,9 @@ pub use compute::{
     MIN_SOURCE_MIC_DISTANCE_M, RirJob, RirWorkspace, compute_early_rir_into, compute_rir,
     compute_rir_batch, compute_rir_into, validate,
 };
-pub use hybrid::LateField;
 pub use cost::{MAX_MEMORY_BYTES, RirCost};
 pub use error::{Result, SimError};
+pub use hybrid::LateField;
 pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};
 pub use occluder::Occluder;
 pub use options::{

@@ -96,7 +96,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
                 100.0 * all.costs.get(f).as_secs_f64() / total
             );
         }
-        let ms = |s: &sneak_gen::bench::StateCosts| 1e3 * s.costs.total().as_secs_f64() / s.audio_s.max(1e-9);
+        let ms = |s: &sneak_gen::bench::StateCosts| {
+            1e3 * s.costs.total().as_secs_f64() / s.audio_s.max(1e-9)
+        };
         println!(
             "  {:32} {:>10.2} {:>10.2} {:>10.2}",
             "total",

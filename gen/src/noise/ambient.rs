@@ -223,8 +223,8 @@ impl AmbientNoise {
         let mut scratch = vec![Complex::new(0.0f32, 0.0); ifft.get_scratch_len()];
         let mut time = vec![0.0f32; n];
         // Coherent hum on top, at its share of the ambient power.
-        let hum_amp = (late.ambient_power * hum_share / (1.0 + hum_share)).sqrt()
-            * std::f64::consts::SQRT_2;
+        let hum_amp =
+            (late.ambient_power * hum_share / (1.0 + hum_share)).sqrt() * std::f64::consts::SQRT_2;
         let phase0: f64 = rng.random::<f64>() * std::f64::consts::TAU;
         let hum = hum_signal(self.hum_hz, phase0, frames, fs_hz);
         spectra
@@ -232,10 +232,11 @@ impl AmbientNoise {
             .map(|spec| {
                 // The DC and Nyquist bins are zero, so the transform cannot fail on them.
                 let _ = ifft.process_with_scratch(spec, &mut time, &mut scratch);
+                let hum_amp = hum_amp as f32;
                 time[..frames]
                     .iter()
                     .zip(&hum)
-                    .map(|(&v, h)| (v as f64 + hum_amp * h) as f32)
+                    .map(|(&v, &h)| v + hum_amp * h as f32)
                     .collect()
             })
             .collect()

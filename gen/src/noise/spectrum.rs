@@ -193,16 +193,25 @@ mod tests {
         let d = s.density(fs);
         let bb: f64 = (0..22_050).map(|f| d.broadband(f as f64 + 0.5)).sum();
         let tones: f64 = d.tones.iter().map(|t| t.1).sum();
-        assert_eq!(d.tones.len(), 1, "a tone above 0.45 fs is not rendered, nor counted");
+        assert_eq!(
+            d.tones.len(),
+            1,
+            "a tone above 0.45 fs is not rendered, nor counted"
+        );
         assert!((bb + tones - 1.0).abs() < 0.01, "total {}", bb + tones);
         let x = s.render(4 * 44_100, fs, &mut ChaCha8Rng::seed_from_u64(3));
         let n = x.len() as f64;
         for (lo, hi) in [(500.0, 1000.0), (1000.0, 2000.0), (2000.0, 4000.0)] {
             // |X|² summed over a band, two-sided, over n²: the band's share of the power.
             let measured = 2.0 * band_power(&x, fs, lo, hi) / (n * n);
-            let predicted: f64 = (lo as usize..hi as usize).map(|f| d.broadband(f as f64 + 0.5)).sum();
+            let predicted: f64 = (lo as usize..hi as usize)
+                .map(|f| d.broadband(f as f64 + 0.5))
+                .sum();
             let r = measured / predicted;
-            assert!((0.9..1.1).contains(&r), "{lo}-{hi} Hz: rendered / density {r}");
+            assert!(
+                (0.9..1.1).contains(&r),
+                "{lo}-{hi} Hz: rendered / density {r}"
+            );
         }
     }
 

@@ -19,7 +19,7 @@ pub enum Factor {
     StepSound,
     /// The footsteps' RIR sets without their tails: image sources, crossover, high-pass.
     StepImages,
-    /// The hybrid diffuse tails of every RIR set (footsteps and radiated sources).
+    /// The hybrid diffuse tails: the footsteps' drawn tails, the noise sources' late fields.
     Tail,
     /// Convolving each footstep with its RIR set and summing (overlap-add).
     StepConvolution,

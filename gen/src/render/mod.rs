@@ -19,10 +19,10 @@
 //! per room; walks follow the config's waypoint rule.
 
 pub mod cost;
+mod mount;
 mod noise_mix;
 mod person;
 mod place;
-mod radiate;
 mod stationary;
 
 use crate::config::{FS_HZ, GenConfig};
@@ -32,6 +32,7 @@ use crate::error::{GenError, Result};
 use crate::noise::{AmbientNoise, EgoNoise, NoiseBank, PointSource, PoweredNoise, draw_sources};
 use crate::plan::{CLIP_HOP_S, CLIP_S, Recording, RecordingKind, emptycond_key};
 use crate::seeds::{self, derive, rng};
+use cost::{CostSheet, Factor};
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 use sneak_footsteps::Walk;
@@ -39,7 +40,6 @@ use sneak_footsteps::sound::{Floor, FootstepSource, FootstepSynth, SampleBank, S
 use sneak_format::NameIndex;
 use sneak_scenes::{MicLayout, Scene};
 use sneak_sim::{Hybrid, Mic, RirOptions, Room};
-use cost::{CostSheet, Factor};
 use std::sync::OnceLock;
 use std::time::Instant;
 
@@ -296,14 +296,8 @@ impl Renderer {
         };
 
         // --- room noise, the robot's own noise -------------------------------------------
-        let mut mix = self.stationary_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
-        let robot = self.driving_noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
+        let mix = self.noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
         let mixing = Instant::now();
-        for (m, e) in mix.iter_mut().zip(&robot) {
-            for (a, b) in m.iter_mut().zip(e) {
-                *a += *b;
-            }
-        }
 
         // --- sum, mic self-noise, mic gains, level ------------------------------------------
         let sensor = 10f64.powf(cfg.noise.sensor_db / 20.0);
@@ -313,12 +307,14 @@ impl Renderer {
             .zip(person_audio)
             .zip(gains)
             .map(|((noise, pers), g)| {
+                // f32 throughout: the sum is rounded to 16 bits (≈ 1e-5 of its range) anyway.
+                let (sensor, scale) = (sensor as f32, (g * ROOM_NOISE_RMS) as f32);
                 noise
                     .into_iter()
                     .zip(pers)
                     .map(|(n, p)| {
-                        let s: f64 = StandardNormal.sample(&mut rng);
-                        ((n as f64 + p as f64 + sensor * s) * g * ROOM_NOISE_RMS) as f32
+                        let s: f32 = StandardNormal.sample(&mut rng);
+                        (n + p + sensor * s) * scale
                     })
                     .collect()
             })

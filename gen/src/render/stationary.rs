@@ -1,5 +1,6 @@
-//! Stationary sources — the room's fridge, computer and air vents, the robot's fans — as
-//! steady-state fields: the early reflections exact, the reverberation as diffuse noise.
+//! The robot's and the room's noise sources — the room's fridge, computer and air vents, the
+//! robot's fans and its driving noise — heard through the room: the early reflections exact,
+//! the reverberation as diffuse noise.
 //!
 //! A stationary source has been running long before the recording starts, so its field at
 //! the mics is the steady state of its signal through the room. Per source and mic the RIR
@@ -20,9 +21,13 @@
 //! [`Density`] and the RIRs), not the realised power of one draw. While the robot drives,
 //! poses change every 2 s with 0.1-s sin² crossfades of the early fields (the weights sum to
 //! one); the late field, which hardly depends on where the robot is, uses the poses' mean.
+//!
+//! The driving noise follows the robot's speed, so it is not stationary: its early field is
+//! exact all the same, its late field takes the recording's mean spectrum (Welch) — the
+//! reverberation of the caster clicks is smoothed into a steady hiss at their mean level.
 
 use super::cost::{CostSheet, Factor};
-use super::radiate::Mount;
+use super::mount::Mount;
 use super::{Renderer, sim_mics};
 use crate::config::FS_HZ;
 use crate::error::Result;
@@ -37,16 +42,77 @@ use sneak_sim::{LateField, RirSet, RirWorkspace, Source, compute_early_rir_into}
 const POSE_HOP: usize = 2 * FS_HZ as usize;
 const POSE_FADE: usize = FS_HZ as usize / 10;
 
+/// What a source plays.
+#[allow(clippy::large_enum_variant)] // a handful per recording, moved once
+pub(super) enum Dry<'a> {
+    /// A stationary spectrum, rendered here at unit power from `rng`.
+    Spectrum {
+        /// The spectrum.
+        spectrum: &'a Spectrum,
+        /// The signal's stream.
+        rng: ChaCha8Rng,
+    },
+    /// A given signal (the driving noise, which follows the robot's speed), scaled here to
+    /// unit power; its power spectrum is measured (Welch, on the overlap-save grid).
+    Signal(Vec<f32>),
+}
+
+/// A source's power spectrum at unit power: drawn ([`Density`]) or measured.
+pub(super) enum Psd {
+    /// A [`Spectrum`]'s density.
+    Drawn(Density),
+    /// Power per bin of spacing `df` (Hz), summing to 1.
+    Measured { per_bin: Vec<f64>, df: f64 },
+}
+
+impl Psd {
+    /// The broadband power per Hz at `f_hz`.
+    fn broadband(&self, f_hz: f64) -> f64 {
+        match self {
+            Psd::Drawn(d) => d.broadband(f_hz),
+            Psd::Measured { per_bin, df } => {
+                let k = ((f_hz / df).round() as usize).min(per_bin.len().saturating_sub(1));
+                per_bin.get(k).copied().unwrap_or(0.0) / df
+            }
+        }
+    }
+
+    /// Lines: (frequency Hz, share of the power).
+    fn tones(&self) -> &[(f64, f64)] {
+        match self {
+            Psd::Drawn(d) => &d.tones,
+            Psd::Measured { .. } => &[],
+        }
+    }
+
+    /// Power per bin of an `nfft`-point grid at `fs` (lines in their nearest bin).
+    fn per_bin(&self, bins: usize, df: f64) -> Vec<f64> {
+        if let Psd::Measured { per_bin, df: d } = self
+            && *d == df
+            && per_bin.len() == bins
+        {
+            return per_bin.clone();
+        }
+        let mut pi: Vec<f64> = (0..bins)
+            .map(|k| self.broadband(k as f64 * df) * df)
+            .collect();
+        pi[0] = 0.0;
+        for &(f, share) in self.tones() {
+            let k = ((f / df).round() as usize).min(bins - 1);
+            pi[k] += share;
+        }
+        pi
+    }
+}
+
 /// One stationary source of a group.
 pub(super) struct Member<'a> {
-    /// Its dry spectrum (rendered at unit power).
-    pub dry: &'a Spectrum,
+    /// What it plays.
+    pub dry: Dry<'a>,
     /// Amplitude of its dry signal within the group (before the group's normalisation).
     pub dry_gain: f64,
     /// Where it sits.
     pub at: Mount,
-    /// Its dry signal's stream.
-    pub rng: ChaCha8Rng,
     /// Seeds pose block k's RIR (randomized images).
     pub rir_seed: Box<dyn Fn(u64) -> u64 + 'a>,
 }
@@ -63,9 +129,9 @@ pub(super) struct Group<'a> {
 pub(super) struct Field {
     /// Early field per mic (`frames` samples).
     pub early: Vec<Vec<f32>>,
-    /// Per source: its dry density, its squared amplitude re unit room noise, and per mic
-    /// its late field (mean over the poses).
-    pub late: Vec<(Density, f64, Vec<LateField>)>,
+    /// Per source: its dry power spectrum, its squared amplitude re unit room noise, and per
+    /// mic its late field (mean over the poses).
+    pub late: Vec<(Psd, f64, Vec<LateField>)>,
 }
 
 impl Field {
@@ -83,8 +149,14 @@ impl Field {
     pub fn late_lines(&self) -> Vec<(f64, Vec<f64>)> {
         let mut out = Vec::new();
         for (d, c2, fields) in &self.late {
-            for &(f, share) in &d.tones {
-                out.push((f, fields.iter().map(|l| c2 * share * l.power_gain(f)).collect()));
+            for &(f, share) in d.tones() {
+                out.push((
+                    f,
+                    fields
+                        .iter()
+                        .map(|l| c2 * share * l.power_gain(f))
+                        .collect(),
+                ));
             }
         }
         out
@@ -129,10 +201,191 @@ fn pose_weight(k: usize, n: usize, t: usize) -> f64 {
     up * down
 }
 
+/// Per source and pose block: the early RIR set and the late fields per mic.
+type EarlyRirs = Vec<Vec<(RirSet, Vec<LateField>)>>;
+
 /// One source's RIRs: per pose block, the early RIR spectra per mic and the late fields.
 struct Heard {
     spectra: Vec<Vec<Vec<Complex<f32>>>>,
     late: Vec<Vec<LateField>>,
+}
+
+/// The overlap-save grid: FFT length, hop and the plans.
+struct Grid {
+    nfft: usize,
+    /// Output samples per block: `nfft − early_len + 1`.
+    hop: usize,
+    /// Input samples before each output block: `early_len − 1`.
+    history: usize,
+    df: f64,
+    fwd: std::sync::Arc<dyn realfft::RealToComplex<f32>>,
+    inv: std::sync::Arc<dyn realfft::ComplexToReal<f32>>,
+}
+
+impl Grid {
+    /// The grid for RIRs of up to `early_len` samples: the next power of two ≥ 2 · early_len.
+    fn new(early_len: usize) -> Grid {
+        let nfft = (2 * early_len).next_power_of_two().max(1024);
+        let (fwd, inv) = real_fft_plans(nfft);
+        Grid {
+            nfft,
+            hop: nfft - early_len + 1,
+            history: early_len - 1,
+            df: FS_HZ as f64 / nfft as f64,
+            fwd,
+            inv,
+        }
+    }
+
+    fn bins(&self) -> usize {
+        self.nfft / 2 + 1
+    }
+
+    /// The spectrum of `x` zero-padded to `nfft` into `spec` (`time` and `scratch` reused).
+    fn spectrum(
+        &self,
+        x: &[f32],
+        time: &mut [f32],
+        spec: &mut [Complex<f32>],
+        scratch: &mut [Complex<f32>],
+    ) {
+        time[..x.len()].copy_from_slice(x);
+        time[x.len()..].iter_mut().for_each(|v| *v = 0.0);
+        // Lengths match the plan, so the transform cannot fail.
+        let _ = self.fwd.process_with_scratch(time, spec, scratch);
+    }
+
+    fn scratch(&self) -> Vec<Complex<f32>> {
+        let n = self.fwd.get_scratch_len().max(self.inv.get_scratch_len());
+        vec![Complex::default(); n]
+    }
+
+    /// Per pose, the early RIRs' spectra (per mic) and the late fields.
+    fn hear(&self, per_pose: Vec<(RirSet, Vec<LateField>)>) -> Heard {
+        let (mut time, mut scratch) = (vec![0.0f32; self.nfft], self.scratch());
+        let (spectra, late) = per_pose
+            .into_iter()
+            .map(|(set, l)| {
+                let per_mic = set
+                    .rirs
+                    .iter()
+                    .map(|r| {
+                        let mut spec = vec![Complex::default(); self.bins()];
+                        self.spectrum(&r.samples, &mut time, &mut spec, &mut scratch);
+                        spec
+                    })
+                    .collect();
+                (per_mic, l)
+            })
+            .unzip();
+        Heard { spectra, late }
+    }
+
+    /// Σ over sources of `dry * early RIR` per mic, `frames` samples: output block [t0, t0 + hop)
+    /// from input [t0, t0 + nfft) of the dry signals (time t0 − history …), each pose's field
+    /// weighted by its crossfade. `heard`'s spectra carry the amplitudes and the 1/nfft.
+    fn overlap_save(
+        &self,
+        dry: &[Vec<f32>],
+        heard: &[Heard],
+        spans: &[(usize, usize)],
+        frames: usize,
+        n_mics: usize,
+    ) -> Vec<Vec<f32>> {
+        let bins = self.bins();
+        let (mut time, mut scratch) = (vec![0.0f32; self.nfft], self.scratch());
+        let mut early = vec![vec![0.0f32; frames]; n_mics];
+        let mut x = vec![Complex::default(); bins];
+        let mut acc = vec![vec![vec![Complex::default(); bins]; n_mics]; spans.len()];
+        let mut t0 = 0;
+        while t0 < frames {
+            let len = self.hop.min(frames - t0);
+            let active: Vec<usize> = (0..spans.len())
+                .filter(|&k| spans[k].0 < t0 + len && spans[k].1 > t0)
+                .collect();
+            for &k in &active {
+                acc[k]
+                    .iter_mut()
+                    .flatten()
+                    .for_each(|v| *v = Complex::default());
+            }
+            for (signal, h) in dry.iter().zip(heard) {
+                let seg = &signal[t0..(t0 + self.nfft).min(signal.len())];
+                self.spectrum(seg, &mut time, &mut x, &mut scratch);
+                for &k in &active {
+                    for (acc_m, h_m) in acc[k].iter_mut().zip(&h.spectra[k]) {
+                        for ((o, xv), hv) in acc_m.iter_mut().zip(&x).zip(h_m) {
+                            *o += *xv * *hv;
+                        }
+                    }
+                }
+            }
+            for &k in &active {
+                for (acc_m, out_m) in acc[k].iter_mut().zip(early.iter_mut()) {
+                    // realfft wants exactly real DC and Nyquist bins.
+                    acc_m[0].im = 0.0;
+                    if let Some(l) = acc_m.last_mut() {
+                        l.im = 0.0;
+                    }
+                    let _ = self
+                        .inv
+                        .process_with_scratch(acc_m, &mut time, &mut scratch);
+                    let valid = &time[self.history..self.history + len];
+                    for (i, v) in valid.iter().enumerate() {
+                        let w = if spans.len() == 1 {
+                            1.0
+                        } else {
+                            pose_weight(k, spans.len(), t0 + i) as f32
+                        };
+                        out_m[t0 + i] += w * v;
+                    }
+                }
+            }
+            t0 += self.hop;
+        }
+        early
+    }
+}
+
+/// The dry signals, `history` samples before the recording on (a given signal is scaled to
+/// unit power and silent before the recording).
+fn dry_signals(members: &mut [Member], frames: usize, history: usize) -> Vec<Vec<f32>> {
+    let fs = FS_HZ as f64;
+    members
+        .iter_mut()
+        .map(|m| match &mut m.dry {
+            Dry::Spectrum { spectrum, rng } => spectrum.render(frames + history, fs, rng),
+            Dry::Signal(x) => {
+                let p = x.iter().map(|v| (*v as f64).powi(2)).sum::<f64>() / x.len().max(1) as f64;
+                let g = if p > 0.0 {
+                    (1.0 / p.sqrt()) as f32
+                } else {
+                    0.0
+                };
+                let mut v = vec![0.0f32; history];
+                v.extend(x.iter().map(|s| s * g));
+                v
+            }
+        })
+        .collect()
+}
+
+/// Each member's amplitude: its group's gain over the root of the group's expected wet power
+/// (0 for a silent group, e.g. a robot that does not move makes no driving noise).
+fn amplitudes(members: &[Member], group_of: &[(usize, f64)], powers: &[f64]) -> Vec<f64> {
+    let n_groups = group_of.iter().map(|g| g.0 + 1).max().unwrap_or(0);
+    let mut group_power = vec![0.0f64; n_groups];
+    for ((m, p), (g, _)) in members.iter().zip(powers).zip(group_of) {
+        group_power[*g] += m.dry_gain.powi(2) * p;
+    }
+    members
+        .iter()
+        .zip(group_of)
+        .map(|(m, &(g, gain))| match group_power[g] {
+            p if p > 0.0 => gain * m.dry_gain / p.sqrt(),
+            _ => 0.0,
+        })
+        .collect()
 }
 
 impl Renderer {
@@ -151,14 +404,80 @@ impl Renderer {
             .enumerate()
             .flat_map(|(g, grp)| grp.members.iter().map(move |_| (g, grp.gain)))
             .collect();
-        let members: Vec<Member> = groups.into_iter().flat_map(|g| g.members).collect();
+        let mut members: Vec<Member> = groups.into_iter().flat_map(|g| g.members).collect();
         let fs = FS_HZ as f64;
-        let n_mics = self.n_mics();
         let spans = pose_spans(frames, !scene.motion.legs.is_empty());
-        // Early RIRs per member and pose.
+        let rirs = self.early_rirs(scene, &members, &spans, costs)?;
+        let early_len = rirs
+            .iter()
+            .flatten()
+            .map(|(s, _)| s.len())
+            .max()
+            .unwrap_or(1);
+        let grid = Grid::new(early_len.max(1));
+        let mut heard: Vec<Heard> = rirs.into_iter().map(|p| grid.hear(p)).collect();
+        let dry = dry_signals(&mut members, frames, grid.history);
+        let psds: Vec<Psd> = members
+            .iter()
+            .zip(&dry)
+            .map(|(m, x)| match &m.dry {
+                Dry::Spectrum { spectrum, .. } => Psd::Drawn(spectrum.density(fs)),
+                Dry::Signal(_) => measured_psd(&x[grid.history..], grid.nfft, fs, &*grid.fwd),
+            })
+            .collect();
+        // Expected wet power per member (unit dry power), mean over mics and poses weighted
+        // by their spans, from the dry power spectrum on the grid.
+        let weights: Vec<f64> = spans.iter().map(|(lo, hi)| (hi - lo) as f64).collect();
+        let powers: Vec<f64> = heard
+            .iter()
+            .zip(&psds)
+            .map(|(h, d)| expected_power(h, &d.per_bin(grid.bins(), grid.df), &weights, grid.df))
+            .collect();
+        let amps = amplitudes(&members, &group_of, &powers);
+        // The amplitudes (and the transforms' 1/nfft) go into the RIR spectra.
+        for (h, a) in heard.iter_mut().zip(&amps) {
+            let a = (a / grid.nfft as f64) as f32;
+            h.spectra
+                .iter_mut()
+                .flatten()
+                .flatten()
+                .for_each(|c| *c *= a);
+        }
+        let early = grid.overlap_save(&dry, &heard, &spans, frames, self.n_mics());
+        let late = heard
+            .into_iter()
+            .zip(psds)
+            .zip(&amps)
+            .map(|((h, d), a)| {
+                let fields = (0..self.n_mics())
+                    .map(|m| {
+                        let per_pose: Vec<(LateField, f64)> = h
+                            .late
+                            .iter()
+                            .zip(&weights)
+                            .map(|(l, w)| (l[m], *w))
+                            .collect();
+                        LateField::mean(&per_pose)
+                    })
+                    .collect();
+                (d, a * a, fields)
+            })
+            .collect();
+        Ok(Field { early, late })
+    }
+
+    /// Each member's early RIR set and late fields at each pose block's centre.
+    fn early_rirs(
+        &self,
+        scene: &Scene,
+        members: &[Member],
+        spans: &[(usize, usize)],
+        costs: &mut CostSheet,
+    ) -> Result<EarlyRirs> {
+        let fs = FS_HZ as f64;
         let mut ws = RirWorkspace::new();
-        let mut rirs: Vec<Vec<(RirSet, Vec<LateField>)>> = Vec::with_capacity(members.len());
-        for m in &members {
+        let mut rirs = Vec::with_capacity(members.len());
+        for m in members {
             let mut per_pose = Vec::with_capacity(spans.len());
             for (k, &(lo, hi)) in spans.iter().enumerate() {
                 let centre_s = ((lo + hi) as f64 / 2.0) / fs;
@@ -178,162 +497,56 @@ impl Renderer {
             rirs.push(per_pose);
         }
         costs.charge(Factor::Tail, ws.tail_time());
-        let early_len = rirs
-            .iter()
-            .flatten()
-            .map(|(s, _)| s.len())
-            .max()
-            .unwrap_or(1)
-            .max(1);
-        let nfft = (2 * early_len).next_power_of_two().max(1024);
-        let hop = nfft - early_len + 1;
-        let (fwd, inv) = real_fft_plans(nfft);
-        let mut scratch = vec![Complex::default(); fwd.get_scratch_len().max(inv.get_scratch_len())];
-        let mut time = vec![0.0f32; nfft];
-        let bins = nfft / 2 + 1;
-        let df = fs / nfft as f64;
-        let mut heard: Vec<Heard> = rirs
-            .into_iter()
-            .map(|per_pose| {
-                let mut spectra = Vec::with_capacity(per_pose.len());
-                let mut late = Vec::with_capacity(per_pose.len());
-                for (set, l) in per_pose {
-                    let per_mic = set
-                        .rirs
-                        .iter()
-                        .map(|r| {
-                            time.iter_mut().for_each(|v| *v = 0.0);
-                            time[..r.samples.len()].copy_from_slice(&r.samples);
-                            let mut spec = vec![Complex::default(); bins];
-                            // Lengths match the plan, so the transform cannot fail.
-                            let _ = fwd.process_with_scratch(&mut time, &mut spec, &mut scratch);
-                            spec
-                        })
-                        .collect();
-                    spectra.push(per_mic);
-                    late.push(l);
-                }
-                Heard { spectra, late }
-            })
-            .collect();
-
-        // Expected wet power per member (unit dry power): early + late, mean over mics and
-        // poses (weighted by their spans), from the dry density on the FFT's grid.
-        let weights: Vec<f64> = spans.iter().map(|(lo, hi)| (hi - lo) as f64).collect();
-        let densities: Vec<Density> = members.iter().map(|m| m.dry.density(fs)).collect();
-        let powers: Vec<f64> = heard
-            .iter()
-            .zip(&densities)
-            .map(|(h, d)| expected_power(h, d, &weights, df))
-            .collect();
-        let n_groups = group_of.iter().map(|g| g.0 + 1).max().unwrap_or(0);
-        let mut group_power = vec![0.0f64; n_groups];
-        for ((m, p), (g, _)) in members.iter().zip(&powers).zip(&group_of) {
-            group_power[*g] += m.dry_gain.powi(2) * p;
-        }
-        let amps: Vec<f64> = members
-            .iter()
-            .zip(&group_of)
-            .map(|(m, &(g, gain))| gain * m.dry_gain / group_power[g].max(1e-300).sqrt())
-            .collect();
-
-        // The amplitudes (and the transforms' 1/nfft) go into the RIR spectra.
-        for (h, a) in heard.iter_mut().zip(&amps) {
-            let a = (a / nfft as f64) as f32;
-            h.spectra.iter_mut().flatten().flatten().for_each(|c| *c *= a);
-        }
-
-        // Dry signals, starting early_len − 1 samples before the recording.
-        let history = early_len - 1;
-        let dry: Vec<Vec<f32>> = members
-            .into_iter()
-            .map(|mut m| m.dry.render(frames + history, fs, &mut m.rng))
-            .collect();
-
-        // Overlap-save: output block [t0, t0 + hop) from input [t0, t0 + nfft) of the dry
-        // signals (time t0 − history …).
-        let mut early = vec![vec![0.0f32; frames]; n_mics];
-        let mut x = vec![Complex::default(); bins];
-        let mut acc = vec![vec![vec![Complex::default(); bins]; n_mics]; spans.len()];
-        let mut t0 = 0;
-        while t0 < frames {
-            let len = hop.min(frames - t0);
-            let active: Vec<usize> = (0..spans.len())
-                .filter(|&k| spans[k].0 < t0 + len && spans[k].1 > t0)
-                .collect();
-            for &k in &active {
-                acc[k].iter_mut().flatten().for_each(|v| *v = Complex::default());
-            }
-            for (signal, h) in dry.iter().zip(&heard) {
-                let seg = &signal[t0..(t0 + nfft).min(signal.len())];
-                time[..seg.len()].copy_from_slice(seg);
-                time[seg.len()..].iter_mut().for_each(|v| *v = 0.0);
-                let _ = fwd.process_with_scratch(&mut time, &mut x, &mut scratch);
-                for &k in &active {
-                    for (acc_m, h_m) in acc[k].iter_mut().zip(&h.spectra[k]) {
-                        for ((o, xv), hv) in acc_m.iter_mut().zip(&x).zip(h_m) {
-                            *o += *xv * *hv;
-                        }
-                    }
-                }
-            }
-            for &k in &active {
-                for (acc_m, out_m) in acc[k].iter_mut().zip(early.iter_mut()) {
-                    acc_m[0].im = 0.0;
-                    if let Some(l) = acc_m.last_mut() {
-                        l.im = 0.0;
-                    }
-                    let _ = inv.process_with_scratch(acc_m, &mut time, &mut scratch);
-                    let valid = &time[history..history + len];
-                    for (i, v) in valid.iter().enumerate() {
-                        let w = if spans.len() == 1 {
-                            1.0
-                        } else {
-                            pose_weight(k, spans.len(), t0 + i) as f32
-                        };
-                        out_m[t0 + i] += w * v;
-                    }
-                }
-            }
-            t0 += hop;
-        }
-
-        let late = heard
-            .into_iter()
-            .zip(densities)
-            .zip(&amps)
-            .map(|((h, d), a)| {
-                let fields = (0..n_mics)
-                    .map(|m| {
-                        let per_pose: Vec<(LateField, f64)> =
-                            h.late.iter().zip(&weights).map(|(l, w)| (l[m], *w)).collect();
-                        LateField::mean(&per_pose)
-                    })
-                    .collect();
-                (d, a * a, fields)
-            })
-            .collect();
-        Ok(Field { early, late })
+        Ok(rirs)
     }
+}
+
+/// The power per bin of `x` on an `nfft`-point grid (Welch: Hann-windowed halves-overlapping
+/// segments, averaged), normalised to sum to 1: a signal's shape for its late field.
+fn measured_psd(x: &[f32], nfft: usize, fs: f64, fwd: &dyn realfft::RealToComplex<f32>) -> Psd {
+    let bins = nfft / 2 + 1;
+    let df = fs / nfft as f64;
+    let mut acc = vec![0.0f64; bins];
+    let window: Vec<f32> = (0..nfft)
+        .map(|i| (0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / nfft as f64).cos()) as f32)
+        .collect();
+    let (mut time, mut spec) = (vec![0.0f32; nfft], vec![Complex::default(); bins]);
+    let mut scratch = vec![Complex::default(); fwd.get_scratch_len()];
+    let mut start = 0;
+    loop {
+        let seg = &x[start.min(x.len())..(start + nfft).min(x.len())];
+        for (i, t) in time.iter_mut().enumerate() {
+            *t = seg.get(i).map_or(0.0, |v| v * window[i]);
+        }
+        let _ = fwd.process_with_scratch(&mut time, &mut spec, &mut scratch);
+        acc.iter_mut()
+            .zip(&spec)
+            .for_each(|(a, c)| *a += c.norm_sqr() as f64);
+        start += nfft / 2;
+        if start + nfft / 2 >= x.len() {
+            break;
+        }
+    }
+    acc[0] = 0.0;
+    let total: f64 = acc.iter().sum::<f64>().max(1e-300);
+    acc.iter_mut().for_each(|a| *a /= total);
+    Psd::Measured { per_bin: acc, df }
 }
 
 /// A source's expected wet power for a unit-power dry signal: `Σ_k π_k |H(k)|²` over the
 /// early RIRs' bins plus the late field's `Σ π_k E|H_late(f_k)|²`, mean over mics and poses.
-fn expected_power(h: &Heard, d: &Density, weights: &[f64], df: f64) -> f64 {
-    let bins = h.spectra[0][0].len();
-    // The dry signal's power per bin (tones in their nearest bin).
-    let mut pi: Vec<f64> = (0..bins).map(|k| d.broadband(k as f64 * df) * df).collect();
-    pi[0] = 0.0;
-    for &(f, share) in &d.tones {
-        let k = ((f / df).round() as usize).min(bins - 1);
-        pi[k] += share;
-    }
+fn expected_power(h: &Heard, pi: &[f64], weights: &[f64], df: f64) -> f64 {
     // The late gains change on an octave scale: evaluated once per 16 bins (≈ 43 Hz).
     const COARSE: usize = 16;
     let coarse: Vec<(f64, f64)> = pi
         .chunks(COARSE)
         .enumerate()
-        .map(|(c, ch)| ((c * COARSE) as f64 * df + 0.5 * ch.len() as f64 * df, ch.iter().sum()))
+        .map(|(c, ch)| {
+            (
+                (c * COARSE) as f64 * df + 0.5 * ch.len() as f64 * df,
+                ch.iter().sum(),
+            )
+        })
         .collect();
     let total_w: f64 = weights.iter().sum::<f64>().max(1e-300);
     let mut p = 0.0;
@@ -341,7 +554,7 @@ fn expected_power(h: &Heard, d: &Density, weights: &[f64], df: f64) -> f64 {
         for (spec, l) in per_mic.iter().zip(late) {
             let early: f64 = spec
                 .iter()
-                .zip(&pi)
+                .zip(pi)
                 .map(|(c, q)| q * c.norm_sqr() as f64)
                 .sum();
             let late: f64 = coarse.iter().map(|(f, q)| q * l.power_gain(*f)).sum();
@@ -354,6 +567,51 @@ fn expected_power(h: &Heard, d: &Density, weights: &[f64], df: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::config::GenConfig;
+    use crate::dataset::RobotState;
+    use crate::plan::{RecordingKind, plan};
+    use crate::render::ROOM_NOISE_RMS;
+
+    #[test]
+    fn an_empty_recordings_power_is_the_room_noise_plus_the_drawn_robot_levels() {
+        // Room noise has unit power; the fans add 10^(powered_db/10), driving adds
+        // 10^(ego_db/10): levels are expected powers, so a 2.5-s draw lands within ~25 %.
+        let cfg = GenConfig {
+            rooms: 2,
+            minutes: 0.2,
+            ..GenConfig::default()
+        };
+        let r = Renderer::new(&cfg).unwrap();
+        let mut checked = [0, 0];
+        for rec in plan(&cfg)
+            .iter()
+            .filter(|r| matches!(r.kind, RecordingKind::Empty { .. }))
+        {
+            let out = r.render(rec).unwrap();
+            // (The per-mic gains are within a few % of 1.)
+            let p: f64 = out
+                .audio
+                .iter()
+                .flatten()
+                .map(|v| (*v as f64).powi(2))
+                .sum::<f64>()
+                / out.audio.iter().map(Vec::len).sum::<usize>() as f64
+                / (ROOM_NOISE_RMS * ROOM_NOISE_RMS);
+            let db = |d: Option<f64>| d.map_or(0.0, |d| 10f64.powf(d / 10.0));
+            let expected = 1.0 + db(out.info.powered_db) + db(out.info.ego_db) + 1e-4;
+            assert!(
+                (0.75..1.33).contains(&(p / expected)),
+                "{:?}: power {p:.2}, expected {expected:.2}",
+                rec.kind
+            );
+            println!("{:?}: power {p:.2} re expected {expected:.2}", rec.kind);
+            checked[(rec.kind.robot() == RobotState::Dynamic) as usize] += 1;
+        }
+        assert!(
+            checked[0] > 0 && checked[1] > 0,
+            "both robot states checked: {checked:?}"
+        );
+    }
 
     #[test]
     fn pose_weights_sum_to_one_across_blocks() {

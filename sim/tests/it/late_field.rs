@@ -51,24 +51,40 @@ fn the_early_part_is_the_full_rirs_and_the_late_field_its_tails_energy_per_octav
     let n = 1 << 16;
     let df = o.fs_hz / n as f64;
     for ((f, e), l) in full.rirs.iter().zip(&early.rirs).zip(&late) {
-        assert!(e.samples.len() < f.samples.len() / 4, "the early part is short");
-        assert_eq!(&e.samples[..start], &f.samples[..start], "same samples before the tail");
+        assert!(
+            e.samples.len() < f.samples.len() / 4,
+            "the early part is short"
+        );
+        assert_eq!(
+            &e.samples[..start],
+            &f.samples[..start],
+            "same samples before the tail"
+        );
         let tail = &f.samples[start..];
         let drawn: f64 = tail.iter().map(|&v| (v as f64).powi(2)).sum();
         let ratio = l.energy(o.fs_hz) / drawn;
         println!("late / drawn tail energy {ratio:.3}");
-        assert!((0.8..1.25).contains(&ratio), "late energy / drawn tail energy {ratio}");
+        assert!(
+            (0.8..1.25).contains(&ratio),
+            "late energy / drawn tail energy {ratio}"
+        );
         // Per octave (250 Hz … 8 kHz; below, the tail's mean pulse level and the high-pass
         // add what the late field leaves out): the mean |H(f)|² over the band's bins.
         let spec = power_spectrum(tail, n);
         for fc in [250.0, 500.0, 1000.0, 2000.0, 4000.0, 8000.0] {
-            let (lo, hi) = ((fc / 2f64.sqrt() / df) as usize, (fc * 2f64.sqrt() / df) as usize);
+            let (lo, hi) = (
+                (fc / 2f64.sqrt() / df) as usize,
+                (fc * 2f64.sqrt() / df) as usize,
+            );
             let drawn = spec[lo..hi].iter().sum::<f64>() / (hi - lo) as f64;
             let predicted =
                 (lo..hi).map(|k| l.power_gain(k as f64 * df)).sum::<f64>() / (hi - lo) as f64;
             let ratio = predicted / drawn;
             println!("  {fc} Hz: predicted / drawn {ratio:.3}");
-            assert!((0.7..1.4).contains(&ratio), "{fc} Hz: predicted / drawn {ratio}");
+            assert!(
+                (0.7..1.4).contains(&ratio),
+                "{fc} Hz: predicted / drawn {ratio}"
+            );
         }
     }
 }
