@@ -13,13 +13,18 @@ use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 use std::sync::Arc;
 
-/// Weight of band `b` at frequency `f_hz` (see the module doc).
-pub fn band_weight(f_hz: f64, b: usize) -> f64 {
-    let x = if f_hz > 0.0 {
+/// Octaves above 125 Hz: the crossover's frequency axis (−∞ at and below 0 Hz).
+fn octaves(f_hz: f64) -> f64 {
+    if f_hz > 0.0 {
         (f_hz / 125.0).log2()
     } else {
         f64::NEG_INFINITY
-    };
+    }
+}
+
+/// Weight of band `b` at `x` octaves above 125 Hz: cos² ramps to the neighbouring bands,
+/// flat below the lowest and above the highest.
+fn weight_at(x: f64, b: usize) -> f64 {
     let d = x - b as f64;
     if (b == 0 && d <= 0.0) || (b == N_BANDS - 1 && d >= 0.0) {
         return 1.0;
@@ -31,23 +36,15 @@ pub fn band_weight(f_hz: f64, b: usize) -> f64 {
     }
 }
 
+/// Weight of band `b` at frequency `f_hz` (see the module doc).
+pub fn band_weight(f_hz: f64, b: usize) -> f64 {
+    weight_at(octaves(f_hz), b)
+}
+
 /// [`band_weight`] of every band at `f_hz`, with one logarithm (at most two are non-zero).
 pub fn band_weights(f_hz: f64) -> [f64; N_BANDS] {
-    let x = if f_hz > 0.0 {
-        (f_hz / 125.0).log2()
-    } else {
-        f64::NEG_INFINITY
-    };
-    std::array::from_fn(|b| {
-        let d = x - b as f64;
-        if (b == 0 && d <= 0.0) || (b == N_BANDS - 1 && d >= 0.0) {
-            1.0
-        } else if d.abs() >= 1.0 {
-            0.0
-        } else {
-            (std::f64::consts::FRAC_PI_2 * d).cos().powi(2)
-        }
-    })
+    let x = octaves(f_hz);
+    std::array::from_fn(|b| weight_at(x, b))
 }
 
 /// FFT plans, weights and scratch for one RIR length; reuse it across calls.
