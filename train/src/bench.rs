@@ -4,13 +4,14 @@
 use crate::config::LossConfig;
 use crate::data::CLIP_SAMPLES;
 use crate::error::Result;
-use crate::features::{self, FeatureKind, FeatureShape, Stft};
+use crate::features::Stft;
+use crate::featurizer::Featurizer;
 use crate::loss;
 use crate::model::{ModelConfig, ModelKind, NetSpec};
 use burn::module::Module;
 use burn::optim::decay::WeightDecayConfig;
 use burn::optim::{AdamConfig, GradientsParams};
-use burn::tensor::{Device, Distribution, Tensor};
+use burn::tensor::{Distribution, Tensor};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
@@ -27,6 +28,15 @@ pub struct BenchResult {
     pub params: usize,
     /// Median seconds per training step.
     pub train_step_s: f64,
+    /// Median seconds of its forward pass and losses.
+    #[serde(default)]
+    pub forward_s: f64,
+    /// Median seconds of its backward pass (every weight's and input's gradient).
+    #[serde(default)]
+    pub backward_s: f64,
+    /// Median seconds of its Adam update.
+    #[serde(default)]
+    pub optimizer_s: f64,
     /// Training samples per second.
     pub train_samples_per_s: f64,
     /// Median milliseconds per batch-1 forward pass.
@@ -37,6 +47,9 @@ pub struct BenchResult {
     pub features_ms: f64,
     /// Rayon threads.
     pub threads: usize,
+    /// The backend the network ran on (`cpu`, `wgpu`, `cuda`; features always on the CPU).
+    #[serde(default)]
+    pub device: String,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -44,27 +57,31 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// Times `steps` training steps (after one warm-up) at `batch`, and 3 batch-1 forwards.
-pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result<BenchResult> {
-    let fk = FeatureKind::Paper;
-    let shape = FeatureShape::new(mics, fk, CLIP_SAMPLES);
-    let spec = NetSpec::for_shape(
-        ModelConfig {
-            kind,
-            ..Default::default()
-        },
-        shape,
-    );
-    let device = Device::flex().autodiff();
+/// Times `steps` training steps (after one warm-up) at `batch`, and 3 batch-1 forwards, of the
+/// network `model` over `featurizer`'s maps, on the selected device ([`crate::backend`]).
+pub fn bench(
+    model: ModelConfig,
+    featurizer: &Featurizer,
+    batch: usize,
+    steps: usize,
+) -> Result<BenchResult> {
+    let kind = model.kind;
+    let shape = featurizer.shape();
+    let mics = featurizer.mics();
+    let spec = NetSpec::for_shape(model, shape);
+    spec.validate()?;
+    let device = crate::backend::train_device();
     device.seed(0);
     let mut net = spec.init(&device);
     let params = crate::model::trainable_params(&net);
     let mut optim = AdamConfig::new()
         .with_weight_decay(Some(WeightDecayConfig::new(1e-3)))
         .init();
-    let dims = |b: usize| [b, mics, shape.channels, shape.bins, shape.frames];
+    let dims = |b: usize| [b, shape.mics, shape.channels, shape.bins, shape.frames];
     let cfg = LossConfig::default();
-    let mut times = Vec::new();
+    // Each phase ends in a device sync, so a GPU's queued kernels count where they belong.
+    let sync = crate::backend::sync;
+    let mut phases: [Vec<f64>; 3] = Default::default();
     for i in 0..=steps.max(1) {
         let x = Tensor::<5>::random(dims(batch), Distribution::Normal(0.0, 1.0), &device);
         let e = Tensor::<5>::random(dims(batch), Distribution::Normal(0.0, 1.0), &device);
@@ -74,20 +91,31 @@ pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result
             &device,
         );
         let ones = Tensor::<1>::ones([batch], &device);
+        sync(&device)?;
         let t0 = Instant::now();
         let out = net.forward(x, e);
         let l = loss::losses(&out, th, ones.clone(), ones, &cfg, 1.0);
+        sync(&device)?;
+        let t1 = Instant::now();
         let g = GradientsParams::from_grads(l.total.backward(), &net);
+        sync(&device)?;
+        let t2 = Instant::now();
         net = optim.step(1e-4, net, g);
-        // Force completion of the step.
-        let _ = net.num_params();
         let _: f32 = l.angle_px.into_scalar();
+        sync(&device)?;
         if i > 0 {
-            times.push(t0.elapsed().as_secs_f64());
+            let t3 = Instant::now();
+            for (v, d) in phases.iter_mut().zip([t1 - t0, t2 - t1, t3 - t2]) {
+                v.push(d.as_secs_f64());
+            }
         }
     }
+    let times: Vec<f64> = (0..phases[0].len())
+        .map(|i| phases.iter().map(|p| p[i]).sum())
+        .collect();
+    let [forward_s, backward_s, optimizer_s] = phases.map(median);
     let train_step_s = median(times);
-    let plain = Device::flex();
+    let plain = crate::backend::device();
     let inet = net.valid();
     let mut it = Vec::new();
     for i in 0..4 {
@@ -114,7 +142,7 @@ pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result
     let mut stft = Stft::new();
     let t0 = Instant::now();
     for _ in 0..5 {
-        let _ = features::features_of(fk, &audio, &mut stft);
+        let _ = featurizer.compute(&audio, &mut stft);
     }
     let features_ms = t0.elapsed().as_secs_f64() * 1000.0 / 5.0;
     Ok(BenchResult {
@@ -123,10 +151,14 @@ pub fn bench(kind: ModelKind, mics: usize, batch: usize, steps: usize) -> Result
         batch,
         params,
         train_step_s,
+        forward_s,
+        backward_s,
+        optimizer_s,
         train_samples_per_s: batch as f64 / train_step_s,
         infer_ms: infer * 1000.0,
         infer_windows_per_s: 1.0 / infer,
         features_ms,
         threads: rayon::current_num_threads(),
+        device: crate::backend::selected().name().to_string(),
     })
 }

@@ -87,6 +87,9 @@ pub enum Error {
     /// The render threads could not be started.
     #[error("cannot start the render threads")]
     Threads(#[source] rayon::ThreadPoolBuildError),
+    /// A compute backend could not be opened, or failed while running.
+    #[error(transparent)]
+    Backend(#[from] crate::backend::BackendError),
     /// An invariant of sneak-train's own broke: a bug, not bad input.
     #[error("internal error (a bug; please report it): {0}")]
     Internal(String),

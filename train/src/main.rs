@@ -21,6 +21,11 @@ mod cmd;
 #[derive(Parser)]
 #[command(name = "sneak-train", version, about, long_about, verbatim_doc_comment)]
 struct Cli {
+    /// Compute device: cpu (burn's flex) | wgpu | cuda. The GPU ones need a build with that
+    /// cargo feature (`sneak-train info` lists what this build has); one that is absent or
+    /// cannot be opened is an error, never a fall back to the CPU.
+    #[arg(long, global = true, env = "SNEAK_TRAIN_DEVICE", default_value = "cpu")]
+    device: sneak_train::backend::Backend,
     #[command(subcommand)]
     cmd: Cmd,
 }
@@ -41,7 +46,7 @@ enum Cmd {
     Baselines(cmd::baselines::Args),
     /// Slide a 1-s window (0.25-s hop) over a multichannel WAV; print θ, near/far, presence per window.
     Predict(cmd::predict::Args),
-    /// Print a model's layer summary and parameter count.
+    /// Print the backends compiled in, the device found, a model's layers and parameter count.
     Info(cmd::info::Args),
     /// Benchmark training samples/s and inference windows/s on random inputs.
     Bench(cmd::bench::Args),
@@ -59,6 +64,7 @@ enum Cmd {
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
+    sneak_train::backend::select(cli.device)?;
     match cli.cmd {
         Cmd::Pretrain(a) => cmd::pretrain::run(a),
         Cmd::Finetune(a) => cmd::finetune::run(a),

@@ -78,6 +78,18 @@ pub(crate) fn save_net(net: &Net, p: &Path) -> Result<()> {
     std::fs::rename(&tmp, p).map_err(Error::io(p))
 }
 
+/// `net`'s weights on `device`: a network of `spec` built there (lazily, so nothing is drawn on
+/// it) takes `net`'s record. Unlike `Module::fork`, weights not drawn yet are drawn where `net`
+/// is, not on `device`.
+pub fn to_device(net: Net, spec: &NetSpec, device: &Device) -> Result<Net> {
+    spec.init(device)
+        .try_load_record(net.into_record())
+        .map_err(|e| Error::Record {
+            path: "(network copied to the device)".into(),
+            msg: format!("{e:?}"),
+        })
+}
+
 /// Loads weights into `net` from a `.bpk` record. A record holding a NaN or infinite value
 /// (a corrupt file: one flipped bit in an exponent is enough) is an error naming the
 /// parameter, never a network that predicts NaN.

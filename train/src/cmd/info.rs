@@ -1,4 +1,5 @@
-//! `sneak-train info`: a model's layer summary and parameter count.
+//! `sneak-train info`: the backends compiled in, the device found, a model's layer summary and
+//! parameter count.
 
 use super::train_args::{parse_features, parse_model};
 use anyhow::{Result, bail};
@@ -56,7 +57,14 @@ pub fn run(a: Args) -> Result<()> {
         feat.shape(),
     );
     spec.validate()?;
-    let net = spec.init(&burn::tensor::Device::flex());
+    let backend = sneak_train::backend::selected();
+    let opened = sneak_train::backend::select(backend)?;
+    println!(
+        "backends compiled in: {}\ndevice: {backend}: {}\n",
+        sneak_train::backend::compiled_names(),
+        opened.description
+    );
+    let net = spec.init(&sneak_train::backend::device());
     use burn::module::Module;
     println!("{net}");
     println!("\nparts:");

@@ -8,6 +8,8 @@ use burn::module::Module;
 use burn::nn::conv::{Conv2d, Conv2dConfig};
 use burn::nn::{Initializer, Linear, LinearConfig, PaddingConfig2d};
 use burn::tensor::activation::relu;
+use burn::tensor::module::conv2d;
+use burn::tensor::ops::{ConvOptions, PadMode};
 use burn::tensor::{Device, Tensor};
 
 /// Learned background subtraction of `paper`.
@@ -134,12 +136,53 @@ impl PaperNet {
         for blk in &self.encoder {
             x = blk.forward(x);
         }
-        let x = self.bot_aud1.forward(resize(x, 60, 120));
+        // The original resizes the encoder's 512 channels to 60×120, then projects them to
+        // 256 (1×1, no bias); a 1×1 conv mixes channels and a resize mixes pixels, both
+        // linearly, so they commute: projecting first resizes half the channels, and the
+        // projection runs on 16×21 pixels instead of 60×120.
+        let x = resize(self.bot_aud1.forward(x), 60, 120);
         let [_, nc, h, w] = x.dims();
         let x = x.reshape([b, m * nc, h, w]);
         let x = self.aspp.forward(self.bot_multiaud.forward(x));
-        let x = resize(self.bot_aspp.forward(x), 240, 480);
-        let x = relu(self.final_conv.forward(x)).reshape([b, 240 * 480]);
+        let x = self.resized_final_conv(self.bot_aspp.forward(x), 240, 480);
+        let x = relu(x).reshape([b, 240 * 480]);
         split_heads(self.heads.forward(x))
+    }
+
+    /// `final_conv(resize(y, h, w))`, the original's last stage, with the resize moved inside
+    /// the convolution. A 3×3 kernel over C channels is nine 1×1 projections (C → 1, one per
+    /// tap k) whose outputs are summed shifted by the tap's offset:
+    /// conv(u)[i, j] = Σ_k (W_k · u)[i + dy_k, j + dx_k], zero outside the map. Resizing acts
+    /// on every channel alike and the projections mix channels only, so
+    /// W_k · resize(y) = resize(W_k · y): the nine projections run on `y` (60×120), nine
+    /// channels are resized instead of 256, and the shifted sum replaces a 3×3 convolution over
+    /// 256 channels at 240×480 — whose input alone (B × 256 × 240 × 480 floats, 472 MB at
+    /// batch 4) is more than a wgpu buffer may hold. The same function up to float rounding
+    /// (a unit test compares it with the direct form); the weight keeps the original's
+    /// `[1, 256, 3, 3]`.
+    fn resized_final_conv(&self, y: Tensor<4>, h: usize, w: usize) -> Tensor<4> {
+        let [b, c, _, _] = y.dims();
+        let kernel = self.final_conv.weight.val(); // [1, C, 3, 3]
+        let taps = kernel.reshape([c, 9]).transpose().reshape([9, c, 1, 1]);
+        let z = conv2d(y, taps, None, ConvOptions::new([1, 1], [0, 0], [1, 1], 1));
+        let z = resize(z, h, w).pad((1, 1, 1, 1), PadMode::Constant(0.0));
+        let tap = |k: usize| {
+            let (dy, dx) = (k / 3, k % 3);
+            z.clone().slice([0..b, k..k + 1, dy..dy + h, dx..dx + w])
+        };
+        (1..9).fold(tap(0), |sum, k| sum + tap(k))
+    }
+
+    /// The original's last stage as written (resize, then the 3×3 conv), for the test of
+    /// [`PaperNet::resized_final_conv`].
+    #[cfg(test)]
+    pub(super) fn direct_final_conv(&self, y: Tensor<4>, h: usize, w: usize) -> Tensor<4> {
+        self.final_conv.forward(resize(y, h, w))
+    }
+
+    /// [`PaperNet::resized_final_conv`], for its test.
+    #[cfg(test)]
+    pub(super) fn final_conv_for_test(&self, y: Tensor<4>, h: usize, w: usize) -> Tensor<4> {
+        self.resized_final_conv(y, h, w)
     }
 }

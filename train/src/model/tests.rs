@@ -97,3 +97,85 @@ fn output_shapes() {
         assert!(s.iter().all(|v| v.abs() <= 1.0 && v.is_finite()));
     }
 }
+
+fn max_abs_diff(a: Tensor<4>, b: Tensor<4>) -> (f32, f32) {
+    let a: Vec<f32> = a.into_data().try_to_vec::<f32>().unwrap();
+    let b: Vec<f32> = b.into_data().try_to_vec::<f32>().unwrap();
+    assert_eq!(a.len(), b.len());
+    let scale = a.iter().fold(0f32, |m, v| m.max(v.abs()));
+    let diff = a
+        .iter()
+        .zip(&b)
+        .fold(0f32, |m, (x, y)| m.max((x - y).abs()));
+    (diff, scale)
+}
+
+#[test]
+fn paper_final_conv_with_the_resize_inside_equals_resize_then_conv() {
+    let d = Device::flex();
+    d.seed(3);
+    let net = super::PaperNet::new(&ModelConfig::default(), 2, 2, &d);
+    let y = Tensor::<4>::random(
+        [2, 256, 6, 12],
+        burn::tensor::Distribution::Normal(0.0, 1.0),
+        &d,
+    );
+    let (diff, scale) = max_abs_diff(
+        net.direct_final_conv(y.clone(), 24, 48),
+        net.final_conv_for_test(y, 24, 48),
+    );
+    assert!(scale > 0.1, "{scale}");
+    assert!(
+        diff <= 1e-5 * scale,
+        "max |direct − resized| = {diff} at scale {scale}"
+    );
+}
+
+#[test]
+fn a_bias_free_1x1_conv_commutes_with_the_bilinear_resize() {
+    let d = Device::flex();
+    d.seed(4);
+    let proj = burn::nn::conv::Conv2dConfig::new([32, 8], [1, 1])
+        .with_bias(false)
+        .init(&d);
+    let x = Tensor::<4>::random(
+        [3, 32, 16, 21],
+        burn::tensor::Distribution::Normal(0.0, 1.0),
+        &d,
+    );
+    let (diff, scale) = max_abs_diff(
+        proj.forward(super::layers::resize(x.clone(), 60, 120)),
+        super::layers::resize(proj.forward(x), 60, 120),
+    );
+    assert!(scale > 0.1, "{scale}");
+    assert!(diff <= 1e-5 * scale, "max diff {diff} at scale {scale}");
+}
+
+#[test]
+fn resize_as_two_matrix_products_equals_burns_bilinear_interpolate() {
+    let d = Device::flex();
+    d.seed(5);
+    // The network's resizes: up (16×21 → 60×120, 60×120 → 240×480), down (64×86 → 60×80),
+    // and the ASPP's broadcast of a pooled 1×1 map.
+    for ([h0, w0], [h, w]) in [
+        ([16, 21], [60, 120]),
+        ([60, 120], [240, 480]),
+        ([64, 86], [60, 80]),
+        ([1, 1], [60, 120]),
+    ] {
+        let x = Tensor::<4>::random(
+            [2, 3, h0, w0],
+            burn::tensor::Distribution::Normal(0.0, 1.0),
+            &d,
+        );
+        let (diff, scale) = max_abs_diff(
+            super::layers::resize_reference(x.clone(), h, w),
+            super::layers::resize(x, h, w),
+        );
+        assert!(scale > 0.1, "{scale}");
+        assert!(
+            diff <= 1e-5 * scale,
+            "{h0}×{w0} → {h}×{w}: max diff {diff} at scale {scale}"
+        );
+    }
+}

@@ -233,8 +233,14 @@ fn start_net(
     mics: usize,
     ckpt: &Path,
 ) -> Result<(State, Net, ModuleOptimizer)> {
-    device.seed(cfg.optim.seed);
-    let mut net = spec.init(device);
+    // The initial weights are drawn on the CPU whatever the device, so one seed gives one network
+    // on every backend (a GPU runtime has a random generator of its own), then copied over.
+    let cpu = Device::flex().autodiff();
+    cpu.seed(cfg.optim.seed);
+    let mut net = spec.init(&cpu);
+    if *device != cpu {
+        net = crate::run::to_device(net, spec, device)?;
+    }
     if let Some(init) = &opts.init {
         net = checkpoint::init_from(net, init, spec, mics)?;
     }

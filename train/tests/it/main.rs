@@ -10,3 +10,6 @@ mod e2e;
 mod exit_status;
 mod finetune_cli;
 mod reader;
+// burn's wgpu backend against flex: built with `--features wgpu`, needs a Vulkan driver.
+#[cfg(feature = "wgpu")]
+mod wgpu;
