@@ -38,6 +38,14 @@ def figures(rep):
             "pp": presence(rep, False)}
 
 
+DEFAULT_ALPHA = "0.75"  # sneak-train finetune's finetune.wise_alpha
+
+
+def label(alpha):
+    """The row name of a WiSE-FT average; at finetune's default alpha it is what finetune makes."""
+    return "fine-tuned (defaults)" if alpha == DEFAULT_ALPHA else f"WiSE-FT α {alpha}"
+
+
 def agg(vals):
     vals = [v for v in vals if v is not None]
     if not vals:
@@ -59,6 +67,7 @@ def main():
     p.add_argument("work")
     p.add_argument("--seeds", nargs="+", default=["1", "2", "3"])
     p.add_argument("--budgets", nargs="+", default=["1", "4", "16"])
+    p.add_argument("--wise", nargs="*", default=[], help="WiSE-FT alphas to report (study.sh WISE)")
     p.add_argument("--png", default=None)
     p.add_argument("--md", default=None)
     a = p.parse_args()
@@ -72,11 +81,15 @@ def main():
 
     collect(("zero-shot", 0), [f"{w}/pre-{s}/eval-target.json" for s in a.seeds])
     for b in a.budgets:
-        collect(("fine-tuned", float(b)), [f"{w}/ft-{b}-{s}/eval.json" for s in a.seeds])
+        collect(("fine-tuned, α 1", float(b)), [f"{w}/ft-{b}-{s}/eval.json" for s in a.seeds])
         collect(("scratch", float(b)), [f"{w}/scratch-{b}-{s}/eval.json" for s in a.seeds])
+        for al in a.wise:
+            collect((label(al), float(b)), [f"{w}/wise-{al}-{b}-{s}/eval.json" for s in a.seeds])
     synth = {}
     for key, paths in [("pretrained", [f"{w}/pre-{s}/eval-synth.json" for s in a.seeds])] + [
-            (f"fine-tuned {b} min", [f"{w}/ft-{b}-{s}/eval-synth.json" for s in a.seeds]) for b in a.budgets]:
+            (f"fine-tuned, α 1, {b} min", [f"{w}/ft-{b}-{s}/eval-synth.json" for s in a.seeds]) for b in a.budgets] + [
+            (f"{label(al)}, {b} min", [f"{w}/wise-{al}-{b}-{s}/eval-synth.json" for s in a.seeds])
+            for al in a.wise for b in a.budgets]:
         got = [figures(load(x)) for x in paths if os.path.exists(x)]
         if got:
             synth[key] = {k: agg([g[k] for g in got]) for k in got[0]} | {"n": len(got)}
@@ -111,16 +124,17 @@ def main():
             f.write(text + "\n")
     if a.png:
         fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
-        for kind, colour in (("fine-tuned", "tab:blue"), ("scratch", "tab:orange")):
+        tuned = label(DEFAULT_ALPHA) if DEFAULT_ALPHA in a.wise else "fine-tuned, α 1"
+        for kind, colour in ((tuned, "tab:blue"), ("scratch", "tab:orange")):
             pts = sorted((b, r["mae"]) for (k, b), r in rows.items() if k == kind)
-            if ("zero-shot", 0) in rows and kind == "fine-tuned":
+            if ("zero-shot", 0) in rows and kind == tuned:
                 pts = [(0.5, rows[("zero-shot", 0)]["mae"])] + pts
             if pts:
                 xs = [x for x, _ in pts]
                 ax.errorbar(xs, [m for _, (m, _, _) in pts],
                             yerr=[[m - lo for _, (m, lo, _) in pts], [hi - m for _, (m, _, hi) in pts]],
                             marker="o", capsize=3, color=colour,
-                            label="pretrained on sneak + fine-tuned" if kind == "fine-tuned" else "target only (scratch)")
+                            label="pretrained on sneak + fine-tuned" if kind == tuned else "target only (scratch)")
         for (name, v), style in zip(base.get("target", {}).items(), ("--", ":", "-.", (0, (1, 3)))):
             if v is not None and not name.lower().startswith("uniform"):
                 ax.axhline(v, ls=style, color="grey", lw=1)

@@ -246,6 +246,11 @@ pub struct FinetuneConfig {
     /// Keep the init weights when fine-tuning ends with a higher loss on the target's
     /// training clips than it started with (fine-tuning never ends worse than its init there).
     pub keep_better: bool,
+    /// WiSE-FT: the final weights are `(1 − α)·init + α·fine-tuned` (Wortsman et al., CVPR
+    /// 2022; [`crate::model::interpolate`]), applied before the keep-better check. 1: the
+    /// fine-tuned weights as they are. 0.75 by default: the sim-to-real study's best direction
+    /// at every budget, for 0.8–3 points of near/far (docs/sim2real.md).
+    pub wise_alpha: f64,
 }
 
 impl Default for FinetuneConfig {
@@ -258,6 +263,7 @@ impl Default for FinetuneConfig {
             rehearsal_noise_w: 0.0,
             rehearsal_angle_only: false,
             keep_better: true,
+            wise_alpha: 0.75,
         }
     }
 }
@@ -364,6 +370,14 @@ impl ExperimentConfig {
                 "finetune.rehearsal",
                 r,
                 "must be in [0, 1) (the share of batches from the pretraining data)",
+            ));
+        }
+        let a = self.finetune.wise_alpha;
+        if !(0.0..=1.0).contains(&a) {
+            return Err(Error::invalid(
+                "finetune.wise_alpha",
+                a,
+                "must be in [0, 1] (the fine-tuned weights' share; 1: no averaging)",
             ));
         }
         let w = self.finetune.rehearsal_noise_w;

@@ -110,6 +110,17 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
+    /// Two runs' weights could not be interpolated (`finetune.wise_alpha`, `interpolate`).
+    #[error("interpolating the weights of {from} and {to}")]
+    Interpolate {
+        /// The run at alpha 0.
+        from: PathBuf,
+        /// The run at alpha 1.
+        to: PathBuf,
+        /// Why.
+        #[source]
+        source: crate::model::InterpolateError,
+    },
     /// Plotting failed.
     #[error("{path}: plot error: {msg}")]
     Plot {

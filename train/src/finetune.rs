@@ -6,7 +6,9 @@
 //! The defaults — the init run's learning rate × [`LR_FACTOR`] and its epochs, every second
 //! batch a rehearsal one — were chosen by the sim-to-real study (docs/sim2real.md): with lr ÷ 10
 //! and 10 epochs a recipe run barely moved on a target of a few minutes, and training on the
-//! target alone did better.
+//! target alone did better. `finetune.wise_alpha` < 1 ends with the weight-space average of
+//! the init and the fine-tuned weights (WiSE-FT, [`crate::model::interpolate`]); [`interpolate_runs`]
+//! makes such an average of any two runs of one network.
 
 use crate::config::ExperimentConfig;
 use crate::error::{Error, Result};
@@ -72,4 +74,56 @@ pub fn finetune(cfg: &ExperimentConfig, init: &Path, opts: &FinetuneOptions) -> 
             quiet: !c.progress,
         },
     )
+}
+
+/// Writes the run `out`: the weights `(1 − alpha)·from + alpha·to` of two runs of one network
+/// (WiSE-FT with `from` the pretrained run and `to` its fine-tuned one; a model soup of two
+/// seeds), with `to`'s config, network description and layout, and `interpolate.json` saying
+/// what was mixed. Evaluate it as any run (`sneak-train eval --run OUT`).
+pub fn interpolate_runs(from: &Path, to: &Path, alpha: f64, out: &Path) -> Result<()> {
+    let cpu = burn::tensor::Device::flex();
+    let a = crate::run::load_run(from, &cpu)?;
+    let b = crate::run::load_run(to, &cpu)?;
+    if a.spec != b.spec {
+        return Err(Error::invalid(
+            "from",
+            from.display(),
+            &format!(
+                "its network {} differs from {}'s {}",
+                a.spec.brief(),
+                to.display(),
+                b.spec.brief()
+            ),
+        ));
+    }
+    let net = crate::model::interpolate(&a.net, b.net, alpha).map_err(|source| {
+        Error::Interpolate {
+            from: from.to_path_buf(),
+            to: to.to_path_buf(),
+            source,
+        }
+    })?;
+    std::fs::create_dir_all(out).map_err(Error::io(out))?;
+    let mut config = b.config;
+    config.out = out.to_path_buf();
+    config.save_json(&out.join("config.json"))?;
+    for f in ["net.json", "layout.json"] {
+        let src = to.join(f);
+        if src.is_file() {
+            copy_atomic(&src, &out.join(f))?;
+        }
+    }
+    crate::json::write_json(
+        &out.join("interpolate.json"),
+        &serde_json::json!({ "from": from, "to": to, "alpha": alpha }),
+    )?;
+    // The weights last: a folder with model.bpk is a finished run.
+    crate::run::save_net(&net, &out.join("model.bpk"))
+}
+
+/// Copies `src` to `dst` through a temporary name.
+fn copy_atomic(src: &Path, dst: &Path) -> Result<()> {
+    let tmp = dst.with_extension("tmp");
+    std::fs::copy(src, &tmp).map_err(Error::io(src))?;
+    std::fs::rename(&tmp, dst).map_err(Error::io(dst))
 }

@@ -42,6 +42,8 @@ enum Cmd {
     Cv(cmd::cv::Args),
     /// Evaluate a run on a test room: the paper's per-bucket table as Markdown (stdout) and JSON.
     Eval(cmd::eval::Args),
+    /// Average two runs' weights, (1 - alpha)·FROM + alpha·TO (WiSE-FT; runs of one network).
+    Interpolate(cmd::interpolate::Args),
     /// Table I baselines on a test room: uniform, constant front and GCC-PHAT (oracle pair), SRP-PHAT.
     Baselines(cmd::baselines::Args),
     /// Slide a 1-s window (0.25-s hop) over a multichannel WAV; print θ, near/far, presence per window.
@@ -70,6 +72,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         Cmd::Finetune(a) => cmd::finetune::run(a),
         Cmd::Cv(a) => cmd::cv::run(a),
         Cmd::Eval(a) => cmd::eval::run(a),
+        Cmd::Interpolate(a) => cmd::interpolate::run(a),
         Cmd::Baselines(a) => cmd::baselines::run(a),
         Cmd::Predict(a) => cmd::predict::run(a),
         Cmd::Info(a) => cmd::info::run(a),

@@ -32,6 +32,10 @@ pub struct Args {
     /// the init's (by default the init is kept then).
     #[arg(long)]
     pub keep_last: bool,
+    /// WiSE-FT: end with (1 - A)·init + A·fine-tuned weights, in [0, 1] (1: the fine-tuned
+    /// weights as they are) [default: 0.75].
+    #[arg(long, value_name = "A")]
+    pub wise_alpha: Option<f64>,
     #[command(flatten)]
     pub train: TrainArgs,
 }
@@ -59,6 +63,9 @@ pub fn run(a: Args) -> Result<()> {
     }
     if a.rehearse_angle_only {
         c.finetune.rehearsal_angle_only = true;
+    }
+    if let Some(w) = a.wise_alpha {
+        c.finetune.wise_alpha = w;
     }
     if a.keep_last {
         c.finetune.keep_better = false;

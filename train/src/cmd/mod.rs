@@ -12,6 +12,7 @@ pub mod eval;
 pub mod finetune;
 pub mod fixture;
 pub mod info;
+pub mod interpolate;
 pub mod predict;
 pub mod pretrain;
 pub mod train_args;

@@ -24,12 +24,13 @@
 //! One file per job: [`ModelKind`]/[`ModelConfig`] (`config`), [`NetSpec`] (`spec`), the heads
 //! ([`Output`]), shared blocks (`layers`), one file per network ([`PaperNet`], [`SmallNet`],
 //! [`CompactNet`], [`CircularNet`]); [`Net`] (`net`) and
-//! [`trainable_params`] (`params`).
+//! [`trainable_params`] (`params`); weight-space [`interpolate`] (WiSE-FT).
 
 mod circular;
 mod compact;
 mod config;
 mod heads;
+mod interpolate;
 mod layers;
 mod net;
 mod paper;
@@ -43,6 +44,7 @@ pub use circular::CircularNet;
 pub use compact::CompactNet;
 pub use config::{ModelConfig, ModelKind};
 pub use heads::Output;
+pub use interpolate::{InterpolateError, interpolate};
 pub use layers::{Aspp, ConvBn, ConvBnRelu};
 pub use net::Net;
 pub use paper::{BackSub, PaperNet};

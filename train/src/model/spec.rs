@@ -36,6 +36,14 @@ pub const MAX_PARAMS: f64 = 1e8;
 /// Largest accepted mic count of a [`NetSpec`].
 pub const MAX_MICS: usize = 64;
 impl NetSpec {
+    /// A short description for errors: `(Compact, 4 mics, 10 ch)`.
+    pub fn brief(&self) -> String {
+        format!(
+            "({:?}, {} mics, {} ch)",
+            self.model.kind, self.mics, self.in_channels
+        )
+    }
+
     /// The spec of `model` for the STFT features (`paper`, `logmag-ipd`) of 1-s clips:
     /// 257 bins × 345 frames per channel.
     pub fn stft(model: ModelConfig, mics: usize, in_channels: usize) -> Self {

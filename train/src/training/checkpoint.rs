@@ -37,19 +37,16 @@ pub(super) fn optimizer(cfg: &ExperimentConfig) -> ModuleOptimizer {
 }
 
 /// Loads the weights of the run `init` into `net` (fine-tuning); its network must be `spec`.
-pub(super) fn init_from(net: Net, init: &Path, spec: &NetSpec, mics: usize) -> Result<Net> {
+pub(super) fn init_from(net: Net, init: &Path, spec: &NetSpec) -> Result<Net> {
     let meta: RunMeta = read_json(&init.join("net.json"))?;
     if meta.spec != *spec {
         return Err(Error::invalid(
             "finetune.init",
             init.display(),
             &format!(
-                "its network ({:?}, {} mics, {} ch) differs from this one ({:?}, {mics} mics, {} ch)",
-                meta.spec.model.kind,
-                meta.spec.mics,
-                meta.spec.in_channels,
-                spec.model.kind,
-                spec.in_channels
+                "its network {} differs from this one {}",
+                meta.spec.brief(),
+                spec.brief()
             ),
         ));
     }

@@ -96,7 +96,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
 
     let spec = NetSpec::for_shape(cfg.model.clone(), featurizer.shape());
     let device = crate::backend::train_device();
-    let (mut state, mut net, mut optim) = start_net(cfg, opts, &spec, &device, mics, &ckpt)?;
+    let (mut state, mut net, mut optim) = start_net(cfg, opts, &spec, &device, &ckpt)?;
     cfg.save_json(&out.join("config.json"))?;
     let test_rooms = data.test_rooms.clone();
     let meta = run_meta(cfg, &spec, pos_weight, &data.all_rooms, &test_rooms);
@@ -155,6 +155,19 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         state.history.push(row);
         state.epochs_done = epoch + 1;
         save_epoch(&out, &ckpt, &net, &optim, &state)?;
+    }
+    if let Some(init) = &opts.init
+        && cfg.finetune.wise_alpha < 1.0
+    {
+        // WiSE-FT: back towards the init's weights (read again: a resumed run holds none).
+        let pre = checkpoint::init_from(spec.init(&device), init, &spec)?;
+        net = crate::model::interpolate(&pre, net, cfg.finetune.wise_alpha).map_err(|source| {
+            Error::Interpolate {
+                from: init.clone(),
+                to: out.clone(),
+                source,
+            }
+        })?;
     }
     if let Some(guard) = guard {
         net = keep_better(guard, net, &evaluate, &data.train, opts.quiet)?;
@@ -230,7 +243,6 @@ fn start_net(
     opts: &TrainOptions,
     spec: &NetSpec,
     device: &Device,
-    mics: usize,
     ckpt: &Path,
 ) -> Result<(State, Net, ModuleOptimizer)> {
     // The initial weights are drawn on the CPU whatever the device, so one seed gives one network
@@ -242,7 +254,7 @@ fn start_net(
         net = crate::run::to_device(net, spec, device)?;
     }
     if let Some(init) = &opts.init {
-        net = checkpoint::init_from(net, init, spec, mics)?;
+        net = checkpoint::init_from(net, init, spec)?;
     }
     let mut optim = checkpoint::optimizer(cfg);
     let mut state = State::default();

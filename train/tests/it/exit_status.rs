@@ -1,18 +1,7 @@
 //! The exit-status policy of README ("Errors and exit status"), shared with sneak-gen through
 //! `sneak-cli`: 0 done, 1 failed after parsing (with an `error:` report), 2 unparsable command line.
 
-use std::process::Command;
-
-fn sneak_train(args: &[&str]) -> (Option<i32>, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_sneak-train"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use crate::sneak_train_status as sneak_train;
 
 #[test]
 fn failures_exit_1_with_a_report_and_usage_errors_exit_2() {

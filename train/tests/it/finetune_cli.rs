@@ -3,23 +3,13 @@
 //! defaults (the init's lr × 0.5 and its epochs); with `--config` the file's settings are the
 //! base. On a target without `meta/layout.json` (as a recorded dataset) it takes the init run's
 //! rig, and at its defaults the fine-tuned model beats its init on the target's held-out room.
+//! `interpolate` between the init and the fine-tuned run gives each of them at its ends.
 
 use sneak_train::config::ExperimentConfig;
 use sneak_train::fixture::{FixtureConfig, write_fixture};
 use std::path::Path;
-use std::process::Command;
 
-fn sneak_train(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_sneak-train"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "sneak-train {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
+use crate::sneak_train;
 
 fn config(run: &Path) -> ExperimentConfig {
     ExperimentConfig::load(&run.join("config.json")).unwrap()
@@ -90,6 +80,61 @@ fn finetune_inherits_the_init_runs_settings_unless_given_a_config() {
     assert!((f.optim.lr - 1e-3).abs() < 1e-12, "lr {}", f.optim.lr);
     assert_eq!(f.optim.epochs, p.optim.epochs, "the init run's epochs");
     assert_eq!(f.optim.batch_size, 4);
+
+    // `interpolate` at its ends is each run (same report on the same clips), and refuses an
+    // alpha outside [0, 1] naming it.
+    let report = |run: &Path, name: &str| {
+        let json = tmp.path().join(name);
+        sneak_train(&[
+            "eval",
+            "--run",
+            run.to_str().unwrap(),
+            "--data",
+            d,
+            "--test-room",
+            "room-b",
+            "--json",
+            json.to_str().unwrap(),
+        ]);
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
+        v.as_object_mut().unwrap().remove("name");
+        v
+    };
+    for (alpha, end) in [("0", &pre), ("1", &ft)] {
+        let mix = tmp.path().join(format!("mix-{alpha}"));
+        sneak_train(&[
+            "interpolate",
+            "--from",
+            pre_s,
+            "--to",
+            ft.to_str().unwrap(),
+            "--alpha",
+            alpha,
+            "--out",
+            mix.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            report(&mix, &format!("mix-{alpha}.json")),
+            report(end, &format!("end-{alpha}.json")),
+            "alpha {alpha}"
+        );
+    }
+    let bad = tmp.path().join("mix-bad");
+    let (code, err) = crate::sneak_train_status(&[
+        "interpolate",
+        "--from",
+        pre_s,
+        "--to",
+        pre_s,
+        "--alpha",
+        "1.5",
+        "--out",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("alpha 1.5"), "{err}");
+    assert!(!bad.join("model.bpk").exists());
 
     // A config file replaces the init run's settings: an empty one gives the defaults.
     let empty = tmp.path().join("empty.toml");

@@ -13,11 +13,11 @@ use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use crate::sneak_train;
 use sneak_train::backend::{self, Backend};
 use sneak_train::config::LossConfig;
 use sneak_train::loss;
 use sneak_train::model::{ModelConfig, ModelKind, Net, NetSpec};
-use std::process::Command;
 
 /// Relative tolerance of the first loss (a forward pass from the same weights). f32 sums run in
 /// another order on the GPU (tiled reductions, fused multiply-adds): a few ulps per operation.
@@ -185,19 +185,6 @@ fn reduced_paper_steps_on_wgpu_equal_flex() {
         },
         1e-4,
     );
-}
-
-fn sneak_train(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_sneak-train"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "sneak-train {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
 fn eval_mae(run: &std::path::Path) -> f64 {
