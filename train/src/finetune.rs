@@ -96,13 +96,12 @@ pub fn interpolate_runs(from: &Path, to: &Path, alpha: f64, out: &Path) -> Resul
             ),
         ));
     }
-    let net = crate::model::interpolate(&a.net, b.net, alpha).map_err(|source| {
-        Error::Interpolate {
+    let net =
+        crate::model::interpolate(&a.net, b.net, alpha).map_err(|source| Error::Interpolate {
             from: from.to_path_buf(),
             to: to.to_path_buf(),
             source,
-        }
-    })?;
+        })?;
     std::fs::create_dir_all(out).map_err(Error::io(out))?;
     let mut config = b.config;
     config.out = out.to_path_buf();

@@ -118,12 +118,18 @@ impl ModuleMapper for Mix {
         let out = param.map(|to| {
             let shape = to.shape();
             if from.shape() != &shape {
-                failed = Some(format!("shapes {:?} (from) and {:?} (to)", from.shape(), shape));
+                failed = Some(format!(
+                    "shapes {:?} (from) and {:?} (to)",
+                    from.shape(),
+                    shape
+                ));
                 return to;
             }
             let device = to.device();
-            let (Ok(x), Ok(y)) = (from.try_to_vec::<f32>(), to.clone().into_data().try_to_vec::<f32>())
-            else {
+            let (Ok(x), Ok(y)) = (
+                from.try_to_vec::<f32>(),
+                to.clone().into_data().try_to_vec::<f32>(),
+            ) else {
                 failed = Some("not f32 tensors".into());
                 return to;
             };

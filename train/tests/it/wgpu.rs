@@ -8,12 +8,12 @@
 //! installs and runs this file with as its own step:
 //! `cargo test --release --workspace --features sneak-train/wgpu --test it wgpu::`.
 
+use crate::sneak_train;
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use crate::sneak_train;
 use sneak_train::backend::{self, Backend};
 use sneak_train::config::LossConfig;
 use sneak_train::loss;
