@@ -110,6 +110,16 @@ pub enum Error {
         #[source]
         source: Box<Error>,
     },
+    /// A room of a streamed run (`pretrain --generate`) failed to render or featurise: the run
+    /// stops with it.
+    #[error("streamed room {room} failed")]
+    StreamedRoom {
+        /// The room's name (`synth-07`).
+        room: String,
+        /// Why (a panic inside the renderer is reported as an internal error).
+        #[source]
+        source: Box<Error>,
+    },
     /// Two runs' weights could not be interpolated (`finetune.wise_alpha`, `interpolate`).
     #[error("interpolating the weights of {from} and {to}")]
     Interpolate {
@@ -119,7 +129,7 @@ pub enum Error {
         to: PathBuf,
         /// Why.
         #[source]
-        source: crate::model::InterpolateError,
+        source: InterpolateError,
     },
     /// Plotting failed.
     #[error("{path}: plot error: {msg}")]
@@ -157,4 +167,20 @@ impl Error {
             why: why.to_string(),
         }
     }
+}
+
+/// Why two networks cannot be interpolated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InterpolateError {
+    /// α outside [0, 1].
+    #[error("alpha {0} is not in [0, 1]")]
+    Alpha(f64),
+    /// The networks hold different tensors.
+    #[error("the networks differ at `{path}`: {detail}")]
+    Mismatch {
+        /// Module path of the first tensor that differs (or where one network ends).
+        path: String,
+        /// Shapes or counts.
+        detail: String,
+    },
 }

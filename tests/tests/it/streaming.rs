@@ -151,6 +151,8 @@ fn a_fixed_streamed_pool_trains_exactly_as_its_written_dataset() {
     let mut from_disk = exp.clone();
     from_disk.data.data_dir = dir.clone();
     from_disk.out = tmp.path().join("run-disk");
+    // Both runs under one guard: no other test's training draws between them.
+    let _serial = crate::one_training_at_a_time();
     let a = training::train(&from_disk, &quiet).unwrap();
 
     let mut streamed = exp.clone();
@@ -280,6 +282,7 @@ fn a_failing_room_ends_a_streamed_run_with_an_error_naming_it() {
         quiet: true,
         ..Default::default()
     };
+    let _serial = crate::one_training_at_a_time();
     let err = match training::train(&exp, &quiet) {
         Ok(_) => panic!("room {bad} cannot be rendered, yet the streamed run finished"),
         Err(e) => e.to_string(),

@@ -41,6 +41,7 @@ fn trainer_fits_generated_data_and_evaluates_a_held_out_room() {
     cfg.optim.epochs = 8;
     cfg.optim.eval_every_epoch = false;
     cfg.out = tmp.path().join("run");
+    let _serial = crate::one_training_at_a_time();
     let s = training::train(
         &cfg,
         &TrainOptions {

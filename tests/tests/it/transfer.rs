@@ -65,6 +65,7 @@ fn train_and_compare(tmp: &Path, toml: &str, seed: u64) -> (f64, f64, PathBuf, P
     cfg.optim.epochs = 20;
     cfg.optim.eval_every_epoch = false;
     cfg.out = tmp.join(format!("run-{tag}"));
+    let _serial = crate::one_training_at_a_time();
     let s = training::train(
         &cfg,
         &TrainOptions {

@@ -12,24 +12,9 @@
 //! to first order.
 
 use super::Net;
+pub use crate::error::InterpolateError;
 use burn::module::{Module, ModuleMapper, ModuleVisitor, Param};
 use burn::tensor::{Tensor, TensorData};
-
-/// Why two networks cannot be interpolated.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum InterpolateError {
-    /// α outside [0, 1].
-    #[error("alpha {0} is not in [0, 1]")]
-    Alpha(f64),
-    /// The networks hold different tensors.
-    #[error("the networks differ at `{path}`: {detail}")]
-    Mismatch {
-        /// Module path of the first tensor that differs (or where one network ends).
-        path: String,
-        /// Shapes or counts.
-        detail: String,
-    },
-}
 
 /// `(1 − alpha)·from + alpha·to`, tensor by tensor, on `to`'s device: alpha 0 gives `from`'s
 /// weights, 1 gives `to`'s. The networks must have the same shape (the same [`NetSpec`]).

@@ -84,8 +84,27 @@ fn lower_priority(nice: i32) {
     let _ = nice;
 }
 
+/// What a [`Producer`] renders rooms with: the [`Generator`], or a stand-in in tests.
+pub trait RoomSource: Send + Sync + 'static {
+    /// Renders room `k` (labels with near/far at `depth_threshold`, m).
+    fn render_room(&self, k: usize, depth_threshold: f32) -> Result<RoomAudio>;
+    /// Room `k`'s name, for errors.
+    fn room_name(&self, k: usize) -> String;
+}
+
+impl RoomSource for Generator {
+    fn render_room(&self, k: usize, depth_threshold: f32) -> Result<RoomAudio> {
+        Generator::render_room(self, k, depth_threshold)
+    }
+    fn room_name(&self, k: usize) -> String {
+        Generator::room_name(self, k)
+    }
+}
+
 /// Renders rooms `rooms` of `generator`, in that order, on a background thread, at most
-/// `ahead` finished rooms waiting: memory stays bounded whatever the trainer's pace.
+/// `ahead` finished rooms waiting: memory stays bounded whatever the trainer's pace. A room
+/// that fails (an error or a panic in the renderer) is the last one sent, as an error naming
+/// it ([`Error::StreamedRoom`]): the trainer stops with it, never waits or skips.
 pub struct Producer {
     rx: Option<Receiver<Result<RoomFeatures>>>,
     stop: Arc<AtomicBool>,
@@ -95,7 +114,7 @@ pub struct Producer {
 impl Producer {
     /// Starts rendering on `threads` worker threads (unset: one per core) of niceness `nice`.
     pub fn spawn(
-        generator: Arc<Generator>,
+        generator: Arc<dyn RoomSource>,
         rooms: Vec<usize>,
         featurizer: Featurizer,
         depth_threshold: f32,
@@ -117,11 +136,19 @@ impl Producer {
                 if stopped.load(Ordering::Relaxed) {
                     return;
                 }
-                let r = workers.install(|| {
-                    generator
-                        .render_room(k, depth_threshold)
-                        .and_then(|room| featurize(room, &featurizer))
-                });
+                let rendered = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    workers.install(|| {
+                        generator
+                            .render_room(k, depth_threshold)
+                            .and_then(|room| featurize(room, &featurizer))
+                    })
+                }));
+                let r = rendered
+                    .unwrap_or_else(|panic| Err(Error::Internal(panic_message(&*panic))))
+                    .map_err(|e| Error::StreamedRoom {
+                        room: generator.room_name(k),
+                        source: Box::new(e),
+                    });
                 let failed = r.is_err();
                 if tx.send(r).is_err() || failed {
                     return;
@@ -146,6 +173,14 @@ impl Producer {
                 ))
             })
     }
+}
+
+/// What a caught panic says.
+fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
+    let what = (panic.downcast_ref::<&str>().map(|s| s.to_string()))
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".into());
+    format!("the renderer panicked: {what}")
 }
 
 impl Drop for Producer {
@@ -186,4 +221,68 @@ pub fn side_of_rooms<'a>(
         .ok_or_else(|| Error::Empty("a streamed clip path appears twice".into()))?;
     let set = ClipSet::from_features(side.clips, features, profiles, featurizer, symmetries)?;
     Ok((set, side.pos_weight))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::FeatureConfig;
+
+    /// Renders empty rooms, fails (error or panic) at room `bad`.
+    struct Failing {
+        bad: usize,
+        panic: bool,
+    }
+
+    impl RoomSource for Failing {
+        fn render_room(&self, k: usize, _depth_threshold: f32) -> Result<RoomAudio> {
+            if k == self.bad {
+                if self.panic {
+                    panic!("image sources out of bounds");
+                }
+                return Err(Error::Internal("no footsteps in this room".into()));
+            }
+            Ok(RoomAudio {
+                room: k,
+                clips: Vec::new(),
+                emptycond: Vec::new(),
+            })
+        }
+        fn room_name(&self, k: usize) -> String {
+            format!("synth-{k:02}")
+        }
+    }
+
+    fn chain(e: &Error) -> String {
+        let mut s = e.to_string();
+        let mut cause = std::error::Error::source(e);
+        while let Some(c) = cause {
+            s += &format!(": {c}");
+            cause = c.source();
+        }
+        s
+    }
+
+    #[test]
+    fn a_failing_room_ends_the_stream_with_an_error_naming_it() {
+        for panic in [false, true] {
+            let featurizer = Featurizer::new(&FeatureConfig::default(), 4, None).unwrap();
+            let source = Arc::new(Failing { bad: 2, panic });
+            let p =
+                Producer::spawn(source, vec![0, 1, 2, 3], featurizer, 1.7, 1, Some(1), 0).unwrap();
+            assert_eq!(p.next_room().unwrap().room, 0);
+            assert_eq!(p.next_room().unwrap().room, 1);
+            let e = chain(&p.next_room().err().expect("room 2 fails"));
+            assert!(e.starts_with("streamed room synth-02 failed"), "{e}");
+            let why = if panic {
+                "panicked: image sources"
+            } else {
+                "no footsteps"
+            };
+            assert!(e.contains(why), "{e}");
+            // Nothing after the failed room: the next call says so instead of waiting.
+            let after = chain(&p.next_room().err().expect("the stream has ended"));
+            assert!(after.contains("stopped before the last room"), "{after}");
+        }
+    }
 }
