@@ -109,7 +109,7 @@ pub fn interpolate_runs(from: &Path, to: &Path, alpha: f64, out: &Path) -> Resul
     for f in ["net.json", "layout.json"] {
         let src = to.join(f);
         if src.is_file() {
-            copy_atomic(&src, &out.join(f))?;
+            sneak_format::atomic::copy_atomic(&src, &out.join(f))?;
         }
     }
     crate::json::write_json(
@@ -118,11 +118,4 @@ pub fn interpolate_runs(from: &Path, to: &Path, alpha: f64, out: &Path) -> Resul
     )?;
     // The weights last: a folder with model.bpk is a finished run.
     crate::run::save_net(&net, &out.join("model.bpk"))
-}
-
-/// Copies `src` to `dst` through a temporary name.
-fn copy_atomic(src: &Path, dst: &Path) -> Result<()> {
-    let tmp = dst.with_extension("tmp");
-    std::fs::copy(src, &tmp).map_err(Error::io(src))?;
-    std::fs::rename(&tmp, dst).map_err(Error::io(dst))
 }
