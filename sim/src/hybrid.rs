@@ -156,20 +156,25 @@ impl TailPlan {
         // Envelopes are linear between the decay model's 64-sample grid points; summing
         // the grid points (ends halved) times the spacing is the trapezoid rule.
         let step = 64;
-        let points: Vec<usize> = (self.start..tm.end()).step_by(step).collect();
-        for (q, &i) in points.iter().enumerate() {
-            let w = if q == 0 || q + 1 == points.len() {
+        let n_points = (tm.end().saturating_sub(self.start)).div_ceil(step);
+        let bands = tm.bands();
+        let mut sd = [0.0f64; N_BANDS];
+        for q in 0..n_points {
+            let i = self.start + q * step;
+            let w = if q == 0 || q + 1 == n_points {
                 0.5
             } else {
                 1.0
             };
             let span = (step as f64 * w).min((tm.end() - i) as f64);
-            let e: Vec<f64> = (0..tm.bands())
-                .map(|b| (k[b] * scale * tm.energy(i, b, p, &look)).max(0.0))
-                .collect();
-            for a in 0..tm.bands() {
-                for b in a..tm.bands() {
-                    gram[a][b] += span * (e[a] * e[b]).sqrt();
+            // σ_b(t): the band's amplitude envelope; Σ_t σ_a σ_b over the grid.
+            for (b, v) in sd.iter_mut().enumerate().take(bands) {
+                *v = (k[b] * scale * tm.energy(i, b, p, &look)).max(0.0).sqrt();
+            }
+            for a in 0..bands {
+                let sa = span * sd[a];
+                for b in a..bands {
+                    gram[a][b] += sa * sd[b];
                 }
             }
         }
@@ -213,6 +218,29 @@ impl TailPlan {
     }
 }
 
+/// A frequency as [`LateField::power_gain_at`] needs it: the crossover's band weights and
+/// the 44.1-kHz high-pass gain there, computed once for the many fields of a recording.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GainPoint {
+    f_hz: f64,
+    weights: [f64; N_BANDS],
+    hp_fs: f64,
+    hp: f64,
+}
+
+impl GainPoint {
+    /// The point `f_hz` (Hz).
+    pub fn new(f_hz: f64) -> GainPoint {
+        const FS: f64 = 44_100.0;
+        GainPoint {
+            f_hz,
+            weights: band_weights(f_hz),
+            hp_fs: FS,
+            hp: hpf::allen_berkley_power_gain(f_hz, FS),
+        }
+    }
+}
+
 /// The late field one hybrid RIR's tail would carry, as a power gain per frequency: what a
 /// renderer needs to synthesise the reverberant field of a *stationary* source as noise
 /// instead of convolving it with the tail ([`crate::compute_early_rir_into`]).
@@ -235,13 +263,20 @@ impl LateField {
     /// The tail's expected energy spectral gain at `f_hz`: `E|H(f)|²` of its DFT, i.e. the
     /// factor by which it scales a white signal's power per frequency.
     pub fn power_gain(&self, f_hz: f64) -> f64 {
-        let hp = self
-            .high_pass_fs
-            .map_or(1.0, |fs| hpf::allen_berkley_power_gain(f_hz, fs));
+        self.power_gain_at(&GainPoint::new(f_hz))
+    }
+
+    /// [`LateField::power_gain`] at a frequency prepared once for many fields.
+    pub fn power_gain_at(&self, at: &GainPoint) -> f64 {
+        let hp = match self.high_pass_fs {
+            Some(fs) if fs == at.hp_fs => at.hp,
+            Some(fs) => hpf::allen_berkley_power_gain(at.f_hz, fs),
+            None => 1.0,
+        };
         if !self.banded {
             return self.gram[0][0] * hp;
         }
-        let w = band_weights(f_hz);
+        let w = &at.weights;
         let mut g = 0.0;
         for a in 0..N_BANDS {
             if w[a] == 0.0 {

@@ -53,7 +53,7 @@ pub use compute::{
 };
 pub use cost::{MAX_MEMORY_BYTES, RirCost};
 pub use error::{Result, SimError};
-pub use hybrid::LateField;
+pub use hybrid::{GainPoint, LateField};
 pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};
 pub use occluder::Occluder;
 pub use options::{

@@ -66,7 +66,10 @@ impl SampleFormat {
         };
         let mut clipped = 0;
         for v in x.iter_mut() {
-            let k = (*v as f64 * fs).round();
+            // Half away from zero, as f64::round, without its libm call (a cast truncates;
+            // it saturates, and the clamp below catches that).
+            let y = *v as f64 * fs;
+            let k = (y + 0.5f64.copysign(y)) as i64 as f64;
             let k = if k > fs - 1.0 {
                 clipped += 1;
                 fs - 1.0

@@ -16,6 +16,13 @@
 //! (a room, a recording, one footstep's sound) be regenerated alone. ChaCha8 and the mixing are
 //! defined on `u64`s, so the streams are the same on every platform.
 //!
+//! Bulk noise — millions of Gaussian samples per recording (diffuse room noise drawn per
+//! frequency bin, the mics' self-noise, the dry signals of fans) — comes from [`bulk`]: a
+//! Xoshiro256++ generator (Blackman & Vigna, "Scrambled linear pseudorandom number generators",
+//! ACM TOMS 47(4), 2021) seeded by one draw of the stream it serves. It is portable (defined on
+//! `u64`s, its output pinned by its crate) and part of that stream, so the scheme above is
+//! unchanged; it costs about a third of ChaCha8's time per Gaussian sample.
+//!
 //! Each crate names its tags in one place (`sneak_scenes::seed`, `sneak_footsteps::seed`,
 //! `sneak_gen::seeds`, …) and lists them in a `TAGS` table; the workspace test
 //! `seed_tags_are_distinct` checks that no two tags anywhere share a name or an id.
@@ -29,8 +36,12 @@
 //! assert_ne!(a, rng(7, STEP, &[0, 3]).random::<u64>()); // the path's order matters
 //! ```
 
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+/// The generator of bulk noise: see [`bulk`].
+pub type BulkRng = Xoshiro256PlusPlus;
 
 /// The name of a family of random streams (`"scenes/room"`, `"footsteps/step-sound"`): part of
 /// every seed derived for it, so two tags never share a stream.
@@ -88,6 +99,12 @@ pub fn rng(seed: u64, tag: Tag, path: &[u64]) -> ChaCha8Rng {
     ChaCha8Rng::seed_from_u64(derive(seed, tag, path))
 }
 
+/// A fast generator for bulk noise, seeded by one `u64` of `stream` (which moves on by it):
+/// what it draws is as reproducible as the stream itself.
+pub fn bulk<R: Rng + ?Sized>(stream: &mut R) -> BulkRng {
+    Xoshiro256PlusPlus::seed_from_u64(stream.next_u64())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -116,6 +133,8 @@ mod tests {
         assert_eq!(derive(0, Tag::new("a"), &[1]), 10_267_484_899_762_317_238);
         let first: u64 = rand::RngExt::random(&mut rng(0, Tag::new("a"), &[1]));
         assert_eq!(first, 5_271_633_656_338_464_589);
+        let bulk_first: u64 = rand::RngExt::random(&mut bulk(&mut rng(0, Tag::new("a"), &[1])));
+        assert_eq!(bulk_first, 510_666_103_144_005_501);
     }
 
     #[test]

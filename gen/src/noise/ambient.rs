@@ -126,6 +126,7 @@ impl AmbientNoise {
     ) -> Vec<Vec<f32>> {
         let none = LateFields {
             ambient_power: 1.0,
+            white_power: 0.0,
             psd: &|_, _| {},
             lines: &[],
         };
@@ -168,12 +169,18 @@ impl AmbientNoise {
         lines.sort_by_key(|l| l.0);
         let mut next_line = 0;
         let mut spectra = vec![vec![Complex::new(0.0f32, 0.0); bins]; m];
+        let mut gamma = vec![0.0f64; m * m];
         let mut chol = vec![0.0f64; m * m];
         let mut lf = vec![0.0f32; m * m];
+        // The mics' self-noise: white, independent per mic, this much power per bin.
+        let white = late.white_power.max(0.0) / (bins - 2).max(1) as f64;
+        let mut coherent = vec![1.0f64; m];
         let band_bins = ((COHERENCE_BAND_HZ / df).round() as usize).max(1);
         let mut z = vec![Complex::new(0.0f32, 0.0); m];
         let mut late_psd = vec![0.0f64; m];
         let mut p = vec![0.0f64; m];
+        // Four complex Gaussians per bin: the bulk stream (sneak_seed::bulk).
+        let mut bulk = sneak_seed::bulk(rng);
         // Above 1 kHz the spectrum changes by < 0.1 dB per 10 Hz: it is evaluated at the band
         // edges and interpolated; below, where the high-pass and HVAC bump are, every bin.
         let exact_below = (1000.0 / df) as usize;
@@ -181,11 +188,11 @@ impl AmbientNoise {
         // `k` is the bin: it sets the frequency, the band and the column of every spectrum.
         #[allow(clippy::needless_range_loop)]
         for k in 1..bins - 1 {
-            if k == 1 || k >= band_start + band_bins {
+            let new_band = k == 1 || k >= band_start + band_bins;
+            if new_band {
                 band_start = k;
                 let f = (k + band_bins / 2) as f64 * df;
-                coherence_cholesky(positions_m, f, c, &mut chol);
-                lf.iter_mut().zip(&chol).for_each(|(o, v)| *o = *v as f32);
+                diffuse_coherence(positions_m, f, c, &mut gamma);
                 a0 = self.amplitude(k as f64 * df);
                 da = (self.amplitude((k + band_bins) as f64 * df) - a0) / band_bins as f64;
                 late_psd.iter_mut().for_each(|v| *v = 0.0);
@@ -206,9 +213,24 @@ impl AmbientNoise {
                     .for_each(|(pi, l)| *pi += l);
                 next_line += 1;
             }
+            // Channel i is √(p_i + w) · (L z)_i with L L^H the correlation matrix
+            // ρ_i ρ_j Γ_ij (ρ_i² = p_i / (p_i + w), unit diagonal): the diffuse part keeps
+            // its coherence, the self-noise adds w independently to each mic. L follows the
+            // band's first bin above 1 kHz (where p changes < 0.1 dB per band), every bin below.
+            if new_band || k < exact_below {
+                for (r, pi) in coherent.iter_mut().zip(&p) {
+                    *r = if white > 0.0 {
+                        (pi / (pi + white)).sqrt()
+                    } else {
+                        1.0
+                    };
+                }
+                correlation_cholesky(&gamma, &coherent, &mut chol);
+                lf.iter_mut().zip(&chol).for_each(|(o, v)| *o = *v as f32);
+            }
             for zi in z.iter_mut() {
-                let re: f32 = StandardNormal.sample(rng);
-                let im: f32 = StandardNormal.sample(rng);
+                let re: f32 = StandardNormal.sample(&mut bulk);
+                let im: f32 = StandardNormal.sample(&mut bulk);
                 *zi = Complex::new(re, im);
             }
             for i in 0..m {
@@ -216,7 +238,7 @@ impl AmbientNoise {
                 for j in 0..=i {
                     acc += z[j] * lf[i * m + j];
                 }
-                spectra[i][k] = acc * (0.5 * p[i].sqrt()) as f32;
+                spectra[i][k] = acc * (0.5 * (p[i] + white).sqrt()) as f32;
             }
         }
         let (_, ifft) = sneak_sim::render::real_fft_plans(n);
@@ -248,6 +270,9 @@ impl AmbientNoise {
 pub struct LateFields<'a> {
     /// The ambient field's own power (broadband plus hum).
     pub ambient_power: f64,
+    /// Power of white noise independent at each mic (the mics' self-noise), drawn in the
+    /// same bins.
+    pub white_power: f64,
     /// Adds each mic's late-field power per Hz at `f_hz` to `psd[mic]` (evaluated once per
     /// 10-Hz coherence band).
     pub psd: &'a dyn Fn(f64, &mut [f64]),
@@ -293,27 +318,37 @@ fn hum_signal(f0_hz: f64, phase0: f64, frames: usize, fs_hz: f64) -> Vec<f64> {
     out
 }
 
-/// Lower Cholesky factor of the diffuse-field coherence matrix at `f_hz`, with a small
-/// diagonal load so the nearly rank-one low-frequency matrices stay factorable.
-fn coherence_cholesky(pos: &[[f64; 3]], f_hz: f64, c: f64, l: &mut [f64]) {
+/// The spherically isotropic field's coherence `Γ_ij = sinc(k d_ij)` between mics at `pos`
+/// (row-major `m × m` into `g`), with a 1e-6 ridge on the diagonal for the factorisation.
+fn diffuse_coherence(pos: &[[f64; 3]], f_hz: f64, c: f64, g: &mut [f64]) {
     let m = pos.len();
     let k = std::f64::consts::TAU * f_hz / c;
-    let mut g = vec![0.0f64; m * m];
     for i in 0..m {
-        for j in 0..m {
+        for j in 0..i {
             let d = ((pos[i][0] - pos[j][0]).powi(2)
                 + (pos[i][1] - pos[j][1]).powi(2)
                 + (pos[i][2] - pos[j][2]).powi(2))
             .sqrt();
             let x = k * d;
             g[i * m + j] = if x < 1e-9 { 1.0 } else { x.sin() / x };
+            g[j * m + i] = g[i * m + j];
         }
-        g[i * m + i] += 1e-6;
+        g[i * m + i] = 1.0 + 1e-6;
     }
+}
+
+/// The lower Cholesky factor `L` (row-major into `l`) of `ρ_i ρ_j Γ_ij` off the diagonal and
+/// `Γ_ii` on it: the coherence `gamma` weakened by independent noise at each mic.
+fn correlation_cholesky(gamma: &[f64], rho: &[f64], l: &mut [f64]) {
+    let m = rho.len();
     l.iter_mut().for_each(|v| *v = 0.0);
     for i in 0..m {
         for j in 0..=i {
-            let mut s = g[i * m + j];
+            let mut s = if i == j {
+                gamma[i * m + i]
+            } else {
+                rho[i] * rho[j] * gamma[i * m + j]
+            };
             for p in 0..j {
                 s -= l[i * m + p] * l[j * m + p];
             }
@@ -381,6 +416,67 @@ mod tests {
         let null = band_coherence(&x[0], &x[1], 44_100.0, 820.0, 900.0);
         assert!(low > 0.8, "low-frequency coherence {low}");
         assert!(null < 0.1, "coherence near the sinc zero {null}");
+    }
+
+    #[test]
+    fn self_noise_drawn_with_the_field_is_white_and_independent_per_mic() {
+        // Two mics at one point hear one diffuse field (coherence 1): what differs between
+        // them is the self-noise alone, independent per mic, so x0 − x1 has twice its power.
+        let noise = AmbientNoise {
+            tilt_db_per_octave: -4.0,
+            hvac_bump_db: 10.0,
+            hvac_centre_hz: 100.0,
+            hum_hz: 50.0,
+            hum_db: -120.0,
+        };
+        let pos = [[0.0, 0.0, 0.0]; 2];
+        let white = 0.01;
+        let late = LateFields {
+            ambient_power: 1.0,
+            white_power: white,
+            psd: &|_, _| {},
+            lines: &[],
+        };
+        let x = noise.render_with(
+            &pos,
+            44_100 * 4,
+            44_100.0,
+            343.0,
+            &late,
+            &mut ChaCha8Rng::seed_from_u64(4),
+        );
+        let n = x[0].len() as f64;
+        let power = |v: &mut dyn Iterator<Item = f64>| v.map(|s| s * s).sum::<f64>() / n;
+        let p0 = power(&mut x[0].iter().map(|&v| v as f64));
+        let diff = power(&mut x[0].iter().zip(&x[1]).map(|(&a, &b)| (a - b) as f64));
+        assert!(
+            (p0 / (1.0 + white) - 1.0).abs() < 0.02,
+            "channel power {p0}"
+        );
+        assert!(
+            (diff / (2.0 * white) - 1.0).abs() < 0.05,
+            "difference power {diff}"
+        );
+        // White: as much of it in 10–11 kHz as in 1–2 kHz (the field itself falls 13 dB).
+        let d: Vec<f32> = x[0].iter().zip(&x[1]).map(|(a, b)| a - b).collect();
+        let spec = |lo: f64, hi: f64| {
+            let mut planner = RealFftPlanner::<f64>::new();
+            let fft = planner.plan_fft_forward(d.len());
+            let mut t: Vec<f64> = d.iter().map(|&v| v as f64).collect();
+            let mut f = fft.make_output_vec();
+            fft.process(&mut t, &mut f).unwrap();
+            let df = 44_100.0 / d.len() as f64;
+            f.iter()
+                .enumerate()
+                .filter(|(k, _)| (lo..hi).contains(&(*k as f64 * df)))
+                .map(|(_, c)| c.norm_sqr())
+                .sum::<f64>()
+        };
+        let r = spec(10_000.0, 11_000.0) / spec(1_000.0, 2_000.0);
+        assert!(
+            (0.9..1.1).contains(&r),
+            "high / low band power of the self-noise {r}"
+        );
     }
 
     #[test]

@@ -142,12 +142,14 @@ impl EgoNoise {
         // when the wheel speed changes (it is piecewise constant but for the ramps).
         let (mut z, mut rot, mut last_wheel) = ((1.0f64, 0.0f64), (1.0f64, 0.0f64), f64::NAN);
         let mut next_click_m = self.next_click(rng);
+        // The rolling noise and the clicks' ringing: a Gaussian per sample, from the bulk stream.
+        let mut bulk = sneak_seed::bulk(rng);
         let click_decay = (-1.0 / (0.002 * fs_hz)).exp();
         let whine_scale = whine_amp * std::f64::consts::SQRT_2 / norm_h;
         for (i, &(v, w)) in speed.iter().enumerate() {
             let wheel = (v.abs() + w.abs() * self.half_track_m) / self.wheel_radius_m;
             let drive = wheel * self.wheel_radius_m / self.reference_speed_m_s; // ≈ speed / ref
-            let white: f64 = StandardNormal.sample(rng);
+            let white: f64 = StandardNormal.sample(&mut bulk);
             lp = a * lp + (1.0 - a) * white;
             // The low-pass keeps ~ sqrt((1-a)/(1+a)) of unit white noise; undo that so the
             // rolling part has unit RMS at the reference speed.
@@ -183,7 +185,7 @@ impl EgoNoise {
             }
             // A click rings for ~2 ms; after 40 ms it is below 1e-8 of its peak and ends.
             let click = if click_env > 1e-8 * click_amp {
-                let n: f64 = StandardNormal.sample(rng);
+                let n: f64 = StandardNormal.sample(&mut bulk);
                 let c = click_env * n;
                 click_env *= click_decay;
                 c

@@ -80,6 +80,7 @@ impl Spectrum {
         let exact_below = ((40.0 / df) as usize).min(bins);
         let (mut a0, mut da) = (0.0f64, 0.0f64);
         let mut power = 0.0f64;
+        let mut bulk = sneak_seed::bulk(rng);
         for (k, s) in spec.iter_mut().enumerate().take(bins - 1).skip(1) {
             let a = if k < exact_below {
                 self.amplitude(k as f64 * df)
@@ -90,8 +91,8 @@ impl Spectrum {
                 }
                 a0 + da * ((k - exact_below) % STRIDE) as f64
             } as f32;
-            let re: f32 = StandardNormal.sample(rng);
-            let im: f32 = StandardNormal.sample(rng);
+            let re: f32 = StandardNormal.sample(&mut bulk);
+            let im: f32 = StandardNormal.sample(&mut bulk);
             *s = Complex::new(re * a, im * a);
             power += s.norm_sqr() as f64;
         }

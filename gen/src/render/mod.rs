@@ -296,12 +296,19 @@ impl Renderer {
         };
 
         // --- room noise, the robot's own noise -------------------------------------------
-        let mix = self.noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
+        let (mix, has_sensor) = self.noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;
         let mixing = Instant::now();
 
         // --- sum, mic self-noise, mic gains, level ------------------------------------------
-        let sensor = 10f64.powf(cfg.noise.sensor_db / 20.0);
+        // Mic self-noise: drawn with the diffuse field, else (a recorded room noise and
+        // nothing stationary on top) here.
+        let sensor = if has_sensor {
+            0.0
+        } else {
+            10f64.powf(cfg.noise.sensor_db / 20.0)
+        };
         let gains: Vec<f64> = scene.world_mics_at(0.0).iter().map(|m| m.gain).collect();
+        let mut bulk = sneak_seed::bulk(&mut rng);
         let mut audio: Vec<Vec<f32>> = mix
             .into_iter()
             .zip(person_audio)
@@ -309,14 +316,18 @@ impl Renderer {
             .map(|((noise, pers), g)| {
                 // f32 throughout: the sum is rounded to 16 bits (≈ 1e-5 of its range) anyway.
                 let (sensor, scale) = (sensor as f32, (g * ROOM_NOISE_RMS) as f32);
-                noise
-                    .into_iter()
-                    .zip(pers)
-                    .map(|(n, p)| {
-                        let s: f32 = StandardNormal.sample(&mut rng);
-                        (n + p + sensor * s) * scale
-                    })
-                    .collect()
+                let mut ch = noise;
+                if sensor > 0.0 {
+                    for (n, p) in ch.iter_mut().zip(&pers) {
+                        let s: f32 = StandardNormal.sample(&mut bulk);
+                        *n = (*n + p + sensor * s) * scale;
+                    }
+                } else {
+                    for (n, p) in ch.iter_mut().zip(&pers) {
+                        *n = (*n + p) * scale;
+                    }
+                }
+                ch
             })
             .collect();
         // The recorder's resolution: the same numbers whether stored as float32 clips or as

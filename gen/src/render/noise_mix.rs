@@ -58,7 +58,7 @@ impl Renderer {
         info: &mut RecordingInfo,
         rng: &mut ChaCha8Rng,
         costs: &mut CostSheet,
-    ) -> Result<Vec<Vec<f32>>> {
+    ) -> Result<(Vec<Vec<f32>>, bool)> {
         let driving = rec.kind.robot() == RobotState::Dynamic;
         let recorded = match (&self.noise_bank, ctx.noise_file) {
             (Some(bank), Some(file)) => Some(costs.time(Factor::DiffuseNoise, |_| {
@@ -71,12 +71,11 @@ impl Renderer {
         let has_recorded = recorded.is_some();
         let gains: Vec<f64> = ctx.sources.iter().map(|s| db_gain(s.level_db)).collect();
         let room_gain = 1.0 / (1.0 + gains.iter().map(|g| g * g).sum::<f64>()).sqrt();
-        let mut fields: Vec<Field> = Vec::new();
+        // Every stationary source of the recording, in one overlap-save (its inverse
+        // transforms are shared): the room's point sources, the fans, the driving noise.
+        let mut groups: Vec<Group> = Vec::new();
         if !has_recorded && !ctx.sources.is_empty() {
-            let f = costs.time(Factor::RoomSources, |costs| {
-                self.room_sources(ctx, rec, scene, frames, room_gain, costs)
-            })?;
-            fields.push(f);
+            groups.extend(self.room_sources(ctx, rec, room_gain));
             info.room_sources = ctx
                 .sources
                 .iter()
@@ -92,10 +91,7 @@ impl Renderer {
         // A recorded self-noise bank, used while driving, holds the fans already.
         let self_recorded = driving && self.self_noise_bank.is_some();
         if self.cfg.noise.powered.enabled && !has_recorded && !self_recorded {
-            let f = costs.time(Factor::Fans, |costs| {
-                self.fans(ctx, rec, scene, frames, info, costs)
-            })?;
-            fields.push(f);
+            groups.push(self.fans(ctx, rec, info));
         }
         let mut out = recorded.unwrap_or_else(|| vec![vec![0.0f32; frames]; self.n_mics()]);
         if driving {
@@ -107,15 +103,20 @@ impl Renderer {
                     add_scaled(&mut out, &normalise_power(seg), db_gain(ctx.ego_db));
                 });
             } else {
-                let f = costs.time(Factor::Driving, |costs| {
-                    self.driving(ctx, rec, scene, frames, rng, costs)
-                })?;
+                let g = costs.time(Factor::Driving, |_| {
+                    self.driving(ctx, rec, scene, frames, rng)
+                });
                 info.self_noise_source = Some("synth".into());
-                fields.push(f);
+                groups.push(g);
             }
         }
+        let fields: Vec<Field> = if groups.is_empty() {
+            Vec::new()
+        } else {
+            vec![self.stationary(scene, groups, frames, costs)?]
+        };
         if has_recorded && fields.is_empty() {
-            return Ok(out);
+            return Ok((out, false));
         }
         if !has_recorded {
             info.noise_source = "synth".into();
@@ -133,24 +134,21 @@ impl Renderer {
             for f in &fields {
                 add_scaled(&mut out, &f.early, 1.0);
             }
-            Ok(out)
+            // The mics' self-noise came with the diffuse draw.
+            Ok((out, true))
         })
     }
 
     /// The room's point sources, each its own group at its level re the diffuse field
     /// (`room_gain` keeps the room noise at unit power).
-    fn room_sources(
+    fn room_sources<'a>(
         &self,
-        ctx: &RoomContext,
+        ctx: &'a RoomContext,
         rec: &Recording,
-        scene: &Scene,
-        frames: usize,
         room_gain: f64,
-        costs: &mut CostSheet,
-    ) -> Result<Field> {
+    ) -> Vec<Group<'a>> {
         let (seed, idx) = (self.cfg.seed, rec.index as u64);
-        let groups = ctx
-            .sources
+        ctx.sources
             .iter()
             .enumerate()
             .map(|(j, src)| {
@@ -166,23 +164,20 @@ impl Renderer {
                         rir_seed: Box::new(move |k| derive(seed, seeds::SOURCE_RIR, &[idx, j, k])),
                     }],
                     gain: db_gain(src.level_db) * room_gain,
+                    factor: Factor::RoomSources,
                 }
             })
-            .collect();
-        self.stationary(scene, groups, frames, costs)
+            .collect()
     }
 
     /// The switched-on robot: base fan and head fan, normalised together, at a level drawn
     /// per recording.
-    fn fans(
+    fn fans<'a>(
         &self,
-        ctx: &RoomContext,
+        ctx: &'a RoomContext,
         rec: &Recording,
-        scene: &Scene,
-        frames: usize,
         info: &mut RecordingInfo,
-        costs: &mut CostSheet,
-    ) -> Result<Field> {
+    ) -> Group<'a> {
         let (seed, idx) = (self.cfg.seed, rec.index as u64);
         let mut prng = seeded(seed, seeds::FAN_SIGNAL, &[idx]);
         let level_db = self.cfg.noise.powered_db.draw(&mut prng);
@@ -196,7 +191,7 @@ impl Renderer {
             at: Mount::Robot(at),
             rir_seed: Box::new(move |k| derive(seed, seeds::FAN_RIR, &[idx, fan, k])),
         };
-        let group = Group {
+        Group {
             members: vec![
                 fan(0, &ctx.powered.base, 1.0, BASE_FAN_M),
                 fan(
@@ -207,8 +202,8 @@ impl Renderer {
                 ),
             ],
             gain: db_gain(level_db),
-        };
-        self.stationary(scene, vec![group], frames, costs)
+            factor: Factor::Fans,
+        }
     }
 
     /// The driving noise, synthesised from the robot's speed (the recording's stream `rng`),
@@ -220,14 +215,13 @@ impl Renderer {
         scene: &Scene,
         frames: usize,
         rng: &mut ChaCha8Rng,
-        costs: &mut CostSheet,
-    ) -> Result<Field> {
+    ) -> Group<'static> {
         let (seed, idx) = (self.cfg.seed, rec.index as u64);
         let fs = FS_HZ as f64;
         let speed: Vec<(f64, f64)> = (0..frames)
             .map(|i| scene.robot_speed_at(i as f64 / fs))
             .collect();
-        let group = Group {
+        Group {
             members: vec![Member {
                 dry: Dry::Signal(ctx.ego.render(&speed, fs, rng)),
                 dry_gain: 1.0,
@@ -235,11 +229,12 @@ impl Renderer {
                 rir_seed: Box::new(move |k| derive(seed, seeds::EGO_RIR, &[idx, k])),
             }],
             gain: db_gain(ctx.ego_db),
-        };
-        self.stationary(scene, vec![group], frames, costs)
+            factor: Factor::Driving,
+        }
     }
 
-    /// The diffuse room noise at `ambient_power` with `fields`' late fields drawn in it.
+    /// The diffuse room noise at `ambient_power` with `fields`' late fields and the mics'
+    /// self-noise (`sensor_db`) drawn in it.
     fn diffuse(
         &self,
         ctx: &RoomContext,
@@ -253,6 +248,7 @@ impl Renderer {
         let psd = |f: f64, psd: &mut [f64]| fields.iter().for_each(|x| x.add_late_psd(f, psd));
         let late = LateFields {
             ambient_power,
+            white_power: 10f64.powf(self.cfg.noise.sensor_db / 10.0),
             psd: &psd,
             lines: &lines,
         };

@@ -36,7 +36,7 @@ use rand_chacha::ChaCha8Rng;
 use realfft::num_complex::Complex;
 use sneak_scenes::Scene;
 use sneak_sim::render::real_fft_plans;
-use sneak_sim::{LateField, RirSet, RirWorkspace, Source, compute_early_rir_into};
+use sneak_sim::{GainPoint, LateField, RirSet, RirWorkspace, Source, compute_early_rir_into};
 
 /// Pose blocks while driving (samples at 44.1 kHz): 2 s, joined by 0.1-s crossfades.
 const POSE_HOP: usize = 2 * FS_HZ as usize;
@@ -123,6 +123,8 @@ pub(super) struct Group<'a> {
     pub members: Vec<Member<'a>>,
     /// Amplitude of the group's wet field re unit room noise.
     pub gain: f64,
+    /// The realism factor its time is charged to.
+    pub factor: Factor,
 }
 
 /// The groups' field: early part in time, late part as a description for the diffuse draw.
@@ -137,10 +139,11 @@ pub(super) struct Field {
 impl Field {
     /// Adds the late fields' power per Hz at `f_hz` to `psd[mic]`.
     pub fn add_late_psd(&self, f_hz: f64, psd: &mut [f64]) {
+        let at = GainPoint::new(f_hz);
         for (d, c2, fields) in &self.late {
             let bb = c2 * d.broadband(f_hz);
             for (p, l) in psd.iter_mut().zip(fields) {
-                *p += bb * l.power_gain(f_hz);
+                *p += bb * l.power_gain_at(&at);
             }
         }
     }
@@ -284,6 +287,10 @@ impl Grid {
     /// Σ over sources of `dry * early RIR` per mic, `frames` samples: output block [t0, t0 + hop)
     /// from input [t0, t0 + nfft) of the dry signals (time t0 − history …), each pose's field
     /// weighted by its crossfade. `heard`'s spectra carry the amplitudes and the 1/nfft.
+    ///
+    /// The forward transforms are charged to each source's factor in `factors`; the inverse
+    /// ones, shared by every source, are split evenly among the sources.
+    #[allow(clippy::too_many_arguments)] // the signals, their RIRs, the grid's spans, the costs
     fn overlap_save(
         &self,
         dry: &[Vec<f32>],
@@ -291,7 +298,11 @@ impl Grid {
         spans: &[(usize, usize)],
         frames: usize,
         n_mics: usize,
+        factors: &[Factor],
+        costs: &mut CostSheet,
     ) -> Vec<Vec<f32>> {
+        let mut forward = vec![std::time::Duration::ZERO; dry.len()];
+        let mut shared = std::time::Duration::ZERO;
         let bins = self.bins();
         let (mut time, mut scratch) = (vec![0.0f32; self.nfft], self.scratch());
         let mut early = vec![vec![0.0f32; frames]; n_mics];
@@ -303,13 +314,16 @@ impl Grid {
             let active: Vec<usize> = (0..spans.len())
                 .filter(|&k| spans[k].0 < t0 + len && spans[k].1 > t0)
                 .collect();
+            let start = std::time::Instant::now();
             for &k in &active {
                 acc[k]
                     .iter_mut()
                     .flatten()
                     .for_each(|v| *v = Complex::default());
             }
-            for (signal, h) in dry.iter().zip(heard) {
+            shared += start.elapsed();
+            for ((signal, h), spent) in dry.iter().zip(heard).zip(forward.iter_mut()) {
+                let start = std::time::Instant::now();
                 let seg = &signal[t0..(t0 + self.nfft).min(signal.len())];
                 self.spectrum(seg, &mut time, &mut x, &mut scratch);
                 for &k in &active {
@@ -319,7 +333,9 @@ impl Grid {
                         }
                     }
                 }
+                *spent += start.elapsed();
             }
+            let start = std::time::Instant::now();
             for &k in &active {
                 for (acc_m, out_m) in acc[k].iter_mut().zip(early.iter_mut()) {
                     // realfft wants exactly real DC and Nyquist bins.
@@ -341,33 +357,34 @@ impl Grid {
                     }
                 }
             }
+            shared += start.elapsed();
             t0 += self.hop;
+        }
+        let share = shared / dry.len().max(1) as u32;
+        for (f, d) in factors.iter().zip(forward) {
+            costs.charge(*f, d + share);
         }
         early
     }
 }
 
-/// The dry signals, `history` samples before the recording on (a given signal is scaled to
-/// unit power and silent before the recording).
-fn dry_signals(members: &mut [Member], frames: usize, history: usize) -> Vec<Vec<f32>> {
-    let fs = FS_HZ as f64;
-    members
-        .iter_mut()
-        .map(|m| match &mut m.dry {
-            Dry::Spectrum { spectrum, rng } => spectrum.render(frames + history, fs, rng),
-            Dry::Signal(x) => {
-                let p = x.iter().map(|v| (*v as f64).powi(2)).sum::<f64>() / x.len().max(1) as f64;
-                let g = if p > 0.0 {
-                    (1.0 / p.sqrt()) as f32
-                } else {
-                    0.0
-                };
-                let mut v = vec![0.0f32; history];
-                v.extend(x.iter().map(|s| s * g));
-                v
-            }
-        })
-        .collect()
+/// A member's dry signal, `history` samples before the recording on (a given signal is
+/// scaled to unit power and silent before the recording).
+fn dry_signal(m: &mut Member, frames: usize, history: usize) -> Vec<f32> {
+    match &mut m.dry {
+        Dry::Spectrum { spectrum, rng } => spectrum.render(frames + history, FS_HZ as f64, rng),
+        Dry::Signal(x) => {
+            let p = x.iter().map(|v| (*v as f64).powi(2)).sum::<f64>() / x.len().max(1) as f64;
+            let g = if p > 0.0 {
+                (1.0 / p.sqrt()) as f32
+            } else {
+                0.0
+            };
+            let mut v = vec![0.0f32; history];
+            v.extend(x.iter().map(|s| s * g));
+            v
+        }
+    }
 }
 
 /// Each member's amplitude: its group's gain over the root of the group's expected wet power
@@ -404,10 +421,14 @@ impl Renderer {
             .enumerate()
             .flat_map(|(g, grp)| grp.members.iter().map(move |_| (g, grp.gain)))
             .collect();
+        let factors: Vec<Factor> = groups
+            .iter()
+            .flat_map(|g| g.members.iter().map(|_| g.factor))
+            .collect();
         let mut members: Vec<Member> = groups.into_iter().flat_map(|g| g.members).collect();
         let fs = FS_HZ as f64;
         let spans = pose_spans(frames, !scene.motion.legs.is_empty());
-        let rirs = self.early_rirs(scene, &members, &spans, costs)?;
+        let rirs = self.early_rirs(scene, &members, &factors, &spans, costs)?;
         let early_len = rirs
             .iter()
             .flatten()
@@ -415,14 +436,25 @@ impl Renderer {
             .max()
             .unwrap_or(1);
         let grid = Grid::new(early_len.max(1));
-        let mut heard: Vec<Heard> = rirs.into_iter().map(|p| grid.hear(p)).collect();
-        let dry = dry_signals(&mut members, frames, grid.history);
+        let mut heard: Vec<Heard> = rirs
+            .into_iter()
+            .zip(&factors)
+            .map(|(p, f)| costs.time(*f, |_| grid.hear(p)))
+            .collect();
+        let dry: Vec<Vec<f32>> = members
+            .iter_mut()
+            .zip(&factors)
+            .map(|(m, f)| costs.time(*f, |_| dry_signal(m, frames, grid.history)))
+            .collect();
         let psds: Vec<Psd> = members
             .iter()
             .zip(&dry)
-            .map(|(m, x)| match &m.dry {
-                Dry::Spectrum { spectrum, .. } => Psd::Drawn(spectrum.density(fs)),
-                Dry::Signal(_) => measured_psd(&x[grid.history..], grid.nfft, fs, &*grid.fwd),
+            .zip(&factors)
+            .map(|((m, x), f)| {
+                costs.time(*f, |_| match &m.dry {
+                    Dry::Spectrum { spectrum, .. } => Psd::Drawn(spectrum.density(fs)),
+                    Dry::Signal(_) => measured_psd(&x[grid.history..], grid.nfft, fs, &*grid.fwd),
+                })
             })
             .collect();
         // Expected wet power per member (unit dry power), mean over mics and poses weighted
@@ -431,7 +463,12 @@ impl Renderer {
         let powers: Vec<f64> = heard
             .iter()
             .zip(&psds)
-            .map(|(h, d)| expected_power(h, &d.per_bin(grid.bins(), grid.df), &weights, grid.df))
+            .zip(&factors)
+            .map(|((h, d), f)| {
+                costs.time(*f, |_| {
+                    expected_power(h, &d.per_bin(grid.bins(), grid.df), &weights, grid.df)
+                })
+            })
             .collect();
         let amps = amplitudes(&members, &group_of, &powers);
         // The amplitudes (and the transforms' 1/nfft) go into the RIR spectra.
@@ -443,7 +480,7 @@ impl Renderer {
                 .flatten()
                 .for_each(|c| *c *= a);
         }
-        let early = grid.overlap_save(&dry, &heard, &spans, frames, self.n_mics());
+        let early = grid.overlap_save(&dry, &heard, &spans, frames, self.n_mics(), &factors, costs);
         let late = heard
             .into_iter()
             .zip(psds)
@@ -471,13 +508,34 @@ impl Renderer {
         &self,
         scene: &Scene,
         members: &[Member],
+        factors: &[Factor],
         spans: &[(usize, usize)],
         costs: &mut CostSheet,
     ) -> Result<EarlyRirs> {
-        let fs = FS_HZ as f64;
         let mut ws = RirWorkspace::new();
         let mut rirs = Vec::with_capacity(members.len());
-        for m in members {
+        for (m, f) in members.iter().zip(factors) {
+            let per_pose = costs.time(*f, |costs| {
+                let tails_before = ws.tail_time();
+                let out = self.member_rirs(scene, m, spans, &mut ws);
+                costs.charge(Factor::Tail, ws.tail_time() - tails_before);
+                out
+            })?;
+            rirs.push(per_pose);
+        }
+        Ok(rirs)
+    }
+
+    /// One member's early RIR set and late fields per pose block.
+    fn member_rirs(
+        &self,
+        scene: &Scene,
+        m: &Member,
+        spans: &[(usize, usize)],
+        ws: &mut RirWorkspace,
+    ) -> Result<Vec<(RirSet, Vec<LateField>)>> {
+        let fs = FS_HZ as f64;
+        {
             let mut per_pose = Vec::with_capacity(spans.len());
             for (k, &(lo, hi)) in spans.iter().enumerate() {
                 let centre_s = ((lo + hi) as f64 / 2.0) / fs;
@@ -491,13 +549,11 @@ impl Renderer {
                 };
                 let mut late = Vec::new();
                 let mics = sim_mics(scene, centre_s);
-                compute_early_rir_into(&mut ws, &room, &src, &mics, &opts, &mut set, &mut late)?;
+                compute_early_rir_into(ws, &room, &src, &mics, &opts, &mut set, &mut late)?;
                 per_pose.push((set, late));
             }
-            rirs.push(per_pose);
+            Ok(per_pose)
         }
-        costs.charge(Factor::Tail, ws.tail_time());
-        Ok(rirs)
     }
 }
 
@@ -548,6 +604,7 @@ fn expected_power(h: &Heard, pi: &[f64], weights: &[f64], df: f64) -> f64 {
             )
         })
         .collect();
+    let points: Vec<GainPoint> = coarse.iter().map(|(f, _)| GainPoint::new(*f)).collect();
     let total_w: f64 = weights.iter().sum::<f64>().max(1e-300);
     let mut p = 0.0;
     for ((per_mic, late), w) in h.spectra.iter().zip(&h.late).zip(weights) {
@@ -557,7 +614,11 @@ fn expected_power(h: &Heard, pi: &[f64], weights: &[f64], df: f64) -> f64 {
                 .zip(pi)
                 .map(|(c, q)| q * c.norm_sqr() as f64)
                 .sum();
-            let late: f64 = coarse.iter().map(|(f, q)| q * l.power_gain(*f)).sum();
+            let late: f64 = coarse
+                .iter()
+                .zip(&points)
+                .map(|((_, q), at)| q * l.power_gain_at(at))
+                .sum();
             p += w / total_w * (early + late) / per_mic.len() as f64;
         }
     }
