@@ -96,17 +96,26 @@ impl PairGeometry {
             min_bin: self.min_bin,
             floor: FRAME_FLOOR,
         };
+        // The STFT is stored bin-major (`re[k · t + f]`); each correlation reads one frame of
+        // two channels, so each channel is laid out frame by frame once (same numbers).
+        let frames: Vec<Vec<Complex<f32>>> = spectra
+            .iter()
+            .map(|(re, im)| {
+                let mut v = vec![Complex::new(0.0f32, 0.0); t * N_BINS];
+                for k in 0..N_BINS {
+                    for f in 0..t {
+                        v[f * N_BINS + k] = Complex::new(re[k * t + f], im[k * t + f]);
+                    }
+                }
+                v
+            })
+            .collect();
         for (p, &(i, j)) in self.pairs.iter().enumerate() {
-            let (ri, ii) = &spectra[i];
-            let (rj, ij) = &spectra[j];
+            let (si, sj) = (&frames[i], &frames[j]);
             let base = p * lags * t;
             for f in 0..t {
-                let g = corr.correlate(
-                    |k| Complex::new(ri[k * t + f], ii[k * t + f]),
-                    |k| Complex::new(rj[k * t + f], ij[k * t + f]),
-                    w,
-                    self.max_lag,
-                );
+                let bins = f * N_BINS..(f + 1) * N_BINS;
+                let g = corr.correlate(&si[bins.clone()], &sj[bins], w, self.max_lag);
                 for (q, v) in g.enumerate() {
                     out[base + q * t + f] = v;
                 }

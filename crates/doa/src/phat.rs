@@ -63,28 +63,37 @@ impl Correlator {
         }
     }
 
-    /// `g_ab(τ)` for τ = −L … L (`max_lag` = L < N/2), in that order, of the spectra whose bin k
-    /// (0 … N/2) is `a(k)` and `b(k)` (see the module doc).
+    /// `g_ab(τ)` for τ = −L … L (`max_lag` = L < N/2), in that order, of the spectra `a` and
+    /// `b` (bins 0 … N/2; see the module doc).
     pub fn correlate(
         &mut self,
-        a: impl Fn(usize) -> Complex<f32>,
-        b: impl Fn(usize) -> Complex<f32>,
+        a: &[Complex<f32>],
+        b: &[Complex<f32>],
         w: Weighting,
         max_lag: usize,
     ) -> impl Iterator<Item = f32> + '_ {
         let n = self.n;
-        for (k, s) in self.spec.iter_mut().enumerate() {
-            if k < w.min_bin {
-                *s = Complex::new(0.0, 0.0);
-                continue;
-            }
-            let c = a(k) * b(k).conj();
-            let m = c.norm();
-            *s = if m > w.floor {
-                c / (m * n as f32)
+        assert!(
+            a.len() == self.spec.len() && b.len() == self.spec.len(),
+            "spectra of {} and {} bins for a {n}-point correlator",
+            a.len(),
+            b.len()
+        );
+        let kept = w.min_bin.min(self.spec.len());
+        let (low, high) = self.spec.split_at_mut(kept);
+        low.iter_mut().for_each(|s| *s = Complex::new(0.0, 0.0));
+        for ((s, x), y) in high.iter_mut().zip(&a[kept..]).zip(&b[kept..]) {
+            let c = x * y.conj();
+            // |c| as √(re² + im²): libm's overflow-safe hypot costs more than the whole
+            // transform here, and a product of audio spectra is far from f32's range.
+            let m = c.norm_sqr().sqrt();
+            // (Branch-free, so the loop vectorises; a bin at or under the floor counts 0.)
+            let g = if m > w.floor {
+                1.0 / (m * n as f32)
             } else {
-                Complex::new(0.0, 0.0)
+                0.0
             };
+            *s = c * g;
         }
         // realfft wants exactly real DC and Nyquist bins.
         self.spec[0].im = 0.0;
@@ -146,7 +155,7 @@ impl ClipGcc {
             floor: CLIP_FLOOR,
         };
         Correlator::with_plan(self.ifft.clone())
-            .correlate(|k| sa[k], |k| sb[k], w, max_lag)
+            .correlate(sa, sb, w, max_lag)
             .collect()
     }
 }

@@ -2,8 +2,10 @@
 //! (issue 28): every feature kind of a few fixture clips (gcc-phat with and without per-mic
 //! levels, srp-phat, and the spectrogram kinds that share the STFT), their images under the
 //! layout's symmetries, the classical baselines' per-clip estimates and the baseline report
-//! tables. The hashes were recorded on the code before the move; a change to any of these
-//! numbers, however small, is a change of behaviour and fails here.
+//! tables. The hashes were recorded on the code before the move, and those of the PHAT kinds
+//! and the baselines once more when the PHAT weight became `1 / √(re² + im²)` times the bin
+//! (was `/ hypot`, a few ulps apart; issue 25); a change to any of these numbers, however
+//! small, is a change of behaviour and fails here.
 //!
 //! Two rigs: the fixture's square of four omnis (the oracle's front/back pairs, the square's
 //! 8 symmetries) and an asymmetric triangle of three cardioids (every pair a candidate).
@@ -217,13 +219,13 @@ fn doa_features_and_baselines_are_bit_identical_on_the_square_fixture() {
             &[
                 ("paper", 0x99ec_70e6_953a_aea8),
                 ("logmag-ipd", 0xd7a1_e2cc_ccbe_8a20),
-                ("gcc-phat", 0x5fb3_9708_3f40_909f),
-                ("gcc-phat+levels", 0x67a9_8b41_be0c_a0d5),
-                ("srp-phat", 0x3b05_fdca_041a_98f7),
-                ("srp-phat-40", 0x3956_0ba0_9e4f_4265),
+                ("gcc-phat", 0xbd11_6f2c_179f_9b01),
+                ("gcc-phat+levels", 0x8298_5696_eecc_724f),
+                ("srp-phat", 0x7fe0_18c8_3c28_d04b),
+                ("srp-phat-40", 0x6d70_a095_3b3e_bbd9),
             ],
-            0x1c8e_db6a_98bf_52fd,
-            0x2ce9_9fa6_8df9_7f40,
+            0xffca_559a_39ff_6ea7,
+            0xb38a_df0f_fbe2_2f3e,
         ),
     );
 }
@@ -237,13 +239,13 @@ fn doa_features_and_baselines_are_bit_identical_on_an_asymmetric_triangle() {
             &[
                 ("paper", 0xa7ea_ad53_5502_9b4c),
                 ("logmag-ipd", 0x5975_a237_aebd_cc9d),
-                ("gcc-phat", 0x05be_975f_5cad_7804),
-                ("gcc-phat+levels", 0x2bff_7abd_be78_d154),
-                ("srp-phat", 0x626e_db65_d156_3fbc),
-                ("srp-phat-40", 0x11f6_4f3d_60ac_f7f7),
+                ("gcc-phat", 0xa54e_5f3b_8466_beb0),
+                ("gcc-phat+levels", 0xf4ea_fadb_ae72_3398),
+                ("srp-phat", 0x138c_743e_ef48_6e30),
+                ("srp-phat-40", 0x0637_657f_de8f_788b),
             ],
-            0xf556_d0a9_1ec6_0529,
-            0xc6e2_7071_9902_d9c3,
+            0xed3c_0b53_aa45_8ee1,
+            0x5cad_be45_de88_4b0e,
         ),
     );
 }
