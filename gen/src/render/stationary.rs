@@ -16,6 +16,11 @@
 //!   ([`AmbientNoise::render_with`](crate::noise::AmbientNoise::render_with)), with the
 //!   diffuse-field coherence between mics that a reverberant field has.
 //!
+//! Every stationary source of a recording (room sources, fans, driving noise) goes through one
+//! [`Renderer::stationary`] call: each block's inverse transforms are done once per mic and
+//! pose, whatever the number of sources; the cost sheet charges each source's RIRs, dry signal
+//! and forward transforms to its factor and splits the shared inverses evenly.
+//!
 //! This replaces convolving a 2.5-s signal with 1.2-s random tails (≈ 9 FFTs of 2·10⁵ points
 //! per source and pose). Levels set expected powers (early + late, from the dry spectrum
 //! [`Density`] and the RIRs), not the realised power of one draw. While the robot drives,
