@@ -19,6 +19,8 @@ SEEDS=${SEEDS:-"1 2 3"}
 BUDGETS=${BUDGETS:-"1 4 16"}      # minutes of target person audio to train on (4 rooms)
 WISE=${WISE:-"0.75 0.5"}          # WiSE-FT averages of each fine-tuned run (0.75: finetune's default)
 PRETRAIN=${PRETRAIN:-both}        # pretraining noise: both (sneak's and the target's), target, sneak
+PRE_EPOCHS=${PRE_EPOCHS:-}        # pretraining epochs (empty: the recipe's); fine-tunes take the init's
+                                  # unless FT_FLAGS says otherwise (e.g. FT_FLAGS="--epochs 20")
 RECIPE=$root/train/configs/transfer.toml
 LAYOUT=$root/scenes/layouts/stretch4.toml
 HELD="tgt-04 tgt-05"
@@ -75,7 +77,7 @@ done
 for s in $SEEDS; do
   # 3. Pretrain (the recipe), evaluated zero-shot on the target and on sneak's held-out rooms.
   [ -f "$W/pre-$s/summary.json" ] || $T pretrain --config "$RECIPE" --data "$W/pre-data" \
-      --test-room $SYNTH_HELD --seed "$s" $q --out "$W/pre-$s"
+      --test-room $SYNTH_HELD --seed "$s" $q ${PRE_EPOCHS:+--epochs $PRE_EPOCHS} --out "$W/pre-$s"
   [ -f "$W/pre-$s/eval-target.json" ] || $T eval --run "$W/pre-$s" --data "$W/target" \
       --test-room $HELD --json "$W/pre-$s/eval-target.json" > /dev/null
   [ -f "$W/pre-$s/eval-synth.json" ] || $T eval --run "$W/pre-$s" --data "$W/sneak-data" \
