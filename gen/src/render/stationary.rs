@@ -540,25 +540,23 @@ impl Renderer {
         ws: &mut RirWorkspace,
     ) -> Result<Vec<(RirSet, Vec<LateField>)>> {
         let fs = FS_HZ as f64;
-        {
-            let mut per_pose = Vec::with_capacity(spans.len());
-            for (k, &(lo, hi)) in spans.iter().enumerate() {
-                let centre_s = ((lo + hi) as f64 / 2.0) / fs;
-                let pose = scene.robot_pose_at(centre_s);
-                let room = m.at.room(scene, pose);
-                let opts = self.rir_options(&room, (m.rir_seed)(k as u64));
-                let src = Source::omni(m.at.world(pose));
-                let mut set = RirSet {
-                    fs_hz: fs,
-                    rirs: Vec::new(),
-                };
-                let mut late = Vec::new();
-                let mics = sim_mics(scene, centre_s);
-                compute_early_rir_into(ws, &room, &src, &mics, &opts, &mut set, &mut late)?;
-                per_pose.push((set, late));
-            }
-            Ok(per_pose)
+        let mut per_pose = Vec::with_capacity(spans.len());
+        for (k, &(lo, hi)) in spans.iter().enumerate() {
+            let centre_s = ((lo + hi) as f64 / 2.0) / fs;
+            let pose = scene.robot_pose_at(centre_s);
+            let room = m.at.room(scene, pose);
+            let opts = self.rir_options(&room, (m.rir_seed)(k as u64));
+            let src = Source::omni(m.at.world(pose));
+            let mut set = RirSet {
+                fs_hz: fs,
+                rirs: Vec::new(),
+            };
+            let mut late = Vec::new();
+            let mics = sim_mics(scene, centre_s);
+            compute_early_rir_into(ws, &room, &src, &mics, &opts, &mut set, &mut late)?;
+            per_pose.push((set, late));
         }
+        Ok(per_pose)
     }
 }
 
