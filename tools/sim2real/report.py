@@ -34,8 +34,8 @@ def presence(rep, empty):
 
 def figures(rep):
     o = rep["overall"]
-    return {"mae": o["mae_deg"], "nf": o.get("near_far_acc"), "pe": presence(rep, True),
-            "pp": presence(rep, False)}
+    return {"mae": o["mae_deg"], "nf": o.get("near_far_acc"), "pa": o.get("presence_acc"),
+            "pe": presence(rep, True), "pp": presence(rep, False)}
 
 
 DEFAULT_ALPHA = "0.75"  # sneak-train finetune's finetune.wise_alpha
@@ -99,24 +99,25 @@ def main():
             reps = load(f"{w}/{f}")
             base[name] = {r["name"]: r["overall"]["mae_deg"] for r in reps}
     out = []
-    out.append("| run | target minutes | seeds | azimuth MAE | near/far | presence, empty clips | presence, person clips |")
-    out.append("|---|---|---|---|---|---|---|")
+    out.append("| run | target minutes | seeds | azimuth MAE | near/far | presence, all clips | presence, empty clips | presence, person clips |")
+    out.append("|---|---|---|---|---|---|---|---|")
     for (kind, b), r in sorted(rows.items(), key=lambda kv: (kv[0][1], kv[0][0])):
         out.append(f"| {kind} | {b:g} | {r['n']} | {fmt(r['mae'])} | {fmt(r['nf'], True)} | "
-                   f"{fmt(r['pe'], True)} | {fmt(r['pp'], True)} |")
+                   f"{fmt(r['pa'], True)} | {fmt(r['pe'], True)} | {fmt(r['pp'], True)} |")
     for name, v in base.get("target", {}).items():
         if v is not None:
-            out.append(f"| {name} | – | – | {v:.1f}° | – | – | – |")
+            out.append(f"| {name} | – | – | {v:.1f}° | – | – | – | – |")
     out.append("")
     out.append("sneak's own held-out rooms (synth-60 … synth-63):")
     out.append("")
-    out.append("| run | seeds | azimuth MAE | near/far | presence, empty clips | presence, person clips |")
-    out.append("|---|---|---|---|---|---|")
+    out.append("| run | seeds | azimuth MAE | near/far | presence, all clips | presence, empty clips | presence, person clips |")
+    out.append("|---|---|---|---|---|---|---|")
     for k, r in synth.items():
-        out.append(f"| {k} | {r['n']} | {fmt(r['mae'])} | {fmt(r['nf'], True)} | {fmt(r['pe'], True)} | {fmt(r['pp'], True)} |")
+        out.append(f"| {k} | {r['n']} | {fmt(r['mae'])} | {fmt(r['nf'], True)} | {fmt(r['pa'], True)} | "
+                   f"{fmt(r['pe'], True)} | {fmt(r['pp'], True)} |")
     for name, v in base.get("synth", {}).items():
         if v is not None:
-            out.append(f"| {name} | – | {v:.1f}° | – | – | – |")
+            out.append(f"| {name} | – | {v:.1f}° | – | – | – | – |")
     text = "\n".join(out)
     print(text)
     if a.md:

@@ -19,8 +19,8 @@ SEEDS=${SEEDS:-"1 2 3"}
 BUDGETS=${BUDGETS:-"1 4 16"}      # minutes of target person audio to train on (4 rooms)
 WISE=${WISE:-"0.75 0.5"}          # WiSE-FT averages of each fine-tuned run (0.75: finetune's default)
 PRETRAIN=${PRETRAIN:-both}        # pretraining noise: both (sneak's and the target's), target, sneak
-PRE_EPOCHS=${PRE_EPOCHS:-}        # pretraining epochs (empty: the recipe's); fine-tunes take the init's
-                                  # unless FT_FLAGS says otherwise (e.g. FT_FLAGS="--epochs 20")
+PRE_EPOCHS=${PRE_EPOCHS:-60}      # pretraining epochs (empty: the recipe's 20); fine-tunes take the
+                                  # init's up to finetune's 20 unless FT_FLAGS says otherwise
 RECIPE=$root/train/configs/transfer.toml
 LAYOUT=$root/scenes/layouts/stretch4.toml
 HELD="tgt-04 tgt-05"

@@ -430,6 +430,17 @@ pub fn evaluate(
     batch: usize,
     drop_last: bool,
 ) -> Result<EvalReport> {
+    Ok(evaluate_clips(run, data, batch, drop_last)?.0)
+}
+
+/// [`evaluate`], with the test clips and their predictions (same order): the rows of
+/// `crate::clip_predictions`.
+pub fn evaluate_clips(
+    run: &std::path::Path,
+    data: &crate::config::DataConfig,
+    batch: usize,
+    drop_last: bool,
+) -> Result<(EvalReport, Vec<Clip>, Vec<Prediction>)> {
     let device = crate::backend::device();
     let loaded = crate::run::load_run(run, &device)?;
     let mut dcfg = loaded.config.data.clone();
@@ -454,11 +465,9 @@ pub fn evaluate(
     let name = run
         .file_name()
         .map_or("run".into(), |s| s.to_string_lossy().to_string());
-    evaluate_net(
-        &name,
+    let (preds, l) = predict_set(
         &loaded.net.valid(),
-        set,
-        &dcfg.test_rooms,
+        set.clone(),
         &EvalOptions {
             batch,
             drop_last,
@@ -466,5 +475,9 @@ pub fn evaluate(
             loss: &loaded.config.loss,
             pos_weight: loaded.pos_weight,
         },
-    )
+    )?;
+    let clips = set.clips[..preds.len()].to_vec();
+    let mut r = EvalReport::from_predictions(&name, &dcfg.test_rooms, &clips, &preds);
+    r.loss = Some(l);
+    Ok((r, clips, preds))
 }

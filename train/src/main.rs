@@ -35,7 +35,7 @@ enum Cmd {
     /// Train from scratch on a dataset (holding out --test-room) or on streamed rooms (--generate).
     Pretrain(cmd::pretrain::Args),
     /// Continue training a run (--init) on other (e.g. recorded) data with its own settings (or
-    /// --config): half its lr and its epochs unless given, every second batch from its
+    /// --config): half its lr and its epochs (at most 20) unless given, every second batch from its
     /// pretraining data (--rehearsal), the init kept if it ends worse on the training clips.
     Finetune(cmd::finetune::Args),
     /// Leave-one-room-out cross-validation over all rooms (or --rooms); runs go to OUT/<room>/.

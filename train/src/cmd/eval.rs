@@ -1,7 +1,7 @@
 //! `sneak-train eval`: a run on a test room, the paper's per-bucket table as Markdown and JSON.
 
 use anyhow::{Context, Result};
-use sneak_train::eval;
+use sneak_train::{clip_predictions, eval};
 use std::path::PathBuf;
 
 /// Arguments of `sneak-train eval`.
@@ -22,6 +22,9 @@ pub struct Args {
     /// Also write the report as JSON.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
+    /// Also write each clip's labels and predictions (azimuth, P(far), P(present)) as CSV.
+    #[arg(long, value_name = "FILE")]
+    pub predictions: Option<PathBuf>,
     /// Batch size.
     #[arg(long, default_value_t = 16)]
     pub batch: usize,
@@ -38,6 +41,7 @@ pub fn run(a: Args) -> Result<()> {
         empty_dir,
         test_rooms,
         json,
+        predictions,
         batch,
         drop_last,
     } = a;
@@ -47,12 +51,15 @@ pub fn run(a: Args) -> Result<()> {
         test_rooms,
         ..Default::default()
     };
-    let r = eval::evaluate(&run, &d, batch, drop_last)?;
+    let (r, clips, preds) = eval::evaluate_clips(&run, &d, batch, drop_last)?;
     println!("{}", eval::table_markdown(std::slice::from_ref(&r)));
     println!("{}", r.to_markdown());
     if let Some(p) = json {
         std::fs::write(&p, serde_json::to_string_pretty(&r)?)
             .with_context(|| format!("writing {}", p.display()))?;
+    }
+    if let Some(p) = predictions {
+        clip_predictions::write_csv(&p, &clip_predictions::rows(&clips, &preds))?;
     }
     Ok(())
 }

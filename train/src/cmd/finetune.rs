@@ -1,5 +1,5 @@
 //! `sneak-train finetune`: continue training a run on other data. The fine-tuning defaults
-//! (the init run's lr × 0.5 and epochs, rehearsal, keep-better) are the library's ([`sneak_train::finetune`]).
+//! (the init run's lr × 0.5 and epochs up to 20, rehearsal, keep-better) are the library's ([`sneak_train::finetune`]).
 
 use super::train_args::{TrainArgs, print_summary};
 use anyhow::{Context, Result};

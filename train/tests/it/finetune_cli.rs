@@ -1,6 +1,6 @@
 //! `sneak-train finetune` without `--config` keeps the init run's own settings (data, loss),
 //! takes its data folder and held-out rooms from the flags, and applies the fine-tuning
-//! defaults (the init's lr × 0.5 and its epochs); with `--config` the file's settings are the
+//! defaults (the init's lr × 0.5 and its epochs, at most 20); with `--config` the file's settings are the
 //! base. On a target without `meta/layout.json` (as a recorded dataset) it takes the init run's
 //! rig, and at its defaults the fine-tuned model beats its init on the target's held-out room.
 //! `interpolate` between the init and the fine-tuned run gives each of them at its ends.
@@ -78,13 +78,18 @@ fn finetune_inherits_the_init_runs_settings_unless_given_a_config() {
     assert_eq!(f.data.subsample, 1);
     assert_eq!(f.data.test_rooms, vec!["room-b".to_string()]);
     assert!((f.optim.lr - 1e-3).abs() < 1e-12, "lr {}", f.optim.lr);
-    assert_eq!(f.optim.epochs, p.optim.epochs, "the init run's epochs");
+    assert_eq!(
+        f.optim.epochs,
+        p.optim.epochs.min(sneak_train::finetune::MAX_EPOCHS),
+        "the init run's epochs"
+    );
     assert_eq!(f.optim.batch_size, 4);
 
     // `interpolate` at its ends is each run (same report on the same clips), and refuses an
     // alpha outside [0, 1] naming it.
     let report = |run: &Path, name: &str| {
         let json = tmp.path().join(name);
+        let csv = tmp.path().join(format!("{name}.csv"));
         sneak_train(&[
             "eval",
             "--run",
@@ -95,10 +100,17 @@ fn finetune_inherits_the_init_runs_settings_unless_given_a_config() {
             "room-b",
             "--json",
             json.to_str().unwrap(),
+            "--predictions",
+            csv.to_str().unwrap(),
         ]);
         let mut v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
         v.as_object_mut().unwrap().remove("name");
+        // One predictions row per evaluated clip, each of the held-out room.
+        let rows = std::fs::read_to_string(csv).unwrap();
+        let rows: Vec<&str> = rows.lines().skip(1).collect();
+        assert_eq!(rows.len() as u64, v["overall"]["n"].as_u64().unwrap());
+        assert!(rows.iter().all(|r| r.contains("_room-b_")), "{rows:?}");
         v
     };
     for (alpha, end) in [("0", &pre), ("1", &ft)] {
