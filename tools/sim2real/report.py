@@ -38,12 +38,14 @@ def figures(rep):
             "pe": presence(rep, True), "pp": presence(rep, False)}
 
 
-DEFAULT_ALPHA = "0.75"  # sneak-train finetune's finetune.wise_alpha
+DEFAULT_ALPHA = "1"  # sneak-train finetune's finetune.wise_alpha (1: no average)
 
 
 def label(alpha):
     """The row name of a WiSE-FT average; at finetune's default alpha it is what finetune makes."""
-    return "fine-tuned (defaults)" if alpha == DEFAULT_ALPHA else f"WiSE-FT α {alpha}"
+    if alpha == DEFAULT_ALPHA:
+        return "fine-tuned (defaults)"
+    return "fine-tuned, α 1 (no average)" if alpha == "1" else f"WiSE-FT α {alpha}"
 
 
 def agg(vals):
@@ -81,13 +83,13 @@ def main():
 
     collect(("zero-shot", 0), [f"{w}/pre-{s}/eval-target.json" for s in a.seeds])
     for b in a.budgets:
-        collect(("fine-tuned, α 1", float(b)), [f"{w}/ft-{b}-{s}/eval.json" for s in a.seeds])
+        collect((label("1"), float(b)), [f"{w}/ft-{b}-{s}/eval.json" for s in a.seeds])
         collect(("scratch", float(b)), [f"{w}/scratch-{b}-{s}/eval.json" for s in a.seeds])
         for al in a.wise:
             collect((label(al), float(b)), [f"{w}/wise-{al}-{b}-{s}/eval.json" for s in a.seeds])
     synth = {}
     for key, paths in [("pretrained", [f"{w}/pre-{s}/eval-synth.json" for s in a.seeds])] + [
-            (f"fine-tuned, α 1, {b} min", [f"{w}/ft-{b}-{s}/eval-synth.json" for s in a.seeds]) for b in a.budgets] + [
+            (f"{label('1')}, {b} min", [f"{w}/ft-{b}-{s}/eval-synth.json" for s in a.seeds]) for b in a.budgets] + [
             (f"{label(al)}, {b} min", [f"{w}/wise-{al}-{b}-{s}/eval-synth.json" for s in a.seeds])
             for al in a.wise for b in a.budgets]:
         got = [figures(load(x)) for x in paths if os.path.exists(x)]
@@ -125,7 +127,7 @@ def main():
             f.write(text + "\n")
     if a.png:
         fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
-        tuned = label(DEFAULT_ALPHA) if DEFAULT_ALPHA in a.wise else "fine-tuned, α 1"
+        tuned = label(DEFAULT_ALPHA) if DEFAULT_ALPHA in a.wise + ["1"] else label("1")
         for kind, colour in ((tuned, "tab:blue"), ("scratch", "tab:orange")):
             pts = sorted((b, r["mae"]) for (k, b), r in rows.items() if k == kind)
             if ("zero-shot", 0) in rows and kind == tuned:

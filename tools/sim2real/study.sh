@@ -17,7 +17,7 @@ G=${G:-${CARGO_TARGET_DIR:-$root/target}/release/sneak-gen}
 PY=${PY:-$root/tools/target-domain/.venv/bin/python}
 SEEDS=${SEEDS:-"1 2 3"}
 BUDGETS=${BUDGETS:-"1 4 16"}      # minutes of target person audio to train on (4 rooms)
-WISE=${WISE:-"0.75 0.5"}          # WiSE-FT averages of each fine-tuned run (0.75: finetune's default)
+WISE=${WISE:-"0.75 0.5"}          # WiSE-FT averages of each fine-tuned run (finetune's default: none, α 1)
 PRETRAIN=${PRETRAIN:-both}        # pretraining noise: both (sneak's and the target's), target, sneak
 PRE_EPOCHS=${PRE_EPOCHS:-60}      # pretraining epochs (empty: the recipe's 20); fine-tunes take the
                                   # init's up to finetune's 20 unless FT_FLAGS says otherwise

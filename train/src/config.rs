@@ -248,8 +248,9 @@ pub struct FinetuneConfig {
     pub keep_better: bool,
     /// WiSE-FT: the final weights are `(1 − α)·init + α·fine-tuned` (Wortsman et al., CVPR
     /// 2022; [`crate::model::interpolate`]), applied before the keep-better check. 1: the
-    /// fine-tuned weights as they are. 0.75 by default: the sim-to-real study's best direction
-    /// at every budget, for 0.8–3 points of near/far (docs/sim2real.md).
+    /// fine-tuned weights as they are, the default: after the study's 60-epoch pretraining an
+    /// average (0.75, 0.5) gained no direction at any budget and cost 1–3 points of near/far
+    /// (docs/sim2real.md; after a 20-epoch one 0.75 had gained 0.2–0.6°).
     pub wise_alpha: f64,
 }
 
@@ -263,7 +264,7 @@ impl Default for FinetuneConfig {
             rehearsal_noise_w: 0.0,
             rehearsal_angle_only: false,
             keep_better: true,
-            wise_alpha: 0.75,
+            wise_alpha: 1.0,
         }
     }
 }

@@ -33,7 +33,7 @@ pub struct Args {
     #[arg(long)]
     pub keep_last: bool,
     /// WiSE-FT: end with (1 - A)·init + A·fine-tuned weights, in [0, 1] (1: the fine-tuned
-    /// weights as they are) [default: 0.75].
+    /// weights as they are) [default: 1].
     #[arg(long, value_name = "A")]
     pub wise_alpha: Option<f64>,
     #[command(flatten)]
