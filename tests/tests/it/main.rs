@@ -18,6 +18,7 @@ mod layout_symmetries;
 mod module_graph;
 mod realism;
 mod seed_scheme;
+mod shipped_configs;
 mod streaming;
 mod train_on_generated;
 mod transfer;
