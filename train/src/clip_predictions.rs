@@ -5,6 +5,7 @@
 use crate::data::Clip;
 use crate::error::{Error, Result};
 use crate::eval::Prediction;
+use crate::predict::sigmoid;
 use serde::Serialize;
 use std::path::Path;
 
@@ -27,10 +28,6 @@ pub struct ClipPrediction {
     pub far_prob: Option<f64>,
     /// P(person present) (sigmoid of the presence logit); empty without that head.
     pub presence_prob: Option<f64>,
-}
-
-fn sigmoid(x: f32) -> f64 {
-    1.0 / (1.0 + (-(x as f64)).exp())
 }
 
 /// The rows of `clips` and their `preds` (same order and length).

@@ -415,11 +415,22 @@ pub fn evaluate_net(
     test_rooms: &[String],
     o: &EvalOptions,
 ) -> Result<EvalReport> {
+    Ok(report_and_predictions(name, net, &set, test_rooms, o)?.0)
+}
+
+/// [`evaluate_net`]'s report and the predictions it is made of (in set order).
+fn report_and_predictions(
+    name: &str,
+    net: &Net,
+    set: &Arc<ClipSet>,
+    test_rooms: &[String],
+    o: &EvalOptions,
+) -> Result<(EvalReport, Vec<Prediction>)> {
     let (preds, l) = predict_set(net, set.clone(), o)?;
     let clips = &set.clips[..preds.len()];
     let mut r = EvalReport::from_predictions(name, test_rooms, clips, &preds);
     r.loss = Some(l);
-    Ok(r)
+    Ok((r, preds))
 }
 
 /// Evaluates a saved run on `data` (its `data_dir` and `test_rooms`): rebuilds the network from
@@ -465,9 +476,11 @@ pub fn evaluate_clips(
     let name = run
         .file_name()
         .map_or("run".into(), |s| s.to_string_lossy().to_string());
-    let (preds, l) = predict_set(
+    let (r, preds) = report_and_predictions(
+        &name,
         &loaded.net.valid(),
-        set.clone(),
+        &set,
+        &dcfg.test_rooms,
         &EvalOptions {
             batch,
             drop_last,
@@ -477,7 +490,5 @@ pub fn evaluate_clips(
         },
     )?;
     let clips = set.clips[..preds.len()].to_vec();
-    let mut r = EvalReport::from_predictions(&name, &dcfg.test_rooms, &clips, &preds);
-    r.loss = Some(l);
     Ok((r, clips, preds))
 }

@@ -60,7 +60,8 @@ pub struct PredictResult {
     pub windows_per_s: f64,
 }
 
-fn sigmoid(x: f32) -> f64 {
+/// The logistic function of a head's logit, as a probability.
+pub(crate) fn sigmoid(x: f32) -> f64 {
     1.0 / (1.0 + (-(x as f64)).exp())
 }
 
