@@ -5,7 +5,7 @@
 
 use crate::dataset::RobotState;
 use crate::error::{GenError, Result};
-use crate::noise::{AmbientConfig, EgoConfig, PointSourcesConfig, PoweredConfig};
+use crate::noise::{AmbientConfig, EgoConfig, PointSourcesConfig, PoweredConfig, RoomEventsConfig};
 use crate::placement::PlacementConfig;
 use crate::range::Span;
 use serde::{Deserialize, Serialize};
@@ -188,6 +188,9 @@ pub struct NoiseConfig {
     pub powered: PoweredConfig,
     /// Directional room noise sources (synthesised; a recorded `noise_dir` replaces them).
     pub sources: PointSourcesConfig,
+    /// Transient room events that are not footsteps (doors, chairs, keyboards, knocks), per
+    /// recording, in empty and person recordings alike; heard with recorded noise too.
+    pub events: RoomEventsConfig,
 }
 
 /// One range per walking style (a style left out of a config file keeps its default).
@@ -252,6 +255,7 @@ impl Default for NoiseConfig {
             ego: EgoConfig::default(),
             powered: PoweredConfig::default(),
             sources: PointSourcesConfig::default(),
+            events: RoomEventsConfig::default(),
         }
     }
 }
@@ -445,6 +449,7 @@ impl GenConfig {
         self.noise.ego.validate("noise.ego")?;
         self.noise.powered.validate("noise.powered")?;
         self.noise.sources.validate("noise.sources")?;
+        self.noise.events.validate("noise.events")?;
         Ok(())
     }
 }

@@ -44,6 +44,10 @@ pub const FAN_SIGNAL: Tag = Tag::new("gen/fan-signal");
 pub const FAN_RIR: Tag = Tag::new("gen/fan-rir");
 /// The RIR of the driving robot's self-noise over block `k`. Path `[rec, k]`.
 pub const EGO_RIR: Tag = Tag::new("gen/ego-rir");
+/// A recording's room events (arrivals, kinds, places, levels, sounds). Path `[rec]`.
+pub const ROOM_EVENTS: Tag = Tag::new("gen/room-events");
+/// The RIR of room event `j` of a recording. Path `[rec, j]`.
+pub const EVENT_RIR: Tag = Tag::new("gen/event-rir");
 
 /// Every tag of this crate (checked for clashes across the workspace).
 pub const TAGS: &[Tag] = &[
@@ -62,4 +66,6 @@ pub const TAGS: &[Tag] = &[
     FAN_SIGNAL,
     FAN_RIR,
     EGO_RIR,
+    ROOM_EVENTS,
+    EVENT_RIR,
 ];

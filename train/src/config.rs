@@ -88,11 +88,18 @@ pub struct FeatureConfig {
     pub segments: usize,
     /// Lowest frequency in the `gcc-phat` cross-spectra (Hz, 300): below it room noise rules.
     pub gcc_min_hz: f64,
+    /// `gcc-phat` / `srp-phat`: weight each bin of each frame by the share of its power above the
+    /// clip's steady floor before correlating (`sneak-doa`'s `gcc::transient_shares`).
+    pub gcc_transient_mask: bool,
     /// Azimuth bins of `srp-phat` over 360° (72: 5°; a multiple of 8).
     pub azimuths: usize,
     /// `gcc-phat` only: log-spaced bands of per-mic transient levels appended after the pairs
     /// (`sneak-doa`'s `levels.rs`: the level cue of directional mics; 0 = none).
     pub mic_level_bands: usize,
+    /// `gcc-phat` only: append the pooled correlations' best response per elevation, 0° to
+    /// −80° (`sneak-doa`'s `elevation.rs`: how far below the mics a floor sound is, a distance
+    /// cue from the rig's geometry).
+    pub elevation_profile: bool,
 }
 
 impl Default for FeatureConfig {
@@ -101,8 +108,10 @@ impl Default for FeatureConfig {
             kind: FeatureKind::Paper,
             segments: 8,
             gcc_min_hz: 300.0,
+            gcc_transient_mask: false,
             azimuths: 72,
             mic_level_bands: 0,
+            elevation_profile: false,
         }
     }
 }

@@ -15,6 +15,7 @@ use crate::features::{self, FeatureKind, FeatureShape, Stft};
 use crate::gcc::{GccSegments, PairGeometry};
 use crate::layout::Layout;
 use crate::levels::MicLevels;
+use sneak_doa::elevation::ElevationProfile;
 use crate::model::ModelConfig;
 use crate::srp::SrpMap;
 use crate::symmetry::{Symmetry, find_symmetries};
@@ -101,6 +102,7 @@ impl Featurizer {
         }
         let mut geometry = PairGeometry::from_layout(l, fs, SPEED_OF_SOUND_M_S);
         geometry.min_bin = (cfg.gcc_min_hz / fs * crate::features::N_FFT as f64).ceil() as usize;
+        geometry.transient_mask = cfg.gcc_transient_mask;
         if kind == FeatureKind::SrpPhat {
             if !(8..=720).contains(&cfg.azimuths) || !cfg.azimuths.is_multiple_of(8) {
                 return Err(Error::invalid(
@@ -113,6 +115,7 @@ impl Featurizer {
                 geometry,
                 segments: cfg.segments,
                 levels: None,
+                elevation: None,
             };
             return Ok(Featurizer::Srp(SrpMap::new(
                 gcc,
@@ -129,10 +132,14 @@ impl Featurizer {
                 fs,
             )
         });
+        let elevation = cfg
+            .elevation_profile
+            .then(|| ElevationProfile::new(l, &geometry, fs, SPEED_OF_SOUND_M_S));
         Ok(Featurizer::Gcc(GccSegments {
             geometry,
             segments: cfg.segments,
             levels,
+            elevation,
         }))
     }
 
@@ -378,6 +385,45 @@ mod tests {
         // The level rows carry something (mic 3 is the loudest in the burst).
         let row = s.bins * s.frames;
         assert!(base[9 * row..].iter().any(|v| *v > 0.1));
+        for sym in find_symmetries(&l) {
+            let direct = f.compute(&sym.permute(&x), &mut stft);
+            let moved = f.permute(&base, &sym);
+            let err = max_abs_diff(&direct, &moved);
+            assert!(err < 1e-3, "{sym:?}: {err}");
+        }
+    }
+
+    /// The elevation profile is one more row, filled in its first 33 lags, and a symmetry of
+    /// the layout leaves it unchanged (it is a maximum over every azimuth).
+    #[test]
+    fn gcc_with_an_elevation_profile_has_one_more_row_that_symmetries_keep() {
+        let l = Layout::square4(0.12, 0.95);
+        let c = FeatureConfig {
+            mic_level_bands: 12,
+            elevation_profile: true,
+            ..cfg(FeatureKind::GccPhat)
+        };
+        let f = Featurizer::new(&c, 4, Some(&l)).unwrap();
+        let s = f.shape();
+        assert_eq!((s.mics, s.bins, s.frames), (6 + 4 + 1, 93, 8));
+        let x: Vec<Vec<f32>> = (0..4)
+            .map(|m| {
+                (0..CLIP_SAMPLES)
+                    .map(|n| {
+                        let burst = if (20_000..21_000).contains(&(n + 3 * m)) { 1.0 } else { 0.1 };
+                        burst * ((((n + 3 * m) * 7919 % 997) as f32 / 997.0) - 0.5)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut stft = Stft::new();
+        let base = f.compute(&x, &mut stft);
+        let row = s.bins * s.frames;
+        let profile = &base[10 * row..];
+        let n_el = sneak_doa::elevation::PROFILE_ELEVATIONS_DEG.len();
+        assert!(profile[..n_el * s.frames].iter().all(|v| v.is_finite() && v.abs() <= 1.0 + 1e-4));
+        assert!(profile[..n_el * s.frames].iter().any(|v| *v > 0.1));
+        assert!(profile[n_el * s.frames..].iter().all(|v| *v == 0.0));
         for sym in find_symmetries(&l) {
             let direct = f.compute(&sym.permute(&x), &mut stft);
             let moved = f.permute(&base, &sym);

@@ -17,6 +17,7 @@
 //! flips), so augmented features never need recomputing.
 
 use crate::Layout;
+use crate::elevation::ElevationProfile;
 use crate::levels::MicLevels;
 use crate::pairs::{all_pairs, lag_bound, max_distance};
 use crate::phat::{Correlator, Weighting};
@@ -43,6 +44,10 @@ pub struct PairGeometry {
     pub max_lag: usize,
     /// Bins below this one are left out of the cross-spectrum (0: all; [`Weighting::min_bin`]).
     pub min_bin: usize,
+    /// Weight each bin of each frame by its transient share `max(P − κN, 0)/P` before the
+    /// inverse transform ([`transient_shares`]), so that the steady noise in the bins of a
+    /// footstep's frames (a fan, an HVAC diffuser: PHAT gives them a full vote) counts little.
+    pub transient_mask: bool,
 }
 
 impl PairGeometry {
@@ -56,6 +61,7 @@ impl PairGeometry {
             pairs: all_pairs(m),
             max_lag,
             min_bin: 0,
+            transient_mask: false,
         }
     }
 
@@ -110,14 +116,24 @@ impl PairGeometry {
                 v
             })
             .collect();
+        let shares = self.transient_mask.then(|| transient_shares(&frames, t));
         for (p, &(i, j)) in self.pairs.iter().enumerate() {
             let (si, sj) = (&frames[i], &frames[j]);
             let base = p * lags * t;
             for f in 0..t {
                 let bins = f * N_BINS..(f + 1) * N_BINS;
-                let g = corr.correlate(&si[bins.clone()], &sj[bins], w, self.max_lag);
-                for (q, v) in g.enumerate() {
-                    out[base + q * t + f] = v;
+                let (a, b) = (&si[bins.clone()], &sj[bins.clone()]);
+                let put = |out: &mut [f32], g: &mut dyn Iterator<Item = f32>| {
+                    for (q, v) in g.enumerate() {
+                        out[base + q * t + f] = v;
+                    }
+                };
+                match &shares {
+                    Some(m) => put(
+                        &mut out,
+                        &mut corr.correlate_weighted(a, b, w, &m[bins], self.max_lag),
+                    ),
+                    None => put(&mut out, &mut corr.correlate(a, b, w, self.max_lag)),
                 }
             }
         }
@@ -158,6 +174,33 @@ impl PairGeometry {
     }
 }
 
+/// Per frame and bin (`frames` laid out `[frame][bin]`, `t` frames), the share of the bin's
+/// power summed over mics `P_k(t)` that stands above the steady floor:
+/// `max(P_k(t) − κ N_k, 0) / P_k(t)` with `N_k = median_t P_k(t)` and κ =
+/// [`crate::levels::FLOOR_MARGIN`] (the transient test of the level rows). 0 where `P` is 0.
+pub fn transient_shares(frames: &[Vec<Complex<f32>>], t: usize) -> Vec<f32> {
+    let mut power = vec![0.0f32; t * N_BINS];
+    for ch in frames {
+        for (p, x) in power.iter_mut().zip(ch) {
+            *p += x.norm_sqr();
+        }
+    }
+    let mut column = vec![0.0f32; t];
+    let mut shares = vec![0.0f32; t * N_BINS];
+    for k in 0..N_BINS {
+        for (f, c) in column.iter_mut().enumerate() {
+            *c = power[f * N_BINS + k];
+        }
+        column.sort_by(f32::total_cmp);
+        let floor = crate::levels::FLOOR_MARGIN as f32 * column.get(t / 2).copied().unwrap_or(0.0);
+        for f in 0..t {
+            let p = power[f * N_BINS + k];
+            shares[f * N_BINS + k] = if p > 0.0 { (p - floor).max(0.0) / p } else { 0.0 };
+        }
+    }
+    shares
+}
+
 /// Clip-level GCC-PHAT for learning: the per-frame maps of [`PairGeometry::compute`] pooled
 /// into `segments` equal runs of frames, each a weighted mean `Σ_t w_t g(τ, t) / Σ_t w_t` with
 /// `w_t = max(E_t − median E, 0) + 10⁻³ median E`, `E_t` the frame's energy summed over mics
@@ -175,12 +218,18 @@ pub struct GccSegments {
     /// Per-mic transient band levels appended as one row per mic after the pairs
     /// (`features.mic_level_bands`; bands fill the first lags of the row, the rest are 0).
     pub levels: Option<MicLevels>,
+    /// The elevation profile appended as one row after the levels (`features.elevation_profile`;
+    /// its elevations fill the first lags of the row, the rest are 0).
+    pub elevation: Option<ElevationProfile>,
 }
 
 impl GccSegments {
-    /// Rows of the map: pairs, then one per mic with levels.
+    /// Rows of the map: pairs, then one per mic with levels, then one with the elevation
+    /// profile.
     pub fn rows(&self) -> usize {
-        self.geometry.pairs.len() + self.levels.as_ref().map_or(0, |l| l.mics)
+        self.geometry.pairs.len()
+            + self.levels.as_ref().map_or(0, |l| l.mics)
+            + usize::from(self.elevation.is_some())
     }
 
     /// Floats per clip.
@@ -193,9 +242,16 @@ impl GccSegments {
     pub fn permute(&self, feat: &[f32], sym: &Symmetry) -> Vec<f32> {
         let split = self.geometry.pairs.len() * self.geometry.lags() * self.segments;
         let mut out = self.geometry.permute(&feat[..split], self.segments, sym);
+        let level_end = split
+            + self
+                .levels
+                .as_ref()
+                .map_or(0, |l| l.mics * self.geometry.lags() * self.segments);
         if let Some(l) = &self.levels {
-            out.extend(l.permute(&feat[split..], sym));
+            out.extend(l.permute(&feat[split..level_end], sym));
         }
+        // The profile is a maximum over every azimuth: a symmetry leaves it as it is.
+        out.extend_from_slice(&feat[level_end..]);
         out
     }
 
@@ -256,6 +312,12 @@ impl GccSegments {
                 }
             }
         }
+        if let Some(e) = &self.elevation {
+            let q = e.compute(&out, lags, s);
+            let base = (self.rows() - 1) * lags * s;
+            let n = e.elevations().min(lags) * s;
+            out[base..base + n].copy_from_slice(&q[..n]);
+        }
         out
     }
 }
@@ -266,6 +328,29 @@ mod tests {
     use crate::SPEED_OF_SOUND_M_S;
     use crate::symmetry::find_symmetries;
     use crate::test_signals::*;
+
+    /// Steady bins carry no transient share, a burst over them nearly all of it; a bin that
+    /// never sounds carries none.
+    #[test]
+    fn transient_shares_keep_the_burst_and_drop_the_floor() {
+        let t = 40;
+        let mut ch = vec![Complex::new(0.0f32, 0.0); t * N_BINS];
+        for f in 0..t {
+            for k in 1..N_BINS {
+                // A steady floor of unit power in every bin but the last, with a small ripple.
+                let a = if k + 1 == N_BINS { 0.0 } else { 1.0 + 0.01 * (f % 3) as f32 };
+                ch[f * N_BINS + k] = Complex::new(a, 0.0);
+            }
+        }
+        ch[17 * N_BINS + 60] = Complex::new(10.0, 0.0); // a burst 20 dB over the floor
+        let m = transient_shares(&[ch.clone(), ch], t);
+        assert!(m[17 * N_BINS + 60] > 0.9, "{}", m[17 * N_BINS + 60]);
+        let rest_max = (0..t * N_BINS)
+            .filter(|&i| i != 17 * N_BINS + 60)
+            .map(|i| m[i])
+            .fold(0.0f32, f32::max);
+        assert_eq!(rest_max, 0.0);
+    }
 
     /// x delayed by d samples (d ≥ 0).
     fn delayed(x: &[f32], d: usize) -> Vec<f32> {

@@ -12,6 +12,8 @@
 //! * [`steer`]: SRP-PHAT steering of pair correlations to far-field directions;
 //!   [`srp`]: the steered maps for learning ([`srp::SrpMap`]);
 //! * [`levels`]: per-mic transient band levels ([`levels::MicLevels`]);
+//! * [`elevation`]: the pooled GCC-PHAT's best response per elevation, a distance cue for floor
+//!   sources ([`elevation::ElevationProfile`]);
 //! * [`symmetry`]: the layout's symmetry group ([`symmetry::find_symmetries`]);
 //! * [`estimate`]: the classical baselines' per-clip azimuths (constant front and GCC-PHAT of
 //!   the oracle pair, SRP-PHAT over all pairs).
@@ -30,6 +32,7 @@
 #![deny(missing_docs)]
 
 pub mod angle;
+pub mod elevation;
 pub mod estimate;
 pub mod gcc;
 pub mod levels;

@@ -44,6 +44,8 @@ pub struct Correlator {
     spec: Vec<Complex<f32>>,
     time: Vec<f32>,
     scratch: Vec<Complex<f32>>,
+    /// A weight of 1 per bin: [`Correlator::correlate`]'s weights.
+    ones: Vec<f32>,
 }
 
 impl Correlator {
@@ -59,6 +61,7 @@ impl Correlator {
             spec: ifft.make_input_vec(),
             time: ifft.make_output_vec(),
             scratch: ifft.make_scratch_vec(),
+            ones: vec![1.0; ifft.len() / 2 + 1],
             ifft,
         }
     }
@@ -72,24 +75,52 @@ impl Correlator {
         w: Weighting,
         max_lag: usize,
     ) -> impl Iterator<Item = f32> + '_ {
+        let ones = std::mem::take(&mut self.ones);
+        self.whiten(a, b, w, &ones);
+        self.ones = ones;
+        self.lags(max_lag)
+    }
+
+    /// [`Correlator::correlate`] with bin k's whitened cross-spectrum scaled by `bin_weights[k]`
+    /// (e.g. the share of the bin's power that is a transient's; bins 0 … N/2).
+    pub fn correlate_weighted(
+        &mut self,
+        a: &[Complex<f32>],
+        b: &[Complex<f32>],
+        w: Weighting,
+        bin_weights: &[f32],
+        max_lag: usize,
+    ) -> impl Iterator<Item = f32> + '_ {
+        self.whiten(a, b, w, bin_weights);
+        self.lags(max_lag)
+    }
+
+    /// Fills `spec` with the weighted, whitened cross-spectrum of `a` and `b`.
+    fn whiten(&mut self, a: &[Complex<f32>], b: &[Complex<f32>], w: Weighting, bin_weights: &[f32]) {
         let n = self.n;
         assert!(
-            a.len() == self.spec.len() && b.len() == self.spec.len(),
-            "spectra of {} and {} bins for a {n}-point correlator",
+            a.len() == self.spec.len() && b.len() == self.spec.len() && bin_weights.len() == a.len(),
+            "spectra of {} and {} bins and {} weights for a {n}-point correlator",
             a.len(),
-            b.len()
+            b.len(),
+            bin_weights.len()
         );
         let kept = w.min_bin.min(self.spec.len());
         let (low, high) = self.spec.split_at_mut(kept);
         low.iter_mut().for_each(|s| *s = Complex::new(0.0, 0.0));
-        for ((s, x), y) in high.iter_mut().zip(&a[kept..]).zip(&b[kept..]) {
+        for (((s, x), y), bw) in high
+            .iter_mut()
+            .zip(&a[kept..])
+            .zip(&b[kept..])
+            .zip(&bin_weights[kept..])
+        {
             let c = x * y.conj();
             // |c| as √(re² + im²): libm's overflow-safe hypot costs more than the whole
             // transform here, and a product of audio spectra is far from f32's range.
             let m = c.norm_sqr().sqrt();
             // (Branch-free, so the loop vectorises; a bin at or under the floor counts 0.)
             let g = if m > w.floor {
-                1.0 / (m * n as f32)
+                bw / (m * n as f32)
             } else {
                 0.0
             };
@@ -104,6 +135,11 @@ impl Correlator {
         let _ = self
             .ifft
             .process_with_scratch(&mut self.spec, &mut self.time, &mut self.scratch);
+    }
+
+    /// The transform's lags −L … L.
+    fn lags(&self, max_lag: usize) -> impl Iterator<Item = f32> + '_ {
+        let n = self.n;
         let l = max_lag as isize;
         let time = &self.time;
         (-l..=l).map(move |tau| time[tau.rem_euclid(n as isize) as usize])

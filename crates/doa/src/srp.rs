@@ -143,6 +143,7 @@ mod tests {
             geometry: PairGeometry::from_layout(l, 44_100.0, SPEED_OF_SOUND_M_S),
             segments: 2,
             levels: None,
+            elevation: None,
         };
         SrpMap::new(g, l, 72, SPEED_OF_SOUND_M_S)
     }

@@ -83,6 +83,10 @@ pub struct RecordingInfo {
     /// diffuse field).
     #[serde(default)]
     pub room_sources: Vec<String>,
+    /// The room events heard in it: `Kind@onset[x,y,z]:level` (s, m, dB re the room noise over
+    /// the event's duration); left out of the file when there are none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub room_events: Vec<String>,
     /// The room's Sabine reverberation time per octave band (s; 125 Hz … 8 kHz, sim's
     /// `OCTAVE_BANDS_HZ`), with the robot at its start pose: for studies by T60.
     #[serde(default)]

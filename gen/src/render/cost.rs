@@ -29,6 +29,8 @@ pub enum Factor {
     RoomSources,
     /// The switched-on robot's fans and electronics, radiated from the body.
     Fans,
+    /// Transient room events (doors, chairs, keyboards, knocks): sounds, RIRs, convolution.
+    RoomEvents,
     /// The driving noise while the robot drives (or a recorded self-noise segment).
     Driving,
     /// Summing, mic self-noise, gains and rounding to the recorder's resolution.
@@ -41,7 +43,7 @@ pub enum Factor {
 
 impl Factor {
     /// Every factor, in the order of a recording's render.
-    pub const ALL: [Factor; 13] = [
+    pub const ALL: [Factor; 14] = [
         Factor::Room,
         Factor::Placement,
         Factor::StepSound,
@@ -51,6 +53,7 @@ impl Factor {
         Factor::DiffuseNoise,
         Factor::RoomSources,
         Factor::Fans,
+        Factor::RoomEvents,
         Factor::Driving,
         Factor::Mixing,
         Factor::Labels,
@@ -69,6 +72,7 @@ impl Factor {
             Factor::DiffuseNoise => "diffuse room noise",
             Factor::RoomSources => "directional room sources",
             Factor::Fans => "robot fans, electronics",
+            Factor::RoomEvents => "room events (doors, chairs, keys, knocks)",
             Factor::Driving => "driving noise",
             Factor::Mixing => "mixing, self-noise, rounding",
             Factor::Labels => "labels, track",

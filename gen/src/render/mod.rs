@@ -19,6 +19,7 @@
 //! per room; walks follow the config's waypoint rule.
 
 pub mod cost;
+mod events;
 mod mount;
 mod noise_mix;
 mod person;
@@ -290,10 +291,12 @@ impl Renderer {
             ..RecordingInfo::default()
         };
         // `place` gives a walk to person recordings only; `person` is silent for other kinds.
-        let person_audio = match person.as_ref() {
+        let mut person_audio = match person.as_ref() {
             Some(walk) => self.person(ctx, rec, &scene, walk, &mut info, &mut rng, costs)?,
             None => vec![vec![0.0f32; frames]; n_mics],
         };
+        // Doors, chairs, keys, knocks: in every kind of recording, from their own stream.
+        self.add_room_events(rec, &scene, &mut person_audio, &mut info, costs)?;
 
         // --- room noise, the robot's own noise -------------------------------------------
         let (mix, has_sensor) = self.noise(ctx, rec, &scene, frames, &mut info, &mut rng, costs)?;

@@ -1,0 +1,146 @@
+//! The elevation profile of the pooled GCC-PHAT: a distance cue for sounds on the floor.
+//!
+//! A footstep sounds at the floor; mics h ≈ 0.95 m up hear it from the elevation
+//! `e = −atan(h / r)` at horizontal distance r (0.5 m: −62°, 1.7 m: −29°, 3 m: −18°). For a
+//! horizontal array every pair's delay scales with cos e, so how far below the horizon the
+//! correlations' peaks fit best is a cue to distance that comes from the rig's geometry, not
+//! from the room's reverberation or from anyone's level convention. The profile is, per time
+//! segment s and elevation e of [`PROFILE_ELEVATIONS_DEG`], the best steered response over
+//! azimuth,
+//!
+//! `Q(e, s) = max_a (1/P) Σ_pairs g_ij(τ_ij(e, a), s)`
+//!
+//! on a 1° azimuth grid ([`crate::srp`]'s steering of [`crate::gcc::GccSegments`]' pooled maps;
+//! linear interpolation between lags). A layout symmetry (a rotation or reflection about the
+//! vertical axis, multiples of 1°) maps the azimuth grid onto itself and leaves `Q` unchanged.
+
+use crate::Layout;
+use crate::gcc::PairGeometry;
+use crate::pairs::direction;
+use crate::steer::Steering;
+use std::f64::consts::TAU;
+
+/// Elevations of the profile (deg above the mic plane): the horizon down to 80° below it in
+/// 2.5° steps, i.e. floor distances from ∞ to 0.18 h. At −50° a 5° step moves the 0.34-m
+/// diagonal pair's lag by 3 samples, more than a PHAT peak is wide: hence the finer grid.
+pub const PROFILE_ELEVATIONS_DEG: [f64; 33] = {
+    let mut e = [0.0; 33];
+    let mut i = 0;
+    while i < 33 {
+        e[i] = -2.5 * i as f64;
+        i += 1;
+    }
+    e
+};
+
+/// Azimuths searched per elevation: 1° over 360°.
+pub const PROFILE_AZIMUTHS: usize = 360;
+
+/// The steering of a layout's pairs to the profile's grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ElevationProfile {
+    steering: Steering,
+}
+
+impl ElevationProfile {
+    /// The profile of the pairs of `geometry` (from `layout`) at `fs_hz` and `c_m_s`.
+    pub fn new(layout: &Layout, geometry: &PairGeometry, fs_hz: f64, c_m_s: f64) -> Self {
+        let cells = PROFILE_ELEVATIONS_DEG.iter().flat_map(|el| {
+            let el = el.to_radians();
+            (0..PROFILE_AZIMUTHS)
+                .map(move |k| direction(k as f64 * TAU / PROFILE_AZIMUTHS as f64, el))
+        });
+        let lags = vec![geometry.max_lag; geometry.pairs.len()];
+        let steering = Steering::new(layout, &geometry.pairs, lags, cells, fs_hz, c_m_s);
+        ElevationProfile { steering }
+    }
+
+    /// Values per segment: one per elevation.
+    pub fn elevations(&self) -> usize {
+        PROFILE_ELEVATIONS_DEG.len()
+    }
+
+    /// `Q(e, s)` from the pooled GCC-PHAT `pooled` (`[pair][lag][segment]`, `lags` lags per
+    /// pair, `segments` segments): `[elevation][segment]`.
+    pub fn compute(&self, pooled: &[f32], lags: usize, segments: usize) -> Vec<f32> {
+        let np = self.steering.pairs().max(1) as f64;
+        let mut out = vec![f32::NEG_INFINITY; self.elevations() * segments];
+        for e in 0..self.elevations() {
+            for a in 0..PROFILE_AZIMUTHS {
+                let cell = e * PROFILE_AZIMUTHS + a;
+                for seg in 0..segments {
+                    let v = self
+                        .steering
+                        .power(cell, |p, q| pooled[(p * lags + q) * segments + seg]);
+                    let o = &mut out[e * segments + seg];
+                    *o = o.max((v / np) as f32);
+                }
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::SPEED_OF_SOUND_M_S;
+    use crate::gcc::GccSegments;
+    use crate::stft::Stft;
+
+    /// A plane wave from (az, el) at the mics of `l`: 300 tones at random frequencies over
+    /// 0.3-20 kHz, each mic's copy delayed exactly (fractional delays, as in a room).
+    fn plane_wave(l: &Layout, az: f64, el: f64, n: usize) -> Vec<Vec<f32>> {
+        let mut x = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let tones: Vec<(f64, f64)> = (0..300)
+            .map(|_| (300.0 + 19_700.0 * next(), TAU * next()))
+            .collect();
+        let u = direction(az, el);
+        l.mics
+            .iter()
+            .map(|m| {
+                let delay = -(0..3).map(|k| u[k] * m.position[k]).sum::<f64>() / SPEED_OF_SOUND_M_S;
+                (0..n)
+                    .map(|i| {
+                        let t = i as f64 / 44_100.0 - delay;
+                        tones.iter().map(|(f, ph)| (TAU * f * t + ph).sin()).sum::<f64>() as f32
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// A plane wave from 50° below the horizon peaks the profile there, one from the horizon
+    /// at the horizon, whatever the azimuth: the profile tells the two apart.
+    #[test]
+    fn the_profile_peaks_at_the_arrival_elevation() {
+        let l = Layout::square4(0.12, 0.95);
+        let fs = 44_100.0;
+        let gcc = GccSegments {
+            geometry: PairGeometry::from_layout(&l, fs, SPEED_OF_SOUND_M_S),
+            segments: 2,
+            levels: None,
+            elevation: None,
+        };
+        let prof = ElevationProfile::new(&l, &gcc.geometry, fs, SPEED_OF_SOUND_M_S);
+        let mut stft = Stft::new();
+        for (az_deg, el_deg) in [(30.0f64, -50.0f64), (200.0, -50.0), (75.0, 0.0), (300.0, -20.0)] {
+            let x = plane_wave(&l, az_deg.to_radians(), el_deg.to_radians(), 11_025);
+            let pooled = gcc.compute(&x, &mut stft);
+            let q = prof.compute(&pooled, gcc.geometry.lags(), gcc.segments);
+            for seg in 0..2 {
+                let best = (0..prof.elevations())
+                    .max_by(|&a, &b| q[a * 2 + seg].total_cmp(&q[b * 2 + seg]))
+                    .unwrap();
+                let got = PROFILE_ELEVATIONS_DEG[best];
+                assert!((got - el_deg).abs() <= 5.0, "az {az_deg} el {el_deg}: peak at {got}");
+            }
+        }
+    }
+}
