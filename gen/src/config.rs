@@ -35,6 +35,18 @@ pub fn default_config_text() -> String {
         sound: &d.sound,
     })
     .unwrap_or_else(|e| format!("# (cannot print the upstream defaults: {e})\n"));
+    // The capsules are new and easy to misread: say what each key means, with its unit.
+    let upstream = upstream.replacen(
+        "[scene.capsules]\n",
+        "# Real capsules, drawn per room and mic (sneak-scenes' capsule.rs): per octave band\n\
+         # 125 Hz-8 kHz, p_b = p + spread + (1-p)*bass*2^-b - p*treble*2^(b-6), gain_b in dB.\n\
+         # enabled: false = ideal capsules (the layout's pattern at every frequency, flat);\n\
+         # bass_omni: share of the way to omni at 125 Hz (0-1, uniform range; halves per octave up);\n\
+         # treble_narrow: share of the omni weight lost at 8 kHz (0-1; halves per octave down);\n\
+         # pattern_spread: per-capsule omni-weight offset, uniform +-; response_db: per band, uniform +- dB.\n\
+         [scene.capsules]\n",
+        1,
+    );
     format!(
         "{DEFAULT_TOML}\n# ---- The world (sneak-scenes) and the footstep sound (sneak-footsteps). ----\n\
          # Their keys are documented in those crates (cargo doc); values shown are the defaults.\n\n{upstream}"
@@ -474,6 +486,35 @@ mod tests {
         let full =
             GenConfig::from_toml_str(&default_config_text(), Path::new("init.toml")).unwrap();
         assert_eq!(full, GenConfig::default());
+    }
+
+    /// The realism factors of issue 24 are in `sneak-gen init`'s file, each key with its unit.
+    #[test]
+    fn init_explains_the_room_events_and_the_capsules() {
+        let text = default_config_text();
+        let line = |key: &str| {
+            text.lines()
+                .find(|l| l.starts_with(key))
+                .unwrap_or_else(|| panic!("no {key} in init's file"))
+                .to_string()
+        };
+        assert!(line("rate_per_min").contains("per minute"));
+        assert!(line("level_db = [-5.0").contains("(dB)"));
+        let at = text.find("[scene.capsules]").expect("the capsules' table");
+        let comment = &text[..at];
+        for key in [
+            "enabled",
+            "bass_omni",
+            "treble_narrow",
+            "pattern_spread",
+            "response_db",
+        ] {
+            assert!(
+                comment.contains(&format!("# {key}:")) || comment.contains(&format!("; {key}:")),
+                "{key}"
+            );
+        }
+        assert!(comment.contains("dB") && comment.contains("125 Hz"));
     }
 
     /// Found by sneak-fuzz (config target, seeds 2 and 3): `minutes = 1e39` passed

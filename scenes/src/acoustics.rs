@@ -32,6 +32,7 @@ impl WorldMic {
             azimuth_rad: self.azimuth_rad,
             elevation_rad: self.elevation_rad,
             gain: self.gain,
+            bands: self.bands.map(|b| b.to_sim()),
         }
     }
 }

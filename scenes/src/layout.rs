@@ -5,6 +5,7 @@
 //! direction is an azimuth counter-clockwise from the robot's forward axis and an elevation
 //! above the horizontal, both in degrees because people write layouts by hand.
 
+use crate::capsule::CapsuleResponse;
 use crate::error::{Result, SceneError, check_range};
 use crate::robot::{RobotPose, StretchGeometry};
 use serde::{Deserialize, Serialize};
@@ -80,6 +81,9 @@ pub struct WorldMic {
     pub elevation_rad: f64,
     /// Linear amplitude gain (from the per-mic dB jitter).
     pub gain: f64,
+    /// The capsule's per-band pattern and response, when real capsules are drawn.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bands: Option<CapsuleResponse>,
 }
 
 /// Per-mic deviations from the nominal layout, drawn once per scene.
@@ -92,6 +96,9 @@ pub struct MicPerturbation {
     pub position_jitter_m: Vec<[f64; 3]>,
     /// Look-direction offset per mic (azimuth, elevation), radians.
     pub look_jitter_rad: Vec<[f64; 2]>,
+    /// Per mic, its real capsule (`SceneConfig::capsules`; empty: ideal capsules).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub capsules: Vec<CapsuleResponse>,
 }
 
 /// A named set of mics on the robot, in channel order.
@@ -274,6 +281,7 @@ impl MicLayout {
                     azimuth_rad: pose.yaw_rad + m.look_azimuth_deg.to_radians() + dl[0],
                     elevation_rad: m.look_elevation_deg.to_radians() + dl[1],
                     gain: 10f64.powf(g_db / 20.0),
+                    bands: jitter.capsules.get(i).copied(),
                 }
             })
             .collect()

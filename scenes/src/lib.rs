@@ -9,6 +9,7 @@
 //!   (`SceneConfig::rt60_s`; the bare materials alone ring for seconds).
 //! - [`StretchGeometry`] and [`RobotPose`]: the Stretch RE-1 body (dimensions in one place,
 //!   [`StretchGeometry::RE1`]) as parry3d boxes, and where it stands.
+//! - [`CapsuleConfig`]: real capsules (per-band pattern and response) drawn per scene.
 //! - [`MicLayout`]: mics in the robot frame, loaded from TOML; presets `stretch4` (default),
 //!   `front2`, `mono`, `tetra4`, `line4`, `circle8`; [`MicLayout::world_mics`] places them.
 //! - [`RobotMotion`]: `static`, or `dynamic` (random room-covering drive at 0.25 m/s and
@@ -32,6 +33,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod acoustics;
+pub mod capsule;
 pub mod error;
 pub mod geometry;
 pub mod layout;
@@ -43,6 +45,7 @@ pub mod room;
 pub mod scene;
 pub mod seed;
 
+pub use capsule::{CapsuleConfig, CapsuleResponse};
 pub use error::{Result, SceneError};
 pub use geometry::{FloorPlan, Rect2};
 pub use layout::{MIN_MIC_HEIGHT_M, MicLayout, MicPerturbation, MicSpec, Pattern, WorldMic};

@@ -1,6 +1,7 @@
 //! Randomised scenes: a room with furniture, the robot (start pose and motion), and its mic
 //! layout with per-mic perturbations, all drawn from one seed.
 
+use crate::capsule::CapsuleConfig;
 use crate::error::{Result, SceneError, check_range, check_span};
 use crate::geometry::FloorPlan;
 use crate::layout::{DEFAULT_LAYOUT, MicLayout, MicPerturbation, WorldMic};
@@ -54,6 +55,8 @@ pub struct SceneConfig {
     pub mic_position_jitter_m: f64,
     /// Per-mic look-direction jitter: uniform in ± this many degrees (azimuth and elevation).
     pub mic_look_jitter_deg: f64,
+    /// Real capsules: per-band polar pattern and response per mic (off: ideal capsules).
+    pub capsules: CapsuleConfig,
     /// Clearance a person needs from walls and furniture, metres (body radius + margin);
     /// a sampled scene always leaves some floor with this clearance.
     pub person_clearance_m: f64,
@@ -77,6 +80,7 @@ impl Default for SceneConfig {
             mic_gain_db: 2.0,
             mic_position_jitter_m: 0.003,
             mic_look_jitter_deg: 5.0,
+            capsules: CapsuleConfig::default(),
             person_clearance_m: 0.3,
             motion: MotionConfig::default(),
         }
@@ -163,6 +167,7 @@ impl SceneConfig {
             }));
         }
         check_range(c, "mic_gain_db", self.mic_gain_db, 0.0, 20.0, "0..20 dB")?;
+        self.capsules.validate()?;
         check_range(
             c,
             "mic_position_jitter_m",
@@ -229,7 +234,16 @@ impl Scene {
             }
         };
 
-        let mic_perturbation = sample_mic_perturbation(cfg, seed, layout.len());
+        let mut mic_perturbation = sample_mic_perturbation(cfg, seed, layout.len());
+        if cfg.capsules.enabled {
+            // Their own stream: switching capsules on leaves every other draw as it was.
+            let mut rng = sneak_seed::rng(seed, seed::CAPSULES, &[]);
+            mic_perturbation.capsules = layout
+                .mics
+                .iter()
+                .map(|m| cfg.capsules.draw(m.pattern.omni_weight(), &mut rng))
+                .collect();
+        }
         Ok(Scene {
             room,
             robot,
@@ -467,6 +481,7 @@ fn sample_mic_perturbation(cfg: &SceneConfig, seed: u64, n: usize) -> MicPerturb
         look_jitter_rad: (0..n)
             .map(|_| [0; 2].map(|_| uniform(&mut rng, [-a, a])))
             .collect(),
+        capsules: Vec::new(),
     }
 }
 

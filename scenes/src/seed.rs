@@ -12,9 +12,11 @@ pub const ROBOT: Tag = Tag::new("scenes/robot");
 pub const MICS: Tag = Tag::new("scenes/mics");
 /// The room's target reverberation time (furnishing absorption).
 pub const REVERB: Tag = Tag::new("scenes/reverb");
+/// The mics' capsules (per-band pattern and response), when drawn.
+pub const CAPSULES: Tag = Tag::new("scenes/capsules");
 
 /// Every tag of this crate (checked for clashes across the workspace).
-pub const TAGS: &[Tag] = &[ROOM, ROBOT, MICS, REVERB];
+pub const TAGS: &[Tag] = &[ROOM, ROBOT, MICS, REVERB, CAPSULES];
 
 /// A uniform draw in `[span[0], span[1]]` that never panics (a degenerate span returns its
 /// lower end).

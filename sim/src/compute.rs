@@ -318,8 +318,10 @@ impl Extent {
     /// From the inputs and their [`RirCost`] (which bounds the sphere of images).
     fn of(room: &Room, mics: &[Mic], opts: &RirOptions, cost: &RirCost) -> Extent {
         let n = opts.n_samples();
-        let freq_dep =
-            opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
+        let freq_dep = opts.frequency_dependent
+            || opts.air_absorption
+            || room.is_frequency_dependent()
+            || mics.iter().any(|m| m.bands.is_some());
         let t_end = match opts.hybrid {
             Some(h) => (h.transition_s * opts.fs_hz).min(n as f64),
             None => n as f64,
@@ -402,6 +404,7 @@ fn render_images(
                 look: m.look(),
                 p: m.directivity.p,
                 amp: amp0 * m.gain,
+                bands: m.bands.map(|b| (b.p, b.gain)),
             })
             .collect(),
         src: s,

@@ -63,8 +63,10 @@ impl RirCost {
     pub fn estimate(room: &Room, _source: &Source, mics: &[Mic], opts: &RirOptions) -> Self {
         let n = opts.n_samples();
         let delay = opts.convention.delay_samples(opts.fd_taps);
-        let freq_dep =
-            opts.frequency_dependent || opts.air_absorption || room.is_frequency_dependent();
+        let freq_dep = opts.frequency_dependent
+            || opts.air_absorption
+            || room.is_frequency_dependent()
+            || mics.iter().any(|m| m.bands.is_some());
         let lanes = if freq_dep { 8 } else { 1 };
         let t_end = match opts.hybrid {
             Some(h) => (h.transition_s * opts.fs_hz).min(n as f64),

@@ -54,7 +54,7 @@ pub use compute::{
 pub use cost::{MAX_MEMORY_BYTES, RirCost};
 pub use error::{Result, SimError};
 pub use hybrid::{GainPoint, LateField};
-pub use mic::{Directivity, MAX_MIC_GAIN, Mic, look_vector};
+pub use mic::{CapsuleBands, Directivity, MAX_MIC_GAIN, Mic, look_vector};
 pub use occluder::Occluder;
 pub use options::{
     Convention, DEFAULT_WORK_BUDGET, HighPass, Hybrid, MAX_C_M_S, MAX_SAMPLES, MIN_C_M_S,

@@ -1,5 +1,6 @@
 //! Receivers: first-order (cardioid-family) directivity and orientation.
 
+use crate::band::{N_BANDS, OCTAVE_BANDS_HZ};
 use crate::error::{Result, SimError, finite};
 
 /// Largest accepted |[`Mic::gain`]|: 10⁶ (120 dB). Larger gains overflow the `f32` samples of
@@ -76,6 +77,45 @@ pub fn look_vector(azimuth: f64, elevation: f64) -> [f64; 3] {
     [ce * ca, ce * sa, se]
 }
 
+/// A real capsule's departure from its nominal pattern and flat response, per octave band of
+/// [`OCTAVE_BANDS_HZ`]: band b hears `gain[b] · (p[b] + (1 − p[b]) cos θ)` in place of the
+/// broadband `p + (1 − p) cos θ`. Pressure-gradient capsules turn towards omni in the bass
+/// and narrow in the treble, and two capsules of one model differ by a dB or so per band.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CapsuleBands {
+    /// Omnidirectional weight per band, each in [0, 1].
+    pub p: [f64; N_BANDS],
+    /// Linear gain per band (the frequency response; 1 = flat).
+    pub gain: [f64; N_BANDS],
+}
+
+impl CapsuleBands {
+    /// The nominal capsule of pattern `d`: `p` in every band, flat.
+    pub fn nominal(d: Directivity) -> Self {
+        CapsuleBands {
+            p: [d.p; N_BANDS],
+            gain: [1.0; N_BANDS],
+        }
+    }
+
+    /// Checks every band's `p` ∈ [0, 1] and gain (finite, |g| ≤ [`MAX_MIC_GAIN`]).
+    pub fn validate(&self, field: &str) -> Result<()> {
+        for (b, hz) in OCTAVE_BANDS_HZ.iter().enumerate() {
+            crate::error::unit(format!("{field}.p[{b}] ({hz} Hz)"), self.p[b])?;
+            let g = format!("{field}.gain[{b}] ({hz} Hz)");
+            finite(g.clone(), self.gain[b])?;
+            if self.gain[b].abs() > MAX_MIC_GAIN {
+                return Err(SimError::InvalidField {
+                    field: g,
+                    value: self.gain[b],
+                    reason: "must be within ±MAX_MIC_GAIN = 1e6 (120 dB)",
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// A microphone: position, pattern, orientation and linear gain.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mic {
@@ -89,6 +129,9 @@ pub struct Mic {
     pub elevation_rad: f64,
     /// Linear gain applied to every arrival (1 = none).
     pub gain: f64,
+    /// Per-band pattern and response replacing `directivity` band by band (`None`: the ideal
+    /// capsule). Forces the per-band render.
+    pub bands: Option<CapsuleBands>,
 }
 
 impl Mic {
@@ -100,6 +143,7 @@ impl Mic {
             azimuth_rad: 0.0,
             elevation_rad: 0.0,
             gain: 1.0,
+            bands: None,
         }
     }
 
@@ -111,6 +155,7 @@ impl Mic {
             azimuth_rad: azimuth,
             elevation_rad: elevation,
             gain: 1.0,
+            bands: None,
         }
     }
 
@@ -126,6 +171,9 @@ impl Mic {
         finite(format!("{field}.azimuth_rad"), self.azimuth_rad)?;
         finite(format!("{field}.elevation_rad"), self.elevation_rad)?;
         finite(format!("{field}.gain"), self.gain)?;
+        if let Some(b) = &self.bands {
+            b.validate(&format!("{field}.bands"))?;
+        }
         if self.gain.abs() > MAX_MIC_GAIN {
             return Err(SimError::InvalidField {
                 field: format!("{field}.gain"),

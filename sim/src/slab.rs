@@ -19,6 +19,8 @@ pub(crate) struct MicCtx {
     pub(crate) look: [f64; 3],
     pub(crate) p: f64,
     pub(crate) amp: f64,
+    /// Per-band (p, gain) of a real capsule ([`crate::CapsuleBands`]); only with 8 lanes.
+    pub(crate) bands: Option<([f64; N_BANDS], [f64; N_BANDS])>,
 }
 
 /// Everything the slab renderer reads.
@@ -61,6 +63,8 @@ struct Column {
     order: Vec<u32>,
     tau: Vec<f64>,
     amp: Vec<f64>,
+    /// cos of the arrival angle at the mic (capsules with per-band patterns only).
+    cos: Vec<f64>,
 }
 
 /// Renders the images whose x-entry is in `xs` (entries `first_index..` of the x list)
@@ -174,6 +178,7 @@ fn render_slab_body(
                 let len = col.px.len();
                 col.tau.resize(len, 0.0);
                 col.amp.resize(len, 0.0);
+                col.cos.resize(len, 0.0);
                 for mi in mic_range.clone() {
                     let mic = &ctx.mics[mi];
                     // Vectorised part: distance, delay, 1/r law and both directivities.
@@ -193,6 +198,21 @@ fn render_slab_body(
                         col.tau[k] = r * ctx.fs_over_c + ctx.delay;
                         col.amp[k] =
                             mic.amp * inv * col.g[k] * (mic.p + q * cos) * (sp + sq * cos_s);
+                        col.cos[k] = cos;
+                    }
+                    if mic.bands.is_some() {
+                        // Per-band patterns: the mic's pattern is applied band by band below.
+                        for k in 0..len {
+                            let d1 = col.px[k] - mic.pos[0];
+                            let d2 = col.py[k] - mic.pos[1];
+                            let d3 = col.pz[k] - mic.pos[2];
+                            let inv = 1.0 / (d1 * d1 + d2 * d2 + d3 * d3).sqrt();
+                            let cos_s = -(slook[0] * d1 * mx
+                                + slook[1] * d2 * my
+                                + slook[2] * d3 * col.mz[k])
+                                * inv;
+                            col.amp[k] = mic.amp * inv * col.g[k] * (sp + sq * cos_s);
+                        }
                     }
                     let out = &mut buf[mi * n * lanes..(mi + 1) * n * lanes];
                     for k in 0..len {
@@ -223,6 +243,12 @@ fn render_slab_body(
                             for b in 0..N_BANDS {
                                 let air_b = air.map_or(1.0, |v| v[b] as f64);
                                 amp[b] = (a0 * gx[b] * gy[b] * gz[b] * occ[b] * air_b) as f32;
+                            }
+                            if let Some((bp, bg)) = &mic.bands {
+                                let c = col.cos[k];
+                                for b in 0..N_BANDS {
+                                    amp[b] *= (bg[b] * (bp[b] + (1.0 - bp[b]) * c)) as f32;
+                                }
                             }
                             if a0.is_finite() {
                                 ctx.kernel.add_lanes(as_lanes(out), tau, &amp);

@@ -88,9 +88,10 @@ pub struct FeatureConfig {
     pub segments: usize,
     /// Lowest frequency in the `gcc-phat` cross-spectra (Hz, 300): below it room noise rules.
     pub gcc_min_hz: f64,
-    /// `gcc-phat` / `srp-phat`: weight each bin of each frame by the share of its power above the
-    /// clip's steady floor before correlating (`sneak-doa`'s `gcc::transient_shares`).
-    pub gcc_transient_mask: bool,
+    /// `gcc-phat` / `srp-phat`: κ > 0 weights each bin of each frame by the share of its power
+    /// above κ × its median over the clip before correlating (`sneak-doa`'s
+    /// `gcc::transient_shares`); 0 (default): plain GCC-PHAT.
+    pub gcc_transient_margin: f64,
     /// Azimuth bins of `srp-phat` over 360° (72: 5°; a multiple of 8).
     pub azimuths: usize,
     /// `gcc-phat` only: log-spaced bands of per-mic transient levels appended after the pairs
@@ -108,7 +109,7 @@ impl Default for FeatureConfig {
             kind: FeatureKind::Paper,
             segments: 8,
             gcc_min_hz: 300.0,
-            gcc_transient_mask: false,
+            gcc_transient_margin: 0.0,
             azimuths: 72,
             mic_level_bands: 0,
             elevation_profile: false,

@@ -15,10 +15,10 @@ use crate::features::{self, FeatureKind, FeatureShape, Stft};
 use crate::gcc::{GccSegments, PairGeometry};
 use crate::layout::Layout;
 use crate::levels::MicLevels;
-use sneak_doa::elevation::ElevationProfile;
 use crate::model::ModelConfig;
 use crate::srp::SrpMap;
 use crate::symmetry::{Symmetry, find_symmetries};
+use sneak_doa::elevation::ElevationProfile;
 
 /// Speed of sound assumed for the lag range (m/s; `sneak-sim`'s, the one every crate assumes);
 /// the margin of [`crate::gcc::LAG_MARGIN`] covers ±3 % of it at the stretch4 rig's size.
@@ -102,7 +102,14 @@ impl Featurizer {
         }
         let mut geometry = PairGeometry::from_layout(l, fs, SPEED_OF_SOUND_M_S);
         geometry.min_bin = (cfg.gcc_min_hz / fs * crate::features::N_FFT as f64).ceil() as usize;
-        geometry.transient_mask = cfg.gcc_transient_mask;
+        if !(0.0..=100.0).contains(&cfg.gcc_transient_margin) {
+            return Err(Error::invalid(
+                "features.gcc_transient_margin",
+                cfg.gcc_transient_margin,
+                "must be in [0, 100] (× the bin's median power; 0 = off)",
+            ));
+        }
+        geometry.transient_margin = cfg.gcc_transient_margin as f32;
         if kind == FeatureKind::SrpPhat {
             if !(8..=720).contains(&cfg.azimuths) || !cfg.azimuths.is_multiple_of(8) {
                 return Err(Error::invalid(
@@ -410,7 +417,11 @@ mod tests {
             .map(|m| {
                 (0..CLIP_SAMPLES)
                     .map(|n| {
-                        let burst = if (20_000..21_000).contains(&(n + 3 * m)) { 1.0 } else { 0.1 };
+                        let burst = if (20_000..21_000).contains(&(n + 3 * m)) {
+                            1.0
+                        } else {
+                            0.1
+                        };
                         burst * ((((n + 3 * m) * 7919 % 997) as f32 / 997.0) - 0.5)
                     })
                     .collect()
@@ -421,7 +432,11 @@ mod tests {
         let row = s.bins * s.frames;
         let profile = &base[10 * row..];
         let n_el = sneak_doa::elevation::PROFILE_ELEVATIONS_DEG.len();
-        assert!(profile[..n_el * s.frames].iter().all(|v| v.is_finite() && v.abs() <= 1.0 + 1e-4));
+        assert!(
+            profile[..n_el * s.frames]
+                .iter()
+                .all(|v| v.is_finite() && v.abs() <= 1.0 + 1e-4)
+        );
         assert!(profile[..n_el * s.frames].iter().any(|v| *v > 0.1));
         assert!(profile[n_el * s.frames..].iter().all(|v| *v == 0.0));
         for sym in find_symmetries(&l) {

@@ -109,7 +109,10 @@ mod tests {
                 (0..n)
                     .map(|i| {
                         let t = i as f64 / 44_100.0 - delay;
-                        tones.iter().map(|(f, ph)| (TAU * f * t + ph).sin()).sum::<f64>() as f32
+                        tones
+                            .iter()
+                            .map(|(f, ph)| (TAU * f * t + ph).sin())
+                            .sum::<f64>() as f32
                     })
                     .collect()
             })
@@ -130,7 +133,12 @@ mod tests {
         };
         let prof = ElevationProfile::new(&l, &gcc.geometry, fs, SPEED_OF_SOUND_M_S);
         let mut stft = Stft::new();
-        for (az_deg, el_deg) in [(30.0f64, -50.0f64), (200.0, -50.0), (75.0, 0.0), (300.0, -20.0)] {
+        for (az_deg, el_deg) in [
+            (30.0f64, -50.0f64),
+            (200.0, -50.0),
+            (75.0, 0.0),
+            (300.0, -20.0),
+        ] {
             let x = plane_wave(&l, az_deg.to_radians(), el_deg.to_radians(), 11_025);
             let pooled = gcc.compute(&x, &mut stft);
             let q = prof.compute(&pooled, gcc.geometry.lags(), gcc.segments);
@@ -139,7 +147,10 @@ mod tests {
                     .max_by(|&a, &b| q[a * 2 + seg].total_cmp(&q[b * 2 + seg]))
                     .unwrap();
                 let got = PROFILE_ELEVATIONS_DEG[best];
-                assert!((got - el_deg).abs() <= 5.0, "az {az_deg} el {el_deg}: peak at {got}");
+                assert!(
+                    (got - el_deg).abs() <= 5.0,
+                    "az {az_deg} el {el_deg}: peak at {got}"
+                );
             }
         }
     }

@@ -34,7 +34,7 @@ pub const LAG_MARGIN: usize = 2;
 pub const FRAME_FLOOR: f32 = 1e-20;
 
 /// The mic pairs of a layout and the lag range of their GCC-PHAT.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct PairGeometry {
     /// Mic count.
     pub mics: usize,
@@ -44,10 +44,11 @@ pub struct PairGeometry {
     pub max_lag: usize,
     /// Bins below this one are left out of the cross-spectrum (0: all; [`Weighting::min_bin`]).
     pub min_bin: usize,
-    /// Weight each bin of each frame by its transient share `max(P − κN, 0)/P` before the
-    /// inverse transform ([`transient_shares`]), so that the steady noise in the bins of a
+    /// κ > 0: weight each bin of each frame by its transient share `max(P − κN, 0)/P` before
+    /// the inverse transform ([`transient_shares`]), so that the steady noise in the bins of a
     /// footstep's frames (a fan, an HVAC diffuser: PHAT gives them a full vote) counts little.
-    pub transient_mask: bool,
+    /// 0: every bin counts fully (plain GCC-PHAT).
+    pub transient_margin: f32,
 }
 
 impl PairGeometry {
@@ -61,7 +62,7 @@ impl PairGeometry {
             pairs: all_pairs(m),
             max_lag,
             min_bin: 0,
-            transient_mask: false,
+            transient_margin: 0.0,
         }
     }
 
@@ -116,7 +117,8 @@ impl PairGeometry {
                 v
             })
             .collect();
-        let shares = self.transient_mask.then(|| transient_shares(&frames, t));
+        let shares = (self.transient_margin > 0.0)
+            .then(|| transient_shares(&frames, t, self.transient_margin));
         for (p, &(i, j)) in self.pairs.iter().enumerate() {
             let (si, sj) = (&frames[i], &frames[j]);
             let base = p * lags * t;
@@ -176,9 +178,9 @@ impl PairGeometry {
 
 /// Per frame and bin (`frames` laid out `[frame][bin]`, `t` frames), the share of the bin's
 /// power summed over mics `P_k(t)` that stands above the steady floor:
-/// `max(P_k(t) − κ N_k, 0) / P_k(t)` with `N_k = median_t P_k(t)` and κ =
-/// [`crate::levels::FLOOR_MARGIN`] (the transient test of the level rows). 0 where `P` is 0.
-pub fn transient_shares(frames: &[Vec<Complex<f32>>], t: usize) -> Vec<f32> {
+/// `max(P_k(t) − κ N_k, 0) / P_k(t)` with `N_k = median_t P_k(t)` and κ = `margin` (the level
+/// rows' transient test uses [`crate::levels::FLOOR_MARGIN`] = 4). 0 where `P` is 0.
+pub fn transient_shares(frames: &[Vec<Complex<f32>>], t: usize, margin: f32) -> Vec<f32> {
     let mut power = vec![0.0f32; t * N_BINS];
     for ch in frames {
         for (p, x) in power.iter_mut().zip(ch) {
@@ -192,10 +194,14 @@ pub fn transient_shares(frames: &[Vec<Complex<f32>>], t: usize) -> Vec<f32> {
             *c = power[f * N_BINS + k];
         }
         column.sort_by(f32::total_cmp);
-        let floor = crate::levels::FLOOR_MARGIN as f32 * column.get(t / 2).copied().unwrap_or(0.0);
+        let floor = margin * column.get(t / 2).copied().unwrap_or(0.0);
         for f in 0..t {
             let p = power[f * N_BINS + k];
-            shares[f * N_BINS + k] = if p > 0.0 { (p - floor).max(0.0) / p } else { 0.0 };
+            shares[f * N_BINS + k] = if p > 0.0 {
+                (p - floor).max(0.0) / p
+            } else {
+                0.0
+            };
         }
     }
     shares
@@ -338,12 +344,16 @@ mod tests {
         for f in 0..t {
             for k in 1..N_BINS {
                 // A steady floor of unit power in every bin but the last, with a small ripple.
-                let a = if k + 1 == N_BINS { 0.0 } else { 1.0 + 0.01 * (f % 3) as f32 };
+                let a = if k + 1 == N_BINS {
+                    0.0
+                } else {
+                    1.0 + 0.01 * (f % 3) as f32
+                };
                 ch[f * N_BINS + k] = Complex::new(a, 0.0);
             }
         }
         ch[17 * N_BINS + 60] = Complex::new(10.0, 0.0); // a burst 20 dB over the floor
-        let m = transient_shares(&[ch.clone(), ch], t);
+        let m = transient_shares(&[ch.clone(), ch], t, 4.0);
         assert!(m[17 * N_BINS + 60] > 0.9, "{}", m[17 * N_BINS + 60]);
         let rest_max = (0..t * N_BINS)
             .filter(|&i| i != 17 * N_BINS + 60)

@@ -96,10 +96,18 @@ impl Correlator {
     }
 
     /// Fills `spec` with the weighted, whitened cross-spectrum of `a` and `b`.
-    fn whiten(&mut self, a: &[Complex<f32>], b: &[Complex<f32>], w: Weighting, bin_weights: &[f32]) {
+    fn whiten(
+        &mut self,
+        a: &[Complex<f32>],
+        b: &[Complex<f32>],
+        w: Weighting,
+        bin_weights: &[f32],
+    ) {
         let n = self.n;
         assert!(
-            a.len() == self.spec.len() && b.len() == self.spec.len() && bin_weights.len() == a.len(),
+            a.len() == self.spec.len()
+                && b.len() == self.spec.len()
+                && bin_weights.len() == a.len(),
             "spectra of {} and {} bins and {} weights for a {n}-point correlator",
             a.len(),
             b.len(),

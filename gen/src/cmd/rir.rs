@@ -398,6 +398,7 @@ impl Case {
                     azimuth_rad: m.azimuth_deg.to_radians(),
                     elevation_rad: m.elevation_deg.to_radians(),
                     gain: m.gain,
+                    bands: None,
                 })
             })
             .collect::<Result<Vec<_>>>()?;

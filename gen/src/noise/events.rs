@@ -161,8 +161,16 @@ fn place<R: Rng + ?Sized>(
                 let z = uniform(rng, 0.5, 1.5_f64.min(lz - 0.1));
                 on_wall(rng, size_m, 0.05, z)
             }
-            EventKind::Chair => [uniform(rng, 0.2, lx - 0.2), uniform(rng, 0.2, ly - 0.2), 0.05],
-            EventKind::Keyboard => [uniform(rng, 0.2, lx - 0.2), uniform(rng, 0.2, ly - 0.2), 0.75],
+            EventKind::Chair => [
+                uniform(rng, 0.2, lx - 0.2),
+                uniform(rng, 0.2, ly - 0.2),
+                0.05,
+            ],
+            EventKind::Keyboard => [
+                uniform(rng, 0.2, lx - 0.2),
+                uniform(rng, 0.2, ly - 0.2),
+                0.75,
+            ],
         };
         if free([p[0], p[1]]) {
             return Some(p);
@@ -328,7 +336,14 @@ mod tests {
     fn off_by_default_and_poisson_when_on() {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         let size = [5.0, 4.0, 2.7];
-        let none = draw_events(&RoomEventsConfig::default(), 600.0, size, 44_100.0, &|_| true, &mut rng);
+        let none = draw_events(
+            &RoomEventsConfig::default(),
+            600.0,
+            size,
+            44_100.0,
+            &|_| true,
+            &mut rng,
+        );
         assert!(none.is_empty());
         // 6 per minute over 100 minutes: 600 expected, Poisson sd ≈ 24.
         let ev = draw_events(&on(), 6_000.0, size, 8_000.0, &|_| true, &mut rng);
@@ -406,6 +421,11 @@ mod tests {
             rate_per_min: Span::new(-1.0, 2.0),
             ..on()
         };
-        assert!(neg.validate("noise.events").unwrap_err().to_string().contains("rate_per_min"));
+        assert!(
+            neg.validate("noise.events")
+                .unwrap_err()
+                .to_string()
+                .contains("rate_per_min")
+        );
     }
 }

@@ -58,12 +58,14 @@ impl Renderer {
                 let room = scene.sim_room(pose);
                 // A driving robot may have come close to where the event was placed.
                 let p = ev.position_m;
-                if !away_from_robot([p[0], p[1]], ev.onset_s) || room.check_point("event", p).is_err()
+                if !away_from_robot([p[0], p[1]], ev.onset_s)
+                    || room.check_point("event", p).is_err()
                 {
                     continue;
                 }
                 let mics = sim_mics(scene, ev.onset_s);
-                let opts = self.rir_options(&room, derive(cfg.seed, seeds::EVENT_RIR, &[idx, j as u64]));
+                let opts =
+                    self.rir_options(&room, derive(cfg.seed, seeds::EVENT_RIR, &[idx, j as u64]));
                 let mut rirs = RirSet {
                     fs_hz: fs,
                     rirs: Vec::new(),

@@ -5,5 +5,5 @@ mod closed_pipe;
 mod exit_status;
 mod footsteps_reproduce;
 mod recorded_noise;
-mod room_events;
 mod rir_cli;
+mod room_events;

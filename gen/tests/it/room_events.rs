@@ -14,13 +14,19 @@ const LONGEST_EVENT_S: f64 = 4.1 + 1.2;
 
 fn onset_s(listed: &str) -> f64 {
     let at = listed.split('@').nth(1).expect("Kind@onset");
-    at[..at.find('s').expect("onset in s")].parse().expect("a number")
+    at[..at.find('s').expect("onset in s")]
+        .parse()
+        .expect("a number")
 }
 
 #[test]
 fn events_sound_where_the_metadata_lists_them_and_nowhere_else() {
     let off = Preset::Tiny.config();
-    assert_eq!(off.noise.events, RoomEventsConfig::default(), "off by default");
+    assert_eq!(
+        off.noise.events,
+        RoomEventsConfig::default(),
+        "off by default"
+    );
     let mut on = off.clone();
     on.noise.events = RoomEventsConfig {
         rate_per_min: Span::new(20.0, 20.0),
@@ -34,7 +40,11 @@ fn events_sound_where_the_metadata_lists_them_and_nowhere_else() {
     let quiet = Renderer::new(&off).unwrap().render(&empty).unwrap();
     let busy = Renderer::new(&on).unwrap().render(&empty).unwrap();
     assert!(quiet.info.room_events.is_empty());
-    assert!(!busy.info.room_events.is_empty(), "20 per minute over {} s", empty.length_s);
+    assert!(
+        !busy.info.room_events.is_empty(),
+        "20 per minute over {} s",
+        empty.length_s
+    );
     let again = Renderer::new(&on).unwrap().render(&empty).unwrap();
     assert_eq!(busy.audio, again.audio, "same config, same bytes");
 
@@ -45,7 +55,10 @@ fn events_sound_where_the_metadata_lists_them_and_nowhere_else() {
         .iter()
         .map(|e| {
             let t = onset_s(e);
-            ((t * fs).floor() as usize, ((t + LONGEST_EVENT_S) * fs).ceil() as usize)
+            (
+                (t * fs).floor() as usize,
+                ((t + LONGEST_EVENT_S) * fs).ceil() as usize,
+            )
         })
         .collect();
     let mut changed_inside = 0usize;
@@ -60,5 +73,8 @@ fn events_sound_where_the_metadata_lists_them_and_nowhere_else() {
         }
     }
     // A 10-dB event over the room noise changes nearly every sample it covers.
-    assert!(changed_inside > busy.info.room_events.len() * 4_410, "{changed_inside}");
+    assert!(
+        changed_inside > busy.info.room_events.len() * 4_410,
+        "{changed_inside}"
+    );
 }

@@ -257,7 +257,7 @@ proptest! {
             // before parry sees them.
             room.occluders.push(Occluder::cuboid(c0, he, t, Bands::splat(t)));
         }
-        let mics = [Mic { position_m: mic, directivity: Directivity { p }, azimuth_rad: az, elevation_rad: 0.0, gain: 1.0 }];
+        let mics = [Mic { position_m: mic, directivity: Directivity { p }, azimuth_rad: az, elevation_rad: 0.0, gain: 1.0, bands: None }];
         let opts = RirOptions {
             fs_hz: fs, c_m_s: c, length_s: length, fd_taps: taps, max_order: order, air_absorption: air,
             hybrid: hybrid.map(|t| Hybrid { transition_s: t, seed: 1 }),
@@ -314,7 +314,7 @@ proptest! {
             room.occluders.push(Occluder::cuboid(std::array::from_fn(|i| c0[i] * size[i]), he, 0.4, Bands::splat(t)));
         }
         let src = Source::omni(std::array::from_fn(|i| src_frac[i] * size[i]));
-        let mics = [Mic { position_m: std::array::from_fn(|i| mic_frac[i] * size[i]), directivity: Directivity { p }, azimuth_rad: az, elevation_rad: el, gain: 1.0 }];
+        let mics = [Mic { position_m: std::array::from_fn(|i| mic_frac[i] * size[i]), directivity: Directivity { p }, azimuth_rad: az, elevation_rad: el, gain: 1.0, bands: None }];
         let opts = RirOptions {
             fs_hz: fs, length_s: length, fd_taps: taps, max_order: order, air_absorption: air,
             high_pass: if hpf { HighPass::AllenBerkley } else { HighPass::None },

@@ -1,5 +1,6 @@
 //! sneak-sim's integration tests, one test binary (one link of the crate and its dependencies).
 
+mod capsule;
 mod common;
 mod determinism;
 mod differential;

@@ -114,6 +114,34 @@ fn layout_labels_and_bit_identical_reruns() {
     }
 }
 
+/// Room events and real capsules (off by default) keep the contract: the same bytes at 1 and
+/// 2 threads, and not the bytes of the same seed without them.
+#[test]
+fn room_events_and_real_capsules_are_bit_identical_across_thread_counts() {
+    let tmp = tempfile::tempdir().unwrap();
+    let plain = tiny_config(14);
+    let mut cfg = plain.clone();
+    cfg.noise.events.rate_per_min = sneak_gen::range::Span::new(10.0, 10.0);
+    cfg.scene.capsules.enabled = true;
+    let (one, two, off) = (
+        tmp.path().join("one"),
+        tmp.path().join("two"),
+        tmp.path().join("off"),
+    );
+    gen_with_threads(&cfg, &one, 1);
+    gen_with_threads(&cfg, &two, 2);
+    assert_same_tree(&one, &two);
+    gen_with_threads(&plain, &off, 2);
+    let sha = |d: &Path| {
+        let m = std::fs::read_to_string(d.join("manifest.json")).unwrap();
+        m.lines()
+            .find(|l| l.contains("\"dataset_sha256\""))
+            .unwrap()
+            .to_string()
+    };
+    assert_ne!(sha(&one), sha(&off), "the factors change the audio");
+}
+
 #[test]
 fn two_shards_merged_equal_one_run() {
     let tmp = tempfile::tempdir().unwrap();

@@ -50,6 +50,7 @@ pub(crate) fn run_layout(rng: &mut Rng, calls: &mut Calls) {
         look_jitter_rad: (0..n)
             .map(|_| [rng.random::<f64>() * 0.1, rng.random::<f64>() * 0.1])
             .collect(),
+        capsules: Vec::new(),
     };
     calls.probe("sneak_scenes::MicLayout::world_mics", || {
         let w = layout.world_mics(pose, &jitter);
