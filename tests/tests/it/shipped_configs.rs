@@ -1,6 +1,7 @@
 //! The generator configs shipped under `train/configs/` load and validate, and the wide-noise
 //! pretraining config is what it says: the pretrain preset's rooms with every noise level span
-//! holding the default's and wider, the person-to-noise ratios untouched.
+//! holding the default's and wider, the person-to-noise ratios untouched; the events config is
+//! that one with room events on.
 
 use sneak_gen::config::{GenConfig, NoiseConfig};
 use sneak_gen::preset::Preset;
@@ -53,4 +54,15 @@ fn the_wide_noise_config_widens_every_level_and_keeps_the_rest_of_the_preset() {
     let mut levelled = pre.clone();
     levelled.noise = wide.noise.clone();
     assert_eq!(wide, levelled);
+}
+
+/// The events config is the wide-noise config with room events switched on, nothing else.
+#[test]
+fn the_events_config_is_the_wide_one_with_room_events() {
+    let wide = GenConfig::load(&configs_dir().join("gen-pretrain-wide-noise.toml")).unwrap();
+    let events = GenConfig::load(&configs_dir().join("gen-pretrain-events.toml")).unwrap();
+    assert!(!wide.noise.events.enabled() && events.noise.events.enabled());
+    let mut expected = wide.clone();
+    expected.noise.events = events.noise.events.clone();
+    assert_eq!(events, expected);
 }
