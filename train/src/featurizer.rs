@@ -139,9 +139,9 @@ impl Featurizer {
                 fs,
             )
         });
-        let elevation = cfg
-            .elevation_profile
-            .then(|| ElevationProfile::new(l, &geometry, fs, SPEED_OF_SOUND_M_S));
+        let elevation = cfg.elevation_profile.then(|| {
+            ElevationProfile::new(l, &geometry.pairs, geometry.max_lag, fs, SPEED_OF_SOUND_M_S)
+        });
         Ok(Featurizer::Gcc(GccSegments {
             geometry,
             segments: cfg.segments,

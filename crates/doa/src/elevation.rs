@@ -15,7 +15,6 @@
 //! vertical axis, multiples of 1°) maps the azimuth grid onto itself and leaves `Q` unchanged.
 
 use crate::Layout;
-use crate::gcc::PairGeometry;
 use crate::pairs::direction;
 use crate::steer::Steering;
 use std::f64::consts::TAU;
@@ -43,15 +42,22 @@ pub struct ElevationProfile {
 }
 
 impl ElevationProfile {
-    /// The profile of the pairs of `geometry` (from `layout`) at `fs_hz` and `c_m_s`.
-    pub fn new(layout: &Layout, geometry: &PairGeometry, fs_hz: f64, c_m_s: f64) -> Self {
+    /// The profile of `pairs` of `layout`, each correlated over lags ±`max_lag` (a
+    /// [`crate::gcc::PairGeometry`]'s), at `fs_hz` and `c_m_s`.
+    pub fn new(
+        layout: &Layout,
+        pairs: &[(usize, usize)],
+        max_lag: usize,
+        fs_hz: f64,
+        c_m_s: f64,
+    ) -> Self {
         let cells = PROFILE_ELEVATIONS_DEG.iter().flat_map(|el| {
             let el = el.to_radians();
             (0..PROFILE_AZIMUTHS)
                 .map(move |k| direction(k as f64 * TAU / PROFILE_AZIMUTHS as f64, el))
         });
-        let lags = vec![geometry.max_lag; geometry.pairs.len()];
-        let steering = Steering::new(layout, &geometry.pairs, lags, cells, fs_hz, c_m_s);
+        let lags = vec![max_lag; pairs.len()];
+        let steering = Steering::new(layout, pairs, lags, cells, fs_hz, c_m_s);
         ElevationProfile { steering }
     }
 
@@ -85,7 +91,7 @@ impl ElevationProfile {
 mod tests {
     use super::*;
     use crate::SPEED_OF_SOUND_M_S;
-    use crate::gcc::GccSegments;
+    use crate::gcc::{GccSegments, PairGeometry};
     use crate::stft::Stft;
 
     /// A plane wave from (az, el) at the mics of `l`: 300 tones at random frequencies over
@@ -131,7 +137,8 @@ mod tests {
             levels: None,
             elevation: None,
         };
-        let prof = ElevationProfile::new(&l, &gcc.geometry, fs, SPEED_OF_SOUND_M_S);
+        let g = &gcc.geometry;
+        let prof = ElevationProfile::new(&l, &g.pairs, g.max_lag, fs, SPEED_OF_SOUND_M_S);
         let mut stft = Stft::new();
         for (az_deg, el_deg) in [
             (30.0f64, -50.0f64),
