@@ -97,6 +97,9 @@ pub struct FeatureConfig {
     /// `gcc-phat` only: log-spaced bands of per-mic transient levels appended after the pairs
     /// (`sneak-doa`'s `levels.rs`: the level cue of directional mics; 0 = none).
     pub mic_level_bands: usize,
+    /// `gcc-phat` with `mic_level_bands` > 0: one more row, the transients' spectral shape (the
+    /// mean over mics of the level bands, minus its mean over bands: how bright the steps are).
+    pub level_spectrum: bool,
     /// `gcc-phat` only: append the pooled correlations' best response per elevation, 0° to
     /// −80° (`sneak-doa`'s `elevation.rs`: how far below the mics a floor sound is, a distance
     /// cue from the rig's geometry).
@@ -112,6 +115,7 @@ impl Default for FeatureConfig {
             gcc_transient_margin: 0.0,
             azimuths: 72,
             mic_level_bands: 0,
+            level_spectrum: false,
             elevation_profile: false,
         }
     }

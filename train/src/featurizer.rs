@@ -131,8 +131,16 @@ impl Featurizer {
                 SPEED_OF_SOUND_M_S,
             )));
         }
-        let levels = (cfg.mic_level_bands > 0).then(|| {
-            MicLevels::new(
+        if cfg.level_spectrum && cfg.mic_level_bands == 0 {
+            return Err(Error::invalid(
+                "features.level_spectrum",
+                "true",
+                "needs features.mic_level_bands > 0 (it is a mean of the level bands)",
+            ));
+        }
+        let levels = (cfg.mic_level_bands > 0).then(|| MicLevels {
+            spectrum: cfg.level_spectrum,
+            ..MicLevels::new(
                 mics,
                 cfg.mic_level_bands.min(geometry.lags()),
                 geometry.min_bin,
@@ -400,19 +408,29 @@ mod tests {
         }
     }
 
-    /// The elevation profile is one more row, filled in its first 33 lags, and a symmetry of
-    /// the layout leaves it unchanged (it is a maximum over every azimuth).
+    /// The levels' spectral shape and the elevation profile are one more row each (the shape's
+    /// 12 bands and the profile's 33 elevations in their first lags), and a symmetry of the
+    /// layout leaves both unchanged (a mean over mics, a maximum over every azimuth).
     #[test]
-    fn gcc_with_an_elevation_profile_has_one_more_row_that_symmetries_keep() {
+    fn gcc_with_a_level_spectrum_and_an_elevation_profile_has_two_more_rows_that_symmetries_keep() {
         let l = Layout::square4(0.12, 0.95);
         let c = FeatureConfig {
             mic_level_bands: 12,
+            level_spectrum: true,
             elevation_profile: true,
             ..cfg(FeatureKind::GccPhat)
         };
         let f = Featurizer::new(&c, 4, Some(&l)).unwrap();
         let s = f.shape();
-        assert_eq!((s.mics, s.bins, s.frames), (6 + 4 + 1, 93, 8));
+        assert_eq!((s.mics, s.bins, s.frames), (6 + 4 + 1 + 1, 93, 8));
+        let no_levels = FeatureConfig {
+            mic_level_bands: 0,
+            ..c.clone()
+        };
+        let e = Featurizer::new(&no_levels, 4, Some(&l))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("features.level_spectrum"), "{e}");
         let x: Vec<Vec<f32>> = (0..4)
             .map(|m| {
                 (0..CLIP_SAMPLES)
@@ -430,7 +448,10 @@ mod tests {
         let mut stft = Stft::new();
         let base = f.compute(&x, &mut stft);
         let row = s.bins * s.frames;
-        let profile = &base[10 * row..];
+        let shape = &base[10 * row..11 * row];
+        assert!(shape[..12 * s.frames].iter().any(|v| v.abs() > 0.01));
+        assert!(shape[12 * s.frames..].iter().all(|v| *v == 0.0));
+        let profile = &base[11 * row..];
         let n_el = sneak_doa::elevation::PROFILE_ELEVATIONS_DEG.len();
         assert!(
             profile[..n_el * s.frames]

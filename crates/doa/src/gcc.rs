@@ -234,7 +234,10 @@ impl GccSegments {
     /// profile.
     pub fn rows(&self) -> usize {
         self.geometry.pairs.len()
-            + self.levels.as_ref().map_or(0, |l| l.mics)
+            + self
+                .levels
+                .as_ref()
+                .map_or(0, |l| l.mics + usize::from(l.spectrum))
             + usize::from(self.elevation.is_some())
     }
 
@@ -256,7 +259,8 @@ impl GccSegments {
         if let Some(l) = &self.levels {
             out.extend(l.permute(&feat[split..level_end], sym));
         }
-        // The profile is a maximum over every azimuth: a symmetry leaves it as it is.
+        // The spectrum row is a mean over mics and the profile a maximum over every azimuth: a
+        // symmetry leaves both as they are.
         out.extend_from_slice(&feat[level_end..]);
         out
     }
@@ -311,7 +315,7 @@ impl GccSegments {
         if let Some(l) = &self.levels {
             let v = l.compute(&spectra, t, s);
             let (nb, base) = (l.bands.len().min(lags), g.pairs.len() * lags * s);
-            for m in 0..l.mics {
+            for m in 0..l.mics + usize::from(l.spectrum) {
                 for b in 0..nb {
                     let (src, dst) = ((m * l.bands.len() + b) * s, base + (m * lags + b) * s);
                     out[dst..dst + s].copy_from_slice(&v[src..src + s]);

@@ -37,6 +37,10 @@ pub struct MicLevels {
     pub mics: usize,
     /// Bin ranges `[lo, hi)` of the bands.
     pub bands: Vec<(usize, usize)>,
+    /// Also the transients' spectral shape: per band and segment the mean over mics of
+    /// `ℓ_m(b, s)`, minus its mean over bands (bels, clamped to ±3) — how bright the steps are,
+    /// whatever their loudness; one more row after the mics' (`features.level_spectrum`).
+    pub spectrum: bool,
 }
 
 impl MicLevels {
@@ -55,17 +59,23 @@ impl MicLevels {
             .filter(|w| w[1] > w[0])
             .map(|w| (w[0], w[1]))
             .collect();
-        MicLevels { mics, bands }
+        MicLevels {
+            mics,
+            bands,
+            spectrum: false,
+        }
     }
 
     /// Levels of the mics' STFTs (re, im; `[bin][frame]`, `t` frames) in `segments` equal runs
-    /// of frames: `[mic][band][segment]`.
+    /// of frames: `[mic][band][segment]`, then with [`MicLevels::spectrum`] `[band][segment]`.
     pub fn compute(&self, spectra: &[(Vec<f32>, Vec<f32>)], t: usize, segments: usize) -> Vec<f32> {
         let (nb, s) = (self.bands.len(), segments.max(1));
-        let mut out = vec![0.0f32; self.mics * nb * s];
+        let rows = self.mics + usize::from(self.spectrum);
+        let mut out = vec![0.0f32; rows * nb * s];
         if t == 0 || spectra.len() != self.mics {
             return out;
         }
+        let mut shape = vec![0.0f64; nb * s];
         // power[m][b][frame]
         let power: Vec<Vec<Vec<f64>>> = spectra
             .iter()
@@ -108,6 +118,16 @@ impl MicLevels {
                 let mean = level.iter().sum::<f64>() / self.mics as f64;
                 for (m, l) in level.iter().enumerate() {
                     out[(m * nb + b) * s + seg] = (l - mean).clamp(-3.0, 3.0) as f32;
+                }
+                shape[b * s + seg] = mean;
+            }
+        }
+        if self.spectrum && nb > 0 {
+            let base = self.mics * nb * s;
+            for seg in 0..s {
+                let avg = (0..nb).map(|b| shape[b * s + seg]).sum::<f64>() / nb as f64;
+                for b in 0..nb {
+                    out[base + b * s + seg] = (shape[b * s + seg] - avg).clamp(-3.0, 3.0) as f32;
                 }
             }
         }
@@ -192,6 +212,48 @@ mod tests {
             // The quiet segment: the louder fan at mic 3 is subtracted with its floor.
             assert!(at(3, b, 0).abs() < 0.15, "band {b}: {}", at(3, b, 0));
         }
+    }
+
+    /// The spectrum row reads a bright burst as bright: in its segment the band holding its
+    /// 9-kHz tone stands highest; the mics' rows are unchanged by asking for it.
+    #[test]
+    fn the_spectrum_row_reads_the_bursts_colour() {
+        let n = 8192;
+        let t = n_frames(n);
+        let ch: Vec<Vec<f32>> = (0..4)
+            .map(|m| {
+                noise(n, 30 + m as u64)
+                    .iter()
+                    .enumerate()
+                    .map(|(i, z)| {
+                        let tone =
+                            (2.0 * std::f32::consts::PI * 9_000.0 * i as f32 / 44_100.0).sin();
+                        0.05 * z + if (5000..5600).contains(&i) { tone } else { 0.0 }
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut stft = Stft::new();
+        let spectra: Vec<_> = ch.iter().map(|c| stft.process(c)).collect();
+        let plain = MicLevels::new(4, 8, 7, 44_100.0);
+        let with = MicLevels {
+            spectrum: true,
+            ..plain.clone()
+        };
+        let (a, b) = (plain.compute(&spectra, t, 2), with.compute(&spectra, t, 2));
+        let nb = plain.bands.len();
+        assert_eq!(&b[..a.len()], &a[..]);
+        let shape: Vec<f32> = (0..nb).map(|k| b[a.len() + k * 2 + 1]).collect();
+        let k9 = plain
+            .bands
+            .iter()
+            .position(|&(lo, hi)| (lo..hi).contains(&((9_000.0 / 44_100.0 * 512.0) as usize)))
+            .unwrap();
+        let top = (0..nb)
+            .max_by(|&i, &j| shape[i].total_cmp(&shape[j]))
+            .unwrap();
+        assert_eq!(top, k9, "{shape:?}");
+        assert!(shape[k9] > 0.5 && shape[0] < 0.0, "{shape:?}");
     }
 
     #[test]
