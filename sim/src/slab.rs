@@ -181,8 +181,14 @@ fn render_slab_body(
                 col.cos.resize(len, 0.0);
                 for mi in mic_range.clone() {
                     let mic = &ctx.mics[mi];
-                    // Vectorised part: distance, delay, 1/r law and both directivities.
-                    let q = 1.0 - mic.p;
+                    // Vectorised part: distance, delay, 1/r law and both directivities. A capsule
+                    // with per-band patterns takes its pattern band by band below: its broadband
+                    // factor is then exactly 1 (p = 1, q = 0).
+                    let (p, q) = if mic.bands.is_some() {
+                        (1.0, 0.0)
+                    } else {
+                        (mic.p, 1.0 - mic.p)
+                    };
                     let sq = 1.0 - sp;
                     for k in 0..len {
                         let d0 = col.px[k] - mic.pos[0];
@@ -196,23 +202,8 @@ fn render_slab_body(
                             -(slook[0] * d0 * mx + slook[1] * d1 * my + slook[2] * d2 * col.mz[k])
                                 * inv;
                         col.tau[k] = r * ctx.fs_over_c + ctx.delay;
-                        col.amp[k] =
-                            mic.amp * inv * col.g[k] * (mic.p + q * cos) * (sp + sq * cos_s);
+                        col.amp[k] = mic.amp * inv * col.g[k] * (p + q * cos) * (sp + sq * cos_s);
                         col.cos[k] = cos;
-                    }
-                    if mic.bands.is_some() {
-                        // Per-band patterns: the mic's pattern is applied band by band below.
-                        for k in 0..len {
-                            let d1 = col.px[k] - mic.pos[0];
-                            let d2 = col.py[k] - mic.pos[1];
-                            let d3 = col.pz[k] - mic.pos[2];
-                            let inv = 1.0 / (d1 * d1 + d2 * d2 + d3 * d3).sqrt();
-                            let cos_s = -(slook[0] * d1 * mx
-                                + slook[1] * d2 * my
-                                + slook[2] * d3 * col.mz[k])
-                                * inv;
-                            col.amp[k] = mic.amp * inv * col.g[k] * (sp + sq * cos_s);
-                        }
                     }
                     let out = &mut buf[mi * n * lanes..(mi + 1) * n * lanes];
                     for k in 0..len {

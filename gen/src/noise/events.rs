@@ -18,6 +18,7 @@
 //! | `keyboard` | 0.75 m above a free floor point (a desk) | 4–20 key clicks 60–200 ms apart, each with a softer release click |
 //! | `knock` | a wall or a cupboard, 0.5–1.5 m up | 2–4 knocks 120–250 ms apart: a 150–600 Hz damped resonance and a click |
 
+use crate::noise::sources::{against_wall, uniform};
 use crate::range::Span;
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
@@ -156,10 +157,10 @@ fn place<R: Rng + ?Sized>(
     let [lx, ly, lz] = size_m;
     for _ in 0..20 {
         let p = match kind {
-            EventKind::Door => on_wall(rng, size_m, 0.05, 1.0_f64.min(lz - 0.1)),
+            EventKind::Door => against_wall(rng, size_m, 0.05, 1.0_f64.min(lz - 0.1)),
             EventKind::Knock => {
                 let z = uniform(rng, 0.5, 1.5_f64.min(lz - 0.1));
-                on_wall(rng, size_m, 0.05, z)
+                against_wall(rng, size_m, 0.05, z)
             }
             EventKind::Chair => [
                 uniform(rng, 0.2, lx - 0.2),
@@ -179,25 +180,6 @@ fn place<R: Rng + ?Sized>(
     None
 }
 
-fn uniform<R: Rng + ?Sized>(rng: &mut R, lo: f64, hi: f64) -> f64 {
-    if hi > lo {
-        lo + (hi - lo) * rng.random::<f64>()
-    } else {
-        0.5 * (lo + hi)
-    }
-}
-
-/// A point `gap_m` in front of a random wall, `z_m` up, ≥ 0.3 m from the corners.
-fn on_wall<R: Rng + ?Sized>(rng: &mut R, size_m: [f64; 3], gap_m: f64, z_m: f64) -> [f64; 3] {
-    let [lx, ly, _] = size_m;
-    match rng.random_range(0..4u32) {
-        0 => [gap_m, uniform(rng, 0.3, ly - 0.3), z_m],
-        1 => [lx - gap_m, uniform(rng, 0.3, ly - 0.3), z_m],
-        2 => [uniform(rng, 0.3, lx - 0.3), gap_m, z_m],
-        _ => [uniform(rng, 0.3, lx - 0.3), ly - gap_m, z_m],
-    }
-}
-
 /// The dry sound of one event of `kind` (see the module table), peak-normalised.
 pub fn dry_sound<R: Rng + ?Sized>(kind: EventKind, fs_hz: f64, rng: &mut R) -> Vec<f32> {
     let ms = |t: f64| (t * 1e-3 * fs_hz).round() as usize;
@@ -207,7 +189,17 @@ pub fn dry_sound<R: Rng + ?Sized>(kind: EventKind, fs_hz: f64, rng: &mut R) -> V
             let mut x = vec![0.0; thud_at + ms(300.0)];
             add_click(&mut x, 0, ms(2.0), 1_000.0, 1.0, fs_hz, rng);
             let tau = uniform(rng, 30.0, 60.0);
-            add_decay(&mut x, thud_at, ms(5.0 * tau), tau, 300.0, 8.0, fs_hz, rng);
+            let tau_samples = tau * 1e-3 * fs_hz;
+            add_burst(
+                &mut x,
+                thud_at,
+                ms(5.0 * tau),
+                tau_samples,
+                Pass::Low(300.0),
+                8.0,
+                fs_hz,
+                rng,
+            );
             x
         }
         EventKind::Chair => scrape(ms(uniform(rng, 200.0, 800.0)), fs_hz, rng),
@@ -246,8 +238,46 @@ pub fn dry_sound<R: Rng + ?Sized>(kind: EventKind, fs_hz: f64, rng: &mut R) -> V
     x.into_iter().map(|v| v as f32).collect()
 }
 
-/// White noise decaying with time constant `tau_s` of `len` samples from `at`, high-passed at
-/// `hp_hz` (one pole), scaled by `a`.
+/// Which side of its one-pole filter a burst keeps.
+#[derive(Clone, Copy)]
+enum Pass {
+    /// Above the corner (Hz): a click.
+    High(f64),
+    /// Below the corner (Hz): a thud.
+    Low(f64),
+}
+
+/// `len` samples from `at` of white noise filtered by `pass`, decaying as `e^{−t/tau}` (`tau`
+/// in samples), scaled by `a`.
+#[allow(clippy::too_many_arguments)] // a burst's place, shape and level
+fn add_burst<R: Rng + ?Sized>(
+    x: &mut [f64],
+    at: usize,
+    len: usize,
+    tau: f64,
+    pass: Pass,
+    a: f64,
+    fs: f64,
+    rng: &mut R,
+) {
+    let hz = match pass {
+        Pass::High(hz) | Pass::Low(hz) => hz,
+    };
+    let k = (-2.0 * std::f64::consts::PI * hz / fs).exp();
+    let mut lp = 0.0;
+    for (t, v) in x.iter_mut().skip(at).take(len).enumerate() {
+        let n = 2.0 * rng.random::<f64>() - 1.0;
+        lp = k * lp + (1.0 - k) * n;
+        let filtered = match pass {
+            Pass::High(_) => n - lp,
+            Pass::Low(_) => lp,
+        };
+        *v += a * filtered * (-(t as f64) / tau).exp();
+    }
+}
+
+/// A click: high-passed noise at `hp_hz` decaying over `tau` samples, 6 `tau` long.
+#[allow(clippy::too_many_arguments)] // a click's place, shape and level
 fn add_click<R: Rng + ?Sized>(
     x: &mut [f64],
     at: usize,
@@ -257,35 +287,8 @@ fn add_click<R: Rng + ?Sized>(
     fs: f64,
     rng: &mut R,
 ) {
-    let len = 6 * tau.max(1);
-    let k = (-2.0 * std::f64::consts::PI * hp_hz / fs).exp();
-    let (mut lp, mut t) = (0.0, 0usize);
-    for v in x.iter_mut().skip(at).take(len) {
-        let n = 2.0 * rng.random::<f64>() - 1.0;
-        lp = k * lp + (1.0 - k) * n;
-        *v += a * (n - lp) * (-(t as f64) / tau.max(1) as f64).exp();
-        t += 1;
-    }
-}
-
-/// Low-passed (one pole at `lp_hz`) noise decaying with `tau_ms`, `len` samples from `at`.
-#[allow(clippy::too_many_arguments)] // a burst's shape, place and level
-fn add_decay<R: Rng + ?Sized>(
-    x: &mut [f64],
-    at: usize,
-    len: usize,
-    tau_ms: f64,
-    lp_hz: f64,
-    a: f64,
-    fs: f64,
-    rng: &mut R,
-) {
-    let k = (-2.0 * std::f64::consts::PI * lp_hz / fs).exp();
-    let mut lp = 0.0;
-    for (t, v) in x.iter_mut().skip(at).take(len).enumerate() {
-        lp = k * lp + (1.0 - k) * (2.0 * rng.random::<f64>() - 1.0);
-        *v += a * lp * (-(t as f64) / (tau_ms * 1e-3 * fs)).exp();
-    }
+    let tau = tau.max(1);
+    add_burst(x, at, 6 * tau, tau as f64, Pass::High(hp_hz), a, fs, rng);
 }
 
 /// A damped resonance `a sin(2π f0 t) e^{−t/τ}` of `len` samples from `at`.

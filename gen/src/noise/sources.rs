@@ -131,7 +131,8 @@ pub fn draw_sources<R: Rng + ?Sized>(
         .collect()
 }
 
-fn uniform<R: Rng + ?Sized>(rng: &mut R, lo: f64, hi: f64) -> f64 {
+/// Uniform in `[lo, hi)`; the midpoint when the range is empty (a room too small for it).
+pub(crate) fn uniform<R: Rng + ?Sized>(rng: &mut R, lo: f64, hi: f64) -> f64 {
     if hi > lo {
         lo + (hi - lo) * rng.random::<f64>()
     } else {
@@ -140,7 +141,12 @@ fn uniform<R: Rng + ?Sized>(rng: &mut R, lo: f64, hi: f64) -> f64 {
 }
 
 /// A point `gap_m` in front of a random wall, `z_m` up, ≥ 0.3 m from the corners.
-fn against_wall<R: Rng + ?Sized>(rng: &mut R, size_m: [f64; 3], gap_m: f64, z_m: f64) -> [f64; 3] {
+pub(crate) fn against_wall<R: Rng + ?Sized>(
+    rng: &mut R,
+    size_m: [f64; 3],
+    gap_m: f64,
+    z_m: f64,
+) -> [f64; 3] {
     let [lx, ly, _] = size_m;
     match rng.random_range(0..4u32) {
         0 => [gap_m, uniform(rng, 0.3, ly - 0.3), z_m],
