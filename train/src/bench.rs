@@ -68,7 +68,7 @@ pub fn bench(
     let kind = model.kind;
     let shape = featurizer.shape();
     let mics = featurizer.mics();
-    let spec = NetSpec::for_shape(model, shape);
+    let spec = NetSpec::for_featurizer(model, featurizer);
     spec.validate()?;
     let device = crate::backend::train_device();
     device.seed(0);

@@ -104,6 +104,11 @@ pub struct FeatureConfig {
     /// −80° (`sneak-doa`'s `elevation.rs`: how far below the mics a floor sound is, a distance
     /// cue from the rig's geometry).
     pub elevation_profile: bool,
+    /// With `elevation_profile`: one profile per clip from its steps' onsets (each frame
+    /// weighted by how much its level rises, each bin by its transient share: the direct sound,
+    /// not the fans or the reflections; `sneak-doa`'s `onset.rs`), standardised over
+    /// elevations, in every segment.
+    pub elevation_onsets: bool,
 }
 
 impl Default for FeatureConfig {
@@ -117,6 +122,7 @@ impl Default for FeatureConfig {
             mic_level_bands: 0,
             level_spectrum: false,
             elevation_profile: false,
+            elevation_onsets: false,
         }
     }
 }

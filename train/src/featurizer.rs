@@ -147,8 +147,18 @@ impl Featurizer {
                 fs,
             )
         });
+        if cfg.elevation_onsets && !cfg.elevation_profile {
+            return Err(Error::invalid(
+                "features.elevation_onsets",
+                "true",
+                "needs features.elevation_profile = true (it says how that profile is pooled)",
+            ));
+        }
         let elevation = cfg.elevation_profile.then(|| {
-            ElevationProfile::new(l, &geometry.pairs, geometry.max_lag, fs, SPEED_OF_SOUND_M_S)
+            let mut e =
+                ElevationProfile::new(l, &geometry.pairs, geometry.max_lag, fs, SPEED_OF_SOUND_M_S);
+            e.onsets = cfg.elevation_onsets;
+            e
         });
         Ok(Featurizer::Gcc(GccSegments {
             geometry,
@@ -192,6 +202,15 @@ impl Featurizer {
                 bins: m.azimuths,
                 frames: m.gcc.segments,
             },
+        }
+    }
+
+    /// Trailing rows of the map that are clip-level distance cues: the onset elevation
+    /// profile's (`features.elevation_onsets`), else none.
+    pub fn distance_rows(&self) -> usize {
+        match self {
+            Featurizer::Gcc(g) => g.elevation.as_ref().map_or(0, |e| usize::from(e.onsets)),
+            _ => 0,
         }
     }
 
@@ -460,6 +479,63 @@ mod tests {
         );
         assert!(profile[..n_el * s.frames].iter().any(|v| *v > 0.1));
         assert!(profile[n_el * s.frames..].iter().all(|v| *v == 0.0));
+        for sym in find_symmetries(&l) {
+            let direct = f.compute(&sym.permute(&x), &mut stft);
+            let moved = f.permute(&base, &sym);
+            let err = max_abs_diff(&direct, &moved);
+            assert!(err < 1e-3, "{sym:?}: {err}");
+        }
+    }
+
+    /// The onset profile is one profile per clip: the same standardised values in every
+    /// segment, bounded, kept by the layout's symmetries; asking for it without the profile is
+    /// an error that names the key.
+    #[test]
+    fn the_onset_elevation_profile_is_one_standardised_profile_per_clip() {
+        let l = Layout::square4(0.12, 0.95);
+        let c = FeatureConfig {
+            elevation_profile: true,
+            elevation_onsets: true,
+            ..cfg(FeatureKind::GccPhat)
+        };
+        let f = Featurizer::new(&c, 4, Some(&l)).unwrap();
+        let s = f.shape();
+        assert_eq!((s.mics, s.bins, s.frames), (6 + 1, 93, 8));
+        let off = FeatureConfig {
+            elevation_profile: false,
+            ..c.clone()
+        };
+        let e = Featurizer::new(&off, 4, Some(&l)).unwrap_err().to_string();
+        assert!(e.contains("features.elevation_onsets"), "{e}");
+        let x: Vec<Vec<f32>> = (0..4)
+            .map(|m| {
+                (0..CLIP_SAMPLES)
+                    .map(|n| {
+                        let k = n + 3 * m;
+                        let burst = if (20_000..21_000).contains(&k) {
+                            1.0
+                        } else {
+                            0.02
+                        };
+                        burst * (((k * 7919 % 997) as f32 / 997.0) - 0.5)
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut stft = Stft::new();
+        let base = f.compute(&x, &mut stft);
+        let row = s.bins * s.frames;
+        let profile = &base[6 * row..];
+        let n_el = sneak_doa::elevation::PROFILE_ELEVATIONS_DEG.len();
+        let clamp = sneak_doa::elevation::PROFILE_CLAMP;
+        for e in 0..n_el {
+            let v = &profile[e * s.frames..(e + 1) * s.frames];
+            assert!(v.iter().all(|&x| x == v[0] && x.abs() <= clamp), "{v:?}");
+        }
+        // Standardised: the burst's peak stands out by more than one standard deviation.
+        let first: Vec<f32> = (0..n_el).map(|e| profile[e * s.frames]).collect();
+        let peak = first.iter().copied().fold(f32::MIN, f32::max);
+        assert!(peak > 1.0, "{first:?}");
         for sym in find_symmetries(&l) {
             let direct = f.compute(&sym.permute(&x), &mut stft);
             let moved = f.permute(&base, &sym);

@@ -32,6 +32,9 @@ pub const PROFILE_ELEVATIONS_DEG: [f64; 33] = {
     e
 };
 
+/// Bound of a standardised profile's values ([`ElevationProfile::standardised`]).
+pub const PROFILE_CLAMP: f32 = 4.0;
+
 /// Azimuths searched per elevation: 1° over 360°.
 pub const PROFILE_AZIMUTHS: usize = 360;
 
@@ -39,6 +42,11 @@ pub const PROFILE_AZIMUTHS: usize = 360;
 #[derive(Clone, Debug, PartialEq)]
 pub struct ElevationProfile {
     steering: Steering,
+    /// One profile per clip from its steps' onsets ([`crate::gcc::PairGeometry::onset_pooled`]:
+    /// the direct sound, transient-masked), standardised over elevations and repeated in every
+    /// segment, instead of one per segment of the energy-weighted maps
+    /// (`features.elevation_onsets`).
+    pub onsets: bool,
 }
 
 impl ElevationProfile {
@@ -58,12 +66,32 @@ impl ElevationProfile {
         });
         let lags = vec![max_lag; pairs.len()];
         let steering = Steering::new(layout, pairs, lags, cells, fs_hz, c_m_s);
-        ElevationProfile { steering }
+        ElevationProfile {
+            steering,
+            onsets: false,
+        }
     }
 
     /// Values per segment: one per elevation.
     pub fn elevations(&self) -> usize {
         PROFILE_ELEVATIONS_DEG.len()
+    }
+
+    /// A profile (`[elevation]`) as `(Q(e) − mean_e Q) / sd_e Q`, clamped to ±[`PROFILE_CLAMP`]:
+    /// its shape, whatever the correlations' height (all zeros if flat).
+    pub fn standardised(&self, q: &[f32]) -> Vec<f32> {
+        let n = q.len().max(1) as f64;
+        let mean = q.iter().map(|&v| v as f64).sum::<f64>() / n;
+        let sd = (q.iter().map(|&v| (v as f64 - mean).powi(2)).sum::<f64>() / n).sqrt();
+        q.iter()
+            .map(|&v| {
+                if sd > 1e-9 {
+                    (((v as f64 - mean) / sd) as f32).clamp(-PROFILE_CLAMP, PROFILE_CLAMP)
+                } else {
+                    0.0
+                }
+            })
+            .collect()
     }
 
     /// `Q(e, s)` from the pooled GCC-PHAT `pooled` (`[pair][lag][segment]`, `lags` lags per
@@ -160,5 +188,79 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Footsteps from 30° below the horizon under a steady fan from 80° below (the robot's
+    /// base fan, under the mics; per bin about half the steps' power): the onset profile peaks at the
+    /// steps' elevation — the fan never rises — and is one profile per clip, where the
+    /// segments' energy-weighted profile peaks at the fan.
+    #[test]
+    fn the_onset_profile_finds_the_steps_under_a_steady_fan() {
+        let l = Layout::square4(0.12, 0.95);
+        let fs = 44_100.0;
+        let n = 44_100;
+        let steps = plane_wave(&l, 40f64.to_radians(), -30f64.to_radians(), n);
+        let fan = plane_wave(&l, 200f64.to_radians(), -80f64.to_radians(), n);
+        // Four steps: a 3-ms raised-cosine attack, a 25-ms decay.
+        let env = |i: usize| -> f32 {
+            let k = i % 11_025;
+            if !(2_000..6_000).contains(&k) {
+                return 0.0;
+            }
+            let t = (k - 2_000) as f32 / 44.1; // ms
+            let attack = if t < 3.0 {
+                0.5 - 0.5 * (std::f32::consts::PI * t / 3.0).cos()
+            } else {
+                1.0
+            };
+            attack * (-(t - 3.0).max(0.0) / 25.0).exp()
+        };
+        let x: Vec<Vec<f32>> = (0..4)
+            .map(|m| {
+                (0..n)
+                    .map(|i| env(i) * steps[m][i] + 0.7 * fan[m][i])
+                    .collect()
+            })
+            .collect();
+        let mut gcc = GccSegments {
+            geometry: PairGeometry::from_layout(&l, fs, SPEED_OF_SOUND_M_S),
+            segments: 2,
+            levels: None,
+            elevation: None,
+        };
+        let g = gcc.geometry.clone();
+        let mut profile = ElevationProfile::new(&l, &g.pairs, g.max_lag, fs, SPEED_OF_SOUND_M_S);
+        profile.onsets = true;
+        gcc.elevation = Some(profile);
+        let feat = gcc.compute(&x, &mut Stft::new());
+        let lags = g.lags();
+        let row = &feat[g.pairs.len() * lags * 2..];
+        let q: Vec<f32> = (0..PROFILE_ELEVATIONS_DEG.len())
+            .map(|e| row[e * 2])
+            .collect();
+        assert!(
+            (0..q.len()).all(|e| row[e * 2 + 1] == q[e]),
+            "one profile per clip"
+        );
+        let peak = |q: &[f32]| {
+            let best = (0..q.len()).max_by(|&a, &b| q[a].total_cmp(&q[b])).unwrap();
+            PROFILE_ELEVATIONS_DEG[best]
+        };
+        let got = peak(&q);
+        assert!((got + 30.0).abs() <= 5.0, "peak at {got}: {q:?}");
+        // The segments' energy-weighted profile hears the fan here.
+        if let Some(e) = gcc.elevation.as_mut() {
+            e.onsets = false;
+        }
+        let feat = gcc.compute(&x, &mut Stft::new());
+        let row = &feat[g.pairs.len() * lags * 2..];
+        let plain: Vec<f32> = (0..PROFILE_ELEVATIONS_DEG.len())
+            .map(|e| row[e * 2])
+            .collect();
+        assert!(
+            peak(&plain) <= -70.0,
+            "plain profile peaks at {}",
+            peak(&plain)
+        );
     }
 }

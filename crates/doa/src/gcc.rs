@@ -103,20 +103,7 @@ impl PairGeometry {
             min_bin: self.min_bin,
             floor: FRAME_FLOOR,
         };
-        // The STFT is stored bin-major (`re[k · t + f]`); each correlation reads one frame of
-        // two channels, so each channel is laid out frame by frame once (same numbers).
-        let frames: Vec<Vec<Complex<f32>>> = spectra
-            .iter()
-            .map(|(re, im)| {
-                let mut v = vec![Complex::new(0.0f32, 0.0); t * N_BINS];
-                for k in 0..N_BINS {
-                    for f in 0..t {
-                        v[f * N_BINS + k] = Complex::new(re[k * t + f], im[k * t + f]);
-                    }
-                }
-                v
-            })
-            .collect();
+        let frames = frame_major(spectra, t);
         let shares = (self.transient_margin > 0.0)
             .then(|| transient_shares(&frames, t, self.transient_margin));
         for (p, &(i, j)) in self.pairs.iter().enumerate() {
@@ -137,6 +124,51 @@ impl PairGeometry {
                     ),
                     None => put(&mut out, &mut corr.correlate(a, b, w, self.max_lag)),
                 }
+            }
+        }
+        out
+    }
+
+    /// One map per pair for the whole clip (`[pair][lag]`) from its STFTs (re, im;
+    /// `[bin][frame]`, `t` frames): every frame's whitened cross-spectrum, each bin weighted by
+    /// its transient share ([`transient_shares`], κ = [`crate::levels::FLOOR_MARGIN`]) and each
+    /// frame by its onset weight ([`crate::onset::onset_weights`]), summed and normalised by
+    /// the weights' sum: the correlations of the steps' direct sound. All zeros when no frame
+    /// rises.
+    pub fn onset_pooled(&self, spectra: &[(Vec<f32>, Vec<f32>)], t: usize) -> Vec<f32> {
+        let lags = self.lags();
+        let mut out = vec![0.0f32; self.pairs.len() * lags];
+        if t == 0 {
+            return out;
+        }
+        let frames = frame_major(spectra, t);
+        let shares = transient_shares(&frames, t, crate::levels::FLOOR_MARGIN as f32);
+        let onsets = crate::onset::onset_weights(&frames, t, self.min_bin);
+        let total: f32 = onsets.iter().sum();
+        if total <= 0.0 {
+            return out;
+        }
+        let w = Weighting {
+            min_bin: self.min_bin,
+            floor: FRAME_FLOOR,
+        };
+        let mut corr = Correlator::new(N_FFT);
+        for (p, &(i, j)) in self.pairs.iter().enumerate() {
+            let (si, sj) = (&frames[i], &frames[j]);
+            let rising = (0..t).filter(|&f| onsets[f] > 0.0).map(|f| {
+                let bins = f * N_BINS..(f + 1) * N_BINS;
+                (
+                    &si[bins.clone()],
+                    &sj[bins.clone()],
+                    &shares[bins],
+                    onsets[f] / total,
+                )
+            });
+            for (o, v) in out[p * lags..(p + 1) * lags]
+                .iter_mut()
+                .zip(corr.correlate_pooled(rising, w, self.max_lag))
+            {
+                *o = v;
             }
         }
         out
@@ -174,6 +206,23 @@ impl PairGeometry {
         }
         out
     }
+}
+
+/// The mics' STFTs (re, im; stored bin-major, `re[k · t + f]`) laid out frame by frame
+/// (`[frame][bin]`): each correlation reads one frame of two channels (same numbers).
+fn frame_major(spectra: &[(Vec<f32>, Vec<f32>)], t: usize) -> Vec<Vec<Complex<f32>>> {
+    spectra
+        .iter()
+        .map(|(re, im)| {
+            let mut v = vec![Complex::new(0.0f32, 0.0); t * N_BINS];
+            for k in 0..N_BINS {
+                for f in 0..t {
+                    v[f * N_BINS + k] = Complex::new(re[k * t + f], im[k * t + f]);
+                }
+            }
+            v
+        })
+        .collect()
 }
 
 /// Per frame and bin (`frames` laid out `[frame][bin]`, `t` frames), the share of the bin's
@@ -323,7 +372,15 @@ impl GccSegments {
             }
         }
         if let Some(e) = &self.elevation {
-            let q = e.compute(&out, lags, s);
+            let q = if e.onsets {
+                // One profile for the clip, from its steps' onsets, in every segment.
+                let clip = e.standardised(&e.compute(&g.onset_pooled(&spectra, t), lags, 1));
+                clip.iter()
+                    .flat_map(|&v| std::iter::repeat_n(v, s))
+                    .collect()
+            } else {
+                e.compute(&out, lags, s)
+            };
             let base = (self.rows() - 1) * lags * s;
             let n = e.elevations().min(lags) * s;
             out[base..base + n].copy_from_slice(&q[..n]);

@@ -13,7 +13,8 @@
 //!   [`srp`]: the steered maps for learning ([`srp::SrpMap`]);
 //! * [`levels`]: per-mic transient band levels ([`levels::MicLevels`]);
 //! * [`elevation`]: the pooled GCC-PHAT's best response per elevation, a distance cue for floor
-//!   sources ([`elevation::ElevationProfile`]);
+//!   sources ([`elevation::ElevationProfile`]); [`onset`]: the frames that carry a sound's
+//!   direct path ([`onset::onset_weights`]);
 //! * [`symmetry`]: the layout's symmetry group ([`symmetry::find_symmetries`]);
 //! * [`estimate`]: the classical baselines' per-clip azimuths (constant front and GCC-PHAT of
 //!   the oracle pair, SRP-PHAT over all pairs).
@@ -36,6 +37,7 @@ pub mod elevation;
 pub mod estimate;
 pub mod gcc;
 pub mod levels;
+pub mod onset;
 pub mod pairs;
 pub mod phat;
 pub mod srp;

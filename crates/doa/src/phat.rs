@@ -95,13 +95,49 @@ impl Correlator {
         self.lags(max_lag)
     }
 
-    /// Fills `spec` with the weighted, whitened cross-spectrum of `a` and `b`.
+    /// `Σ_f s_f g_ab,f(τ)` for τ = −L … L: the whitened cross-spectra of several frames
+    /// `(a_f, b_f, bin weights_f, s_f)` summed (each as in [`Correlator::correlate_weighted`],
+    /// scaled by `s_f`) before one inverse transform — the frames' maps pooled for the cost of
+    /// one.
+    pub fn correlate_pooled<'f>(
+        &mut self,
+        frames: impl IntoIterator<Item = (&'f [Complex<f32>], &'f [Complex<f32>], &'f [f32], f32)>,
+        w: Weighting,
+        max_lag: usize,
+    ) -> impl Iterator<Item = f32> + '_ {
+        self.spec
+            .iter_mut()
+            .for_each(|s| *s = Complex::new(0.0, 0.0));
+        for (a, b, bw, scale) in frames {
+            self.accumulate(a, b, w, bw, scale);
+        }
+        self.transform();
+        self.lags(max_lag)
+    }
+
+    /// Fills `spec` with the weighted, whitened cross-spectrum of `a` and `b` and transforms it.
     fn whiten(
         &mut self,
         a: &[Complex<f32>],
         b: &[Complex<f32>],
         w: Weighting,
         bin_weights: &[f32],
+    ) {
+        self.spec
+            .iter_mut()
+            .for_each(|s| *s = Complex::new(0.0, 0.0));
+        self.accumulate(a, b, w, bin_weights, 1.0);
+        self.transform();
+    }
+
+    /// Adds `scale` × the weighted, whitened cross-spectrum of `a` and `b` to `spec`.
+    fn accumulate(
+        &mut self,
+        a: &[Complex<f32>],
+        b: &[Complex<f32>],
+        w: Weighting,
+        bin_weights: &[f32],
+        scale: f32,
     ) {
         let n = self.n;
         assert!(
@@ -114,8 +150,7 @@ impl Correlator {
             bin_weights.len()
         );
         let kept = w.min_bin.min(self.spec.len());
-        let (low, high) = self.spec.split_at_mut(kept);
-        low.iter_mut().for_each(|s| *s = Complex::new(0.0, 0.0));
+        let high = &mut self.spec[kept..];
         for (((s, x), y), bw) in high
             .iter_mut()
             .zip(&a[kept..])
@@ -128,12 +163,16 @@ impl Correlator {
             let m = c.norm_sqr().sqrt();
             // (Branch-free, so the loop vectorises; a bin at or under the floor counts 0.)
             let g = if m > w.floor {
-                bw / (m * n as f32)
+                scale * bw / (m * n as f32)
             } else {
                 0.0
             };
-            *s = c * g;
+            *s += c * g;
         }
+    }
+
+    /// The inverse transform of `spec` into `time`.
+    fn transform(&mut self) {
         // realfft wants exactly real DC and Nyquist bins.
         self.spec[0].im = 0.0;
         if let Some(last) = self.spec.last_mut() {

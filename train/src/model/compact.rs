@@ -35,12 +35,32 @@ pub struct CompactNet {
     fc: Linear,
     heads: Linear,
     dropout: Dropout,
+    /// Trailing feature rows that are clip-level distance cues (the onset elevation profile):
+    /// they bypass the segment encoder and reach the near/far head only (0: none).
+    distance_rows: usize,
+    /// Encoder of those rows' first segment (`d·L → h/4`).
+    distance_in: Option<Linear>,
+    /// The near/far head over the trunk's and the distance encoder's features.
+    far_head: Option<Linear>,
 }
 
 impl CompactNet {
-    /// For inputs of `inputs` = P·L values per segment and hidden width `h`.
-    pub fn new(inputs: usize, h: usize, dropout: f64, device: &Device) -> Self {
+    /// For inputs of `inputs` = P·L values per segment (`lags` = L values per row), the last
+    /// `distance_rows` of the P rows routed to the near/far head alone, and hidden width `h`.
+    pub fn new(
+        inputs: usize,
+        lags: usize,
+        distance_rows: usize,
+        h: usize,
+        dropout: f64,
+        device: &Device,
+    ) -> Self {
+        let dist = distance_rows * lags;
+        let inputs = inputs - dist;
         CompactNet {
+            distance_rows,
+            distance_in: (dist > 0).then(|| LinearConfig::new(dist, (h / 4).max(1)).init(device)),
+            far_head: (dist > 0).then(|| LinearConfig::new(h / 2 + (h / 4).max(1), 1).init(device)),
             input_norm: LayerNormConfig::new(2 * inputs).init(device),
             segment_in: LinearConfig::new(2 * inputs, h).init(device),
             segment_hidden: LinearConfig::new(h, h).init(device),
@@ -54,9 +74,16 @@ impl CompactNet {
     }
 
     /// Parameters of [`CompactNet::new`], for the spec's size check.
-    pub fn params(inputs: usize, h: usize) -> f64 {
-        let (i, h) = (inputs as f64, h as f64);
-        4.0 * i
+    pub fn params(inputs: usize, lags: usize, distance_rows: usize, h: usize) -> f64 {
+        let d = (distance_rows * lags) as f64;
+        let (i, h) = (inputs as f64 - d, h as f64);
+        let distance = if d > 0.0 {
+            (d + 1.0) * (h / 4.0) + (h / 2.0 + h / 4.0 + 1.0)
+        } else {
+            0.0
+        };
+        distance
+            + 4.0 * i
             + (2.0 * i + 1.0) * h
             + (h + 1.0) * h
             + (3.0 * h + 1.0) * h
@@ -82,11 +109,23 @@ impl CompactNet {
             ("temporal conv (k 3)", n(&self.temporal)),
             ("fc", n(&self.fc)),
             ("heads (sin, cos, near/far, presence)", n(&self.heads)),
+            (
+                "distance rows' encoder + near/far head",
+                self.distance_in.as_ref().map_or(0, n) + self.far_head.as_ref().map_or(0, n),
+            ),
         ]
     }
 
     /// Forward pass; `spec`, `profile`: `[B, P, 1, L, S]`.
     pub fn forward(&self, spec: Tensor<5>, profile: Tensor<5>) -> Output {
+        let [_, rows, ..] = spec.dims();
+        let d = self.distance_rows.min(rows.saturating_sub(1));
+        let distance = (d > 0).then(|| spec.clone().narrow(1, rows - d, d));
+        let (spec, profile) = if d > 0 {
+            (spec.narrow(1, 0, rows - d), profile.narrow(1, 0, rows - d))
+        } else {
+            (spec, profile)
+        };
         let [b, p, c, l, s] = spec.dims();
         let n = p * c * l;
         let x = spec.reshape([b, n, s]).swap_dims(1, 2); // [B, S, P·L]
@@ -104,6 +143,13 @@ impl CompactNet {
         let [_, w, _] = h.dims();
         let pooled = Tensor::cat(vec![h.clone().mean_dim(2), h.max_dim(2)], 1).reshape([b, 2 * w]);
         let z = self.dropout.forward(relu(self.fc.forward(pooled)));
-        split_heads_unclamped(self.heads.forward(z))
+        let mut out = split_heads_unclamped(self.heads.forward(z.clone()));
+        if let (Some(x), Some(enc), Some(head)) = (distance, &self.distance_in, &self.far_head) {
+            // A clip-level row repeats in every segment: its first segment is the clip's.
+            let x = x.narrow(4, 0, 1).reshape([b, d * l]);
+            let dz = self.dropout.forward(relu(enc.forward(x)));
+            out.far = head.forward(Tensor::cat(vec![z, dz], 1)).reshape([b]);
+        }
+        out
     }
 }

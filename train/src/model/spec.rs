@@ -20,6 +20,10 @@ pub struct NetSpec {
     /// Frames (or segments) per clip; 345 for the STFT features of a 1-s clip.
     #[serde(default = "default_frames")]
     pub frames: usize,
+    /// Trailing feature rows that are clip-level distance cues (`features.elevation_onsets`):
+    /// `compact` routes them to its near/far head alone; other models read them as any row.
+    #[serde(default)]
+    pub distance_rows: usize,
 }
 
 fn default_bins() -> usize {
@@ -53,6 +57,7 @@ impl NetSpec {
             in_channels,
             bins: default_bins(),
             frames: default_frames(),
+            distance_rows: 0,
         }
     }
 
@@ -64,6 +69,15 @@ impl NetSpec {
             in_channels: shape.channels,
             bins: shape.bins,
             frames: shape.frames,
+            distance_rows: 0,
+        }
+    }
+
+    /// The spec of `model` for `featurizer`'s maps, with its clip-level distance rows.
+    pub fn for_featurizer(model: ModelConfig, featurizer: &crate::featurizer::Featurizer) -> Self {
+        NetSpec {
+            distance_rows: featurizer.distance_rows(),
+            ..NetSpec::for_shape(model, featurizer.shape())
         }
     }
 
@@ -83,6 +97,13 @@ impl NetSpec {
                 "in_channels",
                 self.in_channels,
                 "must be in 1..=16",
+            ));
+        }
+        if self.distance_rows >= self.mics {
+            return Err(Error::invalid(
+                "distance_rows",
+                self.distance_rows,
+                &format!("must be fewer than the map's {} rows", self.mics),
             ));
         }
         let n = self.estimated_params();
@@ -128,9 +149,12 @@ impl NetSpec {
             ModelKind::Circular => {
                 CircularNet::params(self.in_channels, self.bins, m.circular_width)
             }
-            ModelKind::Compact => {
-                CompactNet::params(self.mics * self.in_channels * self.bins, m.compact_width)
-            }
+            ModelKind::Compact => CompactNet::params(
+                self.mics * self.in_channels * self.bins,
+                self.in_channels * self.bins,
+                self.distance_rows,
+                m.compact_width,
+            ),
             ModelKind::Small => {
                 let mut prev = mics * cin;
                 let mut n = 0.0;
@@ -170,6 +194,8 @@ impl NetSpec {
             )),
             ModelKind::Compact => Net::Compact(CompactNet::new(
                 self.mics * self.in_channels * self.bins,
+                self.in_channels * self.bins,
+                self.distance_rows,
                 self.model.compact_width,
                 self.model.dropout,
                 device,

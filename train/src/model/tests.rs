@@ -179,3 +179,55 @@ fn resize_as_two_matrix_products_equals_burns_bilinear_interpolate() {
         );
     }
 }
+
+/// `compact` with a distance row: the size estimate is exact, the row is not read by the
+/// trunk (sin, cos and presence ignore it) and the near/far logit depends on it; a spec whose
+/// distance rows leave no trunk row is refused by name.
+#[test]
+fn compacts_distance_rows_reach_the_near_far_head_alone() {
+    let d = Device::flex();
+    let (rows, lags, segments) = (7, 93, 8);
+    let s = NetSpec {
+        model: ModelConfig {
+            kind: ModelKind::Compact,
+            compact_width: 64,
+            ..Default::default()
+        },
+        mics: rows,
+        in_channels: 1,
+        bins: lags,
+        frames: segments,
+        distance_rows: 1,
+    };
+    s.validate().unwrap();
+    let net = s.init(&d);
+    assert_eq!(trainable_params(&net) as f64, s.estimated_params());
+    let net = net.valid();
+    let x = Tensor::<5>::random(
+        [2, rows, 1, lags, segments],
+        burn::tensor::Distribution::Normal(0.0, 1.0),
+        &d,
+    );
+    let other = Tensor::<5>::random(
+        [2, 1, 1, lags, segments],
+        burn::tensor::Distribution::Normal(0.0, 1.0),
+        &d,
+    );
+    let y = Tensor::cat(vec![x.clone().narrow(1, 0, rows - 1), other], 1);
+    let (a, b) = (net.forward(x.clone(), x), net.forward(y.clone(), y));
+    let v = |t: Tensor<1>| t.into_data().try_to_vec::<f32>().unwrap();
+    assert_eq!(v(a.sin), v(b.sin));
+    assert_eq!(v(a.cos), v(b.cos));
+    assert_eq!(v(a.presence), v(b.presence));
+    let (fa, fb) = (v(a.far), v(b.far));
+    assert!(
+        fa.iter().zip(&fb).any(|(p, q)| (p - q).abs() > 1e-4),
+        "{fa:?} {fb:?}"
+    );
+    let bad = NetSpec {
+        distance_rows: rows,
+        ..s
+    };
+    let e = bad.validate().unwrap_err().to_string();
+    assert!(e.contains("distance_rows"), "{e}");
+}

@@ -94,7 +94,7 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     let featurizer = data.featurizer.clone();
     let test_set = data.test.clone();
 
-    let spec = NetSpec::for_shape(cfg.model.clone(), featurizer.shape());
+    let spec = NetSpec::for_featurizer(cfg.model.clone(), &featurizer);
     let device = crate::backend::train_device();
     let (mut state, mut net, mut optim) = start_net(cfg, opts, &spec, &device, &ckpt)?;
     cfg.save_json(&out.join("config.json"))?;
