@@ -159,10 +159,11 @@ fn compact_steps_on_wgpu_equal_flex() {
                 dropout: 0.0, // dropout masks come from each backend's own generator
                 ..Default::default()
             },
-            mics: 6, // pairs of 4 mics
+            mics: 7, // pairs of 4 mics, then a clip-level distance row
             in_channels: 1,
             bins: 33,  // lags
             frames: 8, // segments
+            distance_rows: 1,
         },
         1e-3,
     );
@@ -182,6 +183,7 @@ fn reduced_paper_steps_on_wgpu_equal_flex() {
             in_channels: 2,
             bins: 64,
             frames: 96,
+            distance_rows: 0,
         },
         1e-4,
     );
