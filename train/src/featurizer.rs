@@ -331,6 +331,18 @@ mod tests {
             .fold(0.0, f32::max)
     }
 
+    /// Every symmetry of `l` commutes with the featurizer on the clip `x` (features `base`):
+    /// features of the permuted clip = the permuted features, to 1e-3.
+    fn assert_symmetries_keep(f: &Featurizer, l: &Layout, x: &[Vec<f32>], base: &[f32]) {
+        let mut stft = Stft::new();
+        for sym in find_symmetries(l) {
+            let direct = f.compute(&sym.permute(x), &mut stft);
+            let moved = f.permute(base, &sym);
+            let err = max_abs_diff(&direct, &moved);
+            assert!(err < 1e-3, "{sym:?}: {err}");
+        }
+    }
+
     fn cfg(kind: FeatureKind) -> FeatureConfig {
         FeatureConfig {
             kind,
@@ -419,12 +431,7 @@ mod tests {
         // The level rows carry something (mic 3 is the loudest in the burst).
         let row = s.bins * s.frames;
         assert!(base[9 * row..].iter().any(|v| *v > 0.1));
-        for sym in find_symmetries(&l) {
-            let direct = f.compute(&sym.permute(&x), &mut stft);
-            let moved = f.permute(&base, &sym);
-            let err = max_abs_diff(&direct, &moved);
-            assert!(err < 1e-3, "{sym:?}: {err}");
-        }
+        assert_symmetries_keep(&f, &l, &x, &base);
     }
 
     /// The levels' spectral shape and the elevation profile are one more row each (the shape's
@@ -479,12 +486,7 @@ mod tests {
         );
         assert!(profile[..n_el * s.frames].iter().any(|v| *v > 0.1));
         assert!(profile[n_el * s.frames..].iter().all(|v| *v == 0.0));
-        for sym in find_symmetries(&l) {
-            let direct = f.compute(&sym.permute(&x), &mut stft);
-            let moved = f.permute(&base, &sym);
-            let err = max_abs_diff(&direct, &moved);
-            assert!(err < 1e-3, "{sym:?}: {err}");
-        }
+        assert_symmetries_keep(&f, &l, &x, &base);
     }
 
     /// The onset profile is one profile per clip: the same standardised values in every
@@ -536,12 +538,7 @@ mod tests {
         let first: Vec<f32> = (0..n_el).map(|e| profile[e * s.frames]).collect();
         let peak = first.iter().copied().fold(f32::MIN, f32::max);
         assert!(peak > 1.0, "{first:?}");
-        for sym in find_symmetries(&l) {
-            let direct = f.compute(&sym.permute(&x), &mut stft);
-            let moved = f.permute(&base, &sym);
-            let err = max_abs_diff(&direct, &moved);
-            assert!(err < 1e-3, "{sym:?}: {err}");
-        }
+        assert_symmetries_keep(&f, &l, &x, &base);
     }
 
     #[test]

@@ -105,9 +105,7 @@ impl Correlator {
         w: Weighting,
         max_lag: usize,
     ) -> impl Iterator<Item = f32> + '_ {
-        self.spec
-            .iter_mut()
-            .for_each(|s| *s = Complex::new(0.0, 0.0));
+        self.clear();
         for (a, b, bw, scale) in frames {
             self.accumulate(a, b, w, bw, scale);
         }
@@ -123,11 +121,16 @@ impl Correlator {
         w: Weighting,
         bin_weights: &[f32],
     ) {
+        self.clear();
+        self.accumulate(a, b, w, bin_weights, 1.0);
+        self.transform();
+    }
+
+    /// Zeroes `spec`.
+    fn clear(&mut self) {
         self.spec
             .iter_mut()
             .for_each(|s| *s = Complex::new(0.0, 0.0));
-        self.accumulate(a, b, w, bin_weights, 1.0);
-        self.transform();
     }
 
     /// Adds `scale` × the weighted, whitened cross-spectrum of `a` and `b` to `spec`.
