@@ -21,6 +21,10 @@ pub struct DataConfig {
     pub empty_dir: Option<PathBuf>,
     /// Held-out room names (the `room` field of `path`); one or several. Empty = no test split.
     pub test_rooms: Vec<String>,
+    /// Rooms held out from training (and from the test split) whose clips set the near/far
+    /// decision after training: the head's bias moves so that logit 0 is the threshold most
+    /// accurate on them (`crate::calibrate`). Empty = the training's own threshold.
+    pub calibration_rooms: Vec<String>,
     /// Keep every n-th person row, in `data.csv` order (original `--subsample`, 2).
     pub subsample: usize,
     /// Keep every n-th empty row (original `--subsample_empty`, 1).
@@ -53,6 +57,7 @@ impl Default for DataConfig {
             data_dir: PathBuf::from("data"),
             empty_dir: None,
             test_rooms: Vec::new(),
+            calibration_rooms: Vec::new(),
             subsample: 2,
             subsample_empty: 1,
             drop_still: true,

@@ -458,6 +458,8 @@ pub fn evaluate_clips(
     dcfg.data_dir = data.data_dir.clone();
     dcfg.empty_dir = data.empty_dir.clone();
     dcfg.test_rooms = data.test_rooms.clone();
+    // The run's calibration rooms set its threshold in training; here every room may be scored.
+    dcfg.calibration_rooms = Vec::new();
     if dcfg.test_rooms.is_empty() {
         return Err(Error::invalid(
             "test_room",

@@ -48,6 +48,7 @@ pub use sneak_doa::{gcc, levels, srp, symmetry};
 pub mod ablate;
 pub mod baselines;
 pub mod bench;
+pub mod calibrate;
 pub mod clip_predictions;
 pub mod compare;
 pub mod cv;

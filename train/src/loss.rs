@@ -5,7 +5,9 @@
 //!   summed over person clips and divided by (n_person + 1e-8). Gradients flow through atan2.
 //! * Near/far: BCE-with-logits over clips with a valid depth (target −1 masked), mean over them.
 //! * Presence: BCE-with-logits with pos_weight (n_empty / n_person), mean over the batch.
-//! * Total: reg_w · angle + depth_w · near/far + cls_w · presence.
+//! * Total: reg_w · angle + depth_w · near/far + cls_w · presence (+ depth_w · the trunk's own
+//!   near/far BCE and cls_w · its presence BCE when the network reports them from separate
+//!   heads: they stay the trunk's tasks).
 //!
 //! With `loss.angle = "vector"` the angle term is instead the mean over person clips of
 //! (sin − sin θ)² + (cos − cos θ)², the Cartesian DOA regression of the SELD baselines
@@ -72,11 +74,22 @@ pub fn losses(
     };
     let valid = far.clone().greater_equal_elem(0.0).float();
     let n_valid = valid.clone().sum().clamp_min(1.0);
-    let far_l = (bce_with_logits(out.far.clone(), far.clamp_min(0.0), 1.0) * valid).sum() / n_valid;
-    let pres = bce_with_logits(out.presence.clone(), person, pos_weight).mean();
-    let total = angle_term.mul_scalar(cfg.reg_w)
+    let far_l = (bce_with_logits(out.far.clone(), far.clone().clamp_min(0.0), 1.0) * valid.clone())
+        .sum()
+        / n_valid.clone();
+    let pres = bce_with_logits(out.presence.clone(), person.clone(), pos_weight).mean();
+    let mut total = angle_term.mul_scalar(cfg.reg_w)
         + far_l.clone().mul_scalar(cfg.depth_w)
         + pres.clone().mul_scalar(cfg.cls_w);
+    if let Some(trunk) = out.trunk_far.clone() {
+        // The trunk's own near/far answer, its task beside the head that reports near/far.
+        let aux = (bce_with_logits(trunk, far.clamp_min(0.0), 1.0) * valid).sum() / n_valid;
+        total = total + aux.mul_scalar(cfg.depth_w);
+    }
+    if let Some(trunk) = out.trunk_presence.clone() {
+        let aux = bce_with_logits(trunk, person, pos_weight).mean();
+        total = total + aux.mul_scalar(cfg.cls_w);
+    }
     Losses {
         total,
         angle_px,
@@ -147,6 +160,8 @@ mod tests {
             cos: t(&[1.0, -1.0]),
             far: t(&[0.0, 0.0]),
             presence: t(&[0.0, 0.0]),
+            trunk_far: None,
+            trunk_presence: None,
         };
         // Clip 0: person, truth 90° → error 90° = 360 px. Clip 1: empty (ignored).
         let l = losses(
@@ -161,5 +176,36 @@ mod tests {
         assert!((a - 360.0).abs() < 1e-2, "{a}");
         let f: f32 = l.far.into_scalar();
         assert_eq!(f, 0.0);
+    }
+
+    #[test]
+    fn the_trunks_near_far_adds_its_bce_at_the_near_far_weight() {
+        // Clip 0 far (trunk says −2), clip 1 masked: the trunk's term is depth_w · BCE(−2, 1).
+        let out = |trunk: Option<&[f32]>| Output {
+            sin: t(&[0.0, 0.0]),
+            cos: t(&[1.0, 1.0]),
+            far: t(&[1.0, 0.0]),
+            presence: t(&[0.5, 0.5]),
+            trunk_far: trunk.map(t),
+            trunk_presence: None,
+        };
+        let cfg = LossConfig {
+            depth_w: 0.3,
+            ..LossConfig::default()
+        };
+        let total = |o: &Output| -> f32 {
+            let l = losses(
+                o,
+                t(&[0.0, 0.0]),
+                t(&[1.0, 1.0]),
+                t(&[1.0, -1.0]),
+                &cfg,
+                1.0,
+            );
+            l.total.into_scalar()
+        };
+        let got = total(&out(Some(&[-2.0, 9.0]))) - total(&out(None));
+        let want = 0.3 * (1.0 + 2f32.exp()).ln();
+        assert!((got - want).abs() < 1e-4, "{got} vs {want}");
     }
 }

@@ -38,6 +38,10 @@ pub struct TrainArgs {
     /// Held-out room(s) (the `room` field of `path`).
     #[arg(long = "test-room", num_args = 1.., value_name = "ROOM")]
     pub test_rooms: Vec<String>,
+    /// Room(s) held out from training whose clips set the near/far decision threshold after
+    /// training (the head's bias moves to the threshold most accurate on them).
+    #[arg(long = "calibration-room", num_args = 1.., value_name = "ROOM")]
+    pub calibration_rooms: Vec<String>,
     /// Run folder (checkpoints, curves, reports).
     #[arg(long, value_name = "RUN")]
     pub out: PathBuf,
@@ -118,6 +122,9 @@ impl TrainArgs {
         }
         if !self.test_rooms.is_empty() {
             c.data.test_rooms = self.test_rooms.clone();
+        }
+        if !self.calibration_rooms.is_empty() {
+            c.data.calibration_rooms = self.calibration_rooms.clone();
         }
         c.out = self.out.clone();
         if let Some(m) = self.model {

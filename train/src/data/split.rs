@@ -36,20 +36,49 @@ pub fn prepare_side(rows: Vec<Clip>, cfg: &DataConfig) -> SplitSide {
     SplitSide { clips, pos_weight }
 }
 
-/// Leave-rooms-out split: (train, test). Errors when a test room is absent.
-pub fn split(rows: Vec<Clip>, cfg: &DataConfig) -> Result<(SplitSide, SplitSide)> {
-    let all = rooms(&rows);
-    for r in &cfg.test_rooms {
+/// Fails unless every room of `names` (the config's `field`) is a room of `all`.
+fn check_rooms(names: &[String], all: &[String], field: &str) -> Result<()> {
+    for r in names {
         if !all.contains(r) {
             return Err(Error::invalid(
-                "test_room",
+                field,
                 r,
                 &format!("not a room of the dataset (rooms: {})", all.join(", ")),
             ));
         }
     }
+    Ok(())
+}
+
+/// Leave-rooms-out split: (train, test); the calibration rooms are in neither. Errors when a
+/// test or calibration room is absent, or a room is both.
+pub fn split(rows: Vec<Clip>, cfg: &DataConfig) -> Result<(SplitSide, SplitSide)> {
+    let all = rooms(&rows);
+    check_rooms(&cfg.test_rooms, &all, "test_room")?;
+    check_rooms(&cfg.calibration_rooms, &all, "calibration_room")?;
+    if let Some(r) = cfg
+        .calibration_rooms
+        .iter()
+        .find(|r| cfg.test_rooms.contains(r))
+    {
+        return Err(Error::invalid(
+            "calibration_room",
+            r,
+            "is a test room too: calibration rooms set a threshold, test rooms score it",
+        ));
+    }
     let (test, train): (Vec<Clip>, Vec<Clip>) = rows
         .into_iter()
+        .filter(|c| !cfg.calibration_rooms.contains(&c.meta.room))
         .partition(|c| cfg.test_rooms.contains(&c.meta.room));
     Ok((prepare_side(train, cfg), prepare_side(test, cfg)))
+}
+
+/// The calibration rooms' side (subsampled and filtered as the test side).
+pub fn calibration_side(rows: Vec<Clip>, cfg: &DataConfig) -> SplitSide {
+    let rows = rows
+        .into_iter()
+        .filter(|c| cfg.calibration_rooms.contains(&c.meta.room))
+        .collect();
+    prepare_side(rows, cfg)
 }

@@ -67,6 +67,12 @@ impl CircularNet {
         ]
     }
 
+    /// The near/far logit lowered by `by` (its decision moved to `by`; `crate::calibrate`).
+    pub fn shift_far_logit(mut self, by: f32) -> Self {
+        self.heads = super::heads::shift_bias(self.heads, 0, by);
+        self
+    }
+
     /// Freezes the convolutions (fine-tuning keeps the direction features).
     pub fn freeze_encoder(mut self) -> Self {
         self.convs = self.convs.into_iter().map(|c| c.freeze()).collect();
@@ -111,6 +117,8 @@ impl CircularNet {
             cos,
             far: o.clone().narrow(1, 0, 1).reshape([b]),
             presence: o.narrow(1, 1, 1).reshape([b]),
+            trunk_far: None,
+            trunk_presence: None,
         }
     }
 }

@@ -14,6 +14,13 @@
 //!
 //! sin and cos are not clamped (the paper's clamp to ±1 stops the gradient when both
 //! saturate); the loss reads only their angle, or their distance to the unit vector.
+//!
+//! Trailing *distance rows* (the onset elevation profile, [`crate::model::NetSpec`]'s
+//! `distance_rows`) bypass this trunk: a dense encoder of theirs and the trunk's pooled
+//! features, detached, feed a near/far head (and with `model.compact_distance_presence` a
+//! presence head) whose answers are reported. The trunk keeps its own near/far and presence
+//! outputs as its tasks ([`Output::trunk_far`]), so it learns as it would without the heads:
+//! a geometric distance cue cannot bend the direction.
 
 use super::Output;
 use super::heads::split_heads_unclamped;
@@ -42,43 +49,63 @@ pub struct CompactNet {
     distance_in: Option<Linear>,
     /// The near/far head over the trunk's and the distance encoder's features.
     far_head: Option<Linear>,
+    /// The presence head over the same features (`model.compact_distance_presence`).
+    presence_head: Option<Linear>,
 }
 
 impl CompactNet {
     /// For inputs of `inputs` = P·L values per segment (`lags` = L values per row), the last
-    /// `distance_rows` of the P rows routed to the near/far head alone, and hidden width `h`.
+    /// `distance_rows` of the P rows routed to the near/far head (and, with `presence`, to a
+    /// presence head) alone, and hidden width `h`.
     pub fn new(
         inputs: usize,
         lags: usize,
-        distance_rows: usize,
+        (distance_rows, presence): (usize, bool),
         h: usize,
         dropout: f64,
         device: &Device,
     ) -> Self {
         let dist = distance_rows * lags;
         let inputs = inputs - dist;
+        let head = || LinearConfig::new(h / 2 + (h / 4).max(1), 1).init(device);
+        // The trunk first: its initial weights are those of the same network without
+        // distance rows (one seeded device stream, drawn in this order).
+        let input_norm = LayerNormConfig::new(2 * inputs).init(device);
+        let segment_in = LinearConfig::new(2 * inputs, h).init(device);
+        let segment_hidden = LinearConfig::new(h, h).init(device);
+        let temporal = Conv1dConfig::new(h, h, 3)
+            .with_padding(PaddingConfig1d::Explicit(1, 1))
+            .init(device);
+        let fc = LinearConfig::new(2 * h, h / 2).init(device);
+        let heads = LinearConfig::new(h / 2, 4).init(device);
+        let distance_in = (dist > 0).then(|| LinearConfig::new(dist, (h / 4).max(1)).init(device));
         CompactNet {
             distance_rows,
-            distance_in: (dist > 0).then(|| LinearConfig::new(dist, (h / 4).max(1)).init(device)),
-            far_head: (dist > 0).then(|| LinearConfig::new(h / 2 + (h / 4).max(1), 1).init(device)),
-            input_norm: LayerNormConfig::new(2 * inputs).init(device),
-            segment_in: LinearConfig::new(2 * inputs, h).init(device),
-            segment_hidden: LinearConfig::new(h, h).init(device),
-            temporal: Conv1dConfig::new(h, h, 3)
-                .with_padding(PaddingConfig1d::Explicit(1, 1))
-                .init(device),
-            fc: LinearConfig::new(2 * h, h / 2).init(device),
-            heads: LinearConfig::new(h / 2, 4).init(device),
+            distance_in,
+            far_head: (dist > 0).then(head),
+            presence_head: (dist > 0 && presence).then(head),
+            input_norm,
+            segment_in,
+            segment_hidden,
+            temporal,
+            fc,
+            heads,
             dropout: DropoutConfig::new(dropout).init(),
         }
     }
 
     /// Parameters of [`CompactNet::new`], for the spec's size check.
-    pub fn params(inputs: usize, lags: usize, distance_rows: usize, h: usize) -> f64 {
+    pub fn params(
+        inputs: usize,
+        lags: usize,
+        (distance_rows, presence): (usize, bool),
+        h: usize,
+    ) -> f64 {
         let d = (distance_rows * lags) as f64;
         let (i, h) = (inputs as f64 - d, h as f64);
+        let heads = 1.0 + presence as u8 as f64;
         let distance = if d > 0.0 {
-            (d + 1.0) * (h / 4.0) + (h / 2.0 + h / 4.0 + 1.0)
+            (d + 1.0) * (h / 4.0) + heads * (h / 2.0 + h / 4.0 + 1.0)
         } else {
             0.0
         };
@@ -89,6 +116,15 @@ impl CompactNet {
             + (3.0 * h + 1.0) * h
             + (2.0 * h + 1.0) * (h / 2.0)
             + (h / 2.0 + 1.0) * 4.0
+    }
+
+    /// The near/far logit lowered by `by` (its decision moved to `by`; `crate::calibrate`).
+    pub fn shift_far_logit(mut self, by: f32) -> Self {
+        match self.far_head.take() {
+            Some(h) => self.far_head = Some(super::heads::shift_bias(h, 0, by)),
+            None => self.heads = super::heads::shift_bias(self.heads, 2, by),
+        }
+        self
     }
 
     /// Freezes the two segment layers (fine-tuning keeps what was learnt about lags).
@@ -110,8 +146,10 @@ impl CompactNet {
             ("fc", n(&self.fc)),
             ("heads (sin, cos, near/far, presence)", n(&self.heads)),
             (
-                "distance rows' encoder + near/far head",
-                self.distance_in.as_ref().map_or(0, n) + self.far_head.as_ref().map_or(0, n),
+                "distance rows' encoder + near/far (and presence) head",
+                self.distance_in.as_ref().map_or(0, n)
+                    + self.far_head.as_ref().map_or(0, n)
+                    + self.presence_head.as_ref().map_or(0, n),
             ),
         ]
     }
@@ -147,9 +185,57 @@ impl CompactNet {
         if let (Some(x), Some(enc), Some(head)) = (distance, &self.distance_in, &self.far_head) {
             // A clip-level row repeats in every segment: its first segment is the clip's.
             let x = x.narrow(4, 0, 1).reshape([b, d * l]);
-            let dz = self.dropout.forward(relu(enc.forward(x)));
-            out.far = head.forward(Tensor::cat(vec![z, dz], 1)).reshape([b]);
+            // The heads read the trunk's features without training them (the trunk keeps its
+            // own near/far output as a task: `Output::trunk_far`), and no dropout of their own
+            // (its masks would come from the trunk's stream): the trunk learns as it would
+            // without them.
+            let dz = relu(enc.forward(x));
+            let zd = Tensor::cat(vec![z.detach(), dz], 1);
+            if let Some(p) = &self.presence_head {
+                let presence = p.forward(zd.clone()).reshape([b]);
+                out.trunk_presence = Some(std::mem::replace(&mut out.presence, presence));
+            }
+            let far = head.forward(zd).reshape([b]);
+            out.trunk_far = Some(std::mem::replace(&mut out.far, far));
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use burn::tensor::Distribution;
+
+    /// The heads that read the distance rows learn from the near/far and presence losses; the
+    /// trunk learns only from its own outputs (`trunk_far`, `trunk_presence`, the direction).
+    #[test]
+    fn the_distance_heads_do_not_train_the_trunk() {
+        let d = Device::flex().autodiff();
+        let (rows, lags) = (7, 33);
+        let net = CompactNet::new(rows * lags, lags, (1, true), 16, 0.0, &d);
+        let x = || Tensor::<5>::random([3, rows, 1, lags, 8], Distribution::Normal(0.0, 1.0), &d);
+        let nonzero =
+            |g: Option<Tensor<2>>| g.is_some_and(|g| g.abs().sum().into_scalar::<f32>() > 0.0);
+        let (far_head, fc) = (net.far_head.as_ref().unwrap(), &net.fc);
+
+        let (a, b) = (x(), x());
+        let out = net.forward(a, b);
+        let grads = (out.far + out.presence).sum().backward();
+        assert!(nonzero(far_head.weight.val().grad(&grads)));
+        assert!(nonzero(
+            net.distance_in.as_ref().unwrap().weight.val().grad(&grads)
+        ));
+        assert!(
+            !nonzero(fc.weight.val().grad(&grads)),
+            "the heads reached the trunk"
+        );
+
+        let (a, b) = (x(), x());
+        let out = net.forward(a, b);
+        let trunk = out.trunk_far.unwrap() + out.trunk_presence.unwrap();
+        let grads = trunk.sum().backward();
+        assert!(nonzero(fc.weight.val().grad(&grads)));
+        assert!(!nonzero(far_head.weight.val().grad(&grads)));
     }
 }

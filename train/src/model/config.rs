@@ -53,6 +53,10 @@ pub struct ModelConfig {
     pub circular_width: usize,
     /// Dropout probability of `compact` (0.1).
     pub dropout: f64,
+    /// Whether `compact`'s distance rows (the onset elevation profile: do the clip's onsets
+    /// come from the floor?) also reach a presence head of their own, beside the near/far one;
+    /// the direction never reads them (false).
+    pub compact_distance_presence: bool,
     /// Predict as the average over the layout's symmetries g of g⁻¹(f(g·x)) (test-time
     /// augmentation): the prediction is then exactly equivariant under them.
     pub symmetrize: bool,
@@ -70,6 +74,7 @@ impl Default for ModelConfig {
             compact_width: 256,
             circular_width: 32,
             dropout: 0.1,
+            compact_distance_presence: false,
             symmetrize: false,
         }
     }

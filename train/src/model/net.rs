@@ -30,6 +30,17 @@ impl Net {
         }
     }
 
+    /// The near/far logit lowered by `by`: its decision moved to logit `by` of before
+    /// (`crate::calibrate`).
+    pub fn shift_far_logit(self, by: f32) -> Net {
+        match self {
+            Net::Paper(n) => Net::Paper(n.shift_far_logit(by)),
+            Net::Small(n) => Net::Small(n.shift_far_logit(by)),
+            Net::Compact(n) => Net::Compact(n.shift_far_logit(by)),
+            Net::Circular(n) => Net::Circular(n.shift_far_logit(by)),
+        }
+    }
+
     /// Freezes the per-mic encoder and the background-subtraction branch (fine-tuning).
     pub fn freeze_encoder(self) -> Net {
         match self {

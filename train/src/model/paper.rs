@@ -88,6 +88,12 @@ impl PaperNet {
         }
     }
 
+    /// The near/far logit lowered by `by` (its decision moved to `by`; `crate::calibrate`).
+    pub fn shift_far_logit(mut self, by: f32) -> Self {
+        self.heads = super::heads::shift_bias(self.heads, 2, by);
+        self
+    }
+
     /// Freezes the per-mic encoder and the background-subtraction branch (fine-tuning).
     pub fn freeze_encoder(mut self) -> Self {
         self.encoder = self.encoder.freeze();

@@ -55,6 +55,12 @@ impl SmallNet {
         }
     }
 
+    /// The near/far logit lowered by `by` (its decision moved to `by`; `crate::calibrate`).
+    pub fn shift_far_logit(mut self, by: f32) -> Self {
+        self.fc2 = super::heads::shift_bias(self.fc2, 2, by);
+        self
+    }
+
     /// Freezes all conv blocks but the last two (fine-tuning).
     pub fn freeze_encoder(mut self) -> Self {
         let k = self.blocks.len().saturating_sub(2);

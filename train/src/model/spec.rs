@@ -152,7 +152,7 @@ impl NetSpec {
             ModelKind::Compact => CompactNet::params(
                 self.mics * self.in_channels * self.bins,
                 self.in_channels * self.bins,
-                self.distance_rows,
+                (self.distance_rows, m.compact_distance_presence),
                 m.compact_width,
             ),
             ModelKind::Small => {
@@ -195,7 +195,7 @@ impl NetSpec {
             ModelKind::Compact => Net::Compact(CompactNet::new(
                 self.mics * self.in_channels * self.bins,
                 self.in_channels * self.bins,
-                self.distance_rows,
+                (self.distance_rows, self.model.compact_distance_presence),
                 self.model.compact_width,
                 self.model.dropout,
                 device,

@@ -181,16 +181,24 @@ fn resize_as_two_matrix_products_equals_burns_bilinear_interpolate() {
 }
 
 /// `compact` with a distance row: the size estimate is exact, the row is not read by the
-/// trunk (sin, cos and presence ignore it) and the near/far logit depends on it; a spec whose
+/// trunk (sin, cos and presence ignore it; presence reads it with
+/// `model.compact_distance_presence`) and the near/far logit depends on it; a spec whose
 /// distance rows leave no trunk row is refused by name.
 #[test]
 fn compacts_distance_rows_reach_the_near_far_head_alone() {
+    for presence in [false, true] {
+        distance_rows_reach(presence);
+    }
+}
+
+fn distance_rows_reach(presence_reads_them: bool) {
     let d = Device::flex();
     let (rows, lags, segments) = (7, 93, 8);
     let s = NetSpec {
         model: ModelConfig {
             kind: ModelKind::Compact,
             compact_width: 64,
+            compact_distance_presence: presence_reads_them,
             ..Default::default()
         },
         mics: rows,
@@ -216,18 +224,55 @@ fn compacts_distance_rows_reach_the_near_far_head_alone() {
     let y = Tensor::cat(vec![x.clone().narrow(1, 0, rows - 1), other], 1);
     let (a, b) = (net.forward(x.clone(), x), net.forward(y.clone(), y));
     let v = |t: Tensor<1>| t.into_data().try_to_vec::<f32>().unwrap();
+    let moved = |p: &[f32], q: &[f32]| p.iter().zip(q).any(|(p, q)| (p - q).abs() > 1e-4);
     assert_eq!(v(a.sin), v(b.sin));
     assert_eq!(v(a.cos), v(b.cos));
-    assert_eq!(v(a.presence), v(b.presence));
+    let (pa, pb) = (v(a.presence), v(b.presence));
+    if presence_reads_them {
+        assert!(moved(&pa, &pb), "{pa:?} {pb:?}");
+    } else {
+        assert_eq!(pa, pb);
+    }
     let (fa, fb) = (v(a.far), v(b.far));
-    assert!(
-        fa.iter().zip(&fb).any(|(p, q)| (p - q).abs() > 1e-4),
-        "{fa:?} {fb:?}"
-    );
+    assert!(moved(&fa, &fb), "{fa:?} {fb:?}");
     let bad = NetSpec {
         distance_rows: rows,
         ..s
     };
     let e = bad.validate().unwrap_err().to_string();
     assert!(e.contains("distance_rows"), "{e}");
+}
+
+/// Calibration's shift lowers the near/far logit by exactly its amount and leaves every other
+/// output alone, with and without a distance head.
+#[test]
+fn shifting_the_far_logit_moves_it_alone() {
+    let d = Device::flex();
+    for distance_rows in [0, 1] {
+        let s = NetSpec {
+            model: ModelConfig {
+                kind: ModelKind::Compact,
+                compact_width: 32,
+                ..Default::default()
+            },
+            mics: 7,
+            in_channels: 1,
+            bins: 33,
+            frames: 8,
+            distance_rows,
+        };
+        let net = s.init(&d);
+        let x = Tensor::<5>::random([3, 7, 1, 33, 8], burn::tensor::Distribution::Default, &d);
+        let v = |t: Tensor<1>| t.into_data().try_to_vec::<f32>().unwrap();
+        let a = net.valid().forward(x.clone(), x.clone());
+        let b = net.shift_far_logit(1.5).valid().forward(x.clone(), x);
+        assert_eq!(v(a.sin), v(b.sin));
+        assert_eq!(v(a.presence), v(b.presence));
+        for (p, q) in v(a.far).iter().zip(v(b.far)) {
+            assert!(
+                (p - 1.5 - q).abs() < 1e-5,
+                "rows {distance_rows}: {p} -> {q}"
+            );
+        }
+    }
 }

@@ -70,6 +70,11 @@ pub struct RunSummary {
     pub last: Option<EpochRow>,
     /// Final test report.
     pub test: Option<EvalReport>,
+    /// The near/far logit (of the network before calibration) that the calibration rooms
+    /// made the decision threshold (`data.calibration_rooms`; the saved network's head is
+    /// shifted by it, so its logit 0 is that threshold).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub far_threshold_logit: Option<f64>,
 }
 /// Trains on the config's data with the paper's schedule: [`train`] with default options.
 pub fn pretrain(cfg: &ExperimentConfig) -> Result<RunSummary> {
@@ -113,21 +118,16 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     };
     let eval_device = crate::backend::device();
     let o = &cfg.optim;
+    let eval_opts = eval::EvalOptions {
+        batch: o.test_batch_size,
+        drop_last: false,
+        device: &eval_device,
+        loss: &cfg.loss,
+        pos_weight,
+    };
     // The held-out report of the network as it is (validation mode, every clip kept).
     let evaluate = |name: &str, net: &Net, ts: &Arc<ClipSet>| {
-        eval::evaluate_net(
-            name,
-            &net.valid(),
-            ts.clone(),
-            &test_rooms,
-            &eval::EvalOptions {
-                batch: o.test_batch_size,
-                drop_last: false,
-                device: &eval_device,
-                loss: &cfg.loss,
-                pos_weight,
-            },
-        )
+        eval::evaluate_net(name, &net.valid(), ts.clone(), &test_rooms, &eval_opts)
     };
     let mut train_set = data.train.clone();
     // Fine-tuning never ends worse than its init on the target's training clips: the init's
@@ -172,6 +172,25 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     if let Some(guard) = guard {
         net = keep_better(guard, net, &evaluate, &data.train, opts.quiet)?;
     }
+    let far_threshold_logit = match &data.calibration {
+        Some(cal) => {
+            let (preds, _) = eval::predict_set(&net.valid(), cal.clone(), &eval_opts)?;
+            let t = crate::calibrate::far_threshold_of(&cal.clips[..preds.len()], &preds);
+            if let Some(t) = t {
+                net = net.shift_far_logit(t as f32);
+                if !opts.quiet {
+                    eprintln!(
+                        "near/far threshold from {} calibration clips ({}): logit {t:.3}, P(far) {:.3}",
+                        preds.len(),
+                        cfg.data.calibration_rooms.join(", "),
+                        1.0 / (1.0 + (-t).exp())
+                    );
+                }
+            }
+            t
+        }
+        None => None,
+    };
     save_net(&net, &out.join("model.bpk"))?;
     let test = match &test_set {
         Some(ts) => Some(write_eval(&out, evaluate(&run_name(&out), &net, ts)?)?),
@@ -186,6 +205,10 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         &net,
         test,
     );
+    let summary = RunSummary {
+        far_threshold_logit,
+        ..summary
+    };
     write_json(&out.join("summary.json"), &summary)?;
     Ok(summary)
 }
@@ -232,6 +255,7 @@ fn run_summary(
         params: crate::model::trainable_params(net),
         last: state.history.last().cloned(),
         test,
+        far_threshold_logit: None,
     }
 }
 

@@ -25,6 +25,8 @@ pub(super) struct Sets {
     pub train: Arc<ClipSet>,
     /// The held-out side (None when no room is held out), with its test-time symmetries.
     pub test: Option<Arc<ClipSet>>,
+    /// The calibration rooms' side (`data.calibration_rooms`), with the test side's symmetries.
+    pub calibration: Option<Arc<ClipSet>>,
     /// Fine-tuning's rehearsal clips (the pretraining data's training side, augmented), when
     /// `finetune.rehearsal` > 0 and that data was found.
     pub rehearsal: Option<Arc<ClipSet>>,
@@ -67,10 +69,18 @@ pub(super) fn prepare(
     progress: bool,
 ) -> Result<Sets> {
     if cfg.generate.is_some() {
+        if let Some(r) = cfg.data.calibration_rooms.first() {
+            return Err(Error::invalid(
+                "calibration_room",
+                r,
+                "needs a dataset folder (--data); a streamed run has no rooms to hold out yet",
+            ));
+        }
         return prepare_stream(cfg, out, first_epoch, progress);
     }
     let rows = data::read_csv(&cfg.data.data_dir, cfg.data.depth_threshold)?;
     let all_rooms = data::rooms(&rows);
+    let calibration_side = data::calibration_side(rows.clone(), &cfg.data);
     let (train_side, test_side) = data::split(rows, &cfg.data)?;
     if train_side.clips.is_empty() {
         return Err(Error::Empty(
@@ -92,14 +102,17 @@ pub(super) fn prepare(
         symmetries,
         true,
     )?);
-    let test = if test_side.clips.is_empty() {
-        None
-    } else {
+    let held_out = |side: data::SplitSide| -> Result<Option<Arc<ClipSet>>> {
+        if side.clips.is_empty() {
+            return Ok(None);
+        }
         let tta = crate::featurizer::tta(&cfg.model, &featurizer, layout.as_ref());
-        Some(Arc::new(
-            ClipSet::new(&cfg.data, test_side.clips, &featurizer, Vec::new(), false)?.with_tta(tta),
-        ))
+        Ok(Some(Arc::new(
+            ClipSet::new(&cfg.data, side.clips, &featurizer, Vec::new(), false)?.with_tta(tta),
+        )))
     };
+    let test = held_out(test_side)?;
+    let calibration = held_out(calibration_side)?;
     let rehearsal = rehearsal_side(cfg, &featurizer, &train.symmetries, mics)?;
     Ok(Sets {
         all_rooms,
@@ -109,6 +122,7 @@ pub(super) fn prepare(
         pos_weight,
         train,
         test,
+        calibration,
         rehearsal,
         #[cfg(feature = "generate")]
         stream: None,
@@ -142,6 +156,7 @@ fn prepare_stream(
         pos_weight: cfg.loss.cls_pos_weight.unwrap_or(pw),
         train,
         test,
+        calibration: None,
         rehearsal: None,
         stream: Some(s.stream),
     })

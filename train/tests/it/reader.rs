@@ -81,6 +81,35 @@ fn split_subsample_and_still_semantics() {
     assert!(e.contains("nowhere"), "{e}");
 }
 
+/// Calibration rooms are in neither side of the split and form their own; a room that is
+/// both a test and a calibration room, or none of the dataset's, is refused by name.
+#[test]
+fn calibration_rooms_leave_both_sides() {
+    let (_dir, cfg) = fixture();
+    let rows = data::read_csv(&cfg.data_dir, cfg.depth_threshold).unwrap();
+    let cal = DataConfig {
+        calibration_rooms: vec!["room-c".into()],
+        ..cfg.clone()
+    };
+    let (train, test) = data::split(rows.clone(), &cal).unwrap();
+    assert!(train.clips.iter().all(|c| c.meta.room == "room-a"));
+    assert!(test.clips.iter().all(|c| c.meta.room == "room-b"));
+    let side = data::calibration_side(rows.clone(), &cal);
+    assert!(!side.clips.is_empty());
+    assert!(side.clips.iter().all(|c| c.meta.room == "room-c"));
+    for (room, said) in [("room-b", "test room too"), ("nowhere", "not a room")] {
+        let bad = DataConfig {
+            calibration_rooms: vec![room.into()],
+            ..cfg.clone()
+        };
+        let e = data::split(rows.clone(), &bad).unwrap_err().to_string();
+        assert!(
+            e.contains("calibration_room") && e.contains(room) && e.contains(said),
+            "{e}"
+        );
+    }
+}
+
 #[test]
 fn labels_profiles_and_augmentation() {
     let (_dir, mut cfg) = fixture();
