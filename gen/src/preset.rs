@@ -1,7 +1,8 @@
 //! Built-in starting points for a config ([`Preset`]): what `sneak-gen generate --preset` and
 //! `sneak-train pretrain --generate PRESET` start from.
 
-use crate::config::GenConfig;
+use crate::config::{GenConfig, NoiseConfig};
+use crate::range::Span;
 use serde::{Deserialize, Serialize};
 
 /// A named config.
@@ -14,10 +15,13 @@ pub enum Preset {
     Tiny,
     /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
     Large,
-    /// 64 rooms x 0.4 min (+ a quarter of that empty), ~5.5 GB: many short recordings in
+    /// 64 rooms x 0.4 min (+ a quarter of that empty), ~5 GB: many short recordings in
     /// widely drawn rooms, for pretraining (train/configs/transfer.toml). Room size, materials,
-    /// furniture, noise levels, participants and robot pose are drawn per room or recording as
-    /// by default; the mid-frequency T60 over 0.2-1.2 s (default 0.2-1.0 s).
+    /// furniture, participants and robot pose are drawn per room or recording as by default;
+    /// the mid-frequency T60 over 0.2-1.2 s (default 0.2-1.0 s); every noise level drawn wider
+    /// than by default and room events that are not footsteps (doors, chairs, keys, knocks) in
+    /// empty and person recordings alike, so that presence means footsteps in rooms sneak did
+    /// not make (docs/transfer.md).
     Pretrain,
 }
 
@@ -67,10 +71,26 @@ impl Preset {
                 c.empty_fraction = 0.25;
                 c.emptycond_s = 23.0;
                 c.scene.rt60_s = [0.2, 1.2];
+                widen_noise(&mut c.noise);
+                c.noise.events.rate_per_min = Span::new(0.0, 6.0);
+                c.noise.events.level_db = Span::new(-10.0, 10.0);
             }
         }
         c
     }
+}
+
+/// The pretrain preset's noise levels (dB; the default's in brackets): the balance of the
+/// diffuse field, the rooms' point sources and the robot's fans and wheels runs from a
+/// diffuse-dominated room to one where a few point sources are all there is; the
+/// person-to-noise ratios stay the recorded dataset's.
+fn widen_noise(n: &mut NoiseConfig) {
+    n.ego_db = Span::new(-8.0, 10.0); // [-3, 6]
+    n.powered_db = Span::new(-6.0, 16.0); // [2, 10]
+    n.ambient.tilt_db_per_octave = Span::new(-7.0, 0.0); // [-5, -2]
+    n.ambient.hvac_bump_db = Span::new(0.0, 20.0); // [0, 15]
+    n.ambient.hum_db = Span::new(-40.0, -10.0); // [-40, -20]
+    n.sources.level_db = Span::new(-6.0, 20.0); // [0, 8]
 }
 
 #[cfg(test)]

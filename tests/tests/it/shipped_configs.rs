@@ -1,7 +1,6 @@
-//! The generator configs shipped under `train/configs/` load and validate, and the wide-noise
-//! pretraining config is what it says: the pretrain preset's rooms with every noise level span
-//! holding the default's and wider, the person-to-noise ratios untouched; the events config is
-//! that one with room events on.
+//! The generator configs shipped under `train/configs/` load and validate; the pretrain preset
+//! widens every noise level of the default and adds room events, the wide-noise config is that
+//! preset without the events.
 
 use sneak_gen::config::{GenConfig, NoiseConfig};
 use sneak_gen::preset::Preset;
@@ -25,10 +24,11 @@ fn every_shipped_generator_config_loads() {
     assert!(n >= 2, "{n} generator configs found");
 }
 
+/// What the pretrain preset widens: every noise level span holds the default's and is wider,
+/// the person-to-noise ratios are the default's, room events are on (off by default).
 #[test]
-fn the_wide_noise_config_widens_every_level_and_keeps_the_rest_of_the_preset() {
-    let wide = GenConfig::load(&configs_dir().join("gen-pretrain-wide-noise.toml")).unwrap();
-    let pre = Preset::Pretrain.config();
+fn the_pretrain_preset_widens_every_noise_level_and_adds_room_events() {
+    let (pre, def) = (Preset::Pretrain.config(), GenConfig::default());
     let spans = |n: &NoiseConfig| {
         [
             ("ego_db", n.ego_db),
@@ -39,7 +39,7 @@ fn the_wide_noise_config_widens_every_level_and_keeps_the_rest_of_the_preset() {
             ("sources.level_db", n.sources.level_db),
         ]
     };
-    for ((key, d), (_, w)) in spans(&pre.noise).into_iter().zip(spans(&wide.noise)) {
+    for ((key, d), (_, w)) in spans(&def.noise).into_iter().zip(spans(&pre.noise)) {
         assert!(
             w.lo() <= d.lo() && w.hi() >= d.hi(),
             "{key}: {w:?} holds {d:?}"
@@ -49,20 +49,17 @@ fn the_wide_noise_config_widens_every_level_and_keeps_the_rest_of_the_preset() {
             "{key}: {w:?} wider than {d:?}"
         );
     }
-    assert_eq!(wide.noise.pnr_db, pre.noise.pnr_db);
-    // Everything but the noise levels is the pretrain preset's.
-    let mut levelled = pre.clone();
-    levelled.noise = wide.noise.clone();
-    assert_eq!(wide, levelled);
+    assert_eq!(pre.noise.pnr_db, def.noise.pnr_db);
+    assert!(pre.noise.events.enabled() && !def.noise.events.enabled());
 }
 
-/// The events config is the wide-noise config with room events switched on, nothing else.
+/// The shipped ablation config is the pretrain preset without its room events, nothing else.
 #[test]
-fn the_events_config_is_the_wide_one_with_room_events() {
+fn the_wide_noise_config_is_the_pretrain_preset_without_room_events() {
     let wide = GenConfig::load(&configs_dir().join("gen-pretrain-wide-noise.toml")).unwrap();
-    let events = GenConfig::load(&configs_dir().join("gen-pretrain-events.toml")).unwrap();
-    assert!(!wide.noise.events.enabled() && events.noise.events.enabled());
-    let mut expected = wide.clone();
-    expected.noise.events = events.noise.events.clone();
-    assert_eq!(events, expected);
+    let pre = Preset::Pretrain.config();
+    assert!(!wide.noise.events.enabled());
+    let mut expected = pre.clone();
+    expected.noise.events = wide.noise.events.clone();
+    assert_eq!(wide, expected);
 }
