@@ -79,7 +79,10 @@ impl SampleFormat {
             } else {
                 k
             };
-            *v = (k / fs) as f32;
+            // `+ 0.0` makes every zero +0.0: LLVM may turn the cast round trip above into a
+            // truncation, which keeps a negative input's sign (−0.0), depending on how the
+            // caller was inlined — and the file's bytes then on where it was compiled.
+            *v = (k / fs) as f32 + 0.0;
         }
         clipped
     }
@@ -141,6 +144,15 @@ pub fn wav_bytes(channels: &[Vec<f32>], fs_hz: u32, format: SampleFormat) -> Res
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quantizing_gives_positive_zeros_only() {
+        // Inputs that round to zero from below give +0.0, not −0.0 (the bytes of a file must
+        // not depend on the sign an optimisation left on a zero).
+        let mut x = vec![-1e-9f32, -0.0, 1e-9, -0.4 / 32768.0];
+        assert_eq!(SampleFormat::Pcm16.quantize(&mut x), 0);
+        assert!(x.iter().all(|v| v.to_bits() == 0), "{x:?}");
+    }
 
     #[test]
     fn quantized_samples_survive_a_pcm_round_trip_exactly() {
