@@ -209,3 +209,24 @@ fn a_killed_run_resumed_equals_an_uninterrupted_one() {
     assert!(s.skipped > 0 && s.rendered > 0);
     assert_same_tree(&whole, &killed);
 }
+
+/// The README's main command (`sneak-gen generate --out DIR`, the embedded defaults) writes the
+/// dataset whose `dataset_sha256` the README gives: the bytes do not depend on the machine, the
+/// build or the folder, and an intended change of them updates the README with it.
+#[test]
+fn the_default_dataset_is_the_one_the_readme_names() {
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md"))
+            .unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let cfg = sneak_gen::config::GenConfig::default();
+    let summary = generate(&cfg, &opts(&tmp.path().join("synth"))).unwrap();
+    let hash = summary
+        .manifest
+        .expect("an unsharded run's manifest")
+        .dataset_sha256;
+    assert!(
+        readme.contains(&format!("`{hash}`")),
+        "README.md does not name the default dataset's dataset_sha256 {hash}"
+    );
+}
