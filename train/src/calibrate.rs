@@ -8,8 +8,23 @@
 //! reader of the run (eval, predict, fine-tuning) then sees the calibrated decision without
 //! knowing of it. The shift is reported in `summary.json`.
 
-use crate::data::Clip;
-use crate::eval::Prediction;
+use crate::data::{Clip, ClipSet};
+use crate::error::Result;
+use crate::eval::{EvalOptions, Prediction};
+use crate::model::Net;
+use burn::module::Module;
+use std::sync::Arc;
+
+/// `net` with its near/far decision moved to the threshold most accurate on `set`'s clips
+/// ([`far_threshold`]), and that threshold as a logit of `net` (None without labelled clips:
+/// `net` unchanged).
+pub fn calibrate_far(net: Net, set: &Arc<ClipSet>, o: &EvalOptions) -> Result<(Net, Option<f64>)> {
+    let (preds, _) = crate::eval::predict_set(&net.valid(), set.clone(), o)?;
+    match far_threshold_of(&set.clips[..preds.len()], &preds) {
+        Some(t) => Ok((net.shift_far_logit(t as f32), Some(t))),
+        None => Ok((net, None)),
+    }
+}
 
 /// [`far_threshold`] of a set's clips and their predictions (same order).
 pub fn far_threshold_of(clips: &[Clip], preds: &[Prediction]) -> Option<f64> {

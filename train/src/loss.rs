@@ -74,21 +74,22 @@ pub fn losses(
     };
     let valid = far.clone().greater_equal_elem(0.0).float();
     let n_valid = valid.clone().sum().clamp_min(1.0);
-    let far_l = (bce_with_logits(out.far.clone(), far.clone().clamp_min(0.0), 1.0) * valid.clone())
-        .sum()
-        / n_valid.clone();
-    let pres = bce_with_logits(out.presence.clone(), person.clone(), pos_weight).mean();
+    let far_target = far.clamp_min(0.0);
+    let far_bce = |l: Tensor<1>| {
+        (bce_with_logits(l, far_target.clone(), 1.0) * valid.clone()).sum() / n_valid.clone()
+    };
+    let pres_bce = |l: Tensor<1>| bce_with_logits(l, person.clone(), pos_weight).mean();
+    let far_l = far_bce(out.far.clone());
+    let pres = pres_bce(out.presence.clone());
     let mut total = angle_term.mul_scalar(cfg.reg_w)
         + far_l.clone().mul_scalar(cfg.depth_w)
         + pres.clone().mul_scalar(cfg.cls_w);
+    // The trunk's own answers, its tasks beside the heads that report them.
     if let Some(trunk) = out.trunk_far.clone() {
-        // The trunk's own near/far answer, its task beside the head that reports near/far.
-        let aux = (bce_with_logits(trunk, far.clamp_min(0.0), 1.0) * valid).sum() / n_valid;
-        total = total + aux.mul_scalar(cfg.depth_w);
+        total = total + far_bce(trunk).mul_scalar(cfg.depth_w);
     }
     if let Some(trunk) = out.trunk_presence.clone() {
-        let aux = bce_with_logits(trunk, person, pos_weight).mean();
-        total = total + aux.mul_scalar(cfg.cls_w);
+        total = total + pres_bce(trunk).mul_scalar(cfg.cls_w);
     }
     Losses {
         total,

@@ -172,25 +172,18 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
     if let Some(guard) = guard {
         net = keep_better(guard, net, &evaluate, &data.train, opts.quiet)?;
     }
-    let far_threshold_logit = match &data.calibration {
-        Some(cal) => {
-            let (preds, _) = eval::predict_set(&net.valid(), cal.clone(), &eval_opts)?;
-            let t = crate::calibrate::far_threshold_of(&cal.clips[..preds.len()], &preds);
-            if let Some(t) = t {
-                net = net.shift_far_logit(t as f32);
-                if !opts.quiet {
-                    eprintln!(
-                        "near/far threshold from {} calibration clips ({}): logit {t:.3}, P(far) {:.3}",
-                        preds.len(),
-                        cfg.data.calibration_rooms.join(", "),
-                        1.0 / (1.0 + (-t).exp())
-                    );
-                }
-            }
-            t
+    let mut far_threshold_logit = None;
+    if let Some(cal) = &data.calibration {
+        let (calibrated, t) = crate::calibrate::calibrate_far(net, cal, &eval_opts)?;
+        (net, far_threshold_logit) = (calibrated, t);
+        if let (Some(t), false) = (t, opts.quiet) {
+            eprintln!(
+                "near/far threshold from the calibration rooms ({}): logit {t:.3}, P(far) {:.3}",
+                cfg.data.calibration_rooms.join(", "),
+                crate::predict::sigmoid(t as f32)
+            );
         }
-        None => None,
-    };
+    }
     save_net(&net, &out.join("model.bpk"))?;
     let test = match &test_set {
         Some(ts) => Some(write_eval(&out, evaluate(&run_name(&out), &net, ts)?)?),
@@ -203,12 +196,8 @@ pub fn train(cfg: &ExperimentConfig, opts: &TrainOptions) -> Result<RunSummary> 
         test_set.as_ref(),
         mics,
         &net,
-        test,
+        (test, far_threshold_logit),
     );
-    let summary = RunSummary {
-        far_threshold_logit,
-        ..summary
-    };
     write_json(&out.join("summary.json"), &summary)?;
     Ok(summary)
 }
@@ -243,7 +232,7 @@ fn run_summary(
     test_set: Option<&Arc<ClipSet>>,
     mics: usize,
     net: &Net,
-    test: Option<EvalReport>,
+    (test, far_threshold_logit): (Option<EvalReport>, Option<f64>),
 ) -> RunSummary {
     RunSummary {
         out: out.to_path_buf(),
@@ -255,7 +244,7 @@ fn run_summary(
         params: crate::model::trainable_params(net),
         last: state.history.last().cloned(),
         test,
-        far_threshold_logit: None,
+        far_threshold_logit,
     }
 }
 

@@ -128,3 +128,39 @@ fn small_model_learns_direction_on_held_out_room() {
         .to_string();
     assert!(e.contains("model.bpk"), "{e}");
 }
+
+/// A run with a calibration room keeps it out of training, sets its near/far threshold there
+/// (reported in the summary and `summary.json`), and its saved network is evaluated on that
+/// room like any other.
+#[test]
+fn a_calibration_room_sets_the_saved_near_far_threshold() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    write_fixture(&data, &FixtureConfig::default()).unwrap();
+    let mut cfg = ExperimentConfig::default();
+    cfg.data.data_dir = data.clone();
+    cfg.data.test_rooms = vec!["room-b".into()];
+    cfg.data.calibration_rooms = vec!["room-c".into()];
+    cfg.features.kind = FeatureKind::LogmagIpd;
+    cfg.model.kind = ModelKind::Small;
+    cfg.optim.batch_size = 8;
+    cfg.optim.epochs = 1;
+    cfg.optim.eval_every_epoch = false;
+    cfg.out = tmp.path().join("run");
+    let quiet = TrainOptions {
+        quiet: true,
+        ..Default::default()
+    };
+    let s = training::train(&cfg, &quiet).unwrap();
+    let t = s.far_threshold_logit.expect("a threshold from room-c");
+    assert!(t.is_finite(), "{t}");
+    let written = std::fs::read_to_string(cfg.out.join("summary.json")).unwrap();
+    assert!(written.contains("far_threshold_logit"), "{written}");
+    let d = sneak_train::config::DataConfig {
+        data_dir: data,
+        test_rooms: vec!["room-c".into()],
+        ..Default::default()
+    };
+    let r = sneak_train::eval::evaluate(&cfg.out, &d, 8, false).unwrap();
+    assert!(r.overall.near_far_acc.is_some());
+}
