@@ -39,7 +39,7 @@ pub struct TrainArgs {
     #[arg(long = "test-room", num_args = 1.., value_name = "ROOM")]
     pub test_rooms: Vec<String>,
     /// Room(s) held out from training whose clips set the near/far decision threshold after
-    /// training (the head's bias moves to the threshold most accurate on them).
+    /// training (the head's bias moves to the threshold a logistic fit on them gives).
     #[arg(long = "calibration-room", num_args = 1.., value_name = "ROOM")]
     pub calibration_rooms: Vec<String>,
     /// Run folder (checkpoints, curves, reports).
