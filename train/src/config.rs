@@ -105,6 +105,10 @@ pub struct FeatureConfig {
     /// `gcc-phat` with `mic_level_bands` > 0: one more row, the transients' spectral shape (the
     /// mean over mics of the level bands, minus its mean over bands: how bright the steps are).
     pub level_spectrum: bool,
+    /// `gcc-phat` with `mic_level_bands` > 0: one more row, the transients' prominence (the
+    /// mean over mics of how many bels the band's transients rise above the clip's own steady
+    /// floor: an energy detector's cue for presence, free of the clip's level).
+    pub level_prominence: bool,
     /// `gcc-phat` only: append the pooled correlations' best response per elevation, 0° to
     /// −80° (`sneak-doa`'s `elevation.rs`: how far below the mics a floor sound is, a distance
     /// cue from the rig's geometry).
@@ -126,6 +130,7 @@ impl Default for FeatureConfig {
             azimuths: 72,
             mic_level_bands: 0,
             level_spectrum: false,
+            level_prominence: false,
             elevation_profile: false,
             elevation_onsets: false,
         }

@@ -138,8 +138,16 @@ impl Featurizer {
                 "needs features.mic_level_bands > 0 (it is a mean of the level bands)",
             ));
         }
+        if cfg.level_prominence && cfg.mic_level_bands == 0 {
+            return Err(Error::invalid(
+                "features.level_prominence",
+                "true",
+                "needs features.mic_level_bands > 0 (it is a mean of the level bands)",
+            ));
+        }
         let levels = (cfg.mic_level_bands > 0).then(|| MicLevels {
             spectrum: cfg.level_spectrum,
+            prominence: cfg.level_prominence,
             ..MicLevels::new(
                 mics,
                 cfg.mic_level_bands.min(geometry.lags()),
@@ -486,6 +494,66 @@ mod tests {
         );
         assert!(profile[..n_el * s.frames].iter().any(|v| *v > 0.1));
         assert!(profile[n_el * s.frames..].iter().all(|v| *v == 0.0));
+        assert_symmetries_keep(&f, &l, &x, &base);
+    }
+
+    /// The transients' prominence is one more row after the spectrum's, positive where the
+    /// clip's burst is, kept by the layout's symmetries; without level bands it is refused.
+    #[test]
+    fn gcc_with_a_level_prominence_has_one_more_row_that_symmetries_keep() {
+        let l = Layout::square4(0.12, 0.95);
+        let c = FeatureConfig {
+            mic_level_bands: 12,
+            level_spectrum: true,
+            level_prominence: true,
+            ..cfg(FeatureKind::GccPhat)
+        };
+        let f = Featurizer::new(&c, 4, Some(&l)).unwrap();
+        let s = f.shape();
+        assert_eq!((s.mics, s.bins, s.frames), (6 + 4 + 1 + 1, 93, 8));
+        let no_levels = FeatureConfig {
+            mic_level_bands: 0,
+            level_spectrum: false,
+            ..c.clone()
+        };
+        let e = Featurizer::new(&no_levels, 4, Some(&l))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("features.level_prominence"), "{e}");
+        // A burst in the clip's second eighth over steady white noise (xorshift, per mic).
+        let x: Vec<Vec<f32>> = (0..4u64)
+            .map(|m| {
+                let mut state = 0x9E37_79B9_7F4A_7C15u64 ^ (m + 1);
+                (0..CLIP_SAMPLES)
+                    .map(|n| {
+                        state ^= state << 13;
+                        state ^= state >> 7;
+                        state ^= state << 17;
+                        let u = (state >> 40) as f32 / (1u64 << 24) as f32 - 0.5;
+                        u * if (6_000..7_000).contains(&n) {
+                            10.0
+                        } else {
+                            1.0
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut stft = Stft::new();
+        let base = f.compute(&x, &mut stft);
+        let row = s.bins * s.frames;
+        let prominence = &base[11 * row..];
+        let at = |b: usize, seg: usize| prominence[b * s.frames + seg];
+        // Over steady noise a band of few bins rises over 4× its median now and then (a few
+        // tenths of a bel); the burst rises 2 bels.
+        for b in 0..12 {
+            assert!(at(b, 1) > 1.5, "band {b}: {prominence:?}");
+            assert!(
+                (0..8).filter(|&g| g != 1).all(|g| at(b, g) < 0.5),
+                "band {b}"
+            );
+        }
+        assert!(prominence[12 * s.frames..].iter().all(|v| *v == 0.0));
         assert_symmetries_keep(&f, &l, &x, &base);
     }
 

@@ -283,10 +283,7 @@ impl GccSegments {
     /// profile.
     pub fn rows(&self) -> usize {
         self.geometry.pairs.len()
-            + self
-                .levels
-                .as_ref()
-                .map_or(0, |l| l.mics + usize::from(l.spectrum))
+            + self.levels.as_ref().map_or(0, MicLevels::rows)
             + usize::from(self.elevation.is_some())
     }
 
@@ -308,8 +305,8 @@ impl GccSegments {
         if let Some(l) = &self.levels {
             out.extend(l.permute(&feat[split..level_end], sym));
         }
-        // The spectrum row is a mean over mics and the profile a maximum over every azimuth: a
-        // symmetry leaves both as they are.
+        // The spectrum and prominence rows are means over mics and the profile a maximum over
+        // every azimuth: a symmetry leaves them as they are.
         out.extend_from_slice(&feat[level_end..]);
         out
     }
@@ -364,7 +361,7 @@ impl GccSegments {
         if let Some(l) = &self.levels {
             let v = l.compute(&spectra, t, s);
             let (nb, base) = (l.bands.len().min(lags), g.pairs.len() * lags * s);
-            for m in 0..l.mics + usize::from(l.spectrum) {
+            for m in 0..l.rows() {
                 for b in 0..nb {
                     let (src, dst) = ((m * l.bands.len() + b) * s, base + (m * lags + b) * s);
                     out[dst..dst + s].copy_from_slice(&v[src..src + s]);

@@ -41,6 +41,12 @@ pub struct MicLevels {
     /// `ℓ_m(b, s)`, minus its mean over bands (bels, clamped to ±3) — how bright the steps are,
     /// whatever their loudness; one more row after the mics' (`features.level_spectrum`).
     pub spectrum: bool,
+    /// Also the transients' prominence: per band and segment the mean over mics of
+    /// `log₁₀((E_m(b, s) + ε_b(s)) / ε_b(s))` (bels over the floor, clamped to 0…3) — how far the
+    /// steps rise above the clip's own steady noise, the cue of an energy detector, which the mic
+    /// differences and the spectral shape both cancel; one more row after the others
+    /// (`features.level_prominence`). A symmetry leaves it as it is.
+    pub prominence: bool,
 }
 
 impl MicLevels {
@@ -63,19 +69,27 @@ impl MicLevels {
             mics,
             bands,
             spectrum: false,
+            prominence: false,
         }
     }
 
+    /// Rows: one per mic, then the spectrum's and the prominence's where asked for.
+    pub fn rows(&self) -> usize {
+        self.mics + usize::from(self.spectrum) + usize::from(self.prominence)
+    }
+
     /// Levels of the mics' STFTs (re, im; `[bin][frame]`, `t` frames) in `segments` equal runs
-    /// of frames: `[mic][band][segment]`, then with [`MicLevels::spectrum`] `[band][segment]`.
+    /// of frames: `[mic][band][segment]`, then with [`MicLevels::spectrum`] `[band][segment]`,
+    /// then with [`MicLevels::prominence`] `[band][segment]`.
     pub fn compute(&self, spectra: &[(Vec<f32>, Vec<f32>)], t: usize, segments: usize) -> Vec<f32> {
         let (nb, s) = (self.bands.len(), segments.max(1));
-        let rows = self.mics + usize::from(self.spectrum);
+        let rows = self.rows();
         let mut out = vec![0.0f32; rows * nb * s];
         if t == 0 || spectra.len() != self.mics {
             return out;
         }
         let mut shape = vec![0.0f64; nb * s];
+        let prominence_base = (self.mics + usize::from(self.spectrum)) * nb * s;
         // power[m][b][frame]
         let power: Vec<Vec<Vec<f64>>> = spectra
             .iter()
@@ -120,6 +134,10 @@ impl MicLevels {
                     out[(m * nb + b) * s + seg] = (l - mean).clamp(-3.0, 3.0) as f32;
                 }
                 shape[b * s + seg] = mean;
+                if self.prominence {
+                    out[prominence_base + b * s + seg] =
+                        (mean - eps.log10()).clamp(0.0, 3.0) as f32;
+                }
             }
         }
         if self.spectrum && nb > 0 {
@@ -254,6 +272,59 @@ mod tests {
             .unwrap();
         assert_eq!(top, k9, "{shape:?}");
         assert!(shape[k9] > 0.5 && shape[0] < 0.0, "{shape:?}");
+    }
+
+    /// The prominence row rises where a burst rises over the steady noise, reads 0 where there
+    /// is none, does not change with the clip's gain, and leaves the other rows as they were.
+    #[test]
+    fn the_prominence_row_reads_how_far_a_burst_rises_over_the_floor() {
+        let n = 8192;
+        let t = n_frames(n);
+        let clip = |gain: f32, burst: f32| -> Vec<Vec<f32>> {
+            (0..4)
+                .map(|m| {
+                    noise(n, 40 + m as u64)
+                        .iter()
+                        .zip(noise(n, 50))
+                        .enumerate()
+                        .map(|(i, (z, b))| {
+                            let on = (5000..5600).contains(&i);
+                            gain * (0.05 * z + if on { burst * b } else { 0.0 })
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        let mut stft = Stft::new();
+        let mut levels = |l: &MicLevels, ch: &[Vec<f32>]| {
+            let spectra: Vec<_> = ch.iter().map(|c| stft.process(c)).collect();
+            l.compute(&spectra, t, 2)
+        };
+        let plain = MicLevels {
+            spectrum: true,
+            ..MicLevels::new(4, 8, 7, 44_100.0)
+        };
+        let with = MicLevels {
+            prominence: true,
+            ..plain.clone()
+        };
+        let nb = plain.bands.len();
+        let (a, loud) = (
+            levels(&plain, &clip(1.0, 1.0)),
+            levels(&with, &clip(1.0, 1.0)),
+        );
+        assert_eq!(&loud[..a.len()], &a[..]);
+        assert_eq!(loud.len(), a.len() + nb * 2);
+        let row = |v: &[f32]| v[a.len()..].to_vec();
+        let (loud, faint) = (row(&loud), row(&levels(&with, &clip(1.0, 0.1))));
+        let louder = row(&levels(&with, &clip(10.0, 1.0)));
+        for b in 0..nb {
+            let (quiet_seg, burst_seg) = (loud[b * 2], loud[b * 2 + 1]);
+            assert!(quiet_seg < 0.1, "band {b}: {quiet_seg}");
+            assert!(burst_seg > 1.0, "band {b}: {burst_seg}");
+            assert!(faint[b * 2 + 1] < burst_seg - 0.5, "band {b}: {faint:?}");
+            assert!((louder[b * 2 + 1] - burst_seg).abs() < 1e-3, "band {b}");
+        }
     }
 
     #[test]
