@@ -22,8 +22,8 @@ pub struct DataConfig {
     /// Held-out room names (the `room` field of `path`); one or several. Empty = no test split.
     pub test_rooms: Vec<String>,
     /// Rooms held out from training (and from the test split) whose clips set the near/far
-    /// decision after training: the head's bias moves so that logit 0 is the threshold most
-    /// accurate on them (`crate::calibrate`). Empty = the training's own threshold.
+    /// decision after training: the head's bias moves so that logit 0 is the threshold a
+    /// logistic fit on them gives (`crate::calibrate`). Empty = the training's own threshold.
     pub calibration_rooms: Vec<String>,
     /// Keep every n-th person row, in `data.csv` order (original `--subsample`, 2).
     pub subsample: usize,
@@ -31,6 +31,11 @@ pub struct DataConfig {
     pub subsample_empty: usize,
     /// Drop `still` clips (original `--nostill`, on in the script).
     pub drop_still: bool,
+    /// Drop the training side's person clips in which no footstep falls (`footsteps = 0` in
+    /// sneak-gen's `meta/clips.csv`): a walker between steps is "present" to the labels and
+    /// silent to the mics, so for an acoustic detector such a clip says "silence means someone",
+    /// the reason `drop_still` drops standing people. Held-out and calibration clips are kept.
+    pub drop_silent: bool,
     /// Empty-room augmentation on the training split (original `--empty_aug`).
     pub empty_aug: bool,
     /// Probability that a training clip is augmented (0.5).
@@ -61,6 +66,7 @@ impl Default for DataConfig {
             subsample: 2,
             subsample_empty: 1,
             drop_still: true,
+            drop_silent: false,
             empty_aug: true,
             empty_aug_prob: 0.5,
             empty_w: 0.2,

@@ -41,7 +41,7 @@ pub use loader::Loader;
 pub use order::{aug_seed, epoch_order};
 pub use profile::profile_of_recording;
 pub use sneak_format::{ClipName, Movement};
-pub use split::{SplitSide, calibration_side, prepare_side, split};
+pub use split::{SplitSide, calibration_side, drop_silent, prepare_side, split};
 pub use table::{Clip, read_csv, rooms};
 pub use wav::{ClipStore, dataset_mics, read_clip};
 

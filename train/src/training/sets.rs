@@ -76,12 +76,22 @@ pub(super) fn prepare(
                 "needs a dataset folder (--data); a streamed run has no rooms to hold out yet",
             ));
         }
+        if cfg.data.drop_silent {
+            return Err(Error::invalid(
+                "data.drop_silent",
+                "true",
+                "needs a dataset folder (--data); streamed clips are not filtered by their steps",
+            ));
+        }
         return prepare_stream(cfg, out, first_epoch, progress);
     }
     let rows = data::read_csv(&cfg.data.data_dir, cfg.data.depth_threshold)?;
     let all_rooms = data::rooms(&rows);
     let calibration_side = data::calibration_side(rows.clone(), &cfg.data);
-    let (train_side, test_side) = data::split(rows, &cfg.data)?;
+    let (mut train_side, test_side) = data::split(rows, &cfg.data)?;
+    if cfg.data.drop_silent {
+        data::drop_silent(&mut train_side, &cfg.data.data_dir)?;
+    }
     if train_side.clips.is_empty() {
         return Err(Error::Empty(
             "the training split is empty (every room is held out?)".into(),
