@@ -442,19 +442,11 @@ mod tests {
         assert_symmetries_keep(&f, &l, &x, &base);
     }
 
-    /// The levels' spectral shape and the elevation profile are one more row each (the shape's
-    /// 12 bands and the profile's 33 elevations in their first lags), and a symmetry of the
-    /// layout leaves both unchanged (a mean over mics, a maximum over every azimuth).
-    #[test]
-    fn gcc_with_a_level_spectrum_and_an_elevation_profile_has_two_more_rows_that_symmetries_keep() {
+    /// A stretch4-like square rig, `c`'s featurizer on it with its map's shape checked as
+    /// pairs + mics + 2 rows, and the error of `c` without level bands (`level_spectrum` kept).
+    fn gcc_with_two_rows_more(c: &FeatureConfig) -> (Layout, Featurizer, String) {
         let l = Layout::square4(0.12, 0.95);
-        let c = FeatureConfig {
-            mic_level_bands: 12,
-            level_spectrum: true,
-            elevation_profile: true,
-            ..cfg(FeatureKind::GccPhat)
-        };
-        let f = Featurizer::new(&c, 4, Some(&l)).unwrap();
+        let f = Featurizer::new(c, 4, Some(&l)).unwrap();
         let s = f.shape();
         assert_eq!((s.mics, s.bins, s.frames), (6 + 4 + 1 + 1, 93, 8));
         let no_levels = FeatureConfig {
@@ -464,6 +456,21 @@ mod tests {
         let e = Featurizer::new(&no_levels, 4, Some(&l))
             .unwrap_err()
             .to_string();
+        (l, f, e)
+    }
+
+    /// The levels' spectral shape and the elevation profile are one more row each (the shape's
+    /// 12 bands and the profile's 33 elevations in their first lags), and a symmetry of the
+    /// layout leaves both unchanged (a mean over mics, a maximum over every azimuth).
+    #[test]
+    fn gcc_with_a_level_spectrum_and_an_elevation_profile_has_two_more_rows_that_symmetries_keep() {
+        let (l, f, e) = gcc_with_two_rows_more(&FeatureConfig {
+            mic_level_bands: 12,
+            level_spectrum: true,
+            elevation_profile: true,
+            ..cfg(FeatureKind::GccPhat)
+        });
+        let s = f.shape();
         assert!(e.contains("features.level_spectrum"), "{e}");
         let x: Vec<Vec<f32>> = (0..4)
             .map(|m| {
@@ -501,24 +508,19 @@ mod tests {
     /// clip's burst is, kept by the layout's symmetries; without level bands it is refused.
     #[test]
     fn gcc_with_a_level_prominence_has_one_more_row_that_symmetries_keep() {
-        let l = Layout::square4(0.12, 0.95);
         let c = FeatureConfig {
             mic_level_bands: 12,
             level_spectrum: true,
             level_prominence: true,
             ..cfg(FeatureKind::GccPhat)
         };
-        let f = Featurizer::new(&c, 4, Some(&l)).unwrap();
+        let (l, f, _) = gcc_with_two_rows_more(&c);
         let s = f.shape();
-        assert_eq!((s.mics, s.bins, s.frames), (6 + 4 + 1 + 1, 93, 8));
-        let no_levels = FeatureConfig {
-            mic_level_bands: 0,
+        let (_, _, e) = gcc_with_two_rows_more(&FeatureConfig {
             level_spectrum: false,
-            ..c.clone()
-        };
-        let e = Featurizer::new(&no_levels, 4, Some(&l))
-            .unwrap_err()
-            .to_string();
+            elevation_profile: true,
+            ..c
+        });
         assert!(e.contains("features.level_prominence"), "{e}");
         // A burst in the clip's second eighth over steady white noise (xorshift, per mic).
         let x: Vec<Vec<f32>> = (0..4u64)
