@@ -77,10 +77,11 @@ pub fn split(rows: Vec<Clip>, cfg: &DataConfig) -> Result<(SplitSide, SplitSide)
 }
 
 /// The calibration rooms' side (subsampled and filtered as the test side).
-pub fn calibration_side(rows: Vec<Clip>, cfg: &DataConfig) -> SplitSide {
+pub fn calibration_side(rows: &[Clip], cfg: &DataConfig) -> SplitSide {
     let rows = rows
-        .into_iter()
+        .iter()
         .filter(|c| cfg.calibration_rooms.contains(&c.meta.room))
+        .cloned()
         .collect();
     prepare_side(rows, cfg)
 }

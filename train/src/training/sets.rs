@@ -87,7 +87,7 @@ pub(super) fn prepare(
     }
     let rows = data::read_csv(&cfg.data.data_dir, cfg.data.depth_threshold)?;
     let all_rooms = data::rooms(&rows);
-    let calibration_side = data::calibration_side(rows.clone(), &cfg.data);
+    let calibration_side = data::calibration_side(&rows, &cfg.data);
     let (mut train_side, test_side) = data::split(rows, &cfg.data)?;
     if cfg.data.drop_silent {
         data::drop_silent(&mut train_side, &cfg.data.data_dir)?;

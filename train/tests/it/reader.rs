@@ -94,7 +94,7 @@ fn calibration_rooms_leave_both_sides() {
     let (train, test) = data::split(rows.clone(), &cal).unwrap();
     assert!(train.clips.iter().all(|c| c.meta.room == "room-a"));
     assert!(test.clips.iter().all(|c| c.meta.room == "room-b"));
-    let side = data::calibration_side(rows.clone(), &cal);
+    let side = data::calibration_side(&rows, &cal);
     assert!(!side.clips.is_empty());
     assert!(side.clips.iter().all(|c| c.meta.room == "room-c"));
     for (room, said) in [("room-b", "test room too"), ("nowhere", "not a room")] {
