@@ -79,6 +79,17 @@ pub struct WalkConfig {
     pub goal_min_m: f64,
     /// Restarts before giving up.
     pub max_attempts: u32,
+    /// Whether a walking (not `still`) walker is already in stride when the walk begins: the
+    /// first step started a uniform share of its period *before* t = 0 (the same share of its
+    /// length behind the start point, where the walker is at t = 0), so the first footfall
+    /// lands anywhere in `(0, period]` and the footsteps are the same stationary train from
+    /// the first second as later — as in a recording cut from a longer walk. `false` (the
+    /// default): the walker stands at t = 0 and the first footfall comes one full period later,
+    /// so a take's first second holds fewer steps (the pretrain preset's takes: 1.0 in the first
+    /// 1-s clip against 1.65 in the next, none in one of ten; in stride 1.6 in each). Off
+    /// because, measured, it did not help the transfer recipe (docs/transfer.md) and it moves
+    /// the clips' distances out by ≈ 0.15 m (docs/realism.md).
+    pub in_stride: bool,
 }
 
 impl Default for WalkConfig {
@@ -91,6 +102,7 @@ impl Default for WalkConfig {
             margin_m: 0.03,
             goal_min_m: 1.0,
             max_attempts: 20,
+            in_stride: false,
         }
     }
 }
@@ -140,7 +152,8 @@ pub struct Walk {
     pub style: Style,
     /// Walker index (part of every step's sound seed).
     pub walker: u64,
-    /// Requested duration, seconds; the trajectory covers at least `[0, duration_s]`.
+    /// Requested duration, seconds; the trajectory covers at least `[0, duration_s]` (and
+    /// starts before 0 when the walker is in stride, [`WalkConfig::in_stride`]).
     pub duration_s: f64,
     /// The walk's nominal cadence, Hz.
     pub cadence_hz: f64,
@@ -286,6 +299,10 @@ struct State {
     /// The distance from the robot the walker heads for ([`Waypoints::Around`]): an AR(1)
     /// chain of its own, so waypoints that walls cut short do not drag it down.
     target_r: f64,
+    /// Share of the first step already walked at t = 0 ([`WalkConfig::in_stride`]), taken by
+    /// the first step, which then starts that share of its period before 0 and of its length
+    /// behind the start point.
+    lead_in: Option<f64>,
 }
 
 impl Ctx<'_> {
@@ -503,6 +520,15 @@ impl Ctx<'_> {
         rng: &mut R,
     ) -> Result<(), f64> {
         let d = sampler.draw(rng);
+        // In stride at t = 0 (the first step only): the step began u of its period earlier,
+        // u of its length behind the start, so that the walker passes the start at t = 0.
+        let back = st.lead_in.take().unwrap_or(0.0);
+        if back > 0.0 {
+            st.t -= back * d.period_s;
+            if let Some(first) = st.samples.first_mut() {
+                first.t_s = st.t;
+            }
+        }
         let goal = st.goal.unwrap_or(st.pos);
         let desired = (goal[1] - st.pos[1]).atan2(goal[0] - st.pos[0]);
         let turn = wrap_pi(desired - st.heading).clamp(
@@ -522,14 +548,30 @@ impl Ctx<'_> {
             cands.push(uniform(rng, [-PI, PI]));
         }
         let t1 = st.t + d.period_s;
-        for (k, h) in cands.into_iter().enumerate() {
-            let h = wrap_pi(h);
-            let p = [
-                st.pos[0] + d.length_m * h.cos(),
-                st.pos[1] + d.length_m * h.sin(),
+        // A first step with no room behind the start takes it from the start instead.
+        let passes: &[f64] = if back > 0.0 { &[back, 0.0] } else { &[0.0] };
+        let tries = passes.iter().flat_map(|&b| {
+            cands
+                .iter()
+                .enumerate()
+                .map(move |(k, &h)| (k, wrap_pi(h), b))
+        });
+        for (k, h, back) in tries {
+            let from = [
+                st.pos[0] - back * d.length_m * h.cos(),
+                st.pos[1] - back * d.length_m * h.sin(),
             ];
-            if !self.move_ok(st.pos, p, st.t, t1) {
+            let p = [
+                from[0] + d.length_m * h.cos(),
+                from[1] + d.length_m * h.sin(),
+            ];
+            if !self.move_ok(from, p, st.t, t1) {
                 continue;
+            }
+            if back > 0.0
+                && let Some(first) = st.samples.first_mut()
+            {
+                first.position_m = from;
             }
             if k >= 2 {
                 st.goal = None; // dodged: pick a new waypoint from here
@@ -616,6 +658,8 @@ impl Ctx<'_> {
                 Foot::Right
             },
             goal: None,
+            // Drawn only when asked for, and never for bouted (standing) styles.
+            lead_in: (self.cfg.in_stride && !self.gait.is_bouted()).then(|| rng.random::<f64>()),
             target_r: match self.waypoints {
                 Waypoints::Around(_) => {
                     let pose = self.scene.robot_pose_at(0.0);

@@ -47,6 +47,14 @@ pub fn default_config_text() -> String {
          [scene.capsules]\n",
         1,
     );
+    let upstream = upstream.replacen(
+        "in_stride = false\n",
+        "# in_stride: true = walkers (all styles but `still`) are mid-stride at t = 0, the first footfall\n\
+         # anywhere in the first step period; false = they start from standing, the first footfall one\n\
+         # period (0.5-1.25 s) in (docs/realism.md: the takes' first second holds fewer steps).\n\
+         in_stride = false\n",
+        1,
+    );
     format!(
         "{DEFAULT_TOML}\n# ---- The world (sneak-scenes) and the footstep sound (sneak-footsteps). ----\n\
          # Their keys are documented in those crates (cargo doc); values shown are the defaults.\n\n{upstream}"

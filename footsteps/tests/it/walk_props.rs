@@ -214,3 +214,104 @@ fn long_walks_in_small_cluttered_rooms_plan() {
     assert!(failed.is_empty(), "{failed:#?}");
     eprintln!("100 one-minute walks in {:?}", t0.elapsed());
 }
+
+/// The default walk config with walkers in stride at t = 0.
+fn in_stride() -> WalkConfig {
+    WalkConfig {
+        in_stride: true,
+        ..WalkConfig::default()
+    }
+}
+
+/// Footfalls in `[0, 1)` and `[1, 2)` s and the first one's onset in periods over `seeds` normal walks of 3 s.
+fn first_seconds(cfg: &WalkConfig, seeds: u64) -> (usize, usize, Vec<f64>) {
+    let (mut first, mut second, mut onsets) = (0, 0, Vec::new());
+    for seed in 0..seeds {
+        let scene = scene_for(seed);
+        let walk = plan_walk(&scene, Style::Normal, 3.0, cfg, seed, 0).unwrap();
+        first += walk.footsteps_between(0.0, 1.0).len();
+        second += walk.footsteps_between(1.0, 2.0).len();
+        // (A walker boxed in at the start may stand through all 3 s.)
+        if let Some(f) = walk.footsteps.first() {
+            onsets.push(f.onset_s * walk.cadence_hz);
+        }
+    }
+    (first, second, onsets)
+}
+
+#[test]
+fn walkers_are_in_stride_from_the_first_second() {
+    // In stride: the first footfall anywhere in the first period, and the first second holds
+    // as many footfalls as the next.
+    let (first, second, onsets) = first_seconds(&in_stride(), 200);
+    assert!(onsets.len() > 190, "{} of 200 walks stepped", onsets.len());
+    assert!(onsets.iter().all(|&p| p > 0.0), "{onsets:?}");
+    let late = onsets.iter().filter(|&&p| p > 1.2).count();
+    assert!(
+        late <= 4,
+        "{late} of 200 first footfalls after 1.2 periods: {onsets:?}"
+    );
+    let early = onsets.iter().filter(|&&p| p < 0.5).count();
+    assert!(
+        (70..=130).contains(&early),
+        "{early} of 200 first footfalls in the first half period"
+    );
+    let ratio = first as f64 / second as f64;
+    assert!(
+        (0.9..=1.1).contains(&ratio),
+        "footfalls in [0, 1) s / [1, 2) s = {first}/{second}"
+    );
+    // Standing at t = 0 (the default): the first footfall a full period in, the first second
+    // short of steps.
+    let (first, second, onsets) = first_seconds(&WalkConfig::default(), 200);
+    assert!(onsets.iter().all(|&p| p > 0.8), "{onsets:?}");
+    assert!(
+        (first as f64) < 0.75 * second as f64,
+        "standing start: {first}/{second} footfalls"
+    );
+}
+
+/// Over 100 normal walks starting at 40–44° round the robot: those at that bearing at t = 0,
+/// and those whose first footfall falls in the first half period.
+fn starts_at_bearing(cfg: &WalkConfig) -> (usize, usize) {
+    use sneak_footsteps::{AroundRobot, Waypoints, plan_walk_with};
+    let around = Waypoints::Around(AroundRobot {
+        start_azimuth_deg: Some([40.0, 44.0]),
+        ..AroundRobot::default()
+    });
+    let (mut in_sector, mut early) = (0, 0);
+    for seed in 0..100 {
+        let scene = scene_for(seed);
+        let walk = plan_walk_with(&scene, Style::Normal, 2.5, cfg, &around, seed, 0).unwrap();
+        let az = scene
+            .robot_pose_at(0.0)
+            .azimuth_of(walk.position_at(0.0))
+            .to_degrees()
+            .rem_euclid(360.0);
+        in_sector += usize::from((39.99..44.01).contains(&az));
+        early += usize::from(
+            walk.footsteps
+                .first()
+                .is_some_and(|f| f.onset_s * walk.cadence_hz < 0.5),
+        );
+    }
+    (in_sector, early)
+}
+
+#[test]
+fn a_walk_in_stride_passes_its_start_at_time_zero() {
+    // The start point is where the walker is at t = 0 (a generator stratifies starts by it):
+    // as many walks are at their start bearing then as when they start from standing (a
+    // sector against a wall or furniture moves the start elsewhere in both).
+    let (stride, early) = starts_at_bearing(&in_stride());
+    let (stand, stand_early) = starts_at_bearing(&WalkConfig::default());
+    assert!(
+        stride + 3 >= stand,
+        "{stride} in stride, {stand} standing of 100 at their start bearing"
+    );
+    assert!(
+        (30..=70).contains(&early),
+        "{early} of 100 first footfalls in the first half period"
+    );
+    assert_eq!(stand_early, 0, "standing starts step a full period in");
+}
