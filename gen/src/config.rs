@@ -332,6 +332,39 @@ impl GenConfig {
         Self::from_toml_str(&text, path)
     }
 
+    /// [`GenConfig::from_toml_str`] over `base`: the keys the text sets replace `base`'s, table
+    /// by table; every other key keeps `base`'s value (a preset plus a file's changes). Over
+    /// [`GenConfig::default`] it is `from_toml_str`. The text alone is parsed first, so an
+    /// unknown key or a wrong type is reported with its line, as there; the values are checked
+    /// on the merged config.
+    pub fn from_toml_str_over(text: &str, path: &Path, base: &GenConfig) -> Result<Self> {
+        let config_error = |reason: String| GenError::Config {
+            path: path.to_path_buf(),
+            reason,
+        };
+        // Unknown keys and wrong types, with the line they are on (values are checked below,
+        // on the merged config).
+        toml::from_str::<GenConfig>(text).map_err(|e| config_error(e.to_string()))?;
+        let file: toml::Table = toml::from_str(text).map_err(|e| config_error(e.to_string()))?;
+        let mut merged =
+            toml::Table::try_from(base).map_err(|e| config_error(format!("the preset: {e}")))?;
+        overlay(&mut merged, file);
+        let cfg: GenConfig = toml::Value::Table(merged)
+            .try_into()
+            .map_err(|e: toml::de::Error| config_error(e.to_string()))?;
+        cfg.validate().map_err(|e| match e {
+            GenError::Field { .. } => config_error(e.to_string()),
+            other => other,
+        })?;
+        Ok(cfg)
+    }
+
+    /// [`GenConfig::load`] over `base` ([`GenConfig::from_toml_str_over`]).
+    pub fn load_over(path: &Path, base: &GenConfig) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| GenError::io(path, e))?;
+        Self::from_toml_str_over(&text, path, base)
+    }
+
     /// The name of room `i`: `<prefix>-NN`.
     pub fn room_name(&self, i: usize) -> String {
         format!("{}-{:02}", self.room_prefix, i)
@@ -483,9 +516,47 @@ fn positive(field: &str, v: f64) -> Result<()> {
     }
 }
 
+/// Puts `over`'s keys into `base`: tables merge key by key, any other value replaces.
+fn overlay(base: &mut toml::Table, over: toml::Table) {
+    for (key, value) in over {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => overlay(b, o),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_file_over_a_preset_changes_only_its_keys() {
+        let pretrain = crate::preset::Preset::Pretrain.config();
+        let text = "rooms = 3\n[placement]\ndistance_median_m = 3.0\n";
+        let path = Path::new("over.toml");
+        let cfg = GenConfig::from_toml_str_over(text, path, &pretrain).unwrap();
+        assert_eq!((cfg.rooms, cfg.placement.distance_median_m), (3, 3.0));
+        // Everything else is the preset's, other keys of the same table included.
+        let mut expected = pretrain.clone();
+        expected.rooms = 3;
+        expected.placement.distance_median_m = 3.0;
+        assert_eq!(cfg, expected);
+        assert_ne!(cfg.noise, GenConfig::default().noise);
+        // Over the default it is the plain parse.
+        let plain = GenConfig::from_toml_str(text, path).unwrap();
+        let over = GenConfig::from_toml_str_over(text, path, &GenConfig::default()).unwrap();
+        assert_eq!(over, plain);
+        // Unknown keys and bad values are named with the file.
+        for (bad, what) in [("romos = 3\n", "romos"), ("rooms = 0\n", "rooms")] {
+            let e = GenConfig::from_toml_str_over(bad, path, &pretrain)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("over.toml") && e.contains(what), "{e}");
+        }
+    }
 
     #[test]
     fn the_embedded_file_is_the_default() {

@@ -21,11 +21,11 @@ builds by running them one after the other on the same machine.\n\n\
 Example: sneak-gen bench\n         sneak-gen bench --recordings 60 --repeat 3"
 )]
 pub struct Args {
-    /// Config file (TOML) [default: the preset].
+    /// Config file (TOML); keys it leaves out take the preset's values [default: the preset].
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
-    /// Starting point when no --config is given.
-    #[arg(long, value_enum, default_value = "default", conflicts_with = "config")]
+    /// Starting point: the config, or the values a --config file leaves out.
+    #[arg(long, value_enum, default_value = "default")]
     pub preset: Preset,
     /// Number of rooms (overrides the config).
     #[arg(long, value_name = "N")]
@@ -47,7 +47,7 @@ pub struct Args {
 /// Runs the subcommand.
 pub fn run(a: Args) -> anyhow::Result<()> {
     let mut cfg: GenConfig = match &a.config {
-        Some(p) => GenConfig::load(p)?,
+        Some(p) => GenConfig::load_over(p, &a.preset.config())?,
         None => a.preset.config(),
     };
     if let Some(v) = a.rooms {

@@ -16,7 +16,7 @@ OUT gets data.csv and one folder per 1-s clip (the original code's --data_dir), 
 empty_aug.csv and the <emptycond>.wav background recordings (its --empty_data_dir), OUT/meta/ with \
 per-clip geometry, per-recording DCASE tables and the mic layout, and OUT/manifest.json, written \
 last. The same config and seed give the same bytes on any thread count and any sharding.\n\n\
-Example: sneak-gen generate --out data/synth\n         sneak-gen generate --preset tiny --rooms 3 --seed 7 --out data/t"
+Example: sneak-gen generate --out data/synth\n         sneak-gen generate --preset tiny --rooms 3 --seed 7 --out data/t\n         sneak-gen generate --preset pretrain --config changes.toml --out data/p"
 )]
 pub struct Args {
     /// Output folder (created; must be empty unless --resume).
@@ -26,11 +26,11 @@ pub struct Args {
     #[arg(
         long,
         value_name = "FILE",
-        long_help = "Config file (TOML). Keys it leaves out take the preset's values; unknown keys are errors. `sneak-gen init` writes the commented default."
+        long_help = "Config file (TOML). Keys it leaves out take the preset's values (--preset, the default preset unless given); unknown keys are errors. `sneak-gen init` writes the commented default."
     )]
     pub config: Option<PathBuf>,
-    /// Starting point when no --config is given.
-    #[arg(long, value_enum, default_value = "default", conflicts_with = "config")]
+    /// Starting point: the config, or the values a --config file leaves out.
+    #[arg(long, value_enum, default_value = "default")]
     pub preset: Preset,
     /// Number of rooms (overrides the config).
     #[arg(long, value_name = "N")]
@@ -104,7 +104,7 @@ fn env_usize(name: &str) -> anyhow::Result<Option<usize>> {
 /// Builds the effective config from the file or preset plus the flags.
 pub fn effective_config(a: &Args) -> anyhow::Result<GenConfig> {
     let mut cfg = match &a.config {
-        Some(p) => GenConfig::load(p)?,
+        Some(p) => GenConfig::load_over(p, &a.preset.config())?,
         None => a.preset.config(),
     };
     if let Some(v) = a.rooms {
