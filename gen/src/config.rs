@@ -316,14 +316,19 @@ impl GenConfig {
             path: path.to_path_buf(),
             reason: e.to_string(),
         })?;
-        cfg.validate().map_err(|e| match e {
+        cfg.validated(path)
+    }
+
+    /// `self` if every field is valid; a field's error names the file `path`.
+    fn validated(self, path: &Path) -> Result<Self> {
+        self.validate().map_err(|e| match e {
             GenError::Field { .. } => GenError::Config {
                 path: path.to_path_buf(),
                 reason: e.to_string(),
             },
             other => other,
         })?;
-        Ok(cfg)
+        Ok(self)
     }
 
     /// Reads and validates a config file.
@@ -352,11 +357,7 @@ impl GenConfig {
         let cfg: GenConfig = toml::Value::Table(merged)
             .try_into()
             .map_err(|e: toml::de::Error| config_error(e.to_string()))?;
-        cfg.validate().map_err(|e| match e {
-            GenError::Field { .. } => config_error(e.to_string()),
-            other => other,
-        })?;
-        Ok(cfg)
+        cfg.validated(path)
     }
 
     /// [`GenConfig::load`] over `base` ([`GenConfig::from_toml_str_over`]).

@@ -223,7 +223,8 @@ fn in_stride() -> WalkConfig {
     }
 }
 
-/// Footfalls in `[0, 1)` and `[1, 2)` s and the first one's onset in periods over `seeds` normal walks of 3 s.
+/// Footfalls in `[0, 1)` and `[1, 2)` s and the first one's onset (in periods) over `seeds`
+/// normal walks of 3 s.
 fn first_seconds(cfg: &WalkConfig, seeds: u64) -> (usize, usize, Vec<f64>) {
     let (mut first, mut second, mut onsets) = (0, 0, Vec::new());
     for seed in 0..seeds {
