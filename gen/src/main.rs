@@ -34,6 +34,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    sneak_cli::keep_freed_memory();
     sneak_cli::restore_sigpipe();
     let cli = Cli::parse();
     let result = match cli.command {

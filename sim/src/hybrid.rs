@@ -13,7 +13,7 @@ use crate::band::{AIR_ATTENUATION_20C, N_BANDS};
 use crate::details::cache::SharedCache;
 use crate::details::crossover::band_weights;
 use crate::details::hpf;
-use crate::details::tail::DecayMoments;
+use crate::details::tail::{DecayMoments, MicDecay};
 use crate::details::tail_noise::TailNoise;
 use crate::mic::Mic;
 use crate::options::HighPass;
@@ -105,6 +105,7 @@ impl TailPlan {
         &self,
         direct_delay: f64,
         mic: &Mic,
+        decay: &MicDecay,
         buf: &[f32],
         opts: &RirOptions,
     ) -> Vec<f64> {
@@ -112,7 +113,6 @@ impl TailPlan {
         let (scale, mscale) = self.scales(mic, opts);
         let fs_over_c = opts.fs_hz / opts.c_m_s;
         let r_of = |i: usize| ((i as f64 - self.delay) / fs_over_c).max(0.0);
-        let (look, p) = (mic.look(), mic.directivity.p);
         let direct_end = (direct_delay + opts.fd_taps as f64 / 2.0 + 1.0) as usize;
         let w0 = tm.start().max(direct_end);
         (0..tm.bands())
@@ -121,7 +121,7 @@ impl TailPlan {
                 let (mut vi, mut vm) = (0.0, 0.0);
                 for i in w0..start {
                     vi += (buf[i * lanes + b] as f64 - mean(i)).powi(2);
-                    vm += scale * tm.energy(i, b, p, &look);
+                    vm += scale * decay.energy(i, b);
                 }
                 if start >= w0 + 64 && vm > 0.0 && vi > 0.0 {
                     (vi / vm).clamp(0.25, 8.0)
@@ -149,9 +149,9 @@ impl TailPlan {
         opts: &RirOptions,
     ) -> LateField {
         let tm = &*self.moments;
-        let k = self.calibration(rir.direct_delay_samples, mic, buf, opts);
+        let decay = tm.for_mic(mic.directivity.p, &mic.look());
+        let k = self.calibration(rir.direct_delay_samples, mic, &decay, buf, opts);
         let (scale, _) = self.scales(mic, opts);
-        let (look, p) = (mic.look(), mic.directivity.p);
         let mut gram = [[0.0; N_BANDS]; N_BANDS];
         // Envelopes are linear between the decay model's 64-sample grid points; summing
         // the grid points (ends halved) times the spacing is the trapezoid rule.
@@ -169,7 +169,7 @@ impl TailPlan {
             let span = (step as f64 * w).min((tm.end() - i) as f64);
             // σ_b(t): the band's amplitude envelope; Σ_t σ_a σ_b over the grid.
             for (b, v) in sd.iter_mut().enumerate().take(bands) {
-                *v = (k[b] * scale * tm.energy(i, b, p, &look)).max(0.0).sqrt();
+                *v = (k[b] * scale * decay.energy(i, b)).max(0.0).sqrt();
             }
             for a in 0..bands {
                 let sa = span * sd[a];
@@ -193,17 +193,16 @@ impl TailPlan {
         let n = rir.samples.len();
         let fs_over_c = opts.fs_hz / opts.c_m_s;
         let r_of = |i: usize| ((i as f64 - self.delay) / fs_over_c).max(0.0);
-        let look = mic.look();
-        let p = mic.directivity.p;
+        let decay = tm.for_mic(mic.directivity.p, &mic.look());
         let (scale, mscale) = self.scales(mic, opts);
-        let calibration = self.calibration(rir.direct_delay_samples, mic, buf, opts);
+        let calibration = self.calibration(rir.direct_delay_samples, mic, &decay, buf, opts);
         let bank = TailNoise::shared(opts.fs_hz, n, m);
         let offset = bank.offset(self.seed, m);
         let out_tail = &mut rir.samples[start..];
         for (b, &k) in calibration.iter().enumerate() {
             let band = (tm.bands() > 1).then_some(b);
             bank.add_enveloped(band, offset, out_tail, |j| {
-                (k * scale * tm.energy(start + j, b, p, &look)).sqrt() as f32
+                (k * scale * decay.energy(start + j, b)).sqrt() as f32
             });
         }
         let mean0 = |i: usize| mscale * r_of(i) * tm.mean_decay(i, 0);

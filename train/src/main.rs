@@ -87,6 +87,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
 }
 
 fn main() -> ExitCode {
+    sneak_cli::keep_freed_memory();
     sneak_cli::restore_sigpipe();
     sneak_cli::finish(run(Cli::parse()))
 }

@@ -8,6 +8,7 @@
 //!   cause of the chain that the message does not already contain ([`error_lines`]).
 //! - **SIGPIPE**: restored to the default action ([`restore_sigpipe`]), so `sneak-gen inspect D |
 //!   head` ends quietly instead of panicking in `println!`.
+//! - **Freed memory kept** for the next recording ([`keep_freed_memory`]).
 #![deny(missing_docs)]
 
 use std::process::ExitCode;
@@ -25,6 +26,22 @@ pub fn restore_sigpipe() {
     // SAFETY: called first in `main`, before any other thread exists; SIG_DFL is a valid action.
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+/// A render allocates and frees blocks of 1–30 MB per recording (spectra, signals, RIR
+/// spectra). glibc maps each such block fresh and unmaps it on free, so every recording
+/// page-faulted its memory in again: `sneak-gen bench` took 258,000 page faults and ≈ 1.4 s
+/// of kernel time, 53,000 and ≈ 1.0 s with blocks up to 32 MiB served from the heap and
+/// freed memory kept there. Call first in `main`. Nothing elsewhere (other allocators, other
+/// systems).
+pub fn keep_freed_memory() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets two of glibc's malloc parameters (32 MiB is the largest
+    // mmap threshold it accepts); called before any other thread exists.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
+        libc::mallopt(libc::M_TRIM_THRESHOLD, 1 << 30);
     }
 }
 

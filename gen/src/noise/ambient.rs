@@ -10,6 +10,7 @@
 //! The mics' directivity is ignored for the coherence (omni model), a documented approximation.
 //! The result has unit RMS over all channels; levels are set by the mixer.
 
+use super::spectrum::LogKnots;
 use crate::range::Span;
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, StandardNormal};
@@ -181,10 +182,15 @@ impl AmbientNoise {
         let mut p = vec![0.0f64; m];
         // Four complex Gaussians per bin: the bulk stream (sneak_seed::bulk).
         let mut bulk = sneak_seed::bulk(rng);
-        // Above 1 kHz the spectrum changes by < 0.1 dB per 10 Hz: it is evaluated at the band
-        // edges and interpolated; below, where the high-pass and HVAC bump are, every bin.
-        let exact_below = (1000.0 / df) as usize;
-        let (mut band_start, mut a0, mut da) = (0usize, 0.0f64, 0.0f64);
+        // The amplitude is exact at every bin across the 20-Hz high-pass (below 40 Hz), from
+        // knots 1/128 octave apart above ([`LogKnots`]: < 0.002 dB off the HVAC bump).
+        let exact_below = (40.0 / df) as usize;
+        let mut knots = LogKnots::new(|f| self.amplitude(f), exact_below.max(1) as f64 * df);
+        // Below 1 kHz the correlation factor follows the power every 16 bins (≤ 0.4 Hz at
+        // 2.5 s), above it the band's first bin (the power changes < 0.1 dB per band).
+        let chol_every_below = (1000.0 / df) as usize;
+        const CHOL_STRIDE: usize = 16;
+        let mut band_start = 0usize;
         // `k` is the bin: it sets the frequency, the band and the column of every spectrum.
         #[allow(clippy::needless_range_loop)]
         for k in 1..bins - 1 {
@@ -193,15 +199,13 @@ impl AmbientNoise {
                 band_start = k;
                 let f = (k + band_bins / 2) as f64 * df;
                 diffuse_coherence(positions_m, f, c, &mut gamma);
-                a0 = self.amplitude(k as f64 * df);
-                da = (self.amplitude((k + band_bins) as f64 * df) - a0) / band_bins as f64;
                 late_psd.iter_mut().for_each(|v| *v = 0.0);
                 (late.psd)(f, &mut late_psd);
             }
             let a = if k < exact_below {
                 self.amplitude(k as f64 * df)
             } else {
-                a0 + da * (k - band_start) as f64
+                knots.at(k as f64 * df)
             };
             let ambient = per_bin * a * a;
             for (pi, l) in p.iter_mut().zip(&late_psd) {
@@ -216,8 +220,11 @@ impl AmbientNoise {
             // Channel i is √(p_i + w) · (L z)_i with L L^H the correlation matrix
             // ρ_i ρ_j Γ_ij (ρ_i² = p_i / (p_i + w), unit diagonal): the diffuse part keeps
             // its coherence, the self-noise adds w independently to each mic. L follows the
-            // band's first bin above 1 kHz (where p changes < 0.1 dB per band), every bin below.
-            if new_band || k < exact_below {
+            // band's first bin above 1 kHz, every 16th bin below and every bin below 40 Hz.
+            if new_band
+                || k < exact_below
+                || (k < chol_every_below && (k - band_start).is_multiple_of(CHOL_STRIDE))
+            {
                 for (r, pi) in coherent.iter_mut().zip(&p) {
                     *r = if white > 0.0 {
                         (pi / (pi + white)).sqrt()

@@ -73,23 +73,18 @@ impl Spectrum {
         let bins = n / 2 + 1;
         let df = fs_hz / n as f64;
         let mut spec = vec![Complex::new(0.0f32, 0.0); bins];
-        // The amplitude changes by < 0.1 dB per 16 bins (≤ 6 Hz at 2.5 s) above 40 Hz (bumps
-        // are ≥ 0.25 octave wide): it is evaluated every 16 bins there and interpolated;
-        // below, across the 20-Hz high-pass, at every bin.
-        const STRIDE: usize = 16;
+        // Exact at every bin across the 20-Hz high-pass (below 40 Hz), from knots 1/128
+        // octave apart above ([`LogKnots`]).
         let exact_below = ((40.0 / df) as usize).min(bins);
-        let (mut a0, mut da) = (0.0f64, 0.0f64);
+        let mut knots = LogKnots::new(|f| self.amplitude(f), exact_below.max(1) as f64 * df);
         let mut power = 0.0f64;
         let mut bulk = sneak_seed::bulk(rng);
         for (k, s) in spec.iter_mut().enumerate().take(bins - 1).skip(1) {
+            let f = k as f64 * df;
             let a = if k < exact_below {
-                self.amplitude(k as f64 * df)
+                self.amplitude(f)
             } else {
-                if (k - exact_below).is_multiple_of(STRIDE) {
-                    a0 = self.amplitude(k as f64 * df);
-                    da = (self.amplitude((k + STRIDE) as f64 * df) - a0) / STRIDE as f64;
-                }
-                a0 + da * ((k - exact_below) % STRIDE) as f64
+                knots.at(f)
             } as f32;
             let re: f32 = StandardNormal.sample(&mut bulk);
             let im: f32 = StandardNormal.sample(&mut bulk);
@@ -122,6 +117,46 @@ impl Spectrum {
         time.truncate(frames);
         time.iter_mut().for_each(|v| *v *= g);
         time
+    }
+}
+
+/// A curve that is smooth on a log-frequency scale (the spectra here), read at rising
+/// frequencies bin after bin: evaluated at knots 1/128 octave apart from `from_hz` on and
+/// linear in frequency between them. With bumps ≥ 0.25 octave wide (one standard deviation)
+/// the interpolation is off by < 0.002 dB; a 60-s recording's 1.3 M bins cost ≈ 1,200
+/// evaluations of the curve instead of one per bin (or per 16 bins).
+pub struct LogKnots<F: Fn(f64) -> f64> {
+    curve: F,
+    /// Current knot interval: (frequency, value) at its ends.
+    lo: (f64, f64),
+    hi: (f64, f64),
+}
+
+/// Knot spacing of [`LogKnots`]: 2^(1/128).
+const KNOT_RATIO: f64 = 1.005_429_901_112_803;
+
+impl<F: Fn(f64) -> f64> LogKnots<F> {
+    /// Knots of `curve` from `from_hz` (> 0) up.
+    pub fn new(curve: F, from_hz: f64) -> Self {
+        let f0 = from_hz.max(1e-3);
+        let f1 = f0 * KNOT_RATIO;
+        let (v0, v1) = (curve(f0), curve(f1));
+        LogKnots {
+            curve,
+            lo: (f0, v0),
+            hi: (f1, v1),
+        }
+    }
+
+    /// The curve at `f_hz`, which is ≥ the previous call's (linear outside the first knot).
+    pub fn at(&mut self, f_hz: f64) -> f64 {
+        while f_hz > self.hi.0 {
+            self.lo = self.hi;
+            let f = self.hi.0 * KNOT_RATIO;
+            self.hi = (f, (self.curve)(f));
+        }
+        let (lo, hi) = (self.lo, self.hi);
+        lo.1 + (hi.1 - lo.1) * (f_hz - lo.0) / (hi.0 - lo.0)
     }
 }
 
@@ -214,6 +249,29 @@ mod tests {
                 "{lo}-{hi} Hz: rendered / density {r}"
             );
         }
+    }
+
+    #[test]
+    fn knots_follow_the_curve_to_a_hundredth_of_a_decibel() {
+        // The narrowest bump the noise configs draw (0.25 octave) on a tilt.
+        let s = Spectrum {
+            tilt_db_per_octave: -5.0,
+            corner_hz: 300.0,
+            bump_hz: 700.0,
+            bump_db: 12.0,
+            bump_width_oct: 0.25,
+            tones: vec![],
+        };
+        let df = 44_100.0 / 2_621_440.0; // a 59-s recording's bins
+        let mut knots = LogKnots::new(|f| s.amplitude(f), 40.0);
+        let mut worst = 0.0f64;
+        for k in (40.0 / df) as usize..(20_000.0 / df) as usize {
+            let f = k as f64 * df;
+            let db = 20.0 * (knots.at(f) / s.amplitude(f)).log10();
+            worst = worst.max(db.abs());
+        }
+        assert!(worst < 0.01, "worst {worst} dB");
+        assert!(worst > 0.0, "interpolated, not exact");
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! is split at the hybrid transition (50 ms):
 //!
 //! - **early part** (direct sound and early reflections, ≈ 4,300 samples): convolved exactly,
-//!   by overlap-save on 16,384-point FFTs with the signal's spectra summed over the group's
+//!   by overlap-save on 32,768-point FFTs with the signal's spectra summed over the group's
 //!   sources before one inverse transform per mic, starting from signal that precedes the
 //!   recording (no switch-on transient);
 //! - **late part**: the hybrid tail is white noise shaped per octave by the room's decay, so a
@@ -36,6 +36,7 @@ use super::mount::Mount;
 use super::{Renderer, sim_mics};
 use crate::config::FS_HZ;
 use crate::error::Result;
+use crate::noise::spectrum::LogKnots;
 use crate::noise::{Density, Spectrum};
 use rand_chacha::ChaCha8Rng;
 use realfft::num_complex::Complex;
@@ -98,8 +99,18 @@ impl Psd {
         {
             return per_bin.clone();
         }
+        // Every bin across the 20-Hz high-pass, then from knots 1/128 octave apart.
+        let exact_below = (40.0 / df) as usize;
+        let mut knots = LogKnots::new(|f| self.broadband(f), exact_below.max(1) as f64 * df);
         let mut pi: Vec<f64> = (0..bins)
-            .map(|k| self.broadband(k as f64 * df) * df)
+            .map(|k| {
+                let f = k as f64 * df;
+                df * if k < exact_below {
+                    self.broadband(f)
+                } else {
+                    knots.at(f)
+                }
+            })
             .collect();
         pi[0] = 0.0;
         for &(f, share) in self.tones() {
@@ -231,9 +242,11 @@ struct Grid {
 }
 
 impl Grid {
-    /// The grid for RIRs of up to `early_len` samples: the next power of two ≥ 2 · early_len.
+    /// The grid for RIRs of up to `early_len` samples: the next power of two ≥ 4 · early_len.
+    /// Per output sample a block costs ≈ log₂(nfft) / (1 − early_len / nfft) butterflies per
+    /// transform: 19.0 at 2 × (16,384 points for the 4,300-sample early RIRs), 17.3 at 4 ×.
     fn new(early_len: usize) -> Grid {
-        let nfft = (2 * early_len).next_power_of_two().max(1024);
+        let nfft = (4 * early_len).next_power_of_two().max(1024);
         let (fwd, inv) = real_fft_plans(nfft);
         Grid {
             nfft,
@@ -312,7 +325,8 @@ impl Grid {
         let (mut time, mut scratch) = (vec![0.0f32; self.nfft], self.scratch());
         let mut early = vec![vec![0.0f32; frames]; n_mics];
         let mut x = vec![Complex::default(); bins];
-        let mut acc = vec![vec![vec![Complex::default(); bins]; n_mics]; spans.len()];
+        // One accumulator per pose active in the block (one, or two across a crossfade).
+        let mut acc: Vec<Vec<Vec<Complex<f32>>>> = Vec::new();
         let mut t0 = 0;
         while t0 < frames {
             let len = self.hop.min(frames - t0);
@@ -320,9 +334,13 @@ impl Grid {
                 .filter(|&k| spans[k].0 < t0 + len && spans[k].1 > t0)
                 .collect();
             let start = std::time::Instant::now();
-            for &k in &active {
-                acc[k]
-                    .iter_mut()
+            if acc.len() < active.len() {
+                acc.resize_with(active.len(), || {
+                    vec![vec![Complex::default(); bins]; n_mics]
+                });
+            }
+            for slot in &mut acc[..active.len()] {
+                slot.iter_mut()
                     .flatten()
                     .for_each(|v| *v = Complex::default());
             }
@@ -331,8 +349,8 @@ impl Grid {
                 let start = std::time::Instant::now();
                 let seg = &signal[t0..(t0 + self.nfft).min(signal.len())];
                 self.spectrum(seg, &mut time, &mut x, &mut scratch);
-                for &k in &active {
-                    for (acc_m, h_m) in acc[k].iter_mut().zip(&h.spectra[k]) {
+                for (slot, &k) in acc.iter_mut().zip(&active) {
+                    for (acc_m, h_m) in slot.iter_mut().zip(&h.spectra[k]) {
                         for ((o, xv), hv) in acc_m.iter_mut().zip(&x).zip(h_m) {
                             *o += *xv * *hv;
                         }
@@ -341,8 +359,8 @@ impl Grid {
                 *spent += start.elapsed();
             }
             let start = std::time::Instant::now();
-            for &k in &active {
-                for (acc_m, out_m) in acc[k].iter_mut().zip(early.iter_mut()) {
+            for (slot, &k) in acc.iter_mut().zip(&active) {
+                for (acc_m, out_m) in slot.iter_mut().zip(early.iter_mut()) {
                     // realfft wants exactly real DC and Nyquist bins.
                     acc_m[0].im = 0.0;
                     if let Some(l) = acc_m.last_mut() {

@@ -9,8 +9,9 @@
 //! arrival); the FFT is padded by ≥ 4096 samples so that ringing never wraps into the RIR.
 
 use crate::band::N_BANDS;
+use crate::details::cache::SharedCache;
 use realfft::num_complex::Complex;
-use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
+use realfft::{ComplexToReal, RealToComplex};
 use std::sync::Arc;
 
 /// Octaves above 125 Hz: the crossover's frequency axis (−∞ at and below 0 Hz).
@@ -53,7 +54,7 @@ pub struct Crossover {
     fs: f64,
     fwd: Arc<dyn RealToComplex<f32>>,
     inv: Arc<dyn ComplexToReal<f32>>,
-    weights: Vec<[f32; N_BANDS]>,
+    weights: Arc<Vec<[f32; N_BANDS]>>,
     time: Vec<f32>,
     spec: Vec<Complex<f32>>,
     acc: Vec<Complex<f32>>,
@@ -73,16 +74,19 @@ impl Crossover {
     /// Plans for RIRs of `n` samples at `fs` Hz.
     pub fn new(n: usize, fs: f64) -> Self {
         let nfft = (n + 4096).next_power_of_two();
-        let mut planner = RealFftPlanner::<f32>::new();
-        let fwd = planner.plan_fft_forward(nfft);
-        let inv = planner.plan_fft_inverse(nfft);
+        // Plans and weights are shared by every workspace (a renderer makes one per
+        // recording and source group): planning and ~4,000 cos² weights cost a few transforms.
+        let (fwd, inv) = crate::render::real_fft_plans(nfft);
+        static WEIGHTS: SharedCache<(usize, u64), Vec<[f32; N_BANDS]>> = SharedCache::new(8);
+        let weights = WEIGHTS.get_or_build((nfft, fs.to_bits()), || {
+            (0..nfft / 2 + 1)
+                .map(|k| {
+                    let f = k as f64 * fs / nfft as f64;
+                    std::array::from_fn(|b| band_weight(f, b) as f32)
+                })
+                .collect()
+        });
         let bins = nfft / 2 + 1;
-        let weights = (0..bins)
-            .map(|k| {
-                let f = k as f64 * fs / nfft as f64;
-                std::array::from_fn(|b| band_weight(f, b) as f32)
-            })
-            .collect();
         let scratch_len = fwd.get_scratch_len().max(inv.get_scratch_len());
         Crossover {
             n,
@@ -119,7 +123,7 @@ impl Crossover {
             let _ =
                 self.fwd
                     .process_with_scratch(&mut self.time, &mut self.spec, &mut self.scratch);
-            for ((a, s), w) in self.acc.iter_mut().zip(&self.spec).zip(&self.weights) {
+            for ((a, s), w) in self.acc.iter_mut().zip(&self.spec).zip(self.weights.iter()) {
                 *a += *s * w[b];
             }
         }

@@ -139,6 +139,27 @@ impl DecayMoments {
         (1.0 - f) * self.half[g][b] + f * self.half[g + 1][b]
     }
 
+    /// [`DecayMoments::energy`] for one mic, its pattern's weights summed once per grid
+    /// point: the same values, for the many samples and bands of that mic's tail.
+    pub fn for_mic(&self, p: f64, look: &[f64; 3]) -> MicDecay {
+        let q = 1.0 - p;
+        let coef = [
+            p * p,
+            q * q * look[0] * look[0],
+            q * q * look[1] * look[1],
+            q * q * look[2] * look[2],
+        ];
+        let grid = self
+            .m
+            .iter()
+            .map(|g| std::array::from_fn(|b| (0..4).map(|k| coef[k] * g[b][k]).sum::<f64>()))
+            .collect();
+        MicDecay {
+            start: self.start,
+            grid,
+        }
+    }
+
     /// Number of bands computed (1 or 7).
     pub fn bands(&self) -> usize {
         self.bands
@@ -152,5 +173,62 @@ impl DecayMoments {
     /// End (exclusive) of the tail.
     pub fn end(&self) -> usize {
         self.n
+    }
+}
+
+/// One mic's energy envelope per band on the decay model's grid ([`DecayMoments::for_mic`]).
+#[derive(Debug, Clone)]
+pub struct MicDecay {
+    start: usize,
+    grid: Vec<[f64; N_BANDS]>,
+}
+
+impl MicDecay {
+    /// [`DecayMoments::energy`] of this mic at sample `i` (≥ the model's start), band `b`.
+    #[inline]
+    pub fn energy(&self, i: usize, b: usize) -> f64 {
+        let x = (i - self.start) as f64 / STEP as f64;
+        let g = (x as usize).min(self.grid.len().saturating_sub(2));
+        let f = x - g as f64;
+        match self.grid.len() {
+            0 => 0.0,
+            1 => self.grid[0][b],
+            _ => (1.0 - f) * self.grid[g][b] + f * self.grid[g + 1][b],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_mics_envelope_is_the_models_energy_at_every_sample() {
+        // A 5 × 4 × 3 m room, walls absorbing more in the treble, 0.05-s start, 0.6-s end.
+        let refl = [std::array::from_fn(|b| 0.9 - 0.08 * b as f64); 6];
+        let air = [0.0, 0.0, 0.0, 0.001, 0.002, 0.005, 0.01];
+        let tm = DecayMoments::new(
+            [5.0, 4.0, 3.0],
+            &refl,
+            &air,
+            343.0,
+            44_100.0,
+            2_205,
+            26_460,
+            N_BANDS,
+        );
+        let look = [0.6, 0.8, 0.0];
+        let mic = tm.for_mic(0.5, &look);
+        for i in (2_205..26_460).step_by(37) {
+            for b in 0..N_BANDS {
+                assert_eq!(
+                    mic.energy(i, b),
+                    tm.energy(i, b, 0.5, &look),
+                    "sample {i}, band {b}"
+                );
+            }
+        }
+        // The treble decays faster.
+        assert!(mic.energy(20_000, 6) < mic.energy(20_000, 0));
     }
 }
