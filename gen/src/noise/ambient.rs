@@ -245,7 +245,8 @@ impl AmbientNoise {
                 for j in 0..=i {
                     acc += z[j] * lf[i * m + j];
                 }
-                spectra[i][k] = acc * (0.5 * (p[i] + white).sqrt()) as f32;
+                // (f32: the spectrum is f32, and f32 square roots cost a quarter of f64's.)
+                spectra[i][k] = acc * (0.5 * ((p[i] + white) as f32).sqrt());
             }
         }
         let (_, ifft) = sneak_sim::render::real_fft_plans(n);

@@ -127,9 +127,10 @@ impl Spectrum {
 /// evaluations of the curve instead of one per bin (or per 16 bins).
 pub struct LogKnots<F: Fn(f64) -> f64> {
     curve: F,
-    /// Current knot interval: (frequency, value) at its ends.
+    /// Current knot interval: (frequency, value) at its ends, and the slope between.
     lo: (f64, f64),
     hi: (f64, f64),
+    slope: f64,
 }
 
 /// Knot spacing of [`LogKnots`]: 2^(1/128).
@@ -145,6 +146,7 @@ impl<F: Fn(f64) -> f64> LogKnots<F> {
             curve,
             lo: (f0, v0),
             hi: (f1, v1),
+            slope: (v1 - v0) / (f1 - f0),
         }
     }
 
@@ -154,9 +156,9 @@ impl<F: Fn(f64) -> f64> LogKnots<F> {
             self.lo = self.hi;
             let f = self.hi.0 * KNOT_RATIO;
             self.hi = (f, (self.curve)(f));
+            self.slope = (self.hi.1 - self.lo.1) / (self.hi.0 - self.lo.0);
         }
-        let (lo, hi) = (self.lo, self.hi);
-        lo.1 + (hi.1 - lo.1) * (f_hz - lo.0) / (hi.0 - lo.0)
+        self.lo.1 + self.slope * (f_hz - self.lo.0)
     }
 }
 

@@ -7,7 +7,7 @@
 //! is split at the hybrid transition (50 ms):
 //!
 //! - **early part** (direct sound and early reflections, ≈ 4,300 samples): convolved exactly,
-//!   by overlap-save on 32,768-point FFTs with the signal's spectra summed over the group's
+//!   by overlap-save on 16,384- or 32,768-point FFTs (whichever costs less) with the signal's spectra summed over the group's
 //!   sources before one inverse transform per mic, starting from signal that precedes the
 //!   recording (no switch-on transient);
 //! - **late part**: the hybrid tail is white noise shaped per octave by the room's decay, so a
@@ -242,11 +242,25 @@ struct Grid {
 }
 
 impl Grid {
-    /// The grid for RIRs of up to `early_len` samples: the next power of two ≥ 4 · early_len.
-    /// Per output sample a block costs ≈ log₂(nfft) / (1 − early_len / nfft) butterflies per
-    /// transform: 19.0 at 2 × (16,384 points for the 4,300-sample early RIRs), 17.3 at 4 ×.
-    fn new(early_len: usize) -> Grid {
-        let nfft = (4 * early_len).next_power_of_two().max(1024);
+    /// The grid for RIRs of up to `early_len` samples, `frames` of output, `poses` pose
+    /// blocks, `sources` sources and `mics` mics: the power of two from 2 to 8 × early_len that
+    /// costs the fewest butterflies. Every pose's RIRs are transformed once (`poses · sources
+    /// · mics` transforms), every block once per source and mic (`(sources + mics)` per
+    /// block of `nfft − early_len + 1` samples); a transform costs ∝ nfft · log₂ nfft. A
+    /// standing robot's minute wants 4 × (32,768 points for the 4,300-sample early RIRs), a
+    /// driving robot's 2-s poses 2 ×.
+    fn new(early_len: usize, frames: usize, poses: usize, sources: usize, mics: usize) -> Grid {
+        let cost = |nfft: usize| {
+            let hop = (nfft - early_len + 1) as f64;
+            let transforms = (poses * sources * mics) as f64
+                + (frames as f64 / hop).ceil() * (sources + mics) as f64;
+            transforms * nfft as f64 * (nfft as f64).log2()
+        };
+        let smallest = (2 * early_len).next_power_of_two().max(1024);
+        let nfft = [smallest, 2 * smallest, 4 * smallest]
+            .into_iter()
+            .min_by(|a, b| cost(*a).total_cmp(&cost(*b)))
+            .unwrap_or(smallest);
         let (fwd, inv) = real_fft_plans(nfft);
         Grid {
             nfft,
@@ -458,7 +472,13 @@ impl Renderer {
             .map(|(s, _)| s.len())
             .max()
             .unwrap_or(1);
-        let grid = Grid::new(early_len.max(1));
+        let grid = Grid::new(
+            early_len.max(1),
+            frames,
+            spans.len(),
+            members.len(),
+            self.n_mics(),
+        );
         let mut heard: Vec<Heard> = rirs
             .into_iter()
             .zip(&factors)
