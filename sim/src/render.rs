@@ -23,14 +23,27 @@ pub fn real_fft_plans(n: usize) -> RealFftPlans {
     (p.0.clone(), p.1.clone())
 }
 
-/// Smallest `2^a · {1, 3, 5}` ≥ n: a length on rustfft's fast radix-2/3/5 paths.
+/// Smallest `2^a · 3^b · {1, 5}` ≥ n: a length on rustfft's fast radix-2/3 paths (a real
+/// inverse FFT of 110,592 = 2¹²·3³ points costs 2.2 ns per point here, as 131,072 = 2¹⁷ does),
+/// at most a few % above n where `2^a · {1, 3, 5}` wasted up to 25 %: a 2.5-s recording's
+/// noise draws 110,592 bins' worth instead of 131,072.
 pub fn fast_fft_len(n: usize) -> usize {
-    let p = n.next_power_of_two();
-    [p, p / 4 * 3, p / 8 * 5]
-        .into_iter()
-        .filter(|&m| m >= n)
-        .min()
-        .unwrap_or(p)
+    let n = n.max(1);
+    let mut best = n.next_power_of_two();
+    let mut odd = 1usize; // 3^b, up to the first above n
+    while odd < 3 * n {
+        for base in [odd, 5 * odd] {
+            if base > n {
+                best = best.min(base);
+                continue;
+            }
+            // The smallest base · 2^a ≥ n.
+            let m = base << (n.div_ceil(base)).next_power_of_two().trailing_zeros();
+            best = best.min(m);
+        }
+        odd *= 3;
+    }
+    best
 }
 
 /// Linear convolution `signal * rir` (length `signal.len() + rir.len() − 1`) by real FFT.
@@ -199,4 +212,33 @@ pub fn render_events(
             },
         )
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Whether `m` is `2^a · 3^b · {1, 5}`.
+    fn smooth(mut m: usize) -> bool {
+        for p in [2, 3] {
+            while m.is_multiple_of(p) {
+                m /= p;
+            }
+        }
+        m == 1 || m == 5
+    }
+
+    #[test]
+    fn fast_lengths_are_the_smallest_smooth_ones_and_near_n() {
+        for n in 1..6_000 {
+            let m = fast_fft_len(n);
+            assert!(m >= n && smooth(m), "{n} -> {m}");
+            assert!(!(n..m).any(smooth), "{n} -> {m}: a smaller one exists");
+        }
+        // A 2.5-s recording plus an early RIR, a 25-s one: within 3 % (2^a·{1,3,5}: 14–19 %).
+        for n in [114_550, 110_250, 1_102_500] {
+            let m = fast_fft_len(n);
+            assert!((m as f64) < 1.03 * n as f64, "{n} -> {m}");
+        }
+    }
 }
