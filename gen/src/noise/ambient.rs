@@ -153,7 +153,8 @@ impl AmbientNoise {
         if m == 0 || frames == 0 {
             return vec![Vec::new(); m];
         }
-        // Any 2^a·{1,3,5} length is a fast FFT; a power of two could nearly double the work.
+        // Any 2^a·3^b·{1,5} length is a fast FFT (`fast_fft_len`); a power of two could nearly
+        // double the work.
         let n = sneak_sim::render::fast_fft_len(frames.max(2));
         let bins = n / 2 + 1;
         let df = fs_hz / n as f64;

@@ -7,9 +7,9 @@
 //! is split at the hybrid transition (50 ms):
 //!
 //! - **early part** (direct sound and early reflections, ≈ 4,300 samples): convolved exactly,
-//!   by overlap-save on 16,384- or 32,768-point FFTs (whichever costs less) with the signal's spectra summed over the group's
-//!   sources before one inverse transform per mic, starting from signal that precedes the
-//!   recording (no switch-on transient);
+//!   by overlap-save on 16,384- or 32,768-point FFTs (whichever costs less, `Grid::new`)
+//!   with the signal's spectra summed over the group's sources before one inverse transform
+//!   per mic, starting from signal that precedes the recording (no switch-on transient);
 //! - **late part**: the hybrid tail is white noise shaped per octave by the room's decay, so a
 //!   stationary signal through it is Gaussian noise of spectrum `S(f) · E|H(f)|²`
 //!   ([`LateField`]); it is drawn with the room's diffuse field
