@@ -109,13 +109,7 @@ impl DecayMoments {
         let x = (i - self.start) as f64 / STEP as f64;
         let g = (x as usize).min(self.m.len().saturating_sub(2));
         let f = x - g as f64;
-        let q = 1.0 - p;
-        let coef = [
-            p * p,
-            q * q * look[0] * look[0],
-            q * q * look[1] * look[1],
-            q * q * look[2] * look[2],
-        ];
+        let coef = pattern_weights(p, look);
         let at = |g: usize| (0..4).map(|k| coef[k] * self.m[g][b][k]).sum::<f64>();
         if self.m.len() < 2 {
             return self.m.first().map_or(0.0, |_| at(0));
@@ -142,13 +136,7 @@ impl DecayMoments {
     /// [`DecayMoments::energy`] for one mic, its pattern's weights summed once per grid
     /// point: the same values, for the many samples and bands of that mic's tail.
     pub fn for_mic(&self, p: f64, look: &[f64; 3]) -> MicDecay {
-        let q = 1.0 - p;
-        let coef = [
-            p * p,
-            q * q * look[0] * look[0],
-            q * q * look[1] * look[1],
-            q * q * look[2] * look[2],
-        ];
+        let coef = pattern_weights(p, look);
         let grid = self
             .m
             .iter()
@@ -174,6 +162,18 @@ impl DecayMoments {
     pub fn end(&self) -> usize {
         self.n
     }
+}
+
+/// Weights of the four moments for a mic of pattern `p` looking along `look`: the octant
+/// mean of D² is `p² + (1−p)² Σ_a look_a² u_a²` (module doc).
+fn pattern_weights(p: f64, look: &[f64; 3]) -> [f64; 4] {
+    let q = 1.0 - p;
+    [
+        p * p,
+        q * q * look[0] * look[0],
+        q * q * look[1] * look[1],
+        q * q * look[2] * look[2],
+    ]
 }
 
 /// One mic's energy envelope per band on the decay model's grid ([`DecayMoments::for_mic`]).
