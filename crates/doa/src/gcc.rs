@@ -20,7 +20,7 @@ use crate::Layout;
 use crate::elevation::ElevationProfile;
 use crate::levels::MicLevels;
 use crate::pairs::{all_pairs, lag_bound, max_distance};
-use crate::phat::{Correlator, Weighting};
+use crate::phat::{Correlator, UnitSpectrum, Weighting};
 use crate::stft::{N_BINS, N_FFT, Stft, n_frames};
 use crate::symmetry::Symmetry;
 use realfft::num_complex::Complex;
@@ -129,6 +129,63 @@ impl PairGeometry {
         out
     }
 
+    /// [`PairGeometry::from_spectra`] pooled into `segments` equal runs of frames, frame `f`
+    /// weighted by `frame_w[f]` over its segment's sum (`[pair][lag][segment]`; a segment whose
+    /// weights sum to ≤ 0 is all zeros). The inverse transform is linear, so each segment's
+    /// weighted, whitened cross-spectra are summed before one transform per pair: 48 inverse
+    /// FFTs for a 1-s clip's 6 pairs and 8 segments instead of 2,070, the same maps up to
+    /// rounding (test `pooling_the_spectra_equals_pooling_the_frames_maps`).
+    pub fn pooled_segments(
+        &self,
+        spectra: &[(Vec<f32>, Vec<f32>)],
+        t: usize,
+        frame_w: &[f64],
+        segments: usize,
+    ) -> Vec<f32> {
+        let (lags, s) = (self.lags(), segments.max(1));
+        let mut out = vec![0.0f32; self.pairs.len() * lags * s];
+        if self.pairs.is_empty() || t == 0 {
+            return out;
+        }
+        let mut corr = Correlator::new(N_FFT);
+        let w = Weighting {
+            min_bin: self.min_bin,
+            floor: FRAME_FLOOR,
+        };
+        let frames = frame_major(spectra, t);
+        let shares = (self.transient_margin > 0.0)
+            .then(|| transient_shares(&frames, t, self.transient_margin));
+        let units: Vec<UnitSpectrum> = frames.iter().map(|f| UnitSpectrum::new(f)).collect();
+        let ones = vec![1.0f32; N_BINS];
+        for seg in 0..s {
+            let (lo, hi) = segment_frames(seg, t, s);
+            let wsum: f64 = frame_w[lo..hi].iter().sum();
+            if wsum <= 0.0 {
+                continue; // digital silence: no evidence, all zeros
+            }
+            for (p, &(i, j)) in self.pairs.iter().enumerate() {
+                let (ui, uj) = (&units[i], &units[j]);
+                let run = (lo..hi).map(|f| {
+                    let bins = f * N_BINS..(f + 1) * N_BINS;
+                    let bw = shares.as_ref().map_or(&ones[..], |m| &m[bins.clone()]);
+                    (
+                        (&ui.unit[bins.clone()], &ui.mag[bins.clone()]),
+                        (&uj.unit[bins.clone()], &uj.mag[bins]),
+                        bw,
+                        (frame_w[f] / wsum) as f32,
+                    )
+                });
+                for (q, v) in corr
+                    .correlate_pooled_units(run, w, self.max_lag)
+                    .enumerate()
+                {
+                    out[(p * lags + q) * s + seg] = v;
+                }
+            }
+        }
+        out
+    }
+
     /// One map per pair for the whole clip (`[pair][lag]`) from its STFTs (re, im;
     /// `[bin][frame]`, `t` frames): every frame's whitened cross-spectrum, each bin weighted by
     /// its transient share ([`transient_shares`], κ = [`crate::levels::FLOOR_MARGIN`]) and each
@@ -206,6 +263,13 @@ impl PairGeometry {
         }
         out
     }
+}
+
+/// Frames `[lo, hi)` of segment `seg` of `s` equal runs of `t` frames (at least one frame
+/// each, so short clips repeat frames rather than leave a segment empty).
+fn segment_frames(seg: usize, t: usize, s: usize) -> (usize, usize) {
+    let lo = seg * t / s;
+    (lo, ((seg + 1) * t / s).max(lo + 1).min(t))
 }
 
 /// The mics' STFTs (re, im; stored bin-major, `re[k · t + f]`) laid out frame by frame
@@ -322,7 +386,6 @@ impl GccSegments {
         let n = channels.first().map_or(0, Vec::len);
         let t = n_frames(n);
         let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
-        let per_frame = g.from_spectra(&spectra, t);
         let mut energy = vec![0.0f64; t];
         for (re, im) in &spectra {
             for k in 0..N_BINS {
@@ -343,21 +406,8 @@ impl GccSegments {
         }
         let s = self.segments.max(1);
         let lags = g.lags();
-        let mut out = vec![0.0f32; self.rows() * lags * s];
-        for seg in 0..s {
-            let (lo, hi) = (seg * t / s, ((seg + 1) * t / s).max(seg * t / s + 1).min(t));
-            let wsum: f64 = energy[lo..hi].iter().sum();
-            if wsum <= 0.0 {
-                continue; // digital silence: no evidence, all zeros
-            }
-            for p in 0..g.pairs.len() {
-                for q in 0..lags {
-                    let row = &per_frame[(p * lags + q) * t..(p * lags + q + 1) * t];
-                    let v: f64 = (lo..hi).map(|f| energy[f] * row[f] as f64).sum();
-                    out[(p * lags + q) * s + seg] = (v / wsum) as f32;
-                }
-            }
-        }
+        let mut out = g.pooled_segments(&spectra, t, &energy, s);
+        out.resize(self.rows() * lags * s, 0.0);
         if let Some(l) = &self.levels {
             let v = l.compute(&spectra, t, s);
             let (nb, base) = (l.bands.len().min(lags), g.pairs.len() * lags * s);
@@ -474,6 +524,52 @@ mod tests {
             let moved = g.permute(&f, t, sym);
             let err = max_abs_diff(&direct, &moved);
             assert!(err < 1e-5, "{sym:?}: {err}");
+        }
+    }
+
+    #[test]
+    fn pooling_the_spectra_equals_pooling_the_frames_maps() {
+        let l = Layout::square4(0.12, 1.0);
+        // Noise with two bursts 18 dB over it, so the transient shares have something to keep.
+        let mut s = noise(9000, 4);
+        for (i, v) in s.iter_mut().enumerate() {
+            if (3000..3300).contains(&i) || (6000..6300).contains(&i) {
+                *v *= 8.0;
+            }
+        }
+        let ch = vec![delayed(&s, 3), delayed(&s, 20), s.clone(), delayed(&s, 9)];
+        let mut stft = Stft::new();
+        let spectra: Vec<_> = ch.iter().map(|c| stft.process(c)).collect();
+        let t = n_frames(9000);
+        // Uneven weights, one segment silent.
+        let w: Vec<f64> = (0..t)
+            .map(|f| if f < t / 8 { 0.0 } else { 1.0 + (f % 7) as f64 })
+            .collect();
+        for margin in [0.0, 4.0] {
+            let mut g = PairGeometry::from_layout(&l, 44_100.0, SPEED_OF_SOUND_M_S);
+            g.transient_margin = margin;
+            let (lags, segs) = (g.lags(), 8);
+            let frames = g.from_spectra(&spectra, t);
+            let pooled = g.pooled_segments(&spectra, t, &w, segs);
+            let mut worst = 0.0f64;
+            for seg in 0..segs {
+                let (lo, hi) = segment_frames(seg, t, segs);
+                let wsum: f64 = w[lo..hi].iter().sum();
+                for row in 0..g.pairs.len() * lags {
+                    let r = &frames[row * t..(row + 1) * t];
+                    let want = if wsum > 0.0 {
+                        (lo..hi).map(|f| w[f] * r[f] as f64).sum::<f64>() / wsum
+                    } else {
+                        0.0
+                    };
+                    worst = worst.max((pooled[row * segs + seg] as f64 - want).abs());
+                }
+            }
+            assert!(worst < 1e-5, "margin {margin}: {worst}");
+            assert!(
+                pooled.iter().any(|v| v.abs() > 0.1),
+                "margin {margin}: a correlation peak is in there"
+            );
         }
     }
 

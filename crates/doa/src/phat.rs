@@ -37,6 +37,39 @@ pub struct Weighting {
     pub floor: f32,
 }
 
+/// A spectrum prepared for PHAT once per mic: per bin the unit phasor `X / |X|` (0 where X
+/// is 0) and `|X|`. A pair's whitened cross-spectrum is then `u_a ū_b` wherever
+/// `|X_a| |X_b|` (= `|X_a X_b*|`) clears the floor: one square root and division per bin and
+/// mic instead of per bin and pair ([`Correlator::correlate_pooled_units`]).
+pub struct UnitSpectrum {
+    /// `X / |X|` per bin.
+    pub unit: Vec<Complex<f32>>,
+    /// `|X|` per bin.
+    pub mag: Vec<f32>,
+}
+
+impl UnitSpectrum {
+    /// Of the bins `x` (any layout: bin by bin).
+    pub fn new(x: &[Complex<f32>]) -> UnitSpectrum {
+        let mag: Vec<f32> = x.iter().map(|c| c.norm_sqr().sqrt()).collect();
+        let unit = x
+            .iter()
+            .zip(&mag)
+            .map(|(c, &m)| {
+                if m > 0.0 {
+                    c / m
+                } else {
+                    Complex::new(0.0, 0.0)
+                }
+            })
+            .collect();
+        UnitSpectrum { unit, mag }
+    }
+}
+
+/// The same bins of a [`UnitSpectrum`]: (unit phasors, magnitudes).
+pub type UnitBins<'a> = (&'a [Complex<f32>], &'a [f32]);
+
 /// GCC-PHAT of pairs of N-point spectra, with its inverse FFT and buffers (reusable).
 pub struct Correlator {
     n: usize,
@@ -108,6 +141,45 @@ impl Correlator {
         self.clear();
         for (a, b, bw, scale) in frames {
             self.accumulate(a, b, w, bw, scale);
+        }
+        self.transform();
+        self.lags(max_lag)
+    }
+
+    /// [`Correlator::correlate_pooled`] from [`UnitSpectrum`]s: frames `(a, b, bin weights,
+    /// scale)` given as the same bins of two prepared spectra (`a.0`/`b.0` the unit phasors,
+    /// `a.1`/`b.1` the magnitudes).
+    pub fn correlate_pooled_units<'f>(
+        &mut self,
+        frames: impl IntoIterator<Item = (UnitBins<'f>, UnitBins<'f>, &'f [f32], f32)>,
+        w: Weighting,
+        max_lag: usize,
+    ) -> impl Iterator<Item = f32> + '_ {
+        self.clear();
+        let n = self.n as f32;
+        let kept = w.min_bin.min(self.spec.len());
+        for ((ua, ma), (ub, mb), bw, scale) in frames {
+            assert!(
+                ua.len() == self.spec.len() && ub.len() == ua.len() && bw.len() == ua.len(),
+                "spectra of {} and {} bins and {} weights for a {}-point correlator",
+                ua.len(),
+                ub.len(),
+                bw.len(),
+                self.n
+            );
+            let g0 = scale / n;
+            for (((((s, x), y), mx), my), b) in self.spec[kept..]
+                .iter_mut()
+                .zip(&ua[kept..])
+                .zip(&ub[kept..])
+                .zip(&ma[kept..])
+                .zip(&mb[kept..])
+                .zip(&bw[kept..])
+            {
+                // (Branch-free, so the loop vectorises; a bin at or under the floor counts 0.)
+                let g = if mx * my > w.floor { g0 * b } else { 0.0 };
+                *s += x * y.conj() * g;
+            }
         }
         self.transform();
         self.lags(max_lag)
