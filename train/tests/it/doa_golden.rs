@@ -4,8 +4,11 @@
 //! layout's symmetries, the classical baselines' per-clip estimates and the baseline report
 //! tables. The hashes were recorded on the code before the move, and those of the PHAT kinds
 //! and the baselines once more when the PHAT weight became `1 / √(re² + im²)` times the bin
-//! (was `/ hypot`, a few ulps apart; issue 25); a change to any of these numbers, however
-//! small, is a change of behaviour and fails here.
+//! (was `/ hypot`, a few ulps apart; issue 25), and those of the PHAT kinds' features a third
+//! time when the GCC-PHAT segments came to be pooled in the spectrum from spectra whitened per
+//! mic (issue 25: the same maps to 1e-5, `sneak_doa::gcc` test
+//! `pooling_the_spectra_equals_pooling_the_frames_maps`; the baselines' bits did not move); a
+//! change to any of these numbers, however small, is a change of behaviour and fails here.
 //!
 //! Two rigs: the fixture's square of four omnis (the oracle's front/back pairs, the square's
 //! 8 symmetries) and an asymmetric triangle of three cardioids (every pair a candidate).
@@ -219,10 +222,10 @@ fn doa_features_and_baselines_are_bit_identical_on_the_square_fixture() {
             &[
                 ("paper", 0x99ec_70e6_953a_aea8),
                 ("logmag-ipd", 0xd7a1_e2cc_ccbe_8a20),
-                ("gcc-phat", 0xbd11_6f2c_179f_9b01),
-                ("gcc-phat+levels", 0x8298_5696_eecc_724f),
-                ("srp-phat", 0x7fe0_18c8_3c28_d04b),
-                ("srp-phat-40", 0x6d70_a095_3b3e_bbd9),
+                ("gcc-phat", 0x283e_f684_766d_2d06),
+                ("gcc-phat+levels", 0xd379_1c16_8c89_b670),
+                ("srp-phat", 0x471a_b554_0e54_ff5a),
+                ("srp-phat-40", 0xd401_01d8_a08b_82b3),
             ],
             0xffca_559a_39ff_6ea7,
             0xb38a_df0f_fbe2_2f3e,
@@ -239,10 +242,10 @@ fn doa_features_and_baselines_are_bit_identical_on_an_asymmetric_triangle() {
             &[
                 ("paper", 0xa7ea_ad53_5502_9b4c),
                 ("logmag-ipd", 0x5975_a237_aebd_cc9d),
-                ("gcc-phat", 0xa54e_5f3b_8466_beb0),
-                ("gcc-phat+levels", 0xf4ea_fadb_ae72_3398),
-                ("srp-phat", 0x138c_743e_ef48_6e30),
-                ("srp-phat-40", 0x0637_657f_de8f_788b),
+                ("gcc-phat", 0xf626_21f6_75de_3ac0),
+                ("gcc-phat+levels", 0xca47_2164_9eff_5d9c),
+                ("srp-phat", 0x5326_519a_743d_270c),
+                ("srp-phat-40", 0x53f0_f13c_d629_d60f),
             ],
             0xed3c_0b53_aa45_8ee1,
             0x5cad_be45_de88_4b0e,
