@@ -87,25 +87,35 @@ impl PairGeometry {
         if self.pairs.is_empty() {
             return Vec::new();
         }
-        let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
-        self.from_spectra(&spectra, n_frames(n))
+        let frames: Vec<_> = channels.iter().map(|c| stft.process_frames(c)).collect();
+        self.from_frames(&frames, n_frames(n))
     }
 
-    /// [`PairGeometry::compute`] from the mics' STFTs (re, im; `[bin][frame]`, `t` frames).
-    pub fn from_spectra(&self, spectra: &[(Vec<f32>, Vec<f32>)], t: usize) -> Vec<f32> {
+    /// What every correlation of a clip shares: the correlator, the weighting and, with
+    /// [`PairGeometry::transient_margin`] > 0, the bins' transient shares.
+    fn correlation_setup(
+        &self,
+        frames: &[Vec<Complex<f32>>],
+        t: usize,
+    ) -> (Correlator, Weighting, Option<Vec<f32>>) {
+        let w = Weighting {
+            min_bin: self.min_bin,
+            floor: FRAME_FLOOR,
+        };
+        let shares = (self.transient_margin > 0.0)
+            .then(|| transient_shares(frames, t, self.transient_margin));
+        (Correlator::new(N_FFT), w, shares)
+    }
+
+    /// [`PairGeometry::compute`] from the mics' STFTs (`frames[mic]` laid out `[frame][bin]`,
+    /// [`Stft::process_frames`], `t` frames).
+    pub fn from_frames(&self, frames: &[Vec<Complex<f32>>], t: usize) -> Vec<f32> {
         let lags = self.lags();
         let mut out = vec![0.0f32; self.pairs.len() * lags * t];
         if self.pairs.is_empty() {
             return out;
         }
-        let mut corr = Correlator::new(N_FFT);
-        let w = Weighting {
-            min_bin: self.min_bin,
-            floor: FRAME_FLOOR,
-        };
-        let frames = frame_major(spectra, t);
-        let shares = (self.transient_margin > 0.0)
-            .then(|| transient_shares(&frames, t, self.transient_margin));
+        let (mut corr, w, shares) = self.correlation_setup(frames, t);
         for (p, &(i, j)) in self.pairs.iter().enumerate() {
             let (si, sj) = (&frames[i], &frames[j]);
             let base = p * lags * t;
@@ -129,7 +139,7 @@ impl PairGeometry {
         out
     }
 
-    /// [`PairGeometry::from_spectra`] pooled into `segments` equal runs of frames, frame `f`
+    /// [`PairGeometry::from_frames`] pooled into `segments` equal runs of frames, frame `f`
     /// weighted by `frame_w[f]` over its segment's sum (`[pair][lag][segment]`; a segment whose
     /// weights sum to ≤ 0 is all zeros). The inverse transform is linear, so each segment's
     /// weighted, whitened cross-spectra are summed before one transform per pair: 48 inverse
@@ -137,7 +147,7 @@ impl PairGeometry {
     /// rounding (test `pooling_the_spectra_equals_pooling_the_frames_maps`).
     pub fn pooled_segments(
         &self,
-        spectra: &[(Vec<f32>, Vec<f32>)],
+        frames: &[Vec<Complex<f32>>],
         t: usize,
         frame_w: &[f64],
         segments: usize,
@@ -147,14 +157,7 @@ impl PairGeometry {
         if self.pairs.is_empty() || t == 0 {
             return out;
         }
-        let mut corr = Correlator::new(N_FFT);
-        let w = Weighting {
-            min_bin: self.min_bin,
-            floor: FRAME_FLOOR,
-        };
-        let frames = frame_major(spectra, t);
-        let shares = (self.transient_margin > 0.0)
-            .then(|| transient_shares(&frames, t, self.transient_margin));
+        let (mut corr, w, shares) = self.correlation_setup(frames, t);
         let units: Vec<UnitSpectrum> = frames.iter().map(|f| UnitSpectrum::new(f)).collect();
         let ones = vec![1.0f32; N_BINS];
         for seg in 0..s {
@@ -187,20 +190,19 @@ impl PairGeometry {
     }
 
     /// One map per pair for the whole clip (`[pair][lag]`) from its STFTs (re, im;
-    /// `[bin][frame]`, `t` frames): every frame's whitened cross-spectrum, each bin weighted by
+    /// `[frame][bin]`, `t` frames): every frame's whitened cross-spectrum, each bin weighted by
     /// its transient share ([`transient_shares`], κ = [`crate::levels::FLOOR_MARGIN`]) and each
     /// frame by its onset weight ([`crate::onset::onset_weights`]), summed and normalised by
     /// the weights' sum: the correlations of the steps' direct sound. All zeros when no frame
     /// rises.
-    pub fn onset_pooled(&self, spectra: &[(Vec<f32>, Vec<f32>)], t: usize) -> Vec<f32> {
+    pub fn onset_pooled(&self, frames: &[Vec<Complex<f32>>], t: usize) -> Vec<f32> {
         let lags = self.lags();
         let mut out = vec![0.0f32; self.pairs.len() * lags];
         if t == 0 {
             return out;
         }
-        let frames = frame_major(spectra, t);
-        let shares = transient_shares(&frames, t, crate::levels::FLOOR_MARGIN as f32);
-        let onsets = crate::onset::onset_weights(&frames, t, self.min_bin);
+        let shares = transient_shares(frames, t, crate::levels::FLOOR_MARGIN as f32);
+        let onsets = crate::onset::onset_weights(frames, t, self.min_bin);
         let total: f32 = onsets.iter().sum();
         if total <= 0.0 {
             return out;
@@ -272,21 +274,14 @@ fn segment_frames(seg: usize, t: usize, s: usize) -> (usize, usize) {
     (lo, ((seg + 1) * t / s).max(lo + 1).min(t))
 }
 
-/// The mics' STFTs (re, im; stored bin-major, `re[k · t + f]`) laid out frame by frame
-/// (`[frame][bin]`): each correlation reads one frame of two channels (same numbers).
-fn frame_major(spectra: &[(Vec<f32>, Vec<f32>)], t: usize) -> Vec<Vec<Complex<f32>>> {
-    spectra
-        .iter()
-        .map(|(re, im)| {
-            let mut v = vec![Complex::new(0.0f32, 0.0); t * N_BINS];
-            for k in 0..N_BINS {
-                for f in 0..t {
-                    v[f * N_BINS + k] = Complex::new(re[k * t + f], im[k * t + f]);
-                }
-            }
-            v
-        })
-        .collect()
+/// The element at index `len / 2` of `x` sorted by `total_cmp` (what sorting and indexing would
+/// give, without the sort), 0 for none; `x` is reordered.
+pub(crate) fn median_of(x: &mut [f32]) -> f32 {
+    if x.is_empty() {
+        return 0.0;
+    }
+    let mid = x.len() / 2;
+    *x.select_nth_unstable_by(mid, f32::total_cmp).1
 }
 
 /// Per frame and bin (`frames` laid out `[frame][bin]`, `t` frames), the share of the bin's
@@ -306,8 +301,7 @@ pub fn transient_shares(frames: &[Vec<Complex<f32>>], t: usize, margin: f32) -> 
         for (f, c) in column.iter_mut().enumerate() {
             *c = power[f * N_BINS + k];
         }
-        column.sort_by(f32::total_cmp);
-        let floor = margin * column.get(t / 2).copied().unwrap_or(0.0);
+        let floor = margin * median_of(&mut column);
         for f in 0..t {
             let p = power[f * N_BINS + k];
             shares[f * N_BINS + k] = if p > 0.0 {
@@ -385,12 +379,12 @@ impl GccSegments {
         let g = &self.geometry;
         let n = channels.first().map_or(0, Vec::len);
         let t = n_frames(n);
-        let spectra: Vec<(Vec<f32>, Vec<f32>)> = channels.iter().map(|c| stft.process(c)).collect();
+        let frames: Vec<_> = channels.iter().map(|c| stft.process_frames(c)).collect();
         let mut energy = vec![0.0f64; t];
-        for (re, im) in &spectra {
-            for k in 0..N_BINS {
-                for (f, e) in energy.iter_mut().enumerate() {
-                    let (a, b) = (re[k * t + f] as f64, im[k * t + f] as f64);
+        for ch in &frames {
+            for (e, frame) in energy.iter_mut().zip(ch.chunks_exact(N_BINS)) {
+                for x in frame {
+                    let (a, b) = (x.re as f64, x.im as f64);
                     *e += a * a + b * b;
                 }
             }
@@ -399,17 +393,21 @@ impl GccSegments {
         // clip's median frame energy (the noise floor), not by its energy, which fans and HVAC
         // spread evenly over every frame.
         let mut sorted = energy.clone();
-        sorted.sort_by(f64::total_cmp);
-        let floor = sorted.get(sorted.len() / 2).copied().unwrap_or(0.0);
+        let floor = if sorted.is_empty() {
+            0.0
+        } else {
+            let mid = sorted.len() / 2;
+            *sorted.select_nth_unstable_by(mid, f64::total_cmp).1
+        };
         for e in &mut energy {
             *e = (*e - floor).max(0.0) + 1e-3 * floor;
         }
         let s = self.segments.max(1);
         let lags = g.lags();
-        let mut out = g.pooled_segments(&spectra, t, &energy, s);
+        let mut out = g.pooled_segments(&frames, t, &energy, s);
         out.resize(self.rows() * lags * s, 0.0);
         if let Some(l) = &self.levels {
-            let v = l.compute(&spectra, t, s);
+            let v = l.compute(&frames, t, s);
             let (nb, base) = (l.bands.len().min(lags), g.pairs.len() * lags * s);
             for m in 0..l.rows() {
                 for b in 0..nb {
@@ -421,7 +419,7 @@ impl GccSegments {
         if let Some(e) = &self.elevation {
             let q = if e.onsets {
                 // One profile for the clip, from its steps' onsets, in every segment.
-                let clip = e.standardised(&e.compute(&g.onset_pooled(&spectra, t), lags, 1));
+                let clip = e.standardised(&e.compute(&g.onset_pooled(&frames, t), lags, 1));
                 clip.iter()
                     .flat_map(|&v| std::iter::repeat_n(v, s))
                     .collect()
@@ -537,9 +535,9 @@ mod tests {
                 *v *= 8.0;
             }
         }
-        let ch = vec![delayed(&s, 3), delayed(&s, 20), s.clone(), delayed(&s, 9)];
+        let ch = [delayed(&s, 3), delayed(&s, 20), s.clone(), delayed(&s, 9)];
         let mut stft = Stft::new();
-        let spectra: Vec<_> = ch.iter().map(|c| stft.process(c)).collect();
+        let spectra: Vec<_> = ch.iter().map(|c| stft.process_frames(c)).collect();
         let t = n_frames(9000);
         // Uneven weights, one segment silent.
         let w: Vec<f64> = (0..t)
@@ -549,7 +547,7 @@ mod tests {
             let mut g = PairGeometry::from_layout(&l, 44_100.0, SPEED_OF_SOUND_M_S);
             g.transient_margin = margin;
             let (lags, segs) = (g.lags(), 8);
-            let frames = g.from_spectra(&spectra, t);
+            let frames = g.from_frames(&spectra, t);
             let pooled = g.pooled_segments(&spectra, t, &w, segs);
             let mut worst = 0.0f64;
             for seg in 0..segs {

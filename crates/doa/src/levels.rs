@@ -23,6 +23,7 @@
 
 use crate::stft::{N_BINS, N_FFT};
 use crate::symmetry::Symmetry;
+use realfft::num_complex::Complex;
 
 /// Highest frequency of the level bands (Hz): above it footsteps carry little energy at 1–3 m.
 pub const LEVEL_MAX_HZ: f64 = 16_000.0;
@@ -78,30 +79,32 @@ impl MicLevels {
         self.mics + usize::from(self.spectrum) + usize::from(self.prominence)
     }
 
-    /// Levels of the mics' STFTs (re, im; `[bin][frame]`, `t` frames) in `segments` equal runs
+    /// Levels of the mics' STFTs (`frames[mic]` laid out `[frame][bin]`, `t` frames) in `segments` equal runs
     /// of frames: `[mic][band][segment]`, then with [`MicLevels::spectrum`] `[band][segment]`,
     /// then with [`MicLevels::prominence`] `[band][segment]`.
-    pub fn compute(&self, spectra: &[(Vec<f32>, Vec<f32>)], t: usize, segments: usize) -> Vec<f32> {
+    pub fn compute(&self, frames: &[Vec<Complex<f32>>], t: usize, segments: usize) -> Vec<f32> {
         let (nb, s) = (self.bands.len(), segments.max(1));
         let rows = self.rows();
         let mut out = vec![0.0f32; rows * nb * s];
-        if t == 0 || spectra.len() != self.mics {
+        if t == 0 || frames.len() != self.mics {
             return out;
         }
         let mut shape = vec![0.0f64; nb * s];
         let prominence_base = (self.mics + usize::from(self.spectrum)) * nb * s;
         // power[m][b][frame]
-        let power: Vec<Vec<Vec<f64>>> = spectra
+        let power: Vec<Vec<Vec<f64>>> = frames
             .iter()
-            .map(|(re, im)| {
+            .map(|ch| {
                 self.bands
                     .iter()
                     .map(|&(lo, hi)| {
-                        (0..t)
-                            .map(|f| {
-                                (lo..hi)
-                                    .map(|k| {
-                                        let (a, b) = (re[k * t + f] as f64, im[k * t + f] as f64);
+                        ch.chunks_exact(N_BINS)
+                            .take(t)
+                            .map(|frame| {
+                                frame[lo..hi]
+                                    .iter()
+                                    .map(|x| {
+                                        let (a, b) = (x.re as f64, x.im as f64);
                                         a * a + b * b
                                     })
                                     .sum()
@@ -165,10 +168,14 @@ impl MicLevels {
     }
 }
 
+/// The element at index `len / 2` of `x` sorted by `total_cmp`, 0 for none.
 fn median(x: &[f64]) -> f64 {
     let mut v = x.to_vec();
-    v.sort_by(f64::total_cmp);
-    v.get(v.len() / 2).copied().unwrap_or(0.0)
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mid = v.len() / 2;
+    *v.select_nth_unstable_by(mid, f64::total_cmp).1
 }
 
 #[cfg(test)]
@@ -218,7 +225,7 @@ mod tests {
             })
             .collect();
         let mut stft = Stft::new();
-        let spectra: Vec<_> = ch.iter().map(|c| stft.process(c)).collect();
+        let spectra: Vec<_> = ch.iter().map(|c| stft.process_frames(c)).collect();
         let l = MicLevels::new(4, 8, 7, 44_100.0);
         let v = l.compute(&spectra, t, 2);
         let nb = l.bands.len();
@@ -252,7 +259,7 @@ mod tests {
             })
             .collect();
         let mut stft = Stft::new();
-        let spectra: Vec<_> = ch.iter().map(|c| stft.process(c)).collect();
+        let spectra: Vec<_> = ch.iter().map(|c| stft.process_frames(c)).collect();
         let plain = MicLevels::new(4, 8, 7, 44_100.0);
         let with = MicLevels {
             spectrum: true,
@@ -297,7 +304,7 @@ mod tests {
         };
         let mut stft = Stft::new();
         let mut levels = |l: &MicLevels, ch: &[Vec<f32>]| {
-            let spectra: Vec<_> = ch.iter().map(|c| stft.process(c)).collect();
+            let spectra: Vec<_> = ch.iter().map(|c| stft.process_frames(c)).collect();
             l.compute(&spectra, t, 2)
         };
         let plain = MicLevels {
@@ -343,7 +350,7 @@ mod tests {
         let mut stft = Stft::new();
         let t = n_frames(n);
         let of = |c: &[Vec<f32>], stft: &mut Stft| {
-            let s: Vec<_> = c.iter().map(|x| stft.process(x)).collect();
+            let s: Vec<_> = c.iter().map(|x| stft.process_frames(x)).collect();
             l.compute(&s, t, 4)
         };
         let base = of(&ch, &mut stft);

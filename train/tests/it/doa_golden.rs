@@ -8,7 +8,10 @@
 //! time when the GCC-PHAT segments came to be pooled in the spectrum from spectra whitened per
 //! mic (issue 25: the same maps to 1e-5, `sneak_doa::gcc` test
 //! `pooling_the_spectra_equals_pooling_the_frames_maps`; the baselines' bits did not move); a
-//! change to any of these numbers, however small, is a change of behaviour and fails here.
+//! change to any of these numbers, however small, is a change of behaviour and fails here. The
+//! transfer recipe's gcc-phat (levels, their spectrum and prominence, the onset elevation
+//! profile, transient shares) was added at the commit that lays the STFT out frame by frame,
+//! its hashes recorded on the code before it.
 //!
 //! Two rigs: the fixture's square of four omnis (the oracle's front/back pairs, the square's
 //! 8 symmetries) and an asymmetric triangle of three cardioids (every pair a candidate).
@@ -96,6 +99,19 @@ fn feature_configs() -> Vec<(&'static str, FeatureConfig)> {
                 mic_level_bands: 12,
                 segments: 5,
                 gcc_min_hz: 100.0,
+                ..base.clone()
+            },
+        ),
+        (
+            "gcc-phat-recipe",
+            FeatureConfig {
+                kind: FeatureKind::GccPhat,
+                mic_level_bands: 12,
+                level_spectrum: true,
+                level_prominence: true,
+                elevation_profile: true,
+                elevation_onsets: true,
+                gcc_transient_margin: 4.0,
                 ..base.clone()
             },
         ),
@@ -224,6 +240,7 @@ fn doa_features_and_baselines_are_bit_identical_on_the_square_fixture() {
                 ("logmag-ipd", 0xd7a1_e2cc_ccbe_8a20),
                 ("gcc-phat", 0x283e_f684_766d_2d06),
                 ("gcc-phat+levels", 0xd379_1c16_8c89_b670),
+                ("gcc-phat-recipe", 0x7ae9_3d40_3038_05b1),
                 ("srp-phat", 0x471a_b554_0e54_ff5a),
                 ("srp-phat-40", 0xd401_01d8_a08b_82b3),
             ],
@@ -244,6 +261,7 @@ fn doa_features_and_baselines_are_bit_identical_on_an_asymmetric_triangle() {
                 ("logmag-ipd", 0x5975_a237_aebd_cc9d),
                 ("gcc-phat", 0xf626_21f6_75de_3ac0),
                 ("gcc-phat+levels", 0xca47_2164_9eff_5d9c),
+                ("gcc-phat-recipe", 0xf742_3704_8fd7_02d2),
                 ("srp-phat", 0x5326_519a_743d_270c),
                 ("srp-phat-40", 0x53f0_f13c_d629_d60f),
             ],
