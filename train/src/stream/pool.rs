@@ -9,10 +9,10 @@ use crate::features::Stft;
 use crate::featurizer::Featurizer;
 use crate::symmetry::Symmetry;
 use rayon::prelude::*;
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{Receiver, sync_channel};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, channel, sync_channel};
 
 /// A rendered room reduced to what training keeps: clips, their features, background profiles.
 pub struct RoomFeatures {
@@ -101,10 +101,17 @@ impl RoomSource for Generator {
     }
 }
 
-/// Renders rooms `rooms` of `generator`, in that order, on a background thread, at most
-/// `ahead` finished rooms waiting: memory stays bounded whatever the trainer's pace. A room
-/// that fails (an error or a panic in the renderer) is the last one sent, as an error naming
-/// it ([`Error::StreamedRoom`]): the trainer stops with it, never waits or skips.
+/// Rooms rendered at once: while one room's longest recordings finish on one core, the next
+/// room's start on the other, so no core waits at a room's end (a room's two 23-s background
+/// recordings, standing and driving, differ by a third in cost).
+const ROOMS_IN_FLIGHT: usize = 2;
+
+/// Renders rooms `rooms` of `generator` on a background thread and hands them out in that
+/// order, at most `ahead` finished rooms waiting: memory stays bounded whatever the trainer's
+/// pace. [`ROOMS_IN_FLIGHT`] rooms render at once on the workers; each room is a function of
+/// the seed alone, so the order they finish in changes nothing. A room that fails (an error or
+/// a panic in the renderer) is the last one sent, as an error naming it
+/// ([`Error::StreamedRoom`]): the trainer stops with it, never waits or skips.
 pub struct Producer {
     rx: Option<Receiver<Result<RoomFeatures>>>,
     stop: Arc<AtomicBool>,
@@ -131,27 +138,57 @@ impl Producer {
         let (tx, rx) = sync_channel(ahead.max(1));
         let stop = Arc::new(AtomicBool::new(false));
         let stopped = stop.clone();
+        let featurizer = Arc::new(featurizer);
         let handle = std::thread::spawn(move || {
-            for k in rooms {
-                if stopped.load(Ordering::Relaxed) {
-                    return;
-                }
-                let rendered = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    workers.install(|| {
-                        generator
-                            .render_room(k, depth_threshold)
-                            .and_then(|room| featurize(room, &featurizer))
-                    })
-                }));
-                let r = rendered
-                    .unwrap_or_else(|panic| Err(Error::Internal(panic_message(&*panic))))
-                    .map_err(|e| Error::StreamedRoom {
-                        room: generator.room_name(k),
-                        source: Box::new(e),
-                    });
-                let failed = r.is_err();
-                if tx.send(r).is_err() || failed {
-                    return;
+            // Finished rooms come back tagged with their place in `rooms`, in any order.
+            let (done_tx, done_rx) =
+                channel::<(usize, std::thread::Result<Result<RoomFeatures>>)>();
+            let mut queue = rooms.iter().copied().enumerate();
+            let launch = |(i, k): (usize, usize)| {
+                let (g, f, done) = (generator.clone(), featurizer.clone(), done_tx.clone());
+                workers.spawn(move || {
+                    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        g.render_room(k, depth_threshold)
+                            .and_then(|room| featurize(room, &f))
+                    }));
+                    let _ = done.send((i, r)); // the receiver is gone once the run stopped
+                });
+            };
+            let mut in_flight = 0;
+            for job in queue.by_ref().take(ROOMS_IN_FLIGHT) {
+                launch(job);
+                in_flight += 1;
+            }
+            let mut finished = BTreeMap::new();
+            let mut next = 0;
+            while in_flight > 0 {
+                // A stopped run does not wait for its rooms in flight (they finish unseen).
+                let (i, r) = match done_rx.recv_timeout(std::time::Duration::from_millis(50)) {
+                    Ok(v) => v,
+                    Err(RecvTimeoutError::Timeout) if !stopped.load(Ordering::Relaxed) => continue,
+                    Err(_) => return,
+                };
+                in_flight -= 1;
+                finished.insert(i, r);
+                while let Some(r) = finished.remove(&next) {
+                    if stopped.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    let r = r
+                        .unwrap_or_else(|panic| Err(Error::Internal(panic_message(&*panic))))
+                        .map_err(|e| Error::StreamedRoom {
+                            room: generator.room_name(rooms[next]),
+                            source: Box::new(e),
+                        });
+                    next += 1;
+                    let failed = r.is_err();
+                    if tx.send(r).is_err() || failed {
+                        return;
+                    }
+                    if let Some(job) = queue.next() {
+                        launch(job);
+                        in_flight += 1;
+                    }
                 }
             }
         });
@@ -284,5 +321,48 @@ mod tests {
             let after = chain(&p.next_room().err().expect("the stream has ended"));
             assert!(after.contains("stopped before the last room"), "{after}");
         }
+    }
+
+    /// Room 0 finishes only once room 1 has: rooms render side by side and still arrive in order.
+    struct Overlapping {
+        room1_done: AtomicBool,
+    }
+
+    impl RoomSource for Overlapping {
+        fn render_room(&self, k: usize, _depth_threshold: f32) -> Result<RoomAudio> {
+            if k == 0 {
+                let start = std::time::Instant::now();
+                while !self.room1_done.load(Ordering::SeqCst) {
+                    if start.elapsed().as_secs() > 20 {
+                        return Err(Error::Internal(
+                            "room 1 never rendered beside room 0".into(),
+                        ));
+                    }
+                    std::thread::sleep(std::time::Duration::from_millis(1));
+                }
+            }
+            if k == 1 {
+                self.room1_done.store(true, Ordering::SeqCst);
+            }
+            Ok(RoomAudio {
+                room: k,
+                clips: Vec::new(),
+                emptycond: Vec::new(),
+            })
+        }
+        fn room_name(&self, k: usize) -> String {
+            format!("synth-{k:02}")
+        }
+    }
+
+    #[test]
+    fn rooms_render_side_by_side_and_arrive_in_order() {
+        let featurizer = Featurizer::new(&FeatureConfig::default(), 4, None).unwrap();
+        let source = Arc::new(Overlapping {
+            room1_done: AtomicBool::new(false),
+        });
+        let p = Producer::spawn(source, (0..5).collect(), featurizer, 1.7, 2, Some(2), 0).unwrap();
+        let order: Vec<usize> = (0..5).map(|_| p.next_room().unwrap().room).collect();
+        assert_eq!(order, vec![0, 1, 2, 3, 4]);
     }
 }

@@ -131,6 +131,22 @@ pub fn start(cfg: &ExperimentConfig, first_epoch: usize, progress: bool) -> Resu
     let tta = featurizer::tta(&cfg.model, &featurizer, Some(&layout));
     let thr = cfg.data.depth_threshold;
 
+    let window = configs.window;
+    let first_room = first_epoch * window.1;
+    let train_rooms = (0..generator.rooms())
+        .map(|k| generator.room_name(k))
+        .collect();
+    // The training rooms start rendering now, filling the cores while the held-out side is read.
+    let started = Instant::now();
+    let producer = Producer::spawn(
+        generator.clone(),
+        (first_room..generator.rooms()).collect(),
+        featurizer.clone(),
+        thr,
+        g.prefetch_rooms,
+        g.render_threads,
+        g.render_nice,
+    )?;
     let test = match (&g.test_data, configs.test) {
         (Some(dir), _) => Some(test_side_of_folder(cfg, dir, &featurizer, mics, &tta)?),
         (None, Some(tc)) => {
@@ -154,20 +170,6 @@ pub fn start(cfg: &ExperimentConfig, first_epoch: usize, progress: bool) -> Resu
         (None, None) => None,
     };
 
-    let window = configs.window;
-    let first_room = first_epoch * window.1;
-    let train_rooms = (0..generator.rooms())
-        .map(|k| generator.room_name(k))
-        .collect();
-    let producer = Producer::spawn(
-        generator.clone(),
-        (first_room..generator.rooms()).collect(),
-        featurizer.clone(),
-        thr,
-        g.prefetch_rooms,
-        g.render_threads,
-        g.render_nice,
-    )?;
     Ok(Streamed {
         stream: Stream {
             producer,
@@ -181,7 +183,7 @@ pub fn start(cfg: &ExperimentConfig, first_epoch: usize, progress: bool) -> Resu
             last: None,
             progress,
             stats: StreamStats::default(),
-            started: Instant::now(),
+            started,
         },
         layout,
         featurizer,
