@@ -265,6 +265,15 @@ mod tests {
     use super::*;
     use crate::config::FeatureConfig;
 
+    /// A room with nothing in it.
+    fn empty_room(k: usize) -> RoomAudio {
+        RoomAudio {
+            room: k,
+            clips: Vec::new(),
+            emptycond: Vec::new(),
+        }
+    }
+
     /// Renders empty rooms, fails (error or panic) at room `bad`.
     struct Failing {
         bad: usize,
@@ -279,11 +288,7 @@ mod tests {
                 }
                 return Err(Error::Internal("no footsteps in this room".into()));
             }
-            Ok(RoomAudio {
-                room: k,
-                clips: Vec::new(),
-                emptycond: Vec::new(),
-            })
+            Ok(empty_room(k))
         }
         fn room_name(&self, k: usize) -> String {
             format!("synth-{k:02}")
@@ -344,11 +349,7 @@ mod tests {
             if k == 1 {
                 self.room1_done.store(true, Ordering::SeqCst);
             }
-            Ok(RoomAudio {
-                room: k,
-                clips: Vec::new(),
-                emptycond: Vec::new(),
-            })
+            Ok(empty_room(k))
         }
         fn room_name(&self, k: usize) -> String {
             format!("synth-{k:02}")
