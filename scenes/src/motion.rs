@@ -131,6 +131,13 @@ pub struct MotionLeg {
     pub to: RobotPose,
 }
 
+/// A leg's (linear speed m/s, signed angular speed rad/s).
+fn leg_speed(l: &MotionLeg) -> (f64, f64) {
+    let dt = l.t1_s - l.t0_s;
+    let d = (l.to.x_m - l.from.x_m).hypot(l.to.y_m - l.from.y_m);
+    (d / dt, (l.to.yaw_rad - l.from.yaw_rad) / dt)
+}
+
 /// The robot's pose over time: a start pose and consecutive constant-velocity legs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -249,14 +256,28 @@ impl RobotMotion {
     /// (linear speed m/s, signed angular speed rad/s, counter-clockwise positive) at `t_s`,
     /// e.g. to drive a self-noise model.
     pub fn speed_at(&self, t_s: f64) -> (f64, f64) {
-        match self.leg_at(t_s) {
-            Some(l) => {
-                let dt = l.t1_s - l.t0_s;
-                let d = (l.to.x_m - l.from.x_m).hypot(l.to.y_m - l.from.y_m);
-                (d / dt, (l.to.yaw_rad - l.from.yaw_rad) / dt)
-            }
-            None => (0.0, 0.0),
-        }
+        self.leg_at(t_s).map_or((0.0, 0.0), leg_speed)
+    }
+
+    /// [`RobotMotion::speed_at`] at every sample `i / fs_hz` of `frames`: each leg's speed
+    /// computed once and the legs walked in time order (a driving robot's self-noise reads
+    /// its speed at every sample).
+    pub fn speeds(&self, frames: usize, fs_hz: f64) -> Vec<(f64, f64)> {
+        let speeds: Vec<(f64, f64)> = self.legs.iter().map(leg_speed).collect();
+        let mut leg = 0;
+        (0..frames)
+            .map(|i| {
+                let t_s = i as f64 / fs_hz;
+                // The first leg ending after t (`leg_at`'s partition point), if it has begun.
+                while leg < self.legs.len() && self.legs[leg].t1_s <= t_s {
+                    leg += 1;
+                }
+                match self.legs.get(leg) {
+                    Some(l) if l.t0_s <= t_s => speeds[leg],
+                    _ => (0.0, 0.0),
+                }
+            })
+            .collect()
     }
 
     /// The same motion turned rigidly by `angle_rad` (counter-clockwise) about its start
@@ -405,5 +426,41 @@ mod tests {
         let s = RobotMotion::stationary(p(1.0, 1.0, 0.5)).rotated_about_start(1.0);
         assert_eq!((s.start.x_m, s.start.y_m), (1.0, 1.0));
         assert!((s.start.yaw_rad - 1.5).abs() < 1e-12);
+    }
+
+    /// The per-sample profile is `speed_at` at every sample, legs, turns, pauses and the
+    /// time after the last leg included.
+    #[test]
+    fn the_speed_profile_is_speed_at_every_sample() {
+        let p = |x_m, y_m, yaw_rad| RobotPose { x_m, y_m, yaw_rad };
+        let leg = |t0_s, t1_s, from, to| MotionLeg {
+            t0_s,
+            t1_s,
+            from,
+            to,
+        };
+        let m = RobotMotion {
+            kind: MotionKind::Dynamic,
+            start: p(1.0, 1.0, 0.0),
+            legs: vec![
+                leg(0.0, 1.3, p(1.0, 1.0, 0.0), p(1.4, 1.3, 0.0)),
+                leg(1.3, 2.05, p(1.4, 1.3, 0.0), p(1.4, 1.3, -1.1)),
+                leg(2.5, 3.7, p(1.4, 1.3, -1.1), p(1.9, 0.2, -1.1)),
+            ],
+        };
+        let fs = 1000.0;
+        let profile = m.speeds(4100, fs);
+        assert_eq!(profile.len(), 4100);
+        for (i, v) in profile.iter().enumerate() {
+            assert_eq!(*v, m.speed_at(i as f64 / fs), "sample {i}");
+        }
+        assert_eq!(profile[2200], (0.0, 0.0)); // the pause
+        assert!(profile[1500].1 < 0.0 && profile[1500].0 == 0.0); // the turn
+        assert!(
+            RobotMotion::stationary(p(0.0, 0.0, 0.0))
+                .speeds(5, fs)
+                .iter()
+                .all(|v| *v == (0.0, 0.0))
+        );
     }
 }

@@ -316,6 +316,11 @@ impl Scene {
         self.motion.speed_at(t_s)
     }
 
+    /// [`Scene::robot_speed_at`] at every sample `i / fs_hz` of `frames` ([`RobotMotion::speeds`]).
+    pub fn robot_speeds(&self, frames: usize, fs_hz: f64) -> Vec<(f64, f64)> {
+        self.motion.speeds(frames, fs_hz)
+    }
+
     /// The mics in the world at the robot's pose at `t_s`, jitter applied, channel order.
     pub fn world_mics_at(&self, t_s: f64) -> Vec<WorldMic> {
         self.layout

@@ -218,9 +218,7 @@ impl Renderer {
     ) -> Group<'static> {
         let (seed, idx) = (self.cfg.seed, rec.index as u64);
         let fs = FS_HZ as f64;
-        let speed: Vec<(f64, f64)> = (0..frames)
-            .map(|i| scene.robot_speed_at(i as f64 / fs))
-            .collect();
+        let speed = scene.robot_speeds(frames, fs);
         Group {
             members: vec![Member {
                 dry: Dry::Signal(ctx.ego.render(&speed, fs, rng)),

@@ -339,6 +339,7 @@ impl Grid {
         let (mut time, mut scratch) = (vec![0.0f32; self.nfft], self.scratch());
         let mut early = vec![vec![0.0f32; frames]; n_mics];
         let mut x = vec![Complex::default(); bins];
+        let mut fade: Vec<f32> = Vec::with_capacity(self.hop);
         // One accumulator per pose active in the block (one, or two across a crossfade).
         let mut acc: Vec<Vec<Vec<Complex<f32>>>> = Vec::new();
         let mut t0 = 0;
@@ -374,6 +375,11 @@ impl Grid {
             }
             let start = std::time::Instant::now();
             for (slot, &k) in acc.iter_mut().zip(&active) {
+                // The pose's crossfade over the block, the same for every mic.
+                if spans.len() > 1 {
+                    fade.clear();
+                    fade.extend((t0..t0 + len).map(|t| pose_weight(k, spans.len(), t) as f32));
+                }
                 for (acc_m, out_m) in slot.iter_mut().zip(early.iter_mut()) {
                     // realfft wants exactly real DC and Nyquist bins.
                     acc_m[0].im = 0.0;
@@ -384,13 +390,13 @@ impl Grid {
                         .inv
                         .process_with_scratch(acc_m, &mut time, &mut scratch);
                     let valid = &time[self.history..self.history + len];
-                    for (i, v) in valid.iter().enumerate() {
-                        let w = if spans.len() == 1 {
-                            1.0
-                        } else {
-                            pose_weight(k, spans.len(), t0 + i) as f32
-                        };
-                        out_m[t0 + i] += w * v;
+                    let out = &mut out_m[t0..t0 + len];
+                    if spans.len() == 1 {
+                        out.iter_mut().zip(valid).for_each(|(o, v)| *o += v);
+                    } else {
+                        for ((o, v), w) in out.iter_mut().zip(valid).zip(&fade) {
+                            *o += w * v;
+                        }
                     }
                 }
             }
