@@ -20,7 +20,7 @@ use crate::Layout;
 use crate::elevation::ElevationProfile;
 use crate::levels::MicLevels;
 use crate::pairs::{all_pairs, lag_bound, max_distance};
-use crate::phat::{Correlator, UnitSpectrum, Weighting};
+use crate::phat::{Correlator, UnitSpectrum, Weighting, accumulate_units};
 use crate::stft::{N_BINS, N_FFT, Stft, n_frames};
 use crate::symmetry::Symmetry;
 use realfft::num_complex::Complex;
@@ -159,29 +159,37 @@ impl PairGeometry {
         }
         let (mut corr, w, shares) = self.correlation_setup(frames, t);
         let units: Vec<UnitSpectrum> = frames.iter().map(|f| UnitSpectrum::new(f)).collect();
-        let ones = vec![1.0f32; N_BINS];
+        // Every pair's sum at once, frame by frame: a frame's four spectra stay in the cache
+        // for the six pairs (per bin the same sums in the same order as pair by pair).
+        let mut acc = vec![vec![Complex::new(0.0f32, 0.0); N_BINS]; self.pairs.len()];
         for seg in 0..s {
             let (lo, hi) = segment_frames(seg, t, s);
             let wsum: f64 = frame_w[lo..hi].iter().sum();
             if wsum <= 0.0 {
                 continue; // digital silence: no evidence, all zeros
             }
-            for (p, &(i, j)) in self.pairs.iter().enumerate() {
-                let (ui, uj) = (&units[i], &units[j]);
-                let run = (lo..hi).map(|f| {
-                    let bins = f * N_BINS..(f + 1) * N_BINS;
-                    let bw = shares.as_ref().map_or(&ones[..], |m| &m[bins.clone()]);
-                    (
+            acc.iter_mut()
+                .flatten()
+                .for_each(|v| *v = Complex::new(0.0, 0.0));
+            for f in lo..hi {
+                let bins = f * N_BINS..(f + 1) * N_BINS;
+                let bw = shares.as_ref().map(|m| &m[bins.clone()]);
+                let scale = (frame_w[f] / wsum) as f32;
+                for (a, &(i, j)) in acc.iter_mut().zip(&self.pairs) {
+                    let (ui, uj) = (&units[i], &units[j]);
+                    accumulate_units(
+                        a,
                         (&ui.unit[bins.clone()], &ui.mag[bins.clone()]),
-                        (&uj.unit[bins.clone()], &uj.mag[bins]),
+                        (&uj.unit[bins.clone()], &uj.mag[bins.clone()]),
                         bw,
-                        (frame_w[f] / wsum) as f32,
-                    )
-                });
-                for (q, v) in corr
-                    .correlate_pooled_units(run, w, self.max_lag)
-                    .enumerate()
-                {
+                        scale,
+                        N_FFT,
+                        w,
+                    );
+                }
+            }
+            for (p, a) in acc.iter().enumerate() {
+                for (q, v) in corr.correlate_spectrum(a, self.max_lag).enumerate() {
                     out[(p * lags + q) * s + seg] = v;
                 }
             }

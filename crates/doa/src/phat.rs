@@ -40,7 +40,7 @@ pub struct Weighting {
 /// A spectrum prepared for PHAT once per mic: per bin the unit phasor `X / |X|` (0 where X
 /// is 0) and `|X|`. A pair's whitened cross-spectrum is then `u_a ū_b` wherever
 /// `|X_a| |X_b|` (= `|X_a X_b*|`) clears the floor: one square root and division per bin and
-/// mic instead of per bin and pair ([`Correlator::correlate_pooled_units`]).
+/// mic instead of per bin and pair ([`accumulate_units`]).
 pub struct UnitSpectrum {
     /// `X / |X|` per bin.
     pub unit: Vec<Complex<f32>>,
@@ -146,41 +146,21 @@ impl Correlator {
         self.lags(max_lag)
     }
 
-    /// [`Correlator::correlate_pooled`] from [`UnitSpectrum`]s: frames `(a, b, bin weights,
-    /// scale)` given as the same bins of two prepared spectra (`a.0`/`b.0` the unit phasors,
-    /// `a.1`/`b.1` the magnitudes).
-    pub fn correlate_pooled_units<'f>(
+    /// `g(τ)` for τ = −L … L of a cross-spectrum summed elsewhere (bins 0 … N/2, e.g. by
+    /// [`accumulate_units`]).
+    pub fn correlate_spectrum(
         &mut self,
-        frames: impl IntoIterator<Item = (UnitBins<'f>, UnitBins<'f>, &'f [f32], f32)>,
-        w: Weighting,
+        spec: &[Complex<f32>],
         max_lag: usize,
     ) -> impl Iterator<Item = f32> + '_ {
-        self.clear();
-        let n = self.n as f32;
-        let kept = w.min_bin.min(self.spec.len());
-        for ((ua, ma), (ub, mb), bw, scale) in frames {
-            assert!(
-                ua.len() == self.spec.len() && ub.len() == ua.len() && bw.len() == ua.len(),
-                "spectra of {} and {} bins and {} weights for a {}-point correlator",
-                ua.len(),
-                ub.len(),
-                bw.len(),
-                self.n
-            );
-            let g0 = scale / n;
-            for (((((s, x), y), mx), my), b) in self.spec[kept..]
-                .iter_mut()
-                .zip(&ua[kept..])
-                .zip(&ub[kept..])
-                .zip(&ma[kept..])
-                .zip(&mb[kept..])
-                .zip(&bw[kept..])
-            {
-                // (Branch-free, so the loop vectorises; a bin at or under the floor counts 0.)
-                let g = if mx * my > w.floor { g0 * b } else { 0.0 };
-                *s += x * y.conj() * g;
-            }
-        }
+        assert_eq!(
+            spec.len(),
+            self.spec.len(),
+            "a spectrum of {} bins for a {}-point correlator",
+            spec.len(),
+            self.n
+        );
+        self.spec.copy_from_slice(spec);
         self.transform();
         self.lags(max_lag)
     }
@@ -265,6 +245,56 @@ impl Correlator {
         let l = max_lag as isize;
         let time = &self.time;
         (-l..=l).map(move |tau| time[tau.rem_euclid(n as isize) as usize])
+    }
+}
+
+/// Adds `scale` × the weighted, whitened cross-spectrum of one frame of two mics to `spec`
+/// (bins 0 … N/2 of an `n`-point transform): `a`, `b` are the frame's bins of their
+/// [`UnitSpectrum`]s (unit phasors, magnitudes), `bin_weights` each bin's weight (none: 1).
+/// A bin at or under `w.floor` counts 0, bins under `w.min_bin` are left alone. What
+/// [`Correlator::correlate_pooled`] sums, from spectra whitened once per mic: a frame of M
+/// mics is whitened M times, not once per pair.
+pub fn accumulate_units(
+    spec: &mut [Complex<f32>],
+    (ua, ma): UnitBins,
+    (ub, mb): UnitBins,
+    bin_weights: Option<&[f32]>,
+    scale: f32,
+    n: usize,
+    w: Weighting,
+) {
+    assert!(
+        ua.len() == spec.len()
+            && ub.len() == ua.len()
+            && bin_weights.is_none_or(|b| b.len() == ua.len()),
+        "spectra of {} and {} bins for {} accumulated bins",
+        ua.len(),
+        ub.len(),
+        spec.len(),
+    );
+    let g0 = scale / n as f32;
+    let kept = w.min_bin.min(spec.len());
+    let bins = spec[kept..]
+        .iter_mut()
+        .zip(&ua[kept..])
+        .zip(&ub[kept..])
+        .zip(&ma[kept..])
+        .zip(&mb[kept..]);
+    // (Branch-free, so the loops vectorise; a bin at or under the floor counts 0. A weight
+    // of 1 is left out: g0 · 1 is g0.)
+    match bin_weights {
+        Some(bw) => {
+            for (((((s, x), y), mx), my), b) in bins.zip(&bw[kept..]) {
+                let g = if mx * my > w.floor { g0 * b } else { 0.0 };
+                *s += x * y.conj() * g;
+            }
+        }
+        None => {
+            for ((((s, x), y), mx), my) in bins {
+                let g = if mx * my > w.floor { g0 } else { 0.0 };
+                *s += x * y.conj() * g;
+            }
+        }
     }
 }
 

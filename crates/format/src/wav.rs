@@ -8,6 +8,7 @@
 
 use crate::atomic::write_atomic;
 use crate::error::{FormatError, Result};
+use std::io::Read;
 use std::path::Path;
 
 /// The sample rate of the Robot Kidnapper layout, Hz.
@@ -116,8 +117,8 @@ pub fn read_wav_range(path: &Path, start: usize, frames: Option<usize>) -> Resul
     // most ~1 M frames up front and let the buffers grow with what is really read.
     let mut channels = vec![Vec::with_capacity(n.min(1 << 20)); nch];
     let count = n * nch;
-    let mut push = |i: usize, v: f32| -> Result<()> {
-        let (frame, channel) = (start + i / nch, i % nch);
+    // A sample that is no audio: not finite, or beyond the format's full scale.
+    let checked = |v: f32, frame: usize, channel: usize| -> Result<()> {
         if !v.is_finite() {
             return Err(FormatError::NonFinite {
                 path: path.into(),
@@ -134,16 +135,48 @@ pub fn read_wav_range(path: &Path, start: usize, frames: Option<usize>) -> Resul
                 value: v,
             });
         }
+        Ok(())
+    };
+    let mut push = |i: usize, v: f32| -> Result<()> {
+        let (frame, channel) = (start + i / nch, i % nch);
+        checked(v, frame, channel)?;
         channels[channel].push(v);
         Ok(())
     };
-    match spec.sample_format {
-        hound::SampleFormat::Float => {
+    match (spec.sample_format, spec.bits_per_sample) {
+        // The two formats sneak reads by the gigabyte (the clips' float32, the compact form's
+        // 16 bits) in one read of the range's bytes, not a reader call per sample; the same
+        // numbers and errors (a short file fails as hound's reader would, unexpected end).
+        (hound::SampleFormat::Float, 32) | (hound::SampleFormat::Int, 16) => {
+            let width = spec.bits_per_sample as usize / 8;
+            let mut bytes = Vec::with_capacity((count * width).min(64 << 20));
+            let mut data = r.into_inner();
+            (&mut data)
+                .take((count * width) as u64)
+                .read_to_end(&mut bytes)
+                .map_err(|e| FormatError::io(path, e))?;
+            if bytes.len() < count * width {
+                let eof = std::io::Error::from(std::io::ErrorKind::UnexpectedEof);
+                return Err(wav_err(hound::Error::IoError(eof)));
+            }
+            let scale = 1.0 / 32768.0f32;
+            for (f, frame) in bytes.chunks_exact(width * nch).enumerate() {
+                for (c, b) in frame.chunks_exact(width).enumerate() {
+                    let v = match width {
+                        4 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]),
+                        _ => i16::from_le_bytes([b[0], b[1]]) as i32 as f32 * scale,
+                    };
+                    checked(v, start + f, c)?;
+                    channels[c].push(v);
+                }
+            }
+        }
+        (hound::SampleFormat::Float, _) => {
             for (i, s) in r.samples::<f32>().take(count).enumerate() {
                 push(i, s.map_err(wav_err)?)?;
             }
         }
-        hound::SampleFormat::Int => {
+        (hound::SampleFormat::Int, _) => {
             let scale = 1.0 / (1u64 << (spec.bits_per_sample.clamp(1, 32) - 1)) as f32;
             for (i, s) in r.samples::<i32>().take(count).enumerate() {
                 push(i, s.map_err(wav_err)? as f32 * scale)?;

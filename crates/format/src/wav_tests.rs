@@ -145,3 +145,65 @@ fn corrupt_or_empty_wavs_name_the_file() {
     assert!(e.to_string().contains("noise.wav"), "{e}");
     assert!(read_wav_range(&path, 0, None).unwrap().is_empty());
 }
+
+/// The bulk read of float32 and 16-bit files gives what hound's sample reader gives, for any
+/// range; a data chunk cut short fails naming the file, as hound's reader does.
+#[test]
+fn bulk_reads_equal_hounds_sample_reader_and_a_short_file_fails() {
+    let dir = tempfile::tempdir().unwrap();
+    for (bits, format) in [
+        (32, hound::SampleFormat::Float),
+        (16, hound::SampleFormat::Int),
+    ] {
+        let p = dir.path().join(format!("x{bits}.wav"));
+        let spec = hound::WavSpec {
+            channels: 3,
+            sample_rate: 44_100,
+            bits_per_sample: bits,
+            sample_format: format,
+        };
+        let mut w = hound::WavWriter::create(&p, spec).unwrap();
+        for i in 0..3 * 500i32 {
+            let v = ((i * 7919) % 20_011 - 10_005) as f32 / 10_006.0;
+            match format {
+                hound::SampleFormat::Float => w.write_sample(v).unwrap(),
+                hound::SampleFormat::Int => w.write_sample((v * 32_767.0) as i16).unwrap(),
+            }
+        }
+        w.finalize().unwrap();
+        let all: Vec<f32> = match format {
+            hound::SampleFormat::Float => hound::WavReader::open(&p)
+                .unwrap()
+                .samples::<f32>()
+                .map(|s| s.unwrap())
+                .collect(),
+            hound::SampleFormat::Int => hound::WavReader::open(&p)
+                .unwrap()
+                .samples::<i32>()
+                .map(|s| s.unwrap() as f32 / 32_768.0)
+                .collect(),
+        };
+        for (start, frames) in [(0, None), (17, Some(101)), (450, Some(100))] {
+            let got = read_wav_range(&p, start, frames).unwrap();
+            let n = frames.unwrap_or(500).min(500 - start);
+            for (c, ch) in got.channels.iter().enumerate() {
+                let want: Vec<f32> = (start..start + n).map(|f| all[3 * f + c]).collect();
+                assert_eq!(ch.len(), n, "{bits} bits, start {start}");
+                assert!(
+                    ch.iter()
+                        .zip(&want)
+                        .all(|(a, b)| a.to_bits() == b.to_bits()),
+                    "{bits} bits, start {start}, channel {c}"
+                );
+            }
+        }
+        // The header still claims 500 frames; the data ends 10 bytes early.
+        let bytes = std::fs::read(&p).unwrap();
+        let short = dir.path().join(format!("short{bits}.wav"));
+        std::fs::write(&short, &bytes[..bytes.len() - 10]).unwrap();
+        let e = read_wav(&short).unwrap_err();
+        assert!(matches!(e, FormatError::Wav { .. }), "{e}");
+        assert!(e.to_string().contains(&format!("short{bits}.wav")), "{e}");
+        assert!(read_wav_range(&short, 0, Some(400)).is_ok());
+    }
+}
