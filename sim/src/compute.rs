@@ -477,6 +477,9 @@ fn fill_axis_images(
     );
 }
 
+/// Per image along one axis, its reflection gain per band.
+type AxisGains = Vec<[f64; N_BANDS]>;
+
 /// Per-axis reflection gain per band of each image: the low wall's reflection to the power
 /// of its bounces off that wall times the high wall's to the power of its own.
 fn axis_gains(
@@ -484,11 +487,7 @@ fn axis_gains(
     xs: &[AxisImage],
     ys: &[AxisImage],
     zs: &[AxisImage],
-) -> (
-    Vec<[f64; N_BANDS]>,
-    Vec<[f64; N_BANDS]>,
-    Vec<[f64; N_BANDS]>,
-) {
+) -> (AxisGains, AxisGains, AxisGains) {
     let beta: Vec<Bands> = room.walls.iter().map(|w| w.reflection()).collect();
     let gains = |list: &[AxisImage], a: usize| -> Vec<[f64; N_BANDS]> {
         list.iter()

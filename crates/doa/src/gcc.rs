@@ -171,10 +171,10 @@ impl PairGeometry {
             acc.iter_mut()
                 .flatten()
                 .for_each(|v| *v = Complex::new(0.0, 0.0));
-            for f in lo..hi {
+            for (f, fw) in (lo..hi).zip(&frame_w[lo..hi]) {
                 let bins = f * N_BINS..(f + 1) * N_BINS;
                 let bw = shares.as_ref().map(|m| &m[bins.clone()]);
-                let scale = (frame_w[f] / wsum) as f32;
+                let scale = (fw / wsum) as f32;
                 for (a, &(i, j)) in acc.iter_mut().zip(&self.pairs) {
                     let (ui, uj) = (&units[i], &units[j]);
                     accumulate_units(

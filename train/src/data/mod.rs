@@ -39,7 +39,7 @@ pub use batch::{HostBatch, make_batch};
 pub use clipset::{ClipSet, Item};
 pub use loader::Loader;
 pub use order::{aug_seed, epoch_order};
-pub use profile::profile_of_recording;
+pub use profile::{profile_of_recording, profile_of_recording_serial};
 pub use sneak_format::{ClipName, Movement};
 pub use split::{SplitSide, calibration_side, drop_silent, prepare_side, split};
 pub use table::{Clip, read_csv, rooms};

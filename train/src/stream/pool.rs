@@ -3,12 +3,11 @@
 
 use super::render::{Generator, RoomAudio};
 use crate::config::DataConfig;
-use crate::data::{CLIP_SAMPLES, Clip, ClipSet, prepare_side, profile_of_recording};
+use crate::data::{CLIP_SAMPLES, Clip, ClipSet, prepare_side, profile_of_recording_serial};
 use crate::error::{Error, Result};
 use crate::features::Stft;
 use crate::featurizer::Featurizer;
 use crate::symmetry::Symmetry;
-use rayon::prelude::*;
 use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -40,12 +39,12 @@ pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeature
             a.len()
         )));
     }
+    // On the calling thread, as the room was rendered ([`Producer`] runs rooms side by side).
+    let mut stft = Stft::new();
     let features = room
         .clips
-        .par_iter()
-        .map_init(Stft::new, |stft, (_, a)| {
-            Arc::new(featurizer.compute(a, stft))
-        })
+        .iter()
+        .map(|(_, a)| Arc::new(featurizer.compute(a, &mut stft)))
         .collect();
     let mut profiles = Vec::new();
     for (key, a) in &room.emptycond {
@@ -59,7 +58,7 @@ pub fn featurize(room: RoomAudio, featurizer: &Featurizer) -> Result<RoomFeature
         }
         profiles.push((
             key.clone(),
-            Arc::new(profile_of_recording(a, n, featurizer)),
+            Arc::new(profile_of_recording_serial(a, n, featurizer, &mut stft)),
         ));
     }
     Ok(RoomFeatures {
@@ -101,14 +100,16 @@ impl RoomSource for Generator {
     }
 }
 
-/// Rooms rendered at once: while one room's longest recordings finish on one core, the next
-/// room's start on the other, so no core waits at a room's end (a room's two 23-s background
-/// recordings, standing and driving, differ by a third in cost).
-const ROOMS_IN_FLIGHT: usize = 2;
+/// Rooms rendered at once beyond one per worker: each room renders and featurises on one
+/// worker from start to end, so a worker is never left waiting inside a room's parallel loop
+/// for a long recording the other worker took from it (0.1–0.25-s stalls about once a second
+/// when rooms ran their recordings in parallel, measured with `perf sched`); the spare room
+/// is the next one ready to start.
+const SPARE_ROOMS: usize = 1;
 
 /// Renders rooms `rooms` of `generator` on a background thread and hands them out in that
 /// order, at most `ahead` finished rooms waiting: memory stays bounded whatever the trainer's
-/// pace. [`ROOMS_IN_FLIGHT`] rooms render at once on the workers; each room is a function of
+/// pace. A room per worker renders at once, plus [`SPARE_ROOMS`]; each room is a function of
 /// the seed alone, so the order they finish in changes nothing. A room that fails (an error or
 /// a panic in the renderer) is the last one sent, as an error naming it
 /// ([`Error::StreamedRoom`]): the trainer stops with it, never waits or skips.
@@ -139,6 +140,7 @@ impl Producer {
         let stop = Arc::new(AtomicBool::new(false));
         let stopped = stop.clone();
         let featurizer = Arc::new(featurizer);
+        let rooms_at_once = workers.current_num_threads() + SPARE_ROOMS;
         let handle = std::thread::spawn(move || {
             // Finished rooms come back tagged with their place in `rooms`, in any order.
             let (done_tx, done_rx) =
@@ -154,14 +156,19 @@ impl Producer {
                     let _ = done.send((i, r)); // the receiver is gone once the run stopped
                 });
             };
-            let mut in_flight = 0;
-            for job in queue.by_ref().take(ROOMS_IN_FLIGHT) {
-                launch(job);
-                in_flight += 1;
-            }
+            // Rooms finished out of order wait here (features only, small) for their turn;
+            // a new room starts whenever one finishes, not only when one is handed out.
             let mut finished = BTreeMap::new();
-            let mut next = 0;
-            while in_flight > 0 {
+            let (mut in_flight, mut next) = (0, 0);
+            loop {
+                while in_flight < rooms_at_once && finished.len() < ahead.max(1) {
+                    let Some(job) = queue.next() else { break };
+                    launch(job);
+                    in_flight += 1;
+                }
+                if in_flight == 0 {
+                    return;
+                }
                 // A stopped run does not wait for its rooms in flight (they finish unseen).
                 let (i, r) = match done_rx.recv_timeout(std::time::Duration::from_millis(50)) {
                     Ok(v) => v,
@@ -184,10 +191,6 @@ impl Producer {
                     let failed = r.is_err();
                     if tx.send(r).is_err() || failed {
                         return;
-                    }
-                    if let Some(job) = queue.next() {
-                        launch(job);
-                        in_flight += 1;
                     }
                 }
             }

@@ -5,7 +5,6 @@
 use crate::data::{CLIP_SAMPLES, Clip};
 use crate::error::{Error, Result};
 use crate::layout::Layout;
-use rayon::prelude::*;
 use sneak_format::Audio;
 use sneak_gen::config::{FS_HZ, GenConfig};
 use sneak_gen::dataset::writer::clip_frames;
@@ -76,14 +75,16 @@ impl Generator {
         Ok(Layout::from_json(&json, Path::new("<generator layout>"))?)
     }
 
-    /// Renders room `k`'s recordings (in parallel) and cuts them into clips; labels read as
-    /// `data.csv` gives them (near/far at `depth_threshold`, m).
+    /// Renders room `k`'s recordings one after the other on the calling thread and cuts them
+    /// into clips; labels read as `data.csv` gives them (near/far at `depth_threshold`, m).
+    /// Streaming runs rooms side by side ([`super::pool::Producer`]): parallel loops inside a
+    /// room would leave a worker waiting on the other's long recording.
     pub fn render_room(&self, k: usize, depth_threshold: f32) -> Result<RoomAudio> {
         let span = self.rooms.get(k).cloned().ok_or_else(|| {
             Error::invalid("generate.rooms", k, "no such room in the generator config")
         })?;
         let rendered = self.plan[span]
-            .par_iter()
+            .iter()
             .map(|r| self.renderer.render(r))
             .collect::<std::result::Result<Vec<_>, _>>()?;
         let (clip_len, hop) = clip_frames(FS_HZ);
