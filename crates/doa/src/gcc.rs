@@ -104,7 +104,7 @@ impl PairGeometry {
         };
         let shares = (self.transient_margin > 0.0)
             .then(|| transient_shares(frames, t, self.transient_margin));
-        (Correlator::new(N_FFT), w, shares)
+        (frame_correlator(), w, shares)
     }
 
     /// [`PairGeometry::compute`] from the mics' STFTs (`frames[mic]` laid out `[frame][bin]`,
@@ -219,7 +219,7 @@ impl PairGeometry {
             min_bin: self.min_bin,
             floor: FRAME_FLOOR,
         };
-        let mut corr = Correlator::new(N_FFT);
+        let mut corr = frame_correlator();
         for (p, &(i, j)) in self.pairs.iter().enumerate() {
             let (si, sj) = (&frames[i], &frames[j]);
             let rising = (0..t).filter(|&f| onsets[f] > 0.0).map(|f| {
@@ -273,6 +273,15 @@ impl PairGeometry {
         }
         out
     }
+}
+
+/// A correlator for STFT frames, its inverse FFT planned once per process (a clip's features
+/// need two; planning costs about as much as a few of its transforms).
+fn frame_correlator() -> Correlator {
+    static PLAN: std::sync::OnceLock<std::sync::Arc<dyn realfft::ComplexToReal<f32>>> =
+        std::sync::OnceLock::new();
+    let plan = PLAN.get_or_init(|| realfft::RealFftPlanner::<f32>::new().plan_fft_inverse(N_FFT));
+    Correlator::with_plan(plan.clone())
 }
 
 /// Frames `[lo, hi)` of segment `seg` of `s` equal runs of `t` frames (at least one frame

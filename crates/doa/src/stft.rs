@@ -37,7 +37,12 @@ impl Default for Stft {
 impl Stft {
     /// Plans the 512-point real FFT.
     pub fn new() -> Self {
-        let fft = RealFftPlanner::<f32>::new().plan_fft_forward(N_FFT);
+        // Planned once per process: an STFT is made per clip set, room or thread.
+        static PLAN: std::sync::OnceLock<std::sync::Arc<dyn realfft::RealToComplex<f32>>> =
+            std::sync::OnceLock::new();
+        let fft = PLAN
+            .get_or_init(|| RealFftPlanner::<f32>::new().plan_fft_forward(N_FFT))
+            .clone();
         // scipy.signal.get_window("hann", 512, fftbins=True): periodic.
         let window = (0..N_FFT)
             .map(|n| {

@@ -108,10 +108,11 @@ impl RoomSource for Generator {
 const SPARE_ROOMS: usize = 1;
 
 /// Renders rooms `rooms` of `generator` on a background thread and hands them out in that
-/// order, at most `ahead` finished rooms waiting: memory stays bounded whatever the trainer's
-/// pace. A room per worker renders at once, plus [`SPARE_ROOMS`]; each room is a function of
-/// the seed alone, so the order they finish in changes nothing. A room that fails (an error or
-/// a panic in the renderer) is the last one sent, as an error naming it
+/// order, at most `ahead` finished rooms waiting for the trainer (and at most as many more that
+/// finished before an earlier one): memory stays bounded whatever the trainer's pace. A room
+/// per worker renders at once, plus a spare (`SPARE_ROOMS`); each room is a function of the
+/// seed alone, so the order they finish in changes nothing. A room that fails (an error or a
+/// panic in the renderer) is the last one sent, as an error naming it
 /// ([`Error::StreamedRoom`]): the trainer stops with it, never waits or skips.
 pub struct Producer {
     rx: Option<Receiver<Result<RoomFeatures>>>,
