@@ -9,11 +9,12 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Preset {
-    /// 4 rooms x 1 min of walking (+ empties), 1.07 GB: about 12 s on 2 cores once built.
+    /// 4 rooms x 1 min of walking (+ empties), 853 MB: 3-4 s on 2 idle cores once built.
     Default,
     /// 2 rooms x 0.8 min: seconds; for smoke runs.
     Tiny,
-    /// 8 rooms x 10 min: ~21 GB (every second is stored 4x by the overlapping clips).
+    /// 8 rooms x 10 min: ~15 GB (every second is stored 4x by the overlapping clips;
+    /// `--compact` stores it once).
     Large,
     /// 64 rooms x 0.4 min (+ a quarter of that empty), ~5 GB: many short recordings in
     /// widely drawn rooms, for pretraining (train/configs/transfer.toml). Room size, materials,

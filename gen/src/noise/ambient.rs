@@ -252,25 +252,36 @@ impl AmbientNoise {
         }
         let (_, ifft) = sneak_sim::render::real_fft_plans(n);
         let mut scratch = vec![Complex::new(0.0f32, 0.0); ifft.get_scratch_len()];
-        let mut time = vec![0.0f32; n];
-        // Coherent hum on top, at its share of the ambient power.
+        // Each channel's inverse transform straight into its output (cut to `frames`).
+        let mut out: Vec<Vec<f32>> = spectra
+            .iter_mut()
+            .map(|spec| {
+                let mut time = vec![0.0f32; n];
+                // The DC and Nyquist bins are zero, so the transform cannot fail on them.
+                let _ = ifft.process_with_scratch(spec, &mut time, &mut scratch);
+                time.truncate(frames);
+                time
+            })
+            .collect();
+        drop(spectra);
+        // Coherent hum on top, at its share of the ambient power: one block of it at a time,
+        // added to every channel.
         let hum_amp =
             (late.ambient_power * hum_share / (1.0 + hum_share)).sqrt() * std::f64::consts::SQRT_2;
         let phase0: f64 = rng.random::<f64>() * std::f64::consts::TAU;
-        let hum = hum_signal(self.hum_hz, phase0, frames, fs_hz);
-        spectra
-            .iter_mut()
-            .map(|spec| {
-                // The DC and Nyquist bins are zero, so the transform cannot fail on them.
-                let _ = ifft.process_with_scratch(spec, &mut time, &mut scratch);
-                let hum_amp = hum_amp as f32;
-                time[..frames]
-                    .iter()
-                    .zip(&hum)
-                    .map(|(&v, &h)| v + hum_amp * h as f32)
-                    .collect()
-            })
-            .collect()
+        let mut hum = Hum::new(self.hum_hz, phase0, fs_hz);
+        let hum_amp = hum_amp as f32;
+        let mut block = [0.0f64; HUM_BLOCK];
+        for start in (0..frames).step_by(HUM_BLOCK) {
+            let len = HUM_BLOCK.min(frames - start);
+            hum.next_block(&mut block[..len]);
+            for ch in out.iter_mut() {
+                for (v, &h) in ch[start..start + len].iter_mut().zip(&block[..len]) {
+                    *v += hum_amp * h as f32;
+                }
+            }
+        }
+        out
     }
 }
 
@@ -289,42 +300,76 @@ pub struct LateFields<'a> {
     pub lines: &'a [(f64, Vec<f64>)],
 }
 
+/// Samples per hum block: one phasor per harmonic and block, rotated by a table inside it.
+const HUM_BLOCK: usize = 256;
+
 /// Mains hum: the fundamental and three decaying harmonics, coherent on every mic, with
-/// about unit RMS. Each harmonic is `Im(z_b · e^{iωj})`: a phasor `z_b` per 256-sample block
-/// times a table of in-block rotations, so the inner loop has no `sin` call and no
-/// sample-to-sample dependency.
-fn hum_signal(f0_hz: f64, phase0: f64, frames: usize, fs_hz: f64) -> Vec<f64> {
-    const WEIGHTS: [f64; 4] = [1.0, 0.5, 0.3, 0.15];
-    const BLOCK: usize = 256;
-    let norm = WEIGHTS.iter().map(|w| w * w).sum::<f64>().sqrt();
-    let mut out = vec![0.0f64; frames];
-    for (h, w) in WEIGHTS.iter().enumerate() {
-        let k = (h + 1) as f64;
-        if k * f0_hz >= 0.45 * fs_hz {
-            break;
-        }
-        let omega = std::f64::consts::TAU * k * f0_hz / fs_hz;
-        let (tre, tim): (Vec<f64>, Vec<f64>) = (0..BLOCK)
-            .map(|j| {
-                let (s, c) = (omega * j as f64).sin_cos();
-                (c, s)
+/// about unit RMS, made block by block ([`Hum::next_block`]). Each harmonic is
+/// `Im(z_b · e^{iωj})`: a phasor `z_b` per 256-sample block times a table of in-block
+/// rotations, so the inner loop has no `sin` call and no sample-to-sample dependency.
+struct Hum {
+    /// Per harmonic below 0.45 fs: in-block rotation tables (cos, sin), the block step, the
+    /// current phasor and the amplitude.
+    harmonics: Vec<HumHarmonic>,
+    /// Blocks made so far.
+    blocks: usize,
+}
+
+struct HumHarmonic {
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+    step: Complex<f64>,
+    z: Complex<f64>,
+    amp: f64,
+}
+
+impl Hum {
+    fn new(f0_hz: f64, phase0: f64, fs_hz: f64) -> Hum {
+        const WEIGHTS: [f64; 4] = [1.0, 0.5, 0.3, 0.15];
+        let norm = WEIGHTS.iter().map(|w| w * w).sum::<f64>().sqrt();
+        let harmonics = WEIGHTS
+            .iter()
+            .enumerate()
+            .map(|(h, w)| ((h + 1) as f64, w))
+            .take_while(|(k, _)| k * f0_hz < 0.45 * fs_hz)
+            .map(|(k, w)| {
+                let omega = std::f64::consts::TAU * k * f0_hz / fs_hz;
+                let (cos, sin) = (0..HUM_BLOCK)
+                    .map(|j| {
+                        let (s, c) = (omega * j as f64).sin_cos();
+                        (c, s)
+                    })
+                    .unzip();
+                HumHarmonic {
+                    cos,
+                    sin,
+                    step: Complex::from_polar(1.0, omega * HUM_BLOCK as f64),
+                    z: Complex::from_polar(1.0, phase0 * k),
+                    amp: w / norm,
+                }
             })
-            .unzip();
-        let step = Complex::from_polar(1.0, omega * BLOCK as f64);
-        let mut z = Complex::from_polar(1.0, phase0 * k);
-        let amp = w / norm;
-        for (b, chunk) in out.chunks_mut(BLOCK).enumerate() {
-            let (zr, zi) = (amp * z.re, amp * z.im);
-            for ((v, c), s) in chunk.iter_mut().zip(&tre).zip(&tim) {
-                *v += zr * s + zi * c;
-            }
-            z *= step;
-            if b % 16 == 15 {
-                z /= z.norm(); // keep the phasor on the unit circle
-            }
+            .collect();
+        Hum {
+            harmonics,
+            blocks: 0,
         }
     }
-    out
+
+    /// The next block's samples into `out` (at most [`HUM_BLOCK`]; a shorter one ends it).
+    fn next_block(&mut self, out: &mut [f64]) {
+        out.iter_mut().for_each(|v| *v = 0.0);
+        for h in &mut self.harmonics {
+            let (zr, zi) = (h.amp * h.z.re, h.amp * h.z.im);
+            for ((v, c), s) in out.iter_mut().zip(&h.cos).zip(&h.sin) {
+                *v += zr * s + zi * c;
+            }
+            h.z *= h.step;
+            if self.blocks % 16 == 15 {
+                h.z /= h.z.norm(); // keep the phasor on the unit circle
+            }
+        }
+        self.blocks += 1;
+    }
 }
 
 /// The spherically isotropic field's coherence `Γ_ij = sinc(k d_ij)` between mics at `pos`
@@ -501,5 +546,38 @@ mod tests {
             AmbientNoise::draw(&cfg, &mut r).render(&pos, 10_000, 44_100.0, 343.0, &mut r)
         };
         assert_eq!(a, b);
+    }
+
+    /// The block-wise phasors are the harmonics' sines to 1e-9 over a minute (so the
+    /// renormalisation keeps them on the unit circle), and harmonics at or above 0.45 fs are
+    /// left out.
+    #[test]
+    fn hum_blocks_are_the_harmonic_sines() {
+        let (fs, f0, phase0) = (44_100.0, 60.0, 1.234);
+        let frames = 60 * 44_100 + 100; // a partial last block
+        let weights = [1.0f64, 0.5, 0.3, 0.15];
+        let norm = weights.iter().map(|w| w * w).sum::<f64>().sqrt();
+        let mut hum = Hum::new(f0, phase0, fs);
+        let mut block = [0.0f64; HUM_BLOCK];
+        let mut worst = 0.0f64;
+        for start in (0..frames).step_by(HUM_BLOCK) {
+            let len = HUM_BLOCK.min(frames - start);
+            hum.next_block(&mut block[..len]);
+            for (j, v) in block[..len].iter().enumerate() {
+                let t = (start + j) as f64;
+                let want: f64 = weights
+                    .iter()
+                    .enumerate()
+                    .map(|(h, w)| {
+                        let k = (h + 1) as f64;
+                        w / norm * (std::f64::consts::TAU * k * f0 / fs * t + k * phase0).sin()
+                    })
+                    .sum();
+                worst = worst.max((v - want).abs());
+            }
+        }
+        assert!(worst < 1e-9, "off by {worst}");
+        // At 8 kHz only the fundamental and the second harmonic stay under 0.45 fs = 3.6 kHz.
+        assert_eq!(Hum::new(1500.0, 0.0, 8_000.0).harmonics.len(), 2);
     }
 }
