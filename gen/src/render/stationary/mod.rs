@@ -30,23 +30,25 @@
 //! The driving noise follows the robot's speed, so it is not stationary: its early field is
 //! exact all the same, its late field takes the recording's mean spectrum (Welch) — the
 //! reverberation of the caster clicks is smoothed into a steady hiss at their mean level.
+//!
+//! Here the sources, the groups and their level; in `grid` the poses and the overlap-save, in
+//! `psd` each source's power spectrum.
+
+mod grid;
+mod psd;
 
 use super::cost::{CostSheet, Factor};
 use super::mount::Mount;
 use super::{Renderer, sim_mics};
 use crate::config::FS_HZ;
 use crate::error::Result;
-use crate::noise::spectrum::LogKnots;
-use crate::noise::{Density, Spectrum};
+use crate::noise::Spectrum;
+use grid::{EarlyRirs, Grid, Heard, pose_spans};
+use psd::Psd;
+use psd::measured_psd;
 use rand_chacha::ChaCha8Rng;
-use realfft::num_complex::Complex;
 use sneak_scenes::Scene;
-use sneak_sim::render::real_fft_plans;
 use sneak_sim::{GainPoint, LateField, RirSet, RirWorkspace, Source, compute_early_rir_into};
-
-/// Pose blocks while driving (samples at 44.1 kHz): 2 s, joined by 0.1-s crossfades.
-const POSE_HOP: usize = 2 * FS_HZ as usize;
-const POSE_FADE: usize = FS_HZ as usize / 10;
 
 /// What a source plays.
 #[allow(clippy::large_enum_variant)] // a handful per recording, moved once
@@ -61,64 +63,6 @@ pub(super) enum Dry<'a> {
     /// A given signal (the driving noise, which follows the robot's speed), scaled here to
     /// unit power; its power spectrum is measured (Welch, on the overlap-save grid).
     Signal(Vec<f32>),
-}
-
-/// A source's power spectrum at unit power: drawn ([`Density`]) or measured.
-pub(super) enum Psd {
-    /// A [`Spectrum`]'s density.
-    Drawn(Density),
-    /// Power per bin of spacing `df` (Hz), summing to 1.
-    Measured { per_bin: Vec<f64>, df: f64 },
-}
-
-impl Psd {
-    /// The broadband power per Hz at `f_hz`.
-    fn broadband(&self, f_hz: f64) -> f64 {
-        match self {
-            Psd::Drawn(d) => d.broadband(f_hz),
-            Psd::Measured { per_bin, df } => {
-                let k = ((f_hz / df).round() as usize).min(per_bin.len().saturating_sub(1));
-                per_bin.get(k).copied().unwrap_or(0.0) / df
-            }
-        }
-    }
-
-    /// Lines: (frequency Hz, share of the power).
-    fn tones(&self) -> &[(f64, f64)] {
-        match self {
-            Psd::Drawn(d) => &d.tones,
-            Psd::Measured { .. } => &[],
-        }
-    }
-
-    /// Power per bin of an `nfft`-point grid at `fs` (lines in their nearest bin).
-    fn per_bin(&self, bins: usize, df: f64) -> Vec<f64> {
-        if let Psd::Measured { per_bin, df: d } = self
-            && *d == df
-            && per_bin.len() == bins
-        {
-            return per_bin.clone();
-        }
-        // Every bin across the 20-Hz high-pass, then from knots 1/128 octave apart.
-        let exact_below = (40.0 / df) as usize;
-        let mut knots = LogKnots::new(|f| self.broadband(f), exact_below.max(1) as f64 * df);
-        let mut pi: Vec<f64> = (0..bins)
-            .map(|k| {
-                let f = k as f64 * df;
-                df * if k < exact_below {
-                    self.broadband(f)
-                } else {
-                    knots.at(f)
-                }
-            })
-            .collect();
-        pi[0] = 0.0;
-        for &(f, share) in self.tones() {
-            let k = ((f / df).round() as usize).min(bins - 1);
-            pi[k] += share;
-        }
-        pi
-    }
 }
 
 /// One stationary source of a group.
@@ -179,235 +123,6 @@ impl Field {
             }
         }
         out
-    }
-}
-
-/// The robot poses of a recording: `(first sample, end)` of each block including its fades.
-fn pose_spans(frames: usize, moving: bool) -> Vec<(usize, usize)> {
-    if !moving {
-        return vec![(0, frames)];
-    }
-    let n = frames.div_ceil(POSE_HOP).max(1);
-    (0..n)
-        .map(|k| {
-            let lo = (k * POSE_HOP).saturating_sub(POSE_FADE / 2);
-            let hi = ((k + 1) * POSE_HOP + POSE_FADE / 2).min(frames);
-            (lo, hi)
-        })
-        .collect()
-}
-
-/// Weight of pose block `k` of `n` at sample `t`: sin² ramps that sum to one across blocks.
-fn pose_weight(k: usize, n: usize, t: usize) -> f64 {
-    let ramp = |t0: usize| {
-        let x = (t as f64 - t0 as f64 + 0.5) / POSE_FADE as f64;
-        match x {
-            x if x <= 0.0 => 0.0,
-            x if x >= 1.0 => 1.0,
-            x => (std::f64::consts::FRAC_PI_2 * x).sin().powi(2),
-        }
-    };
-    let up = if k == 0 {
-        1.0
-    } else {
-        ramp(k * POSE_HOP - POSE_FADE / 2)
-    };
-    let down = if k + 1 == n {
-        1.0
-    } else {
-        1.0 - ramp((k + 1) * POSE_HOP - POSE_FADE / 2)
-    };
-    up * down
-}
-
-/// Per source and pose block: the early RIR set and the late fields per mic.
-type EarlyRirs = Vec<Vec<(RirSet, Vec<LateField>)>>;
-
-/// One source's RIRs: per pose block, the early RIR spectra per mic and the late fields.
-struct Heard {
-    spectra: Vec<Vec<Vec<Complex<f32>>>>,
-    late: Vec<Vec<LateField>>,
-}
-
-/// The overlap-save grid: FFT length, hop and the plans.
-struct Grid {
-    nfft: usize,
-    /// Output samples per block: `nfft − early_len + 1`.
-    hop: usize,
-    /// Input samples before each output block: `early_len − 1`.
-    history: usize,
-    df: f64,
-    fwd: std::sync::Arc<dyn realfft::RealToComplex<f32>>,
-    inv: std::sync::Arc<dyn realfft::ComplexToReal<f32>>,
-}
-
-impl Grid {
-    /// The grid for RIRs of up to `early_len` samples, `frames` of output, `poses` pose
-    /// blocks, `sources` sources and `mics` mics: the power of two from 2 to 8 × early_len that
-    /// costs the fewest butterflies. Every pose's RIRs are transformed once (`poses · sources
-    /// · mics` transforms), every block once per source and mic (`(sources + mics)` per
-    /// block of `nfft − early_len + 1` samples); a transform costs ∝ nfft · log₂ nfft. A
-    /// standing robot's minute wants 4 × (32,768 points for the 4,300-sample early RIRs), a
-    /// driving robot's 2-s poses 2 ×.
-    fn new(early_len: usize, frames: usize, poses: usize, sources: usize, mics: usize) -> Grid {
-        let cost = |nfft: usize| {
-            let hop = (nfft - early_len + 1) as f64;
-            let transforms = (poses * sources * mics) as f64
-                + (frames as f64 / hop).ceil() * (sources + mics) as f64;
-            transforms * nfft as f64 * (nfft as f64).log2()
-        };
-        let smallest = (2 * early_len).next_power_of_two().max(1024);
-        let nfft = [smallest, 2 * smallest, 4 * smallest]
-            .into_iter()
-            .min_by(|a, b| cost(*a).total_cmp(&cost(*b)))
-            .unwrap_or(smallest);
-        let (fwd, inv) = real_fft_plans(nfft);
-        Grid {
-            nfft,
-            hop: nfft - early_len + 1,
-            history: early_len - 1,
-            df: FS_HZ as f64 / nfft as f64,
-            fwd,
-            inv,
-        }
-    }
-
-    fn bins(&self) -> usize {
-        self.nfft / 2 + 1
-    }
-
-    /// The spectrum of `x` zero-padded to `nfft` into `spec` (`time` and `scratch` reused).
-    fn spectrum(
-        &self,
-        x: &[f32],
-        time: &mut [f32],
-        spec: &mut [Complex<f32>],
-        scratch: &mut [Complex<f32>],
-    ) {
-        time[..x.len()].copy_from_slice(x);
-        time[x.len()..].iter_mut().for_each(|v| *v = 0.0);
-        // Lengths match the plan, so the transform cannot fail.
-        let _ = self.fwd.process_with_scratch(time, spec, scratch);
-    }
-
-    fn scratch(&self) -> Vec<Complex<f32>> {
-        let n = self.fwd.get_scratch_len().max(self.inv.get_scratch_len());
-        vec![Complex::default(); n]
-    }
-
-    /// Per pose, the early RIRs' spectra (per mic) and the late fields.
-    fn hear(&self, per_pose: Vec<(RirSet, Vec<LateField>)>) -> Heard {
-        let (mut time, mut scratch) = (vec![0.0f32; self.nfft], self.scratch());
-        let (spectra, late) = per_pose
-            .into_iter()
-            .map(|(set, l)| {
-                let per_mic = set
-                    .rirs
-                    .iter()
-                    .map(|r| {
-                        let mut spec = vec![Complex::default(); self.bins()];
-                        self.spectrum(&r.samples, &mut time, &mut spec, &mut scratch);
-                        spec
-                    })
-                    .collect();
-                (per_mic, l)
-            })
-            .unzip();
-        Heard { spectra, late }
-    }
-
-    /// Σ over sources of `dry * early RIR` per mic, `frames` samples: output block [t0, t0 + hop)
-    /// from input [t0, t0 + nfft) of the dry signals (time t0 − history …), each pose's field
-    /// weighted by its crossfade. `heard`'s spectra carry the amplitudes and the 1/nfft.
-    ///
-    /// The forward transforms are charged to each source's factor in `factors`; the inverse
-    /// ones, shared by every source, are split evenly among the sources.
-    #[allow(clippy::too_many_arguments)] // the signals, their RIRs, the grid's spans, the costs
-    fn overlap_save(
-        &self,
-        dry: &[Vec<f32>],
-        heard: &[Heard],
-        spans: &[(usize, usize)],
-        frames: usize,
-        n_mics: usize,
-        factors: &[Factor],
-        costs: &mut CostSheet,
-    ) -> Vec<Vec<f32>> {
-        let mut forward = vec![std::time::Duration::ZERO; dry.len()];
-        let mut shared = std::time::Duration::ZERO;
-        let bins = self.bins();
-        let (mut time, mut scratch) = (vec![0.0f32; self.nfft], self.scratch());
-        let mut early = vec![vec![0.0f32; frames]; n_mics];
-        let mut x = vec![Complex::default(); bins];
-        let mut fade: Vec<f32> = Vec::with_capacity(self.hop);
-        // One accumulator per pose active in the block (one, or two across a crossfade).
-        let mut acc: Vec<Vec<Vec<Complex<f32>>>> = Vec::new();
-        let mut t0 = 0;
-        while t0 < frames {
-            let len = self.hop.min(frames - t0);
-            let active: Vec<usize> = (0..spans.len())
-                .filter(|&k| spans[k].0 < t0 + len && spans[k].1 > t0)
-                .collect();
-            let start = std::time::Instant::now();
-            if acc.len() < active.len() {
-                acc.resize_with(active.len(), || {
-                    vec![vec![Complex::default(); bins]; n_mics]
-                });
-            }
-            for slot in &mut acc[..active.len()] {
-                slot.iter_mut()
-                    .flatten()
-                    .for_each(|v| *v = Complex::default());
-            }
-            shared += start.elapsed();
-            for ((signal, h), spent) in dry.iter().zip(heard).zip(forward.iter_mut()) {
-                let start = std::time::Instant::now();
-                let seg = &signal[t0..(t0 + self.nfft).min(signal.len())];
-                self.spectrum(seg, &mut time, &mut x, &mut scratch);
-                for (slot, &k) in acc.iter_mut().zip(&active) {
-                    for (acc_m, h_m) in slot.iter_mut().zip(&h.spectra[k]) {
-                        for ((o, xv), hv) in acc_m.iter_mut().zip(&x).zip(h_m) {
-                            *o += *xv * *hv;
-                        }
-                    }
-                }
-                *spent += start.elapsed();
-            }
-            let start = std::time::Instant::now();
-            for (slot, &k) in acc.iter_mut().zip(&active) {
-                // The pose's crossfade over the block, the same for every mic.
-                if spans.len() > 1 {
-                    fade.clear();
-                    fade.extend((t0..t0 + len).map(|t| pose_weight(k, spans.len(), t) as f32));
-                }
-                for (acc_m, out_m) in slot.iter_mut().zip(early.iter_mut()) {
-                    // realfft wants exactly real DC and Nyquist bins.
-                    acc_m[0].im = 0.0;
-                    if let Some(l) = acc_m.last_mut() {
-                        l.im = 0.0;
-                    }
-                    let _ = self
-                        .inv
-                        .process_with_scratch(acc_m, &mut time, &mut scratch);
-                    let valid = &time[self.history..self.history + len];
-                    let out = &mut out_m[t0..t0 + len];
-                    if spans.len() == 1 {
-                        out.iter_mut().zip(valid).for_each(|(o, v)| *o += v);
-                    } else {
-                        for ((o, v), w) in out.iter_mut().zip(valid).zip(&fade) {
-                            *o += w * v;
-                        }
-                    }
-                }
-            }
-            shared += start.elapsed();
-            t0 += self.hop;
-        }
-        let share = shared / dry.len().max(1) as u32;
-        for (f, d) in factors.iter().zip(forward) {
-            costs.charge(*f, d + share);
-        }
-        early
     }
 }
 
@@ -604,38 +319,6 @@ impl Renderer {
     }
 }
 
-/// The power per bin of `x` on an `nfft`-point grid (Welch: Hann-windowed halves-overlapping
-/// segments, averaged), normalised to sum to 1: a signal's shape for its late field.
-fn measured_psd(x: &[f32], nfft: usize, fs: f64, fwd: &dyn realfft::RealToComplex<f32>) -> Psd {
-    let bins = nfft / 2 + 1;
-    let df = fs / nfft as f64;
-    let mut acc = vec![0.0f64; bins];
-    let window: Vec<f32> = (0..nfft)
-        .map(|i| (0.5 - 0.5 * (std::f64::consts::TAU * i as f64 / nfft as f64).cos()) as f32)
-        .collect();
-    let (mut time, mut spec) = (vec![0.0f32; nfft], vec![Complex::default(); bins]);
-    let mut scratch = vec![Complex::default(); fwd.get_scratch_len()];
-    let mut start = 0;
-    loop {
-        let seg = &x[start.min(x.len())..(start + nfft).min(x.len())];
-        for (i, t) in time.iter_mut().enumerate() {
-            *t = seg.get(i).map_or(0.0, |v| v * window[i]);
-        }
-        let _ = fwd.process_with_scratch(&mut time, &mut spec, &mut scratch);
-        acc.iter_mut()
-            .zip(&spec)
-            .for_each(|(a, c)| *a += c.norm_sqr() as f64);
-        start += nfft / 2;
-        if start + nfft / 2 >= x.len() {
-            break;
-        }
-    }
-    acc[0] = 0.0;
-    let total: f64 = acc.iter().sum::<f64>().max(1e-300);
-    acc.iter_mut().for_each(|a| *a /= total);
-    Psd::Measured { per_bin: acc, df }
-}
-
 /// A source's expected wet power for a unit-power dry signal: `Σ_k π_k |H(k)|²` over the
 /// early RIRs' bins plus the late field's `Σ π_k E|H_late(f_k)|²`, mean over mics and poses.
 fn expected_power(h: &Heard, pi: &[f64], weights: &[f64], df: f64) -> f64 {
@@ -719,20 +402,5 @@ mod tests {
             checked[0] > 0 && checked[1] > 0,
             "both robot states checked: {checked:?}"
         );
-    }
-
-    #[test]
-    fn pose_weights_sum_to_one_across_blocks() {
-        let frames = 5 * FS_HZ as usize + 123;
-        let spans = pose_spans(frames, true);
-        assert_eq!(spans.len(), 3);
-        for t in (0..frames).step_by(97) {
-            let s: f64 = (0..spans.len())
-                .filter(|&k| spans[k].0 <= t && t < spans[k].1)
-                .map(|k| pose_weight(k, spans.len(), t))
-                .sum();
-            assert!((s - 1.0).abs() < 1e-9, "t {t}: {s}");
-        }
-        assert_eq!(pose_spans(frames, false), vec![(0, frames)]);
     }
 }
