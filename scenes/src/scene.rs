@@ -18,8 +18,9 @@ use std::f64::consts::{FRAC_PI_2, PI};
 /// aluminium/plastic shells a few mm thick, small enough for low frequencies to diffract.
 pub const ROBOT_TRANSMISSION: [f64; 7] = [0.6, 0.4, 0.2, 0.1, 0.05, 0.03, 0.02];
 
-/// Default [`SceneConfig::rt60_s`]: furnished offices, labs and homes (the domain-randomisation
-/// range of `../shared/reference/footsteps-and-noise.md`, as Cross3D and SRP-DNN draw).
+/// Default [`SceneConfig::rt60_s`]: furnished offices, labs and homes, inside the ranges that
+/// Cross3D (0.2–1.3 s; Diaz-Guerra et al., IEEE/ACM TASLP 29, 2021) and SRP-DNN (0.1–1.0 s)
+/// draw their training rooms' reverberation times from.
 pub const DEFAULT_RT60_S: [f64; 2] = [0.2, 1.0];
 
 /// Ranges for domain randomisation. Every field has a default; unknown fields are errors.
