@@ -312,7 +312,12 @@ impl Renderer {
         };
         let gains: Vec<f64> = scene.world_mics_at(0.0).iter().map(|m| m.gain).collect();
         let mut bulk = sneak_seed::bulk(&mut rng);
-        let mut audio: Vec<Vec<f32>> = mix
+        // Summed, scaled and rounded to the recorder's resolution a block at a time (while the
+        // block is in cache): the same numbers whether stored as float32 clips or as a
+        // compact PCM recording (sneak_format::sample).
+        const BLOCK: usize = 4096;
+        let mut clipped = 0;
+        let audio: Vec<Vec<f32>> = mix
             .into_iter()
             .zip(person_audio)
             .zip(gains)
@@ -320,25 +325,25 @@ impl Renderer {
                 // f32 throughout: the sum is rounded to 16 bits (≈ 1e-5 of its range) anyway.
                 let (sensor, scale) = (sensor as f32, (g * ROOM_NOISE_RMS) as f32);
                 let mut ch = noise;
-                if sensor > 0.0 {
-                    for (n, p) in ch.iter_mut().zip(&pers) {
-                        let s: f32 = StandardNormal.sample(&mut bulk);
-                        *n = (*n + p + sensor * s) * scale;
+                for (k, block) in ch.chunks_mut(BLOCK).enumerate() {
+                    let lo = (k * BLOCK).min(pers.len());
+                    let pers = &pers[lo..(lo + block.len()).min(pers.len())];
+                    if sensor > 0.0 {
+                        for (n, p) in block.iter_mut().zip(pers) {
+                            let s: f32 = StandardNormal.sample(&mut bulk);
+                            *n = (*n + p + sensor * s) * scale;
+                        }
+                    } else {
+                        for (n, p) in block.iter_mut().zip(pers) {
+                            *n = (*n + p) * scale;
+                        }
                     }
-                } else {
-                    for (n, p) in ch.iter_mut().zip(&pers) {
-                        *n = (*n + p) * scale;
-                    }
+                    clipped += cfg.sample_format.quantize(block);
                 }
                 ch
             })
             .collect();
-        // The recorder's resolution: the same numbers whether stored as float32 clips or as
-        // a compact PCM recording (sneak_format::sample).
-        info.clipped_samples = audio
-            .iter_mut()
-            .map(|c| cfg.sample_format.quantize(c))
-            .sum();
+        info.clipped_samples = clipped;
         costs.charge(Factor::Mixing, mixing.elapsed());
 
         // --- labels -------------------------------------------------------------------------

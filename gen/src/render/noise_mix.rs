@@ -93,14 +93,17 @@ impl Renderer {
         if self.cfg.noise.powered.enabled && !has_recorded && !self_recorded {
             groups.push(self.fans(ctx, rec, info));
         }
-        let mut out = recorded.unwrap_or_else(|| vec![vec![0.0f32; frames]; self.n_mics()]);
+        // What is summed so far; `None` stands for silence (the diffuse draw then becomes the
+        // sum itself, without a pass over zeros).
+        let mut out = recorded;
         if driving {
             info.ego_db = Some(ctx.ego_db);
             if let (Some(bank), Some(file)) = (&self.self_noise_bank, ctx.self_noise_file) {
                 costs.time(Factor::Driving, |_| {
                     let (seg, _) = bank.segment(file, frames, rng);
                     info.self_noise_source = Some(bank.names[file].clone());
-                    add_scaled(&mut out, &normalise_power(seg), db_gain(ctx.ego_db));
+                    let acc = out.get_or_insert_with(|| vec![vec![0.0f32; frames]; self.n_mics()]);
+                    add_scaled(acc, &normalise_power(seg), db_gain(ctx.ego_db));
                 });
             } else {
                 let g = costs.time(Factor::Driving, |_| {
@@ -116,6 +119,7 @@ impl Renderer {
             vec![self.stationary(scene, groups, frames, costs)?]
         };
         if has_recorded && fields.is_empty() {
+            let out = out.unwrap_or_else(|| vec![vec![0.0f32; frames]; self.n_mics()]);
             return Ok((out, false));
         }
         if !has_recorded {
@@ -130,7 +134,13 @@ impl Renderer {
         };
         costs.time(Factor::DiffuseNoise, |_| {
             let diffuse = self.diffuse(ctx, scene, frames, ambient_power, &fields, rng);
-            add_scaled(&mut out, &diffuse, 1.0);
+            let mut out = match out {
+                Some(mut acc) => {
+                    add_scaled(&mut acc, &diffuse, 1.0);
+                    acc
+                }
+                None => diffuse,
+            };
             for f in &fields {
                 add_scaled(&mut out, &f.early, 1.0);
             }
