@@ -30,13 +30,29 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 
 /// [`write_atomic`] of the concatenation of `parts` (no copy into one buffer).
 pub fn write_atomic_parts(path: &Path, parts: &[&[u8]]) -> Result<()> {
+    write_atomic_parts_seen(path, parts, |_| {})
+}
+
+/// Bytes handed to the file system per write by [`write_atomic_parts_seen`]: small enough to
+/// stay in a core's cache between `seen` and the kernel's copy.
+const WRITE_PIECE: usize = 128 * 1024;
+
+/// [`write_atomic_parts`], showing `seen` every piece of the file, in order, just before it is
+/// written: a digest of the file (its SHA-256, say) reads the bytes while the kernel's copy
+/// finds them in cache, instead of a second pass over memory.
+pub fn write_atomic_parts_seen(
+    path: &Path,
+    parts: &[&[u8]],
+    mut seen: impl FnMut(&[u8]),
+) -> Result<()> {
     if let Some(parent) = path.parent() {
         fs::create_dir_all(parent).map_err(|e| FormatError::io(parent, e))?;
     }
     let tmp = partial_name(path);
     let mut f = fs::File::create(&tmp).map_err(|e| FormatError::io(&tmp, e))?;
-    for part in parts {
-        if let Err(e) = f.write_all(part) {
+    for piece in parts.iter().flat_map(|p| p.chunks(WRITE_PIECE)) {
+        seen(piece);
+        if let Err(e) = f.write_all(piece) {
             // A full disk or a size limit: leave no partial file behind.
             drop(f);
             let _ = fs::remove_file(&tmp);
@@ -79,5 +95,29 @@ mod tests {
         assert!(!partial_name(&b).exists());
         let e = copy_atomic(&dir.path().join("missing"), &b).unwrap_err();
         assert!(e.to_string().contains("missing"), "{e}");
+    }
+
+    /// `seen` gets the file's bytes in order, in pieces of at most [`WRITE_PIECE`], and the
+    /// file holds exactly them.
+    #[test]
+    fn seen_pieces_are_the_files_bytes() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("c").join("big.bin");
+        let head = b"RIFF....";
+        let body: Vec<u8> = (0..3 * WRITE_PIECE + 17)
+            .map(|i| (i * 7 % 251) as u8)
+            .collect();
+        let mut seen = Vec::new();
+        let mut largest = 0;
+        write_atomic_parts_seen(&path, &[head, &body], |b| {
+            largest = largest.max(b.len());
+            seen.extend_from_slice(b);
+        })
+        .unwrap();
+        let file = fs::read(&path).unwrap();
+        assert_eq!(file.len(), head.len() + body.len());
+        assert_eq!(seen, file);
+        assert_eq!(largest, WRITE_PIECE);
+        assert!(!partial_name(&path).exists());
     }
 }

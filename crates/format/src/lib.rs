@@ -39,7 +39,9 @@ pub mod sample;
 mod table;
 pub mod wav;
 
-pub use atomic::{copy_atomic, partial_name, write_atomic, write_atomic_parts};
+pub use atomic::{
+    copy_atomic, partial_name, write_atomic, write_atomic_parts, write_atomic_parts_seen,
+};
 pub use class::{Movement, RobotState, Style, UnknownStyle};
 pub use clips_csv::{CLIPS_CSV_HEADER, ClipsRow, read_clips_csv};
 pub use compact::{

@@ -14,7 +14,7 @@ use sha2::{Digest, Sha256};
 use sneak_format::sample::wav_bytes;
 use sneak_format::wav::{interleave_f32_le, wav_header_f32};
 use sneak_format::{SampleFormat, Storage, recording_wav};
-use sneak_format::{write_atomic, write_atomic_parts};
+use sneak_format::{write_atomic, write_atomic_parts_seen};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -98,11 +98,10 @@ fn write_clips(
         let end = start + clip_len;
         let slice = &data[start * n_ch * 4..end * n_ch * 4];
         let rel = format!("{}/audio.wav", clip.path);
-        write_atomic_parts(&out.join(&rel), &[&header, slice])?;
-        bytes_written += (header.len() + slice.len()) as u64;
+        // Hashed piece by piece as it is written (the kernel's copy then reads cached bytes).
         let mut h = Sha256::new();
-        h.update(&header);
-        h.update(slice);
+        write_atomic_parts_seen(&out.join(&rel), &[&header, slice], |b| h.update(b))?;
+        bytes_written += (header.len() + slice.len()) as u64;
         files.push((rel, hex(&h.finalize())));
     }
     Ok(bytes_written)
