@@ -18,6 +18,7 @@ use crate::details::crossover::Crossover;
 use crate::details::fdelay::FdKernel;
 use crate::details::hpf;
 use crate::details::image::{AxisImage, axis_images, slab_bounds};
+use crate::details::tail::MicDecays;
 use crate::error::{Result, SimError};
 use crate::hybrid::{LateField, TailPlan};
 use crate::mic::Mic;
@@ -55,6 +56,8 @@ pub struct RirWorkspace {
     air_key: Option<[u64; 3]>,
     crossover: Option<Crossover>,
     kernel: Option<Arc<FdKernel>>,
+    /// The mics' tail envelopes of the last calls (the same mics hear every source).
+    decays: MicDecays,
     tail_time: Duration,
 }
 
@@ -259,6 +262,7 @@ fn compute(
         slabs,
         lanes,
         crossover,
+        decays,
         tail_time,
         ..
     } = ws;
@@ -275,7 +279,7 @@ fn compute(
             m,
             mic,
             buf,
-            (lanes, crossover),
+            (lanes, crossover, decays),
             &ext,
             source,
             opts,
@@ -566,7 +570,7 @@ fn finish_mic(
     m: usize,
     mic: &Mic,
     buf: &[f32],
-    (lanes, crossover): (&mut Vec<[f32; 8]>, &mut Option<Crossover>),
+    (lanes, crossover, decays): (&mut Vec<[f32; 8]>, &mut Option<Crossover>, &mut MicDecays),
     ext: &Extent,
     source: &Source,
     opts: &RirOptions,
@@ -597,10 +601,10 @@ fn finish_mic(
     let adding = Instant::now();
     match (tail, late.as_mut()) {
         (Some(t), Some(l)) => {
-            *l = t.late_field(rir, mic, buf, opts);
+            *l = t.late_field(rir, mic, buf, opts, decays);
             rir.samples.truncate((n_buf + CROSSOVER_RING).min(n));
         }
-        (Some(t), None) => t.add(rir, m, mic, buf, opts),
+        (Some(t), None) => t.add(rir, m, mic, buf, opts, decays),
         (None, _) => {}
     }
     let tail_time = adding.elapsed();

@@ -13,7 +13,7 @@ use crate::band::{AIR_ATTENUATION_20C, N_BANDS};
 use crate::details::cache::SharedCache;
 use crate::details::crossover::band_weights;
 use crate::details::hpf;
-use crate::details::tail::{DecayMoments, MicDecay};
+use crate::details::tail::{DecayMoments, MicDecay, MicDecays};
 use crate::details::tail_noise::TailNoise;
 use crate::mic::Mic;
 use crate::options::HighPass;
@@ -147,9 +147,10 @@ impl TailPlan {
         mic: &Mic,
         buf: &[f32],
         opts: &RirOptions,
+        decays: &mut MicDecays,
     ) -> LateField {
         let tm = &*self.moments;
-        let decay = tm.for_mic(mic.directivity.p, &mic.look());
+        let decay = decays.get(&self.moments, mic.directivity.p, &mic.look());
         let k = self.calibration(rir.direct_delay_samples, mic, &decay, buf, opts);
         let (scale, _) = self.scales(mic, opts);
         let mut gram = [[0.0; N_BANDS]; N_BANDS];
@@ -188,12 +189,21 @@ impl TailPlan {
 
     /// Adds mic `m`'s tail to `rir` (whose image part is in place), calibrated on its image
     /// buffer `buf`.
-    pub(crate) fn add(&self, rir: &mut Rir, m: usize, mic: &Mic, buf: &[f32], opts: &RirOptions) {
+    #[allow(clippy::too_many_arguments)] // one mic's tail: its RIR, inputs and the workspace's envelopes
+    pub(crate) fn add(
+        &self,
+        rir: &mut Rir,
+        m: usize,
+        mic: &Mic,
+        buf: &[f32],
+        opts: &RirOptions,
+        decays: &mut MicDecays,
+    ) {
         let (tm, start) = (&*self.moments, self.start);
         let n = rir.samples.len();
         let fs_over_c = opts.fs_hz / opts.c_m_s;
         let r_of = |i: usize| ((i as f64 - self.delay) / fs_over_c).max(0.0);
-        let decay = tm.for_mic(mic.directivity.p, &mic.look());
+        let decay = decays.get(&self.moments, mic.directivity.p, &mic.look());
         let (scale, mscale) = self.scales(mic, opts);
         let calibration = self.calibration(rir.direct_delay_samples, mic, &decay, buf, opts);
         let bank = TailNoise::shared(opts.fs_hz, n, m);

@@ -64,6 +64,9 @@ impl SampleFormat {
         let Some(fs) = self.full_scale() else {
             return 0;
         };
+        // Full scale is a power of two, so multiplying by its reciprocal is exact: the same
+        // numbers as dividing, without a division per sample.
+        let step = 1.0 / fs;
         let mut clipped = 0;
         for v in x.iter_mut() {
             // Half away from zero, as f64::round, without its libm call (a cast truncates;
@@ -82,7 +85,7 @@ impl SampleFormat {
             // `+ 0.0` makes every zero +0.0: LLVM may turn the cast round trip above into a
             // truncation, which keeps a negative input's sign (−0.0), depending on how the
             // caller was inlined — and the file's bytes then on where it was compiled.
-            *v = (k / fs) as f32 + 0.0;
+            *v = (k * step) as f32 + 0.0;
         }
         clipped
     }
@@ -152,6 +155,28 @@ mod tests {
         let mut x = vec![-1e-9f32, -0.0, 1e-9, -0.4 / 32768.0];
         assert_eq!(SampleFormat::Pcm16.quantize(&mut x), 0);
         assert!(x.iter().all(|v| v.to_bits() == 0), "{x:?}");
+    }
+
+    /// The grid step is taken as full scale's reciprocal: bit-equal to dividing by full scale
+    /// (a power of two) for samples across the whole range, saturating ones included.
+    #[test]
+    fn quantizing_multiplies_by_the_exact_step() {
+        for fmt in [SampleFormat::Pcm16, SampleFormat::Pcm24] {
+            let fs = fmt.full_scale().unwrap();
+            let mut x: Vec<f32> = (0..20_000)
+                .map(|i| ((i as f32 * 0.618_034).fract() - 0.5) * 2.2)
+                .collect();
+            let want: Vec<f32> = x
+                .iter()
+                .map(|&v| {
+                    let y = v as f64 * fs;
+                    let k = ((y + 0.5f64.copysign(y)) as i64 as f64).clamp(-fs, fs - 1.0);
+                    (k / fs) as f32 + 0.0
+                })
+                .collect();
+            fmt.quantize(&mut x);
+            assert!(x.iter().zip(&want).all(|(a, b)| a.to_bits() == b.to_bits()));
+        }
     }
 
     #[test]

@@ -21,6 +21,7 @@
 //! exponential fitted to a user-given T60.
 
 use crate::band::N_BANDS;
+use std::sync::Arc;
 
 /// Grid resolution per octant axis.
 const GRID: usize = 24;
@@ -176,6 +177,51 @@ fn pattern_weights(p: f64, look: &[f64; 3]) -> [f64; 4] {
     ]
 }
 
+/// The envelopes of the last few mics ([`DecayMoments::for_mic`]) by decay model, pattern and
+/// look: a recording's mics hear every source and footstep through the same ones, so a
+/// workspace keeps them instead of summing each grid again.
+#[derive(Debug, Default)]
+pub struct MicDecays {
+    entries: std::collections::VecDeque<MicDecayEntry>,
+}
+
+/// A cached envelope: its model (kept alive, so its address names it), pattern, look.
+#[derive(Debug)]
+struct MicDecayEntry {
+    moments: Arc<DecayMoments>,
+    p: u64,
+    look: [u64; 3],
+    decay: Arc<MicDecay>,
+}
+
+impl MicDecays {
+    /// Envelopes kept (a standing robot's four mics, or the last four poses' while driving).
+    const CAPACITY: usize = 16;
+
+    /// `moments.for_mic(p, look)`, computed once per model, pattern and look.
+    pub fn get(&mut self, moments: &Arc<DecayMoments>, p: f64, look: &[f64; 3]) -> Arc<MicDecay> {
+        let (pb, lb) = (p.to_bits(), look.map(f64::to_bits));
+        if let Some(e) = self
+            .entries
+            .iter()
+            .find(|e| Arc::ptr_eq(&e.moments, moments) && e.p == pb && e.look == lb)
+        {
+            return e.decay.clone();
+        }
+        let decay = Arc::new(moments.for_mic(p, look));
+        if self.entries.len() == Self::CAPACITY {
+            self.entries.pop_front();
+        }
+        self.entries.push_back(MicDecayEntry {
+            moments: moments.clone(),
+            p: pb,
+            look: lb,
+            decay: decay.clone(),
+        });
+        decay
+    }
+}
+
 /// One mic's energy envelope per band on the decay model's grid ([`DecayMoments::for_mic`]).
 #[derive(Debug, Clone)]
 pub struct MicDecay {
@@ -202,12 +248,11 @@ impl MicDecay {
 mod tests {
     use super::*;
 
-    #[test]
-    fn a_mics_envelope_is_the_models_energy_at_every_sample() {
-        // A 5 × 4 × 3 m room, walls absorbing more in the treble, 0.05-s start, 0.6-s end.
+    /// A 5 × 4 × 3 m room, walls absorbing more in the treble, 0.05-s start, 0.6-s end.
+    fn model() -> DecayMoments {
         let refl = [std::array::from_fn(|b| 0.9 - 0.08 * b as f64); 6];
         let air = [0.0, 0.0, 0.0, 0.001, 0.002, 0.005, 0.01];
-        let tm = DecayMoments::new(
+        DecayMoments::new(
             [5.0, 4.0, 3.0],
             &refl,
             &air,
@@ -216,7 +261,38 @@ mod tests {
             2_205,
             26_460,
             N_BANDS,
-        );
+        )
+    }
+
+    /// The cache gives the envelope `for_mic` computes, once per model, pattern and look, and
+    /// forgets the oldest beyond its capacity.
+    #[test]
+    fn cached_envelopes_are_the_models_and_computed_once() {
+        let (a, b) = (Arc::new(model()), Arc::new(model()));
+        let mut cache = MicDecays::default();
+        let look = [0.6, 0.8, 0.0];
+        let first = cache.get(&a, 0.5, &look);
+        let fresh = a.for_mic(0.5, &look);
+        for i in (2_205..26_460).step_by(101) {
+            for band in 0..N_BANDS {
+                assert_eq!(first.energy(i, band), fresh.energy(i, band));
+            }
+        }
+        assert!(Arc::ptr_eq(&first, &cache.get(&a, 0.5, &look)));
+        // Another model (equal numbers, another object), pattern or look is another entry.
+        assert!(!Arc::ptr_eq(&first, &cache.get(&b, 0.5, &look)));
+        assert!(!Arc::ptr_eq(&first, &cache.get(&a, 0.4, &look)));
+        assert!(!Arc::ptr_eq(&first, &cache.get(&a, 0.5, &[0.8, 0.6, 0.0])));
+        for k in 0..MicDecays::CAPACITY {
+            cache.get(&a, 0.01 * k as f64, &look);
+        }
+        assert_eq!(cache.entries.len(), MicDecays::CAPACITY);
+        assert!(!Arc::ptr_eq(&first, &cache.get(&a, 0.5, &look)));
+    }
+
+    #[test]
+    fn a_mics_envelope_is_the_models_energy_at_every_sample() {
+        let tm = model();
         let look = [0.6, 0.8, 0.0];
         let mic = tm.for_mic(0.5, &look);
         for i in (2_205..26_460).step_by(37) {
