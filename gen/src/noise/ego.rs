@@ -125,7 +125,6 @@ impl EgoNoise {
         fs_hz: f64,
         rng: &mut R,
     ) -> Vec<f32> {
-        let mut out = vec![0.0f64; speed.len()];
         let whine_amp = 10f64.powf(self.whine_db / 20.0);
         let click_amp = 10f64.powf(self.click_db / 20.0);
         let norm_h: f64 = self
@@ -146,6 +145,9 @@ impl EgoNoise {
         let mut bulk = sneak_seed::bulk(rng);
         let click_decay = (-1.0 / (0.002 * fs_hz)).exp();
         let whine_scale = whine_amp * std::f64::consts::SQRT_2 / norm_h;
+        // Unit RMS in all: the rolling part's 1 plus the whine's power.
+        let norm = (1.0 + whine_amp * whine_amp).sqrt();
+        let mut out = Vec::with_capacity(speed.len());
         for (i, &(v, w)) in speed.iter().enumerate() {
             let wheel = (v.abs() + w.abs() * self.half_track_m) / self.wheel_radius_m;
             let drive = wheel * self.wheel_radius_m / self.reference_speed_m_s; // ≈ speed / ref
@@ -192,11 +194,9 @@ impl EgoNoise {
             } else {
                 0.0
             };
-            out[i] = rolling + whine + click;
+            out.push(((rolling + whine + click) / norm) as f32);
         }
-        let whine_rms2 = whine_amp * whine_amp;
-        let norm = (1.0 + whine_rms2).sqrt();
-        out.into_iter().map(|x| (x / norm) as f32).collect()
+        out
     }
 
     /// Distance to the next caster click (m), exponential with the drawn rate.
