@@ -278,10 +278,7 @@ impl PairGeometry {
 /// A correlator for STFT frames, its inverse FFT planned once per process (a clip's features
 /// need two; planning costs about as much as a few of its transforms).
 fn frame_correlator() -> Correlator {
-    static PLAN: std::sync::OnceLock<std::sync::Arc<dyn realfft::ComplexToReal<f32>>> =
-        std::sync::OnceLock::new();
-    let plan = PLAN.get_or_init(|| realfft::RealFftPlanner::<f32>::new().plan_fft_inverse(N_FFT));
-    Correlator::with_plan(plan.clone())
+    Correlator::with_plan(sneak_sim::render::real_fft_plans(N_FFT).1)
 }
 
 /// Frames `[lo, hi)` of segment `seg` of `s` equal runs of `t` frames (at least one frame

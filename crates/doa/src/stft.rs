@@ -1,7 +1,6 @@
 //! The STFT every spectrogram feature starts from ([`Stft`], librosa's centred, zero-padded
 //! transform) and its sizes.
 
-use realfft::RealFftPlanner;
 use realfft::num_complex::Complex;
 
 /// FFT size (512).
@@ -37,12 +36,8 @@ impl Default for Stft {
 impl Stft {
     /// Plans the 512-point real FFT.
     pub fn new() -> Self {
-        // Planned once per process: an STFT is made per clip set, room or thread.
-        static PLAN: std::sync::OnceLock<std::sync::Arc<dyn realfft::RealToComplex<f32>>> =
-            std::sync::OnceLock::new();
-        let fft = PLAN
-            .get_or_init(|| RealFftPlanner::<f32>::new().plan_fft_forward(N_FFT))
-            .clone();
+        // Planned once per process (an STFT is made per clip set, room or thread).
+        let (fft, _) = sneak_sim::render::real_fft_plans(N_FFT);
         // scipy.signal.get_window("hann", 512, fftbins=True): periodic.
         let window = (0..N_FFT)
             .map(|n| {

@@ -95,6 +95,7 @@ impl Renderer {
         }
         // What is summed so far; `None` stands for silence (the diffuse draw then becomes the
         // sum itself, without a pass over zeros).
+        let silence = || vec![vec![0.0f32; frames]; self.n_mics()];
         let mut out = recorded;
         if driving {
             info.ego_db = Some(ctx.ego_db);
@@ -102,7 +103,7 @@ impl Renderer {
                 costs.time(Factor::Driving, |_| {
                     let (seg, _) = bank.segment(file, frames, rng);
                     info.self_noise_source = Some(bank.names[file].clone());
-                    let acc = out.get_or_insert_with(|| vec![vec![0.0f32; frames]; self.n_mics()]);
+                    let acc = out.get_or_insert_with(silence);
                     add_scaled(acc, &normalise_power(seg), db_gain(ctx.ego_db));
                 });
             } else {
@@ -119,7 +120,7 @@ impl Renderer {
             vec![self.stationary(scene, groups, frames, costs)?]
         };
         if has_recorded && fields.is_empty() {
-            let out = out.unwrap_or_else(|| vec![vec![0.0f32; frames]; self.n_mics()]);
+            let out = out.unwrap_or_else(silence);
             return Ok((out, false));
         }
         if !has_recorded {
